@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(meshinv VERSION 0.1.0 LANGUAGES CXX
+  DESCRIPTION "Monocular 3D object reconstruction by GAN inversion (MeshInversion) on CPUs")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+# The MeshLab plugin is a shared module that links our static libraries.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(MESHINV_BUILD_TESTS "Build the test suite (doctest, run by ctest)" ON)
+option(MESHINV_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
+option(MESHINV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MESHINV_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
+
+include(GNUInstallDirs)
+include(cmake/meshinv_warnings.cmake)
+
+if(MESHINV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(MESHINV_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+# OpenMesh before CGAL: CGAL's FindOpenMesh.cmake fails on Debian (docs/build-notes).
+find_package(OpenMesh CONFIG REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenImageIO REQUIRED)
+
+add_subdirectory(geometry)
+add_subdirectory(tools)
+
+if(MESHINV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MESHINV_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# Exported CMake package: find_package(meshinv) gives meshinv::geometry (and later meshinv::core).
+include(CMakePackageConfigHelpers)
+set(MESHINV_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/meshinv)
+install(EXPORT meshinvTargets NAMESPACE meshinv:: DESTINATION ${MESHINV_CMAKE_DIR})
+configure_package_config_file(cmake/meshinvConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/meshinvConfig.cmake INSTALL_DESTINATION ${MESHINV_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/meshinvConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/meshinvConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/meshinvConfigVersion.cmake DESTINATION ${MESHINV_CMAKE_DIR})

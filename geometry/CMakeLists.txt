@@ -1,0 +1,29 @@
+# meshinv::geometry — template sphere, symmetry, map sampling, camera, image and mesh I/O.
+add_library(meshinv_geometry STATIC
+  atomic_output.cpp
+  camera.cpp
+  half_map.cpp
+  image_io.cpp
+  local_frames.cpp
+  map_sampling.cpp
+  mesh_arrays.cpp
+  mesh_io.cpp
+  mesh_map_decoder.cpp
+  npy.cpp
+  symmetry.cpp
+  template_sphere.cpp
+)
+add_library(meshinv::geometry ALIAS meshinv_geometry)
+set_target_properties(meshinv_geometry PROPERTIES EXPORT_NAME geometry)
+meshinv_target_warnings(meshinv_geometry)
+target_include_directories(meshinv_geometry PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/meshinv>)
+target_compile_definitions(meshinv_geometry PUBLIC _USE_MATH_DEFINES)
+target_link_libraries(meshinv_geometry
+  PUBLIC OpenMeshCore Eigen3::Eigen
+  PRIVATE OpenImageIO::OpenImageIO)
+
+install(TARGETS meshinv_geometry EXPORT meshinvTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+file(GLOB geometry_headers ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+install(FILES ${geometry_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/geometry)

@@ -1,0 +1,72 @@
+#include "geometry/half_map.h"
+
+#include <string>
+
+#include "geometry/error.h"
+
+namespace meshinv {
+namespace {
+
+// Half-map column of full-map column j (N = half width).
+int half_column(int j, int n) {
+  if (j < n / 2) return n / 2 - 1 - j;
+  if (j < 3 * n / 2) return j - n / 2;
+  return n - 1 - (j - 3 * n / 2);
+}
+
+void check_even_width(const PlanarMap& map, const char* what) {
+  if (map.width <= 0 || map.width % 2 != 0) {
+    throw Error(std::string(what) + " width must be even and positive (got " +
+                std::to_string(map.width) + ")");
+  }
+}
+
+void average_row(PlanarMap& map, int c, int y) {
+  float sum = 0.0f;
+  for (int x = 0; x < map.width; ++x) sum += map.at(c, y, x);
+  const float mean = sum / float(map.width);
+  for (int x = 0; x < map.width; ++x) map.at(c, y, x) = mean;
+}
+
+}  // namespace
+
+PlanarMap symmetrize_half_map(const PlanarMap& half) {
+  check_even_width(half, "half map");
+  const int n = half.width;
+  PlanarMap full(half.channels, half.height, 2 * n);
+  for (int c = 0; c < half.channels; ++c) {
+    for (int y = 0; y < half.height; ++y) {
+      for (int j = 0; j < 2 * n; ++j) full.at(c, y, j) = half.at(c, y, half_column(j, n));
+    }
+  }
+  return full;
+}
+
+PlanarMap symmetrize_half_map_adjoint(const PlanarMap& full_gradient) {
+  if (full_gradient.width % 4 != 0) {
+    throw Error("full map width must be a multiple of 4 (got " +
+                std::to_string(full_gradient.width) + ")");
+  }
+  const int n = full_gradient.width / 2;
+  PlanarMap half(full_gradient.channels, full_gradient.height, n);
+  for (int c = 0; c < half.channels; ++c) {
+    for (int y = 0; y < half.height; ++y) {
+      for (int j = 0; j < 2 * n; ++j) half.at(c, y, half_column(j, n)) += full_gradient.at(c, y, j);
+    }
+  }
+  return half;
+}
+
+void adjust_poles(PlanarMap& map) {
+  for (int c = 0; c < map.channels; ++c) {
+    average_row(map, c, 0);
+    if (map.height > 1) average_row(map, c, map.height - 1);
+  }
+}
+
+void adjust_poles_adjoint(PlanarMap& gradient) {
+  // The map y = mean(x)·1 is symmetric (a projection), so it is its own adjoint.
+  adjust_poles(gradient);
+}
+
+}  // namespace meshinv

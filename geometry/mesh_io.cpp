@@ -1,0 +1,132 @@
+#include "geometry/mesh_io.h"
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <vector>
+
+#include "geometry/atomic_output.h"
+#include "geometry/error.h"
+
+namespace meshinv {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr char kMaterialName[] = "meshinv_texture";
+
+void require_wedge_uvs(const Mesh& mesh, const std::string& path) {
+  if (!mesh.has_halfedge_texcoords2D()) {
+    throw file_error(path, "cannot write a textured mesh without per-corner UVs");
+  }
+}
+
+void write_obj(const std::string& temporary, const std::string& mtl_name, const Mesh& mesh) {
+  std::FILE* file = std::fopen(temporary.c_str(), "w");
+  if (!file) throw file_error(temporary, "cannot open for writing");
+  std::fprintf(file, "# meshinv: %zu vertices, %zu faces\nmtllib %s\n", mesh.n_vertices(),
+               mesh.n_faces(), mtl_name.c_str());
+  for (const Mesh::VertexHandle v : mesh.vertices()) {
+    const Mesh::Point& p = mesh.point(v);
+    std::fprintf(file, "v %.9g %.9g %.9g\n", p[0], p[1], p[2]);
+  }
+  std::map<std::pair<float, float>, int> uv_index;
+  std::vector<int> corner_uv;
+  for (const Mesh::FaceHandle f : mesh.faces()) {
+    for (const Mesh::HalfedgeHandle h : mesh.fh_range(f)) {
+      const Mesh::TexCoord2D& t = mesh.texcoord2D(h);
+      const auto [it, inserted] = uv_index.emplace(std::make_pair(t[0], t[1]), int(uv_index.size()));
+      if (inserted) std::fprintf(file, "vt %.9g %.9g\n", t[0], t[1]);
+      corner_uv.push_back(it->second);
+    }
+  }
+  std::fprintf(file, "usemtl %s\n", kMaterialName);
+  size_t corner = 0;
+  for (const Mesh::FaceHandle f : mesh.faces()) {
+    std::fputc('f', file);
+    for (const Mesh::HalfedgeHandle h : mesh.fh_range(f)) {
+      std::fprintf(file, " %d/%d", mesh.to_vertex_handle(h).idx() + 1, corner_uv[corner++] + 1);
+    }
+    std::fputc('\n', file);
+  }
+  if (std::fclose(file) != 0) throw file_error(temporary, "cannot write");
+}
+
+void write_mtl(const std::string& temporary, const std::string& texture_name) {
+  std::ofstream out(temporary);
+  out << "newmtl " << kMaterialName << "\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\nillum 1\nmap_Kd "
+      << texture_name << "\n";
+  if (!out) throw file_error(temporary, "cannot write");
+}
+
+template <class T>
+void put(std::ofstream& out, T value) {
+  out.write(reinterpret_cast<const char*>(&value), sizeof(T));
+}
+
+void write_ply(const std::string& temporary, const std::string& texture_name, const Mesh& mesh) {
+  std::ofstream out(temporary, std::ios::binary);
+  out << "ply\nformat binary_little_endian 1.0\ncomment TextureFile " << texture_name
+      << "\nelement vertex " << mesh.n_vertices()
+      << "\nproperty float x\nproperty float y\nproperty float z\nelement face " << mesh.n_faces()
+      << "\nproperty list uchar int vertex_indices\nproperty list uchar float texcoord\n"
+         "end_header\n";
+  for (const Mesh::VertexHandle v : mesh.vertices()) {
+    for (int k = 0; k < 3; ++k) put<float>(out, mesh.point(v)[k]);
+  }
+  for (const Mesh::FaceHandle f : mesh.faces()) {
+    put<unsigned char>(out, static_cast<unsigned char>(mesh.valence(f)));
+    for (const Mesh::HalfedgeHandle h : mesh.fh_range(f)) {
+      put<int32_t>(out, mesh.to_vertex_handle(h).idx());
+    }
+    put<unsigned char>(out, static_cast<unsigned char>(2 * mesh.valence(f)));
+    for (const Mesh::HalfedgeHandle h : mesh.fh_range(f)) {
+      put<float>(out, mesh.texcoord2D(h)[0]);
+      put<float>(out, mesh.texcoord2D(h)[1]);
+    }
+  }
+  if (!out) throw file_error(temporary, "cannot write");
+}
+
+}  // namespace
+
+void write_textured_mesh(const std::string& path, const Mesh& mesh, const Image& texture) {
+  require_wedge_uvs(mesh, path);
+  const fs::path target(path);
+  const std::string extension = target.extension().string();
+  if (extension != ".obj" && extension != ".ply") {
+    throw file_error(path, "unsupported mesh format '" + extension + "' (use .obj or .ply)");
+  }
+  const std::string texture_name = target.stem().string() + ".png";
+  const fs::path folder = target.parent_path();
+
+  StagedOutput output;
+  const std::string texture_temporary = output.stage((folder / texture_name).string());
+  write_image(texture_temporary, texture);
+  if (extension == ".obj") {
+    const std::string mtl_name = target.stem().string() + ".mtl";
+    write_mtl(output.stage((folder / mtl_name).string()), texture_name);
+    write_obj(output.stage(path), mtl_name, mesh);
+  } else {
+    write_ply(output.stage(path), texture_name, mesh);
+  }
+  output.commit();
+}
+
+Mesh read_mesh(const std::string& path) {
+  if (!fs::exists(path)) throw file_error(path, "no such file");
+  Mesh mesh;
+  mesh.request_halfedge_texcoords2D();
+  OpenMesh::IO::Options options = OpenMesh::IO::Options::FaceTexCoord;
+  if (!OpenMesh::IO::read_mesh(mesh, path, options)) {
+    throw file_error(path, "cannot read as a mesh (OBJ, PLY, OFF or STL)");
+  }
+  if (mesh.n_faces() == 0) throw file_error(path, "mesh has no faces");
+  mesh.update_normals();
+  return mesh;
+}
+
+}  // namespace meshinv

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs every Debian package meshinv needs (idempotent), then configures and builds it.
+# Usage: scripts/setup.sh [build-dir]        (run as root, or with sudo available)
+set -euo pipefail
+
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build_dir=${1:-"$repo/build"}
+
+packages=(
+  # toolchain
+  build-essential cmake pkg-config
+  # libraries of the product
+  libopenmesh-dev libeigen3-dev libembree-dev libcgal-dev
+  libopenimageio-dev openimageio-tools libopencv-core-dev
+  # tests and benchmarks
+  doctest-dev libbenchmark-dev
+  # converters and parity tests only (never used by the product at run time)
+  python3 python3-numpy python3-torch
+  # MeshLab: the tests load our files in the real meshlabserver; the plugin builds against it
+  meshlab xvfb xauth
+)
+
+as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}"
+  as_root apt-get update
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all ${#packages[@]} Debian packages already installed"
+fi
+
+cmake -S "$repo" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build_dir" -j2
+echo "setup: built into $build_dir"

@@ -1,0 +1,10 @@
+# The `meshinv` command line.
+add_executable(meshinv
+  arguments.cpp
+  meshinv.cpp
+  template_command.cpp
+  uv_checker.cpp
+)
+meshinv_target_warnings(meshinv)
+target_link_libraries(meshinv PRIVATE meshinv::geometry)
+install(TARGETS meshinv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,37 @@
+#pragma once
+// Command-line options of one subcommand: `--name value` pairs, `--flag`s and positionals.
+// Unknown options are an error that lists the valid ones.
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace meshinv::cli {
+
+struct OptionSpec {
+  std::string name;  // without the leading "--"
+  bool takes_value;
+  std::string help;
+};
+
+class Arguments {
+ public:
+  // Parses argv[first..argc) against `options`; throws meshinv::Error for an unknown option or a
+  // missing value.
+  Arguments(int argc, char** argv, int first, const std::vector<OptionSpec>& options);
+
+  bool has(const std::string& name) const { return values_.count(name) > 0; }
+  std::optional<std::string> get(const std::string& name) const;
+  std::string require(const std::string& name) const;
+  int get_int(const std::string& name, int fallback) const;
+  const std::vector<std::string>& positionals() const { return positionals_; }
+
+ private:
+  std::map<std::string, std::string> values_;
+  std::vector<std::string> positionals_;
+};
+
+std::string usage_lines(const std::vector<OptionSpec>& options);
+
+}  // namespace meshinv::cli

@@ -1,0 +1,7 @@
+#pragma once
+// The subcommands of the `meshinv` tool; each returns the process exit code.
+namespace meshinv::cli {
+
+int run_template_command(int argc, char** argv);
+
+}  // namespace meshinv::cli

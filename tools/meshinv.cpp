@@ -1,0 +1,34 @@
+// The `meshinv` command line: one binary, one subcommand per job.
+#include <iostream>
+#include <string>
+
+#include "geometry/error.h"
+#include "tools/commands.h"
+
+namespace {
+
+constexpr char kUsage[] =
+    "usage: meshinv <command> [options]   (meshinv <command> --help for its options)\n"
+    "commands:\n"
+    "  template    write the ConvMesh template sphere with a UV checker texture\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    std::cout << kUsage;
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  try {
+    if (command == "template") return meshinv::cli::run_template_command(argc, argv);
+    std::cerr << "meshinv: unknown command '" << command << "'\n" << kUsage;
+    return 2;
+  } catch (const meshinv::Error& error) {
+    std::cerr << "meshinv " << command << ": error: " << error.what() << "\n";
+    return 1;
+  } catch (const std::exception& error) {
+    std::cerr << "meshinv " << command << ": internal error: " << error.what() << "\n";
+    return 3;
+  }
+}
