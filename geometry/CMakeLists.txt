@@ -10,6 +10,7 @@ add_library(meshinv_geometry STATIC
   mesh_io.cpp
   mesh_map_decoder.cpp
   npy.cpp
+  ply_io.cpp
   symmetry.cpp
   template_sphere.cpp
 )
@@ -19,7 +20,9 @@ meshinv_target_warnings(meshinv_geometry)
 target_include_directories(meshinv_geometry PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/meshinv>)
-target_compile_definitions(meshinv_geometry PUBLIC _USE_MATH_DEFINES)
+if(MESHINV_NATIVE)
+  target_compile_options(meshinv_geometry PUBLIC -march=native)
+endif()
 target_link_libraries(meshinv_geometry
   PUBLIC OpenMeshCore Eigen3::Eigen
   PRIVATE OpenImageIO::OpenImageIO)

@@ -92,8 +92,8 @@ ProjectionGradient<Scalar> project_backward(const WeakPerspectiveCamera<Scalar>&
     grad.camera[2] += g.y();
     // qrot = v + 2w(q⃗ × v) + 2(q⃗(q⃗·v) − v|q⃗|²).
     grad_q[0] += Scalar(2) * g.dot(qv.cross(v));
-    grad_q.template tail<3>() += Scalar(2) * (w * v.cross(g) + qv.dot(v) * g + qv.dot(g) * v -
-                                              Scalar(2) * v.dot(g) * qv);
+    grad_q.template tail<3>() +=
+        Scalar(2) * (w * v.cross(g) + qv.dot(v) * g + qv.dot(g) * v - Scalar(2) * v.dot(g) * qv);
   }
   if (mode == QuaternionMode::normalized) {
     const Scalar norm = camera.quaternion.norm();

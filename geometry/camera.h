@@ -41,8 +41,8 @@ VerticesT<Scalar> project(const WeakPerspectiveCamera<Scalar>& camera,
 
 template <class Scalar>
 struct ProjectionGradient {
-  VerticesT<Scalar> vertices;                  // #V by 3
-  Eigen::Matrix<Scalar, 7, 1> camera;          // w.r.t. [s, tx, ty, qw, qx, qy, qz]
+  VerticesT<Scalar> vertices;          // #V by 3
+  Eigen::Matrix<Scalar, 7, 1> camera;  // w.r.t. [s, tx, ty, qw, qx, qy, qz]
 };
 
 // Vector–Jacobian product of `project`: gradients w.r.t. the vertices and the camera parameters for

@@ -13,7 +13,8 @@ namespace {
 
 std::string lowercase_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
@@ -95,8 +96,8 @@ Image alpha_mask(const Image& image, const std::string& path) {
 PhotoAndMask read_photo_and_mask(const std::string& photo_path,
                                  const std::optional<std::string>& mask_path) {
   const Image photo = read_image(photo_path);
-  PhotoAndMask result{drop_to_rgb(photo), mask_path ? read_mask(*mask_path)
-                                                    : alpha_mask(photo, photo_path)};
+  PhotoAndMask result{drop_to_rgb(photo),
+                      mask_path ? read_mask(*mask_path) : alpha_mask(photo, photo_path)};
   const std::string& mask_name = mask_path ? *mask_path : photo_path;
   if (result.mask.width != photo.width || result.mask.height != photo.height) {
     throw file_error(mask_name, "mask is " + std::to_string(result.mask.width) + "x" +

@@ -1,24 +1,23 @@
 #include "geometry/local_frames.h"
 
+#include <Eigen/Geometry>
+
 namespace meshinv {
-namespace {
-
-// Below this norm n × y is treated as zero: only the poles, where n = ±y exactly.
-constexpr float kPoleCrossNorm = 1e-6f;
-
-}  // namespace
-
 LocalFrames compute_local_frames(const MatrixX3fR& template_vertices) {
   const Eigen::Index n_vertices = template_vertices.rows();
   LocalFrames frames{MatrixX3fR(n_vertices, 3), MatrixX3fR::Zero(n_vertices, 3),
                      MatrixX3fR::Zero(n_vertices, 3)};
+  // The poles are the lowest and highest vertices, not those where n × y vanishes: Blender's
+  // north pole is (−0, 1, 1e-6), whose n × y is tiny but not zero.
+  Eigen::Index south = 0, north = 0;
+  template_vertices.col(1).minCoeff(&south);
+  template_vertices.col(1).maxCoeff(&north);
   const Eigen::Vector3f up(0.0f, 1.0f, 0.0f);
   for (Eigen::Index i = 0; i < n_vertices; ++i) {
     const Eigen::Vector3f n = template_vertices.row(i).transpose().normalized();
     frames.normal.row(i) = n.transpose();
-    const Eigen::Vector3f cross = n.cross(up);
-    if (cross.norm() < kPoleCrossNorm) continue;
-    const Eigen::Vector3f t = cross.normalized();
+    if (i == south || i == north) continue;
+    const Eigen::Vector3f t = n.cross(up).normalized();
     frames.tangent.row(i) = t.transpose();
     frames.bitangent.row(i) = n.cross(t).transpose();
   }

@@ -1,6 +1,7 @@
 #pragma once
 // Per-vertex local frames of the template (method-reference §1.5): n = normalize(p),
-// t = normalize(n × (0, 1, 0)), b = n × t; t = b = 0 at the poles, which then move radially only.
+// t = normalize(n × (0, 1, 0)), b = n × t; t = b = 0 at the poles (the lowest and the highest
+// vertex), which then move radially only.
 #include <vector>
 
 #include "geometry/mesh_arrays.h"

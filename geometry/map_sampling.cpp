@@ -35,8 +35,8 @@ void sample_bilinear(const PlanarMap& map, const BilinearTap& t, float* out) {
   const float* row1 = map.values.data() + Eigen::Index(t.y1) * map.width;
   for (int c = 0; c < map.channels; ++c) {
     const Eigen::Index o = c * plane;
-    out[c] = w00 * row0[o + t.x0] + w10 * row0[o + t.x1] + w01 * row1[o + t.x0] +
-             w11 * row1[o + t.x1];
+    out[c] =
+        w00 * row0[o + t.x0] + w10 * row0[o + t.x1] + w01 * row1[o + t.x0] + w11 * row1[o + t.x1];
   }
 }
 
@@ -117,8 +117,8 @@ Eigen::MatrixXf PointSampler::sample(const PlanarMap& map) const {
 
 PlanarMap PointSampler::sample_adjoint(const Eigen::MatrixXf& samples_gradient) const {
   if (samples_gradient.rows() != Eigen::Index(taps_.size())) {
-    throw Error("sample gradient has " + std::to_string(samples_gradient.rows()) +
-                " rows for " + std::to_string(taps_.size()) + " points");
+    throw Error("sample gradient has " + std::to_string(samples_gradient.rows()) + " rows for " +
+                std::to_string(taps_.size()) + " points");
   }
   const int channels = int(samples_gradient.cols());
   PlanarMap gradient(channels, height_, width_);

@@ -45,7 +45,8 @@ void set_mesh_vertices(Mesh& mesh, const MatrixX3fR& vertices) {
                 std::to_string(mesh.n_vertices()) + " vertices");
   }
   for (const Mesh::VertexHandle v : mesh.vertices()) {
-    mesh.set_point(v, Mesh::Point(vertices(v.idx(), 0), vertices(v.idx(), 1), vertices(v.idx(), 2)));
+    mesh.set_point(v,
+                   Mesh::Point(vertices(v.idx(), 0), vertices(v.idx(), 1), vertices(v.idx(), 2)));
   }
   mesh.update_normals();
 }

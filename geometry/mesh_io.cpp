@@ -1,7 +1,6 @@
 #include "geometry/mesh_io.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +9,7 @@
 
 #include "geometry/atomic_output.h"
 #include "geometry/error.h"
+#include "geometry/ply_io.h"
 
 namespace meshinv {
 namespace {
@@ -38,7 +38,8 @@ void write_obj(const std::string& temporary, const std::string& mtl_name, const 
   for (const Mesh::FaceHandle f : mesh.faces()) {
     for (const Mesh::HalfedgeHandle h : mesh.fh_range(f)) {
       const Mesh::TexCoord2D& t = mesh.texcoord2D(h);
-      const auto [it, inserted] = uv_index.emplace(std::make_pair(t[0], t[1]), int(uv_index.size()));
+      const auto [it, inserted] =
+          uv_index.emplace(std::make_pair(t[0], t[1]), int(uv_index.size()));
       if (inserted) std::fprintf(file, "vt %.9g %.9g\n", t[0], t[1]);
       corner_uv.push_back(it->second);
     }
@@ -62,35 +63,6 @@ void write_mtl(const std::string& temporary, const std::string& texture_name) {
   if (!out) throw file_error(temporary, "cannot write");
 }
 
-template <class T>
-void put(std::ofstream& out, T value) {
-  out.write(reinterpret_cast<const char*>(&value), sizeof(T));
-}
-
-void write_ply(const std::string& temporary, const std::string& texture_name, const Mesh& mesh) {
-  std::ofstream out(temporary, std::ios::binary);
-  out << "ply\nformat binary_little_endian 1.0\ncomment TextureFile " << texture_name
-      << "\nelement vertex " << mesh.n_vertices()
-      << "\nproperty float x\nproperty float y\nproperty float z\nelement face " << mesh.n_faces()
-      << "\nproperty list uchar int vertex_indices\nproperty list uchar float texcoord\n"
-         "end_header\n";
-  for (const Mesh::VertexHandle v : mesh.vertices()) {
-    for (int k = 0; k < 3; ++k) put<float>(out, mesh.point(v)[k]);
-  }
-  for (const Mesh::FaceHandle f : mesh.faces()) {
-    put<unsigned char>(out, static_cast<unsigned char>(mesh.valence(f)));
-    for (const Mesh::HalfedgeHandle h : mesh.fh_range(f)) {
-      put<int32_t>(out, mesh.to_vertex_handle(h).idx());
-    }
-    put<unsigned char>(out, static_cast<unsigned char>(2 * mesh.valence(f)));
-    for (const Mesh::HalfedgeHandle h : mesh.fh_range(f)) {
-      put<float>(out, mesh.texcoord2D(h)[0]);
-      put<float>(out, mesh.texcoord2D(h)[1]);
-    }
-  }
-  if (!out) throw file_error(temporary, "cannot write");
-}
-
 }  // namespace
 
 void write_textured_mesh(const std::string& path, const Mesh& mesh, const Image& texture) {
@@ -111,22 +83,32 @@ void write_textured_mesh(const std::string& path, const Mesh& mesh, const Image&
     write_mtl(output.stage((folder / mtl_name).string()), texture_name);
     write_obj(output.stage(path), mtl_name, mesh);
   } else {
-    write_ply(output.stage(path), texture_name, mesh);
+    write_ply(output.stage(path), mesh, texture_name);
   }
   output.commit();
 }
 
-Mesh read_mesh(const std::string& path) {
+MeshFile read_mesh(const std::string& path) {
   if (!fs::exists(path)) throw file_error(path, "no such file");
-  Mesh mesh;
-  mesh.request_halfedge_texcoords2D();
+  if (fs::path(path).extension() == ".ply") {
+    MeshFile file = read_ply(path);
+    file.mesh.update_normals();
+    return file;
+  }
+  MeshFile file;
   OpenMesh::IO::Options options = OpenMesh::IO::Options::FaceTexCoord;
-  if (!OpenMesh::IO::read_mesh(mesh, path, options)) {
+  if (!OpenMesh::IO::read_mesh(file.mesh, path, options)) {
     throw file_error(path, "cannot read as a mesh (OBJ, PLY, OFF or STL)");
   }
-  if (mesh.n_faces() == 0) throw file_error(path, "mesh has no faces");
-  mesh.update_normals();
-  return mesh;
+  if (file.mesh.n_faces() == 0) throw file_error(path, "mesh has no faces");
+  file.has_wedge_uvs = options.check(OpenMesh::IO::Options::FaceTexCoord);
+  OpenMesh::MPropHandleT<std::map<int, std::string>> texture_names;
+  if (file.mesh.get_property_handle(texture_names, "TextureMapping") &&
+      !file.mesh.property(texture_names).empty()) {
+    file.texture_file = file.mesh.property(texture_names).begin()->second;
+  }
+  file.mesh.update_normals();
+  return file;
 }
 
 }  // namespace meshinv

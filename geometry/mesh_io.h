@@ -1,8 +1,8 @@
 #pragma once
-// Textured mesh files. Reading goes through OpenMesh's readers (OBJ with its MTL, PLY, OFF, STL).
-// Writing is our own, because OpenMesh's writers write no MTL, no texture reference and no PLY
-// wedge UVs, and print only 6 decimals: OBJ + MTL (`map_Kd`) + texture, and binary PLY in
-// MeshLab's layout (`comment TextureFile`, face `texcoord` lists), each with per-corner UVs.
+// Textured mesh files. OBJ (with its MTL), OFF and STL are read by OpenMesh; PLY by our reader
+// (ply_io.h). Writing is our own, because OpenMesh's OBJ writer writes no MTL and no texture
+// reference and prints only 6 decimals: OBJ + MTL (`map_Kd`) + texture, and binary PLY in
+// MeshLab's layout, each with per-corner UVs.
 #include <string>
 
 #include "geometry/image_io.h"
@@ -16,8 +16,8 @@ namespace meshinv {
 // Throws meshinv::Error naming the file for another extension or an unwritable place.
 void write_textured_mesh(const std::string& path, const Mesh& mesh, const Image& texture);
 
-// Reads a mesh with OpenMesh; per-corner UVs are kept when the file has them (OBJ `vt`).
+// Reads a mesh; per-corner UVs and the texture name are kept when the file has them.
 // Throws meshinv::Error naming `path` if it is missing or unreadable or has no faces.
-Mesh read_mesh(const std::string& path);
+MeshFile read_mesh(const std::string& path);
 
 }  // namespace meshinv

@@ -30,15 +30,15 @@ NpyArray<T> read_npy(const std::string& path, const std::string& dtype) {
   } else {
     unsigned char b[4];
     in.read(reinterpret_cast<char*>(b), 4);
-    header_length = uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16 | uint32_t(b[3]) << 24;
+    header_length =
+        uint32_t(b[0]) | uint32_t(b[1]) << 8 | uint32_t(b[2]) << 16 | uint32_t(b[3]) << 24;
   }
   std::string header(header_length, '\0');
   in.read(header.data(), std::streamsize(header_length));
   if (!in) throw file_error(path, "truncated .npy header");
 
   std::smatch match;
-  if (!std::regex_search(header, match, std::regex("'descr':\\s*'([^']*)'")) ||
-      match[1] != dtype) {
+  if (!std::regex_search(header, match, std::regex("'descr':\\s*'([^']*)'")) || match[1] != dtype) {
     throw file_error(path, "expected dtype " + dtype + ", found header " + header);
   }
   if (std::regex_search(header, std::regex("'fortran_order':\\s*True"))) {
@@ -50,8 +50,8 @@ NpyArray<T> read_npy(const std::string& path, const std::string& dtype) {
   NpyArray<T> array;
   const std::string dims = match[1];
   const std::regex number("[0-9]+");
-  for (auto it = std::sregex_iterator(dims.begin(), dims.end(), number); it != std::sregex_iterator();
-       ++it) {
+  for (auto it = std::sregex_iterator(dims.begin(), dims.end(), number);
+       it != std::sregex_iterator(); ++it) {
     array.shape.push_back(std::stoul(it->str()));
   }
   const size_t count =

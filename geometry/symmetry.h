@@ -25,7 +25,8 @@ MirrorSymmetry find_mirror_symmetry(const MatrixX3fR& vertices,
                                     float tolerance = kSymmetryPlaneTolerance);
 
 // Full displacement field (#V by 3) from the displacements of the independent vertices
-// (#independent by 3, in `independent()` order): delta[neg] = delta[pos]·(−1, 1, 1), delta[zero].x = 0.
+// (#independent by 3, in `independent()` order): delta[neg] = delta[pos]·(−1, 1, 1), delta[zero].x
+// = 0.
 MatrixX3fR symmetrize_displacements(const MirrorSymmetry& symmetry,
                                     const MatrixX3fR& independent_displacements);
 

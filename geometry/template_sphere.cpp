@@ -44,9 +44,9 @@ Mesh make_template_sphere(int rings, int segments) {
     for (int j = 0; j < segments; ++j) {
       const double u = double(j) / segments;
       const double radius = std::sin(pi * v);
-      ring_vertices[k].push_back(mesh.add_vertex(Mesh::Point(
-          float(-radius * std::cos(2 * pi * u)), float(-std::cos(pi * v)),
-          float(radius * std::sin(2 * pi * u)))));
+      ring_vertices[k].push_back(mesh.add_vertex(
+          Mesh::Point(float(-radius * std::cos(2 * pi * u)), float(-std::cos(pi * v)),
+                      float(radius * std::sin(2 * pi * u)))));
     }
   }
   const Mesh::VertexHandle north = mesh.add_vertex(Mesh::Point(0.0f, 1.0f, 0.0f));
@@ -67,9 +67,11 @@ Mesh make_template_sphere(int rings, int segments) {
     for (int j = 0; j < segments; ++j) {
       const Corner c00 = corner(k, j), c10 = corner(k, j + 1);
       const Corner c01 = corner(k + 1, j), c11 = corner(k + 1, j + 1);
-      // u ∈ [0.25, 0.75] is the x > 0 half, whose quads use the other diagonal (mirror symmetry).
+      // The two x halves use opposite diagonals (mirror symmetry). Which half gets which follows
+      // Blender's export of the official templates: u ∈ [0.25, 0.75] (x > 0) splits along
+      // (u0,v1)–(u1,v0) for 16 rings and along (u0,v0)–(u1,v1) for 31; we extend it by parity.
       const bool positive_x_half = 4 * j >= segments && 4 * (j + 1) <= 3 * segments;
-      if (positive_x_half) {
+      if (positive_x_half == (rings % 2 == 0)) {
         add_textured_face(mesh, {c00, c10, c01});
         add_textured_face(mesh, {c10, c11, c01});
       } else {
@@ -79,8 +81,8 @@ Mesh make_template_sphere(int rings, int segments) {
     }
   }
   for (int j = 0; j < segments; ++j) {
-    add_textured_face(mesh,
-                      {corner(rings - 1, j), corner(rings - 1, j + 1), pole_corner(north, j, 1.0f)});
+    add_textured_face(
+        mesh, {corner(rings - 1, j), corner(rings - 1, j + 1), pole_corner(north, j, 1.0f)});
   }
   mesh.update_normals();
   return mesh;

@@ -1,0 +1,24 @@
+find_package(doctest REQUIRED)
+include(doctest)
+
+set(MESHINV_TEST_SCRATCH_DIR ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+file(MAKE_DIRECTORY ${MESHINV_TEST_SCRATCH_DIR})
+
+add_executable(meshinv_tests
+  test_main.cpp
+  test_support.cpp
+  geometry/camera_test.cpp
+  geometry/image_io_test.cpp
+  geometry/map_sampling_test.cpp
+  geometry/mesh_io_test.cpp
+  geometry/mesh_map_decoder_test.cpp
+  geometry/npy_test.cpp
+  geometry/symmetry_test.cpp
+  geometry/template_sphere_test.cpp
+)
+meshinv_target_warnings(meshinv_tests)
+target_link_libraries(meshinv_tests PRIVATE meshinv::geometry doctest::doctest)
+target_compile_definitions(meshinv_tests PRIVATE
+  MESHINV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  MESHINV_TEST_SCRATCH_DIR="${MESHINV_TEST_SCRATCH_DIR}")
+doctest_discover_tests(meshinv_tests TEST_PREFIX "unit: ")
