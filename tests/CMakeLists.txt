@@ -22,3 +22,18 @@ target_compile_definitions(meshinv_tests PRIVATE
   MESHINV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MESHINV_TEST_SCRATCH_DIR="${MESHINV_TEST_SCRATCH_DIR}")
 doctest_discover_tests(meshinv_tests TEST_PREFIX "unit: ")
+
+# Loading our files in the real MeshLab needs meshlabserver and an X server (Xvfb).
+find_program(MESHINV_MESHLABSERVER meshlabserver)
+find_program(MESHINV_XVFB_RUN xvfb-run)
+if(MESHINV_MESHLABSERVER AND MESHINV_XVFB_RUN)
+  target_sources(meshinv_tests PRIVATE geometry/meshlab_roundtrip_test.cpp)
+  target_compile_definitions(meshinv_tests PRIVATE
+    MESHINV_MESHLABSERVER="${MESHINV_MESHLABSERVER}" MESHINV_XVFB_RUN="${MESHINV_XVFB_RUN}")
+else()
+  message(WARNING "meshlabserver or xvfb-run not found: the MeshLab round-trip test is not built "
+                  "(scripts/setup.sh installs both)")
+endif()
+
+add_test(NAME "cli: template command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/template_command.sh
+  $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR})
