@@ -10,20 +10,21 @@ namespace meshinv {
 
 BilinearTap bilinear_tap(float u, float v, int width, int height) {
   BilinearTap tap;
-  const float px = u * float(width) - 0.5f;
-  const float fx = std::floor(px);
-  tap.wx = px - fx;
+  // In double: at 512 texels a float u·W loses ~3e-5 texel, visible against the reference.
+  const double px = double(u) * width - 0.5;
+  const double fx = std::floor(px);
+  tap.wx = float(px - fx);
   const int x = int(fx) % width;
   tap.x0 = x < 0 ? x + width : x;
   tap.x1 = tap.x0 + 1 == width ? 0 : tap.x0 + 1;
 
   if (height == 1) return tap;
-  float py = (1.0f - v) * float(height - 1);
-  py = std::fmin(std::fmax(py, 0.0f), float(height - 1));
+  double py = (1.0 - double(v)) * (height - 1);
+  py = std::fmin(std::fmax(py, 0.0), double(height - 1));
   const int y0 = std::min(int(py), height - 2);
   tap.y0 = y0;
   tap.y1 = y0 + 1;
-  tap.wy = py - float(y0);
+  tap.wy = float(py - y0);
   return tap;
 }
 

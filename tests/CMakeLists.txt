@@ -37,3 +37,19 @@ endif()
 
 add_test(NAME "cli: template command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/template_command.sh
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR})
+
+# Parity with a PyTorch re-implementation of the reference formulas (Debian's python3-torch).
+add_executable(geometry_parity_dump parity/geometry_parity_dump.cpp)
+meshinv_target_warnings(geometry_parity_dump)
+target_link_libraries(geometry_parity_dump PRIVATE meshinv::geometry)
+set(MESHINV_TORCH_PYTHON /usr/bin/python3 CACHE FILEPATH
+  "Python with torch and numpy for the parity tests (Debian's python3-torch)")
+set(parity_dir ${MESHINV_TEST_SCRATCH_DIR}/geometry_parity)
+add_test(NAME "parity: dump geometry" COMMAND ${CMAKE_COMMAND} -E make_directory ${parity_dir})
+add_test(NAME "parity: dump geometry outputs" COMMAND geometry_parity_dump ${parity_dir})
+add_test(NAME "parity: geometry vs PyTorch" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/parity/geometry_parity.py ${parity_dir})
+set_tests_properties("parity: dump geometry" PROPERTIES FIXTURES_SETUP parity_folder)
+set_tests_properties("parity: dump geometry outputs" PROPERTIES
+  FIXTURES_REQUIRED parity_folder FIXTURES_SETUP geometry_parity_data)
+set_tests_properties("parity: geometry vs PyTorch" PROPERTIES FIXTURES_REQUIRED geometry_parity_data)
