@@ -19,6 +19,8 @@ set_target_properties(meshinv_geometry PROPERTIES EXPORT_NAME geometry)
 meshinv_target_warnings(meshinv_geometry)
 target_include_directories(meshinv_geometry PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  # Consumers include <meshinv/geometry/x.h>; our headers include each other as "geometry/x.h".
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/meshinv>)
 if(MESHINV_NATIVE)
   target_compile_options(meshinv_geometry PUBLIC -march=native)

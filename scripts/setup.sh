@@ -12,6 +12,8 @@ packages=(
   # libraries of the product
   libopenmesh-dev libeigen3-dev libembree-dev libcgal-dev
   libopenimageio-dev openimageio-tools libopencv-core-dev
+  # Imath's CMake config names a Python binding that only this package installs (else a warning)
+  python3-imath
   # tests and benchmarks
   doctest-dev libbenchmark-dev
   # converters and parity tests only (never used by the product at run time)

@@ -53,3 +53,8 @@ set_tests_properties("parity: dump geometry" PROPERTIES FIXTURES_SETUP parity_fo
 set_tests_properties("parity: dump geometry outputs" PROPERTIES
   FIXTURES_REQUIRED parity_folder FIXTURES_SETUP geometry_parity_data)
 set_tests_properties("parity: geometry vs PyTorch" PROPERTIES FIXTURES_REQUIRED geometry_parity_data)
+
+# find_package(meshinv) works for a downstream project (install, configure, build, run).
+add_test(NAME "package: find_package(meshinv) consumer" COMMAND ${CMAKE_COMMAND}
+  -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+  -DWORK_DIR=${MESHINV_TEST_SCRATCH_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
