@@ -9,6 +9,7 @@ add_executable(meshinv_tests
   test_support.cpp
   geometry/camera_test.cpp
   geometry/image_io_test.cpp
+  geometry/local_frames_test.cpp
   geometry/map_sampling_test.cpp
   geometry/mesh_io_test.cpp
   geometry/mesh_map_decoder_test.cpp
