@@ -15,18 +15,15 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(MESHINV_BUILD_TESTS "Build the test suite (doctest, run by ctest)" ON)
 option(MESHINV_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
 option(MESHINV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-# -march=native is a PUBLIC option of our libraries, so that every translation unit that shares
-# Eigen objects with them (tools, tests, the plugin, find_package(meshinv) consumers) agrees on
-# Eigen's alignment; a mismatch corrupts the heap (seen: AVX-512 library, SSE2 caller).
+# -march=native and the sanitizers are PUBLIC options of our libraries (geometry/CMakeLists.txt),
+# so that everything linking them (tools, tests, the plugin, find_package(meshinv) consumers)
+# builds the same way: Eigen objects shared across an alignment mismatch corrupt the heap (seen:
+# AVX-512 library, SSE2 caller), and a sanitized library needs the sanitizer runtime at link.
 option(MESHINV_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
 
 include(GNUInstallDirs)
 include(cmake/meshinv_warnings.cmake)
 
-if(MESHINV_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
-endif()
 
 # OpenMesh before CGAL: CGAL's FindOpenMesh.cmake fails on Debian (docs/build-notes).
 find_package(OpenMesh CONFIG REQUIRED)

@@ -1,5 +1,8 @@
 # meshinv_target_warnings(target): our own warning set, applied to our targets only, so that
 # third-party headers (Eigen, OpenMesh, OIIO) do not drown out our warnings.
 function(meshinv_target_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Wnon-virtual-dtor)
+  # -Wmaybe-uninitialized is off: with GCC 12 it fires only inside OpenMesh's VectorT (default
+  # constructor leaves it uninitialised by design) and GCC's own AVX-512 headers under Eigen.
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wshadow -Wnon-virtual-dtor
+    -Wno-maybe-uninitialized)
 endfunction()

@@ -25,6 +25,11 @@ target_include_directories(meshinv_geometry PUBLIC
 if(MESHINV_NATIVE)
   target_compile_options(meshinv_geometry PUBLIC -march=native)
 endif()
+if(MESHINV_SANITIZE)
+  target_compile_options(meshinv_geometry PUBLIC
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(meshinv_geometry PUBLIC -fsanitize=address,undefined)
+endif()
 target_link_libraries(meshinv_geometry
   PUBLIC OpenMeshCore Eigen3::Eigen
   PRIVATE OpenImageIO::OpenImageIO)
