@@ -31,6 +31,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenImageIO REQUIRED)
 
 add_subdirectory(geometry)
+add_subdirectory(core)
 add_subdirectory(tools)
 
 if(MESHINV_BUILD_TESTS)

@@ -1,6 +1,7 @@
 #include "geometry/mesh_io.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,35 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr char kMaterialName[] = "meshinv_texture";
+
+// OpenMesh's readers triangulate polygons when they read into a triangle mesh, but leave the
+// corner UVs of all but the first triangle of each polygon unset (NaN seen on a quad OBJ). So
+// files are read into a polygon mesh and fan-triangulated here, carrying the corner UVs.
+using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<MeshTraits>;
+
+Mesh triangulate(const PolyMesh& poly) {
+  Mesh mesh;
+  for (const PolyMesh::VertexHandle v : poly.vertices()) mesh.add_vertex(poly.point(v));
+  for (const PolyMesh::FaceHandle f : poly.faces()) {
+    std::vector<Mesh::VertexHandle> corners;
+    std::vector<Mesh::TexCoord2D> uvs;
+    for (const PolyMesh::HalfedgeHandle h : poly.fh_range(f)) {
+      corners.push_back(Mesh::VertexHandle(poly.to_vertex_handle(h).idx()));
+      uvs.push_back(poly.texcoord2D(h));
+    }
+    for (size_t k = 1; k + 1 < corners.size(); ++k) {
+      const size_t fan[3] = {0, k, k + 1};
+      const Mesh::FaceHandle t = mesh.add_face(corners[0], corners[k], corners[k + 1]);
+      if (!t.is_valid()) continue;
+      for (const Mesh::HalfedgeHandle h : mesh.fh_range(t)) {
+        for (const size_t c : fan) {
+          if (mesh.to_vertex_handle(h) == corners[c]) mesh.set_texcoord2D(h, uvs[c]);
+        }
+      }
+    }
+  }
+  return mesh;
+}
 
 void require_wedge_uvs(const Mesh& mesh, const std::string& path) {
   if (!mesh.has_halfedge_texcoords2D()) {
@@ -95,17 +125,19 @@ MeshFile read_mesh(const std::string& path) {
     file.mesh.update_normals();
     return file;
   }
-  MeshFile file;
+  PolyMesh poly;
   OpenMesh::IO::Options options = OpenMesh::IO::Options::FaceTexCoord;
-  if (!OpenMesh::IO::read_mesh(file.mesh, path, options)) {
+  if (!OpenMesh::IO::read_mesh(poly, path, options)) {
     throw file_error(path, "cannot read as a mesh (OBJ, PLY, OFF or STL)");
   }
+  MeshFile file;
+  file.mesh = triangulate(poly);
   if (file.mesh.n_faces() == 0) throw file_error(path, "mesh has no faces");
   file.has_wedge_uvs = options.check(OpenMesh::IO::Options::FaceTexCoord);
   OpenMesh::MPropHandleT<std::map<int, std::string>> texture_names;
-  if (file.mesh.get_property_handle(texture_names, "TextureMapping") &&
-      !file.mesh.property(texture_names).empty()) {
-    file.texture_file = file.mesh.property(texture_names).begin()->second;
+  if (poly.get_property_handle(texture_names, "TextureMapping") &&
+      !poly.property(texture_names).empty()) {
+    file.texture_file = poly.property(texture_names).begin()->second;
   }
   file.mesh.update_normals();
   return file;

@@ -10,7 +10,7 @@ packages=(
   # toolchain
   build-essential cmake pkg-config
   # libraries of the product
-  libopenmesh-dev libeigen3-dev libembree-dev libcgal-dev
+  libopenmesh-dev libeigen3-dev libembree-dev libcgal-dev nlohmann-json3-dev
   libopenimageio-dev openimageio-tools libopencv-core-dev
   # Imath's CMake config names a Python binding that only this package installs (else a warning)
   python3-imath

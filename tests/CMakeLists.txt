@@ -7,6 +7,8 @@ file(MAKE_DIRECTORY ${MESHINV_TEST_SCRATCH_DIR})
 add_executable(meshinv_tests
   test_main.cpp
   test_support.cpp
+  support/naive_rasterizer.cpp
+  core/render/renderer_test.cpp
   geometry/camera_test.cpp
   geometry/image_io_test.cpp
   geometry/local_frames_test.cpp
@@ -18,7 +20,7 @@ add_executable(meshinv_tests
   geometry/template_sphere_test.cpp
 )
 meshinv_target_warnings(meshinv_tests)
-target_link_libraries(meshinv_tests PRIVATE meshinv::geometry doctest::doctest)
+target_link_libraries(meshinv_tests PRIVATE meshinv::core doctest::doctest)
 target_compile_definitions(meshinv_tests PRIVATE
   MESHINV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MESHINV_TEST_SCRATCH_DIR="${MESHINV_TEST_SCRATCH_DIR}")

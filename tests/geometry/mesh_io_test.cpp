@@ -63,6 +63,18 @@ TEST_CASE("textured PLY round-trips with wedge UVs and its texture reference") {
   check_same_mesh(extract_mesh_arrays(sphere), extract_mesh_arrays(back.mesh), true);
 }
 
+TEST_CASE("a real quad-dominant OBJ is triangulated with every corner UV kept") {
+  const MeshFile chicken = read_mesh(test::data_path("real/chicken/chicken.obj"));
+  CHECK(chicken.has_wedge_uvs);
+  CHECK(chicken.texture_file == "chicken.jpg");
+  const MeshArrays m = extract_mesh_arrays(chicken.mesh);
+  CHECK(m.vertices.rows() == 1433);
+  CHECK(m.faces.rows() == 1350 * 2 + 24);
+  CHECK(m.uvs.allFinite());
+  CHECK(m.uvs.minCoeff() >= 0.0f);
+  CHECK(m.uvs.maxCoeff() <= 1.0f);
+}
+
 TEST_CASE("ASCII PLY polygons are read as triangle fans") {
   const test::ScratchFolder folder;
   std::ofstream(folder.file("quad.ply"))

@@ -1,0 +1,15 @@
+# meshinv::core — the method: renderer (and, with later issues, generator, losses, inversion).
+find_package(OpenMP REQUIRED)
+
+add_library(meshinv_core STATIC
+  render/renderer.cpp
+  render/tile_bins.cpp
+)
+add_library(meshinv::core ALIAS meshinv_core)
+set_target_properties(meshinv_core PROPERTIES EXPORT_NAME core)
+meshinv_target_warnings(meshinv_core)
+target_link_libraries(meshinv_core PUBLIC meshinv::geometry PRIVATE OpenMP::OpenMP_CXX)
+
+install(TARGETS meshinv_core EXPORT meshinvTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+file(GLOB render_headers ${CMAKE_CURRENT_SOURCE_DIR}/render/*.h)
+install(FILES ${render_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/render)

@@ -1,0 +1,100 @@
+#pragma once
+// A CPU rasterizer with DIB-R semantics (method-reference §4) and analytic gradients.
+//
+// Forward, for vertices already in NDC (x right, y up, larger z nearer):
+// - hard pass: per pixel centre the front-most face (faces with a negative NDC normal z are
+//   culled; larger z wins), its 2D barycentrics (no perspective correction), the interpolated
+//   wedge UV, and the texture colour sampled bilinearly with circular wrap in u (geometry's
+//   sampler); background 0; hard mask;
+// - soft silhouette: 1 − Π(1 − exp(−σ·d²)) over the first `soft_max_faces` faces (in index
+//   order, back faces included) whose box, grown by `soft_box_expansion`, contains the pixel;
+//   d² is the squared NDC distance to the face (0 inside, and then the mask is 1).
+// Backward: vector–Jacobian products of the image and the soft mask w.r.t. the 2D vertex
+// positions (through the barycentrics and the distances) and of the image w.r.t. the texture.
+// Depth gets no gradient and neither does the hard mask, as in the reference.
+//
+// Faces are binned to tiles and tiles run in parallel (OpenMP, static schedule: the same inputs
+// and thread count give bit-identical results). The object keeps its buffers between calls; the
+// inversion renders 700 times per photo.
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "core/render/render_settings.h"
+#include "core/render/tile_bins.h"
+#include "geometry/image_io.h"
+#include "geometry/mesh_arrays.h"
+#include "geometry/planar_map.h"
+
+namespace meshinv::render {
+
+struct RenderResult {
+  Image image;            // height × width × texture channels; 0 where no face
+  Image hard_mask;        // height × width × 1, 1 where a front face covers the pixel centre
+  Image soft_mask;        // height × width × 1; empty when the settings turn the soft pass off
+  std::vector<int> face;  // per pixel: the visible face, or −1
+  std::vector<float> barycentrics;  // per pixel: 3 weights of that face (0 where none)
+  int degenerate_faces = 0;         // zero-area or non-finite faces, skipped in both passes
+};
+
+struct RenderGradient {
+  MatrixX3fR ndc;     // #V by 3 gradient w.r.t. the NDC positions; the z column is 0
+  PlanarMap texture;  // gradient w.r.t. the texture
+};
+
+class Renderer {
+ public:
+  explicit Renderer(const RenderSettings& settings = RenderSettings());
+
+  // Renders faces `mesh.faces` with wedge UVs `mesh.uvs` / `mesh.face_uvs` at NDC positions
+  // `ndc` (#V by 3) with `texture`. `texture` must stay alive and unchanged until backward().
+  // Throws meshinv::Error on mismatched sizes.
+  const RenderResult& render(const MatrixX3fR& ndc, const MeshArrays& mesh,
+                             const PlanarMap& texture);
+  // backward() reads the mesh and the texture of the last render: no temporaries.
+  const RenderResult& render(const MatrixX3fR&, const MeshArrays&, PlanarMap&&) = delete;
+  const RenderResult& render(const MatrixX3fR&, MeshArrays&&, const PlanarMap&) = delete;
+
+  // Gradients of Σ image_gradient·image + Σ soft_mask_gradient·soft_mask for the last render.
+  // `soft_mask_gradient` may be null (no silhouette term). Throws meshinv::Error if the sizes
+  // differ from the render, if shading was on, or if no render preceded.
+  const RenderGradient& backward(const Image& image_gradient, const Image* soft_mask_gradient);
+
+  const RenderSettings& settings() const { return settings_; }
+  const RenderResult& result() const { return result_; }
+
+ private:
+  struct Face {
+    std::array<Eigen::Vector2f, 3> xy;
+    std::array<Eigen::Vector2f, 3> uv;
+    Eigen::Vector3f z;
+    float area2 = 0;  // twice the signed NDC area
+    float shade = 1;  // Lambert factor when shading is on
+    bool usable = false, front = false;
+  };
+
+  void prepare_faces(const MatrixX3fR& ndc, const MeshArrays& mesh);
+  void hard_pass_tile(int tile, std::vector<float>& depth);
+  void soft_pass_tile(int tile);
+  void hard_backward_tile(int tile, const Image& image_gradient, std::vector<Eigen::Vector2f>& xy,
+                          PlanarMap& texture_gradient) const;
+  void soft_backward_tile(int tile, const Image& soft_gradient,
+                          std::vector<Eigen::Vector2f>& xy) const;
+  int thread_count() const;
+
+  RenderSettings settings_;
+  const PlanarMap* texture_ = nullptr;
+  const MeshArrays* mesh_ = nullptr;
+  int vertex_count_ = 0;
+  std::vector<Face> faces_;
+  std::vector<PixelBox> soft_boxes_;
+  TileBins bins_;
+  RenderResult result_;
+  RenderGradient gradient_;
+  // Per-thread buffers, kept between calls (new pages are expensive here).
+  std::vector<std::vector<float>> depth_tiles_;
+  std::vector<std::vector<Eigen::Vector2f>> thread_xy_gradients_;
+  std::vector<PlanarMap> thread_texture_gradients_;
+};
+
+}  // namespace meshinv::render

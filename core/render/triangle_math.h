@@ -1,0 +1,91 @@
+#pragma once
+// 2D triangle quantities of the rasterizer and their derivatives w.r.t. the three vertices:
+// signed area, barycentric coordinates, squared distance from a point to the triangle's boundary.
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+
+namespace meshinv::render {
+
+using Vec2 = Eigen::Vector2f;
+
+// Twice the signed area of (a, b, c); positive when CCW (NDC: x right, y up).
+inline float doubled_area(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
+}
+
+// d(doubled_area(q0, q1, q2)) / d q_i, for i = 0, 1, 2.
+inline std::array<Vec2, 3> doubled_area_gradient(const Vec2& q0, const Vec2& q1, const Vec2& q2) {
+  return {Vec2(q1.y() - q2.y(), q2.x() - q1.x()), Vec2(q2.y() - q0.y(), q0.x() - q2.x()),
+          Vec2(q0.y() - q1.y(), q1.x() - q0.x())};
+}
+
+// Barycentric coordinates of p in (v0, v1, v2) given twice its signed area (≠ 0).
+inline Eigen::Vector3f barycentrics(const Vec2& p, const std::array<Vec2, 3>& v, float area2) {
+  const float inv = 1.0f / area2;
+  return {doubled_area(p, v[1], v[2]) * inv, doubled_area(v[0], p, v[2]) * inv,
+          doubled_area(v[0], v[1], p) * inv};
+}
+
+// Accumulates into grad_v[j] the gradient w.r.t. the vertices of Σ_i g_w[i]·w_i(p), where w are
+// the barycentrics of p in v (area2 = doubled_area(v)). w_i = a_i / A with a_i the doubled area
+// of v with v_i replaced by p.
+inline void barycentrics_backward(const Vec2& p, const std::array<Vec2, 3>& v, float area2,
+                                  const Eigen::Vector3f& g_w, std::array<Vec2, 3>& grad_v) {
+  const float inv = 1.0f / area2;
+  const Eigen::Vector3f w = barycentrics(p, v, area2);
+  // d/dv_j of a_i / A = (da_i/dv_j − w_i dA/dv_j) / A.
+  const std::array<Vec2, 3> dA = doubled_area_gradient(v[0], v[1], v[2]);
+  const float g_dot_w = g_w.dot(w);
+  for (int j = 0; j < 3; ++j) grad_v[size_t(j)] -= g_dot_w * inv * dA[size_t(j)];
+  for (int i = 0; i < 3; ++i) {
+    std::array<Vec2, 3> q = v;
+    q[size_t(i)] = p;
+    const std::array<Vec2, 3> da = doubled_area_gradient(q[0], q[1], q[2]);
+    for (int j = 0; j < 3; ++j) {
+      if (j != i) grad_v[size_t(j)] += g_w[i] * inv * da[size_t(j)];
+    }
+  }
+}
+
+// Squared distance from p to the boundary of triangle v as DIB-R measures it: the minimum over the
+// squared distances to the three vertices and to each edge where the perpendicular foot falls on
+// the segment. `feature` receives what attains it: 0..2 vertex i, 3..5 edge (i, i+1), and `t` the
+// foot's parameter on that edge.
+inline float boundary_distance2(const Vec2& p, const std::array<Vec2, 3>& v, int& feature,
+                                float& t) {
+  float best = (p - v[0]).squaredNorm();
+  feature = 0;
+  t = 0;
+  for (int i = 1; i < 3; ++i) {
+    const float d = (p - v[size_t(i)]).squaredNorm();
+    if (d < best) best = d, feature = i;
+  }
+  for (int i = 0; i < 3; ++i) {
+    const Vec2& a = v[size_t(i)];
+    const Vec2 e = v[size_t((i + 1) % 3)] - a;
+    const float length2 = e.squaredNorm();
+    if (length2 <= 0) continue;
+    const float s = (p - a).dot(e) / length2;
+    if (s < 0 || s > 1) continue;
+    const float d = (p - a - s * e).squaredNorm();
+    if (d < best) best = d, feature = 3 + i, t = s;
+  }
+  return best;
+}
+
+// Accumulates into grad_v the gradient of g·boundary_distance2(p, v) for the feature found.
+inline void boundary_distance2_backward(const Vec2& p, const std::array<Vec2, 3>& v, int feature,
+                                        float t, float g, std::array<Vec2, 3>& grad_v) {
+  if (feature < 3) {
+    grad_v[size_t(feature)] += -2.0f * g * (p - v[size_t(feature)]);
+    return;
+  }
+  // At the perpendicular foot d(d²)/dt = 0, so only the endpoints' weights (1 − t, t) remain.
+  const int i = feature - 3, j = (i + 1) % 3;
+  const Vec2 r = p - ((1 - t) * v[size_t(i)] + t * v[size_t(j)]);
+  grad_v[size_t(i)] += -2.0f * g * (1 - t) * r;
+  grad_v[size_t(j)] += -2.0f * g * t * r;
+}
+
+}  // namespace meshinv::render
