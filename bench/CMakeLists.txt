@@ -3,3 +3,8 @@ find_package(benchmark REQUIRED)
 add_executable(geometry_bench geometry_bench.cpp)
 meshinv_target_warnings(geometry_bench)
 target_link_libraries(geometry_bench PRIVATE meshinv::geometry benchmark::benchmark)
+
+find_package(embree 3 REQUIRED)
+add_executable(render_bench render_bench.cpp ${PROJECT_SOURCE_DIR}/tests/support/naive_rasterizer.cpp)
+meshinv_target_warnings(render_bench)
+target_link_libraries(render_bench PRIVATE meshinv::core benchmark::benchmark embree)

@@ -1,33 +1,14 @@
 #pragma once
-// Bilinear sampling of UV maps with the reference's conventions (method-reference §1.5, §1.6):
-// column u·W − 0.5 with circular wrap in u (pixel centres), row (1 − v)·(H − 1), clamped
-// (corner-aligned: v = 1 is row 0). Textures and mesh maps use the same sampler.
+// Sampling UV maps at the template's vertices (method-reference §1.4, §1.5), with the bilinear
+// lookup of bilinear.h that textures use too.
 #include <vector>
 
+#include "geometry/bilinear.h"
 #include "geometry/mesh.h"
 #include "geometry/mesh_arrays.h"
 #include "geometry/planar_map.h"
 
 namespace meshinv {
-
-// The four texels and weights of one bilinear lookup.
-struct BilinearTap {
-  int x0 = 0, x1 = 0, y0 = 0, y1 = 0;
-  float wx = 0, wy = 0;  // weights of x1 and y1; x0 and y0 get 1 − wx and 1 − wy
-};
-
-// Tap of the sample at (u, v) in a map of width × height texels.
-BilinearTap bilinear_tap(float u, float v, int width, int height);
-
-// out[c] = map(c, u, v) for every channel.
-void sample_bilinear(const PlanarMap& map, const BilinearTap& tap, float* out);
-
-// gradient(c, ·) += adjoint of sample_bilinear for an output gradient g[c].
-void sample_bilinear_adjoint(PlanarMap& gradient, const BilinearTap& tap, const float* g);
-
-// d out / d(u, v), per channel: du[c], dv[c] (zero across the row clamp; the wrap is smooth).
-void sample_bilinear_uv_derivative(const PlanarMap& map, const BilinearTap& tap, float* du,
-                                   float* dv);
 
 // Per-vertex UV used to sample the mesh map (method-reference §1.4): the mean of the vertex's
 // corner UVs after wrapping u = 1 to 0. Normal vertices get their own UV, seam vertices u = 0,

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <string>
 
-#include "core/render/triangle_math.h"
 #include "geometry/camera.h"
 #include "geometry/error.h"
 #include "geometry/map_sampling.h"
@@ -16,6 +15,8 @@ namespace {
 
 // Below this |twice the NDC area| a face is degenerate: its barycentric gradients would blow up.
 constexpr float kMinDoubledArea = 1e-12f;
+// Textures are RGB (or RGBA, grey); the backward keeps per-channel derivatives on the stack.
+constexpr int kMaxTextureChannels = 4;
 
 struct TileRect {
   int col0, col1, row0, row1;  // half-open
@@ -27,8 +28,35 @@ TileRect tile_rect(const TileBins& bins, int tile, int width, int height) {
           std::min(height, (ty + 1) * size)};
 }
 
-bool contains(const PixelBox& box, int col, int row) {
-  return col >= box.col_min && col <= box.col_max && row >= box.row_min && row <= box.row_max;
+// `box` clipped to the tile, inclusive; empty when c0 > c1 or r0 > r1.
+struct Span {
+  int c0, c1, r0, r1;
+};
+
+Span clip(const PixelBox& box, const TileRect& r) {
+  return {std::max(box.col_min, r.col0), std::min(box.col_max, r.col1 - 1),
+          std::max(box.row_min, r.row0), std::min(box.row_max, r.row1 - 1)};
+}
+
+// Zeroes texel rows [rows.first, rows.second] of every channel.
+void zero_rows(PlanarMap& map, const std::pair<int, int>& rows) {
+  if (rows.first > rows.second) return;
+  for (int c = 0; c < map.channels; ++c) {
+    std::fill_n(&map.at(c, rows.first, 0), size_t(rows.second - rows.first + 1) * size_t(map.width),
+                0.0f);
+  }
+}
+
+// target += source over texel rows [rows.first, rows.second] of every channel.
+void add_rows(const PlanarMap& source, const std::pair<int, int>& rows, PlanarMap& target) {
+  if (rows.first > rows.second) return;
+  const size_t n = size_t(rows.second - rows.first + 1) * size_t(source.width);
+  for (int c = 0; c < source.channels; ++c) {
+    const float* from =
+        source.values.data() + (Eigen::Index(c) * source.height + rows.first) * source.width;
+    float* to = &target.at(c, rows.first, 0);
+    for (size_t i = 0; i < n; ++i) to[i] += from[i];
+  }
 }
 
 }  // namespace
@@ -81,6 +109,9 @@ void Renderer::prepare_faces(const MatrixX3fR& ndc, const MeshArrays& mesh) {
       ++result_.degenerate_faces;
       continue;
     }
+    face.planes = barycentric_planes(face.xy, face.area2, settings_.width, settings_.height);
+    face.edges = triangle_edges(face.xy);
+    face.shade = 1.0f;
     if (settings_.shading) {
       Eigen::Vector3f corners[3];
       for (int k = 0; k < 3; ++k) corners[k] = ndc.row(mesh.faces(f, k)).transpose();
@@ -88,8 +119,6 @@ void Renderer::prepare_faces(const MatrixX3fR& ndc, const MeshArrays& mesh) {
           (corners[1] - corners[0]).cross(corners[2] - corners[0]).normalized();
       const LambertShading& l = settings_.lambert;
       face.shade = l.ambient + (1 - l.ambient) * std::max(0.0f, n.dot(l.light_direction));
-    } else {
-      face.shade = 1.0f;
     }
     const Eigen::Vector2f lo = face.xy[0].cwiseMin(face.xy[1]).cwiseMin(face.xy[2]);
     const Eigen::Vector2f hi = face.xy[0].cwiseMax(face.xy[1]).cwiseMax(face.xy[2]);
@@ -100,8 +129,11 @@ void Renderer::prepare_faces(const MatrixX3fR& ndc, const MeshArrays& mesh) {
 
 const RenderResult& Renderer::render(const MatrixX3fR& ndc, const MeshArrays& mesh,
                                      const PlanarMap& texture) {
-  if (texture.channels <= 0 || texture.width <= 0 || texture.height <= 0) {
-    throw Error("renderer: empty texture");
+  if (texture.channels <= 0 || texture.channels > kMaxTextureChannels || texture.width <= 0 ||
+      texture.height <= 0) {
+    throw Error("renderer: the texture must have 1 to " + std::to_string(kMaxTextureChannels) +
+                " channels and pixels (got " + std::to_string(texture.channels) + " × " +
+                std::to_string(texture.height) + " × " + std::to_string(texture.width) + ")");
   }
   const int w = settings_.width, h = settings_.height;
   prepare_faces(ndc, mesh);
@@ -109,6 +141,7 @@ const RenderResult& Renderer::render(const MatrixX3fR& ndc, const MeshArrays& me
   mesh_ = &mesh;
   vertex_count_ = int(ndc.rows());
   bins_.build(soft_boxes_, w, h, settings_.tile_size);
+  tile_fully_covered_.resize(size_t(bins_.tile_count()));
 
   if (result_.image.width != w || result_.image.height != h ||
       result_.image.channels != texture.channels) {
@@ -122,18 +155,23 @@ const RenderResult& Renderer::render(const MatrixX3fR& ndc, const MeshArrays& me
   if (settings_.soft_silhouette &&
       (result_.soft_mask.width != w || result_.soft_mask.height != h)) {
     result_.soft_mask = Image(w, h, 1);
+    soft_outside_.assign(size_t(w) * size_t(h), 1.0);
   }
 
   const int threads = thread_count();
   depth_tiles_.resize(size_t(threads));
+  count_tiles_.resize(size_t(threads));
+  const size_t tile_pixels = size_t(settings_.tile_size) * size_t(settings_.tile_size);
 #pragma omp parallel num_threads(threads)
   {
     std::vector<float>& depth = depth_tiles_[size_t(omp_get_thread_num())];
-    depth.resize(size_t(settings_.tile_size) * size_t(settings_.tile_size));
+    std::vector<int>& counts = count_tiles_[size_t(omp_get_thread_num())];
+    depth.resize(tile_pixels);
+    counts.resize(tile_pixels);
 #pragma omp for schedule(static)
     for (int tile = 0; tile < bins_.tile_count(); ++tile) {
       hard_pass_tile(tile, depth);
-      if (settings_.soft_silhouette) soft_pass_tile(tile);
+      if (settings_.soft_silhouette) soft_pass_tile(tile, counts);
     }
   }
   return result_;
@@ -144,8 +182,7 @@ void Renderer::hard_pass_tile(int tile, std::vector<float>& depth) {
   const TileRect r = tile_rect(bins_, tile, w, h);
   std::fill(depth.begin(), depth.end(), kInitialDepth);
   for (int row = r.row0; row < r.row1; ++row) {
-    for (int col = r.col0; col < r.col1; ++col)
-      result_.face[size_t(row) * size_t(w) + size_t(col)] = -1;
+    std::fill_n(&result_.face[size_t(row) * size_t(w) + size_t(r.col0)], r.col1 - r.col0, -1);
   }
   for (int i = bins_.begin(tile); i < bins_.end(tile); ++i) {
     const int f = bins_.faces()[size_t(i)];
@@ -153,18 +190,15 @@ void Renderer::hard_pass_tile(int tile, std::vector<float>& depth) {
     if (!face.front) continue;
     const Eigen::Vector2f lo = face.xy[0].cwiseMin(face.xy[1]).cwiseMin(face.xy[2]);
     const Eigen::Vector2f hi = face.xy[0].cwiseMax(face.xy[1]).cwiseMax(face.xy[2]);
-    const PixelBox box = pixel_box(lo.x(), hi.x(), lo.y(), hi.y(), w, h);
-    const int c0 = std::max(box.col_min, r.col0), c1 = std::min(box.col_max, r.col1 - 1);
-    const int r0 = std::max(box.row_min, r.row0), r1 = std::min(box.row_max, r.row1 - 1);
-    for (int row = r0; row <= r1; ++row) {
-      for (int col = c0; col <= c1; ++col) {
-        const Eigen::Vector3f b =
-            barycentrics(pixel_center_ndc(col, row, w, h), face.xy, face.area2);
+    const Span s = clip(pixel_box(lo.x(), hi.x(), lo.y(), hi.y(), w, h), r);
+    for (int row = s.r0; row <= s.r1; ++row) {
+      float* depth_row = &depth[size_t(row - r.row0) * size_t(size) - size_t(r.col0)];
+      for (int col = s.c0; col <= s.c1; ++col) {
+        const Eigen::Vector3f b = face.planes.at(col, row);
         if (b.minCoeff() < 0) continue;
         const float z = b.dot(face.z);
-        float& d = depth[size_t(row - r.row0) * size_t(size) + size_t(col - r.col0)];
-        if (z <= d) continue;
-        d = z;
+        if (z <= depth_row[col]) continue;
+        depth_row[col] = z;
         const size_t pixel = size_t(row) * size_t(w) + size_t(col);
         result_.face[pixel] = f;
         for (int k = 0; k < 3; ++k) result_.barycentrics[pixel * 3 + size_t(k)] = b[k];
@@ -172,6 +206,7 @@ void Renderer::hard_pass_tile(int tile, std::vector<float>& depth) {
     }
   }
   const int channels = result_.image.channels;
+  bool fully_covered = true;
   for (int row = r.row0; row < r.row1; ++row) {
     for (int col = r.col0; col < r.col1; ++col) {
       const size_t pixel = size_t(row) * size_t(w) + size_t(col);
@@ -179,9 +214,9 @@ void Renderer::hard_pass_tile(int tile, std::vector<float>& depth) {
       const int f = result_.face[pixel];
       result_.hard_mask.pixels[pixel] = f >= 0 ? 1.0f : 0.0f;
       if (f < 0) {
+        fully_covered = false;
         std::fill(colour, colour + channels, 0.0f);
-        result_.barycentrics[pixel * 3] = result_.barycentrics[pixel * 3 + 1] =
-            result_.barycentrics[pixel * 3 + 2] = 0.0f;
+        std::fill_n(&result_.barycentrics[pixel * 3], 3, 0.0f);
         continue;
       }
       const Face& face = faces_[size_t(f)];
@@ -194,37 +229,54 @@ void Renderer::hard_pass_tile(int tile, std::vector<float>& depth) {
       }
     }
   }
+  tile_fully_covered_[size_t(tile)] = fully_covered;
 }
 
-void Renderer::soft_pass_tile(int tile) {
-  const int w = settings_.width, h = settings_.height;
+void Renderer::soft_pass_tile(int tile, std::vector<int>& counts) {
+  const int w = settings_.width, h = settings_.height, size = settings_.tile_size;
   const TileRect r = tile_rect(bins_, tile, w, h);
+  const float sigma = settings_.soft_sharpness;
+  if (tile_fully_covered_[size_t(tile)]) {  // the soft mask is 1 everywhere: nothing to sum
+    for (int row = r.row0; row < r.row1; ++row) {
+      std::fill_n(&result_.soft_mask.pixels[size_t(row) * size_t(w) + size_t(r.col0)],
+                  r.col1 - r.col0, 1.0f);
+    }
+    return;
+  }
+  std::fill(counts.begin(), counts.end(), 0);
   for (int row = r.row0; row < r.row1; ++row) {
-    for (int col = r.col0; col < r.col1; ++col) {
-      const size_t pixel = size_t(row) * size_t(w) + size_t(col);
-      if (result_.face[pixel] >= 0) {
-        result_.soft_mask.pixels[pixel] = 1.0f;
-        continue;
-      }
-      const Eigen::Vector2f p = pixel_center_ndc(col, row, w, h);
-      double outside = 1.0;  // Π (1 − exp(−σ d²))
-      int count = 0;
-      for (int i = bins_.begin(tile); i < bins_.end(tile) && count < settings_.soft_max_faces;
-           ++i) {
-        const int f = bins_.faces()[size_t(i)];
-        if (!contains(soft_boxes_[size_t(f)], col, row)) continue;
-        const Face& face = faces_[size_t(f)];
+    std::fill_n(&soft_outside_[size_t(row) * size_t(w) + size_t(r.col0)], r.col1 - r.col0, 1.0);
+  }
+  // Face-major in ascending face order, so that each pixel sees its first soft_max_faces faces.
+  for (int i = bins_.begin(tile); i < bins_.end(tile); ++i) {
+    const int f = bins_.faces()[size_t(i)];
+    const Face& face = faces_[size_t(f)];
+    const Span s = clip(soft_boxes_[size_t(f)], r);
+    for (int row = s.r0; row <= s.r1; ++row) {
+      for (int col = s.c0; col <= s.c1; ++col) {
+        const size_t pixel = size_t(row) * size_t(w) + size_t(col);
+        int& count = counts[size_t(row - r.row0) * size_t(size) + size_t(col - r.col0)];
+        if (result_.face[pixel] >= 0 || count >= settings_.soft_max_faces) continue;
         ++count;
-        if (barycentrics(p, face.xy, face.area2).minCoeff() >= 0) {
+        double& outside = soft_outside_[pixel];
+        if (outside == 0.0) continue;
+        if (face.planes.at(col, row).minCoeff() >= 0) {
           outside = 0.0;  // inside a (back) face
-          break;
+          continue;
         }
         int feature;
         float t;
-        const float d2 = boundary_distance2(p, face.xy, feature, t);
-        outside *= -std::expm1(-double(settings_.soft_sharpness) * d2);
+        const float d2 =
+            boundary_distance2(pixel_center_ndc(col, row, w, h), face.xy, face.edges, feature, t);
+        outside *= soft_miss(sigma * d2);
       }
-      result_.soft_mask.pixels[pixel] = float(1.0 - outside);
+    }
+  }
+  for (int row = r.row0; row < r.row1; ++row) {
+    for (int col = r.col0; col < r.col1; ++col) {
+      const size_t pixel = size_t(row) * size_t(w) + size_t(col);
+      result_.soft_mask.pixels[pixel] =
+          result_.face[pixel] >= 0 ? 1.0f : float(1.0 - soft_outside_[pixel]);
     }
   }
 }
@@ -233,8 +285,9 @@ const RenderGradient& Renderer::backward(const Image& image_gradient,
                                          const Image* soft_mask_gradient) {
   const int w = settings_.width, h = settings_.height;
   if (!texture_) throw Error("renderer: backward() before render()");
-  if (settings_.shading)
+  if (settings_.shading) {
     throw Error("renderer: shading is for dataset rendering; it has no backward");
+  }
   if (image_gradient.width != w || image_gradient.height != h ||
       image_gradient.channels != result_.image.channels) {
     throw Error("renderer: image gradient is " + std::to_string(image_gradient.width) + "x" +
@@ -250,41 +303,77 @@ const RenderGradient& Renderer::backward(const Image& image_gradient,
   const int threads = thread_count();
   thread_xy_gradients_.resize(size_t(threads));
   thread_texture_gradients_.resize(size_t(threads));
+  thread_texture_rows_.resize(size_t(threads), {0, -1});
+  thread_moments_.resize(size_t(threads));
+  count_tiles_.resize(size_t(threads));
 #pragma omp parallel num_threads(threads)
   {
     const size_t t = size_t(omp_get_thread_num());
     std::vector<Eigen::Vector2f>& xy = thread_xy_gradients_[t];
     xy.assign(size_t(vertex_count_), Eigen::Vector2f::Zero());
-    PlanarMap& texture_gradient = thread_texture_gradients_[t];
+    std::vector<FaceMoments>& moments = thread_moments_[t];
+    moments.assign(faces_.size(), FaceMoments{Eigen::Matrix<double, 3, 3>::Zero()});
+    std::vector<int>& counts = count_tiles_[t];
+    counts.resize(size_t(settings_.tile_size) * size_t(settings_.tile_size));
+    PlanarMap& texture_gradient = t == 0 ? gradient_.texture : thread_texture_gradients_[t];
+    std::pair<int, int>& rows = thread_texture_rows_[t];
     if (!texture_gradient.same_shape(*texture_)) {
       texture_gradient = PlanarMap(texture_->channels, texture_->height, texture_->width);
     } else {
-      texture_gradient.values.setZero();
+      zero_rows(texture_gradient, rows);
     }
+    rows = {texture_->height, -1};
 #pragma omp for schedule(static)
     for (int tile = 0; tile < bins_.tile_count(); ++tile) {
-      hard_backward_tile(tile, image_gradient, xy, texture_gradient);
-      if (soft_mask_gradient) soft_backward_tile(tile, *soft_mask_gradient, xy);
+      hard_backward_tile(tile, image_gradient, moments, texture_gradient, rows);
+      if (soft_mask_gradient) soft_backward_tile(tile, *soft_mask_gradient, counts, xy);
     }
   }
-  gradient_.ndc = MatrixX3fR::Zero(vertex_count_, 3);
-  gradient_.texture = thread_texture_gradients_[0];
+  for (size_t t = 1; t < size_t(threads); ++t) {
+    add_rows(thread_texture_gradients_[t], thread_texture_rows_[t], gradient_.texture);
+  }
+  // Vertex gradients of the image from the per-face moments: the barycentric backward is linear
+  // in g_w and affine in the pixel position, so its sum over a face's pixels is its value at the
+  // moments (exact, once per face instead of once per pixel).
+  std::vector<Eigen::Vector2f>& xy = thread_xy_gradients_[0];
+  const Eigen::Vector2f origin(0, 0), unit_x(1, 0), unit_y(0, 1);
+  for (size_t f = 0; f < faces_.size(); ++f) {
+    Eigen::Matrix<double, 3, 3> m = thread_moments_[0][f].m;
+    for (size_t t = 1; t < size_t(threads); ++t) m += thread_moments_[t][f].m;
+    if (m.isZero(0)) continue;
+    const Face& face = faces_[f];
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3f unit = Eigen::Vector3f::Unit(i);
+      std::array<Eigen::Vector2f, 3> g0, gx, gy;
+      for (auto* g : {&g0, &gx, &gy}) g->fill(Eigen::Vector2f::Zero());
+      barycentrics_backward(origin, face.xy, face.area2, unit, g0);
+      barycentrics_backward(unit_x, face.xy, face.area2, unit, gx);
+      barycentrics_backward(unit_y, face.xy, face.area2, unit, gy);
+      for (int j = 0; j < 3; ++j) {
+        const Eigen::Vector2d base = g0[size_t(j)].cast<double>();
+        const Eigen::Vector2d slope_x = (gx[size_t(j)] - g0[size_t(j)]).cast<double>();
+        const Eigen::Vector2d slope_y = (gy[size_t(j)] - g0[size_t(j)]).cast<double>();
+        xy[size_t(mesh_->faces(Eigen::Index(f), j))] +=
+            (m(i, 0) * base + m(i, 1) * slope_x + m(i, 2) * slope_y).cast<float>();
+      }
+    }
+  }
+  gradient_.ndc.setZero(vertex_count_, 3);
   for (size_t t = 0; t < size_t(threads); ++t) {
     for (int v = 0; v < vertex_count_; ++v) {
       gradient_.ndc(v, 0) += thread_xy_gradients_[t][size_t(v)].x();
       gradient_.ndc(v, 1) += thread_xy_gradients_[t][size_t(v)].y();
     }
-    if (t > 0) gradient_.texture.values += thread_texture_gradients_[t].values;
   }
   return gradient_;
 }
 
 void Renderer::hard_backward_tile(int tile, const Image& image_gradient,
-                                  std::vector<Eigen::Vector2f>& xy,
-                                  PlanarMap& texture_gradient) const {
+                                  std::vector<FaceMoments>& moments, PlanarMap& texture_gradient,
+                                  std::pair<int, int>& texture_rows) const {
   const int w = settings_.width, h = settings_.height, channels = result_.image.channels;
   const TileRect r = tile_rect(bins_, tile, w, h);
-  std::vector<float> du(static_cast<size_t>(channels)), dv(static_cast<size_t>(channels));
+  float du[kMaxTextureChannels], dv[kMaxTextureChannels];
   for (int row = r.row0; row < r.row1; ++row) {
     for (int col = r.col0; col < r.col1; ++col) {
       const size_t pixel = size_t(row) * size_t(w) + size_t(col);
@@ -296,73 +385,59 @@ void Renderer::hard_backward_tile(int tile, const Image& image_gradient,
       const Eigen::Vector2f uv = b[0] * face.uv[0] + b[1] * face.uv[1] + b[2] * face.uv[2];
       const BilinearTap tap = bilinear_tap(uv.x(), uv.y(), texture_->width, texture_->height);
       sample_bilinear_adjoint(texture_gradient, tap, g);
-      sample_bilinear_uv_derivative(*texture_, tap, du.data(), dv.data());
+      texture_rows.first = std::min(texture_rows.first, tap.y0);
+      texture_rows.second = std::max(texture_rows.second, tap.y1);
+      sample_bilinear_uv_derivative(*texture_, tap, du, dv);
       float g_u = 0, g_v = 0;
-      for (int c = 0; c < channels; ++c) g_u += g[c] * du[size_t(c)], g_v += g[c] * dv[size_t(c)];
+      for (int c = 0; c < channels; ++c) g_u += g[c] * du[c], g_v += g[c] * dv[c];
       if (g_u == 0 && g_v == 0) continue;
-      Eigen::Vector3f g_w;
-      for (int k = 0; k < 3; ++k)
-        g_w[k] = g_u * face.uv[size_t(k)].x() + g_v * face.uv[size_t(k)].y();
-      std::array<Eigen::Vector2f, 3> grad{Eigen::Vector2f::Zero(), Eigen::Vector2f::Zero(),
-                                          Eigen::Vector2f::Zero()};
-      barycentrics_backward(pixel_center_ndc(col, row, w, h), face.xy, face.area2, g_w, grad);
-      for (int k = 0; k < 3; ++k) xy[size_t(mesh_->faces(f, k))] += grad[size_t(k)];
+      const Eigen::Vector2f p = pixel_center_ndc(col, row, w, h);
+      Eigen::Matrix<double, 3, 3>& m = moments[size_t(f)].m;
+      for (int k = 0; k < 3; ++k) {
+        const double g_w =
+            double(g_u) * face.uv[size_t(k)].x() + double(g_v) * face.uv[size_t(k)].y();
+        m(k, 0) += g_w;
+        m(k, 1) += g_w * p.x();
+        m(k, 2) += g_w * p.y();
+      }
     }
   }
 }
 
-void Renderer::soft_backward_tile(int tile, const Image& soft_gradient,
+void Renderer::soft_backward_tile(int tile, const Image& soft_gradient, std::vector<int>& counts,
                                   std::vector<Eigen::Vector2f>& xy) const {
-  const int w = settings_.width, h = settings_.height;
+  const int w = settings_.width, h = settings_.height, size = settings_.tile_size;
   const TileRect r = tile_rect(bins_, tile, w, h);
-  const double sigma = settings_.soft_sharpness;
-  struct Term {
-    int face, feature;
-    float t;
-    double q;  // 1 − exp(−σ d²)
-  };
-  std::vector<Term> terms(size_t(settings_.soft_max_faces));
-  std::vector<double> suffix(size_t(settings_.soft_max_faces) + 1);
-  for (int row = r.row0; row < r.row1; ++row) {
-    for (int col = r.col0; col < r.col1; ++col) {
-      const size_t pixel = size_t(row) * size_t(w) + size_t(col);
-      const float g = soft_gradient.pixels[pixel];
-      if (g == 0 || result_.face[pixel] >= 0) continue;
-      const Eigen::Vector2f p = pixel_center_ndc(col, row, w, h);
-      size_t n = 0;
-      bool inside = false;
-      for (int i = bins_.begin(tile); i < bins_.end(tile) && int(n) < settings_.soft_max_faces;
-           ++i) {
-        const int f = bins_.faces()[size_t(i)];
-        if (!contains(soft_boxes_[size_t(f)], col, row)) continue;
-        const Face& face = faces_[size_t(f)];
-        if (barycentrics(p, face.xy, face.area2).minCoeff() >= 0) {
-          inside = true;  // the mask is 1 there, with zero gradient
-          break;
-        }
-        Term& term = terms[n++];
-        term.face = f;
-        const float d2 = boundary_distance2(p, face.xy, term.feature, term.t);
-        term.q = -std::expm1(-sigma * d2);
-      }
-      if (inside || n == 0) continue;
-      // d soft / d d²_k = −σ·exp(−σ d²_k)·Π_{j≠k} q_j, with the product from prefix and suffix.
-      suffix[n] = 1.0;
-      for (size_t k = n; k-- > 0;) suffix[k] = suffix[k + 1] * terms[k].q;
-      double prefix = 1.0;
-      for (size_t k = 0; k < n; ++k) {
-        const Term& term = terms[k];
-        const double others = prefix * suffix[k + 1];
-        prefix *= term.q;
-        const float g_d2 = float(-double(g) * sigma * (1.0 - term.q) * others);
-        if (g_d2 == 0) continue;
-        const Face& face = faces_[size_t(term.face)];
-        std::array<Eigen::Vector2f, 3> grad{Eigen::Vector2f::Zero(), Eigen::Vector2f::Zero(),
-                                            Eigen::Vector2f::Zero()};
-        boundary_distance2_backward(p, face.xy, term.feature, term.t, g_d2, grad);
-        for (int v = 0; v < 3; ++v) xy[size_t(mesh_->faces(term.face, v))] += grad[size_t(v)];
+  const float sigma = settings_.soft_sharpness;
+  if (tile_fully_covered_[size_t(tile)]) return;  // soft mask 1: no gradient
+  std::fill(counts.begin(), counts.end(), 0);
+  // The forward pass's face-major walk, so that each pixel meets the same faces.
+  for (int i = bins_.begin(tile); i < bins_.end(tile); ++i) {
+    const int f = bins_.faces()[size_t(i)];
+    const Face& face = faces_[size_t(f)];
+    const Span s = clip(soft_boxes_[size_t(f)], r);
+    std::array<Eigen::Vector2f, 3> grad;
+    grad.fill(Eigen::Vector2f::Zero());
+    for (int row = s.r0; row <= s.r1; ++row) {
+      for (int col = s.c0; col <= s.c1; ++col) {
+        const size_t pixel = size_t(row) * size_t(w) + size_t(col);
+        int& count = counts[size_t(row - r.row0) * size_t(size) + size_t(col - r.col0)];
+        if (result_.face[pixel] >= 0 || count >= settings_.soft_max_faces) continue;
+        ++count;
+        const double outside = soft_outside_[pixel];
+        const float g = soft_gradient.pixels[pixel];
+        if (outside == 0.0 || g == 0) continue;  // inside a face: mask 1, no gradient
+        const Eigen::Vector2f p = pixel_center_ndc(col, row, w, h);
+        int feature;
+        float t;
+        const float d2 = boundary_distance2(p, face.xy, face.edges, feature, t);
+        const double q = soft_miss(sigma * d2);
+        // soft = 1 − Π q_j, so d soft / d d²_k = −σ·exp(−σ d²_k)·Π_{j≠k} q_j (every q > 0 here).
+        const float g_d2 = float(-double(g) * sigma * (1.0 - q) * (outside / q));
+        boundary_distance2_backward(p, face.xy, feature, t, g_d2, grad);
       }
     }
+    for (int k = 0; k < 3; ++k) xy[size_t(mesh_->faces(f, k))] += grad[size_t(k)];
   }
 }
 

@@ -18,10 +18,12 @@
 // inversion renders 700 times per photo.
 #include <Eigen/Core>
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "core/render/render_settings.h"
 #include "core/render/tile_bins.h"
+#include "core/render/triangle_math.h"
 #include "geometry/image_io.h"
 #include "geometry/mesh_arrays.h"
 #include "geometry/planar_map.h"
@@ -68,17 +70,25 @@ class Renderer {
     std::array<Eigen::Vector2f, 3> xy;
     std::array<Eigen::Vector2f, 3> uv;
     Eigen::Vector3f z;
+    BarycentricPlanes planes;
+    TriangleEdges edges;
     float area2 = 0;  // twice the signed NDC area
     float shade = 1;  // Lambert factor when shading is on
     bool usable = false, front = false;
   };
+  // Per thread: what the image gradient asks of each face, Σ g_w, Σ g_w·x, Σ g_w·y over its
+  // pixels (barycentric weights are affine in the pixel position, so these moments give the
+  // exact vertex gradient once per face instead of once per pixel).
+  struct FaceMoments {
+    Eigen::Matrix<double, 3, 3> m;  // row i: weight i; columns: 1, x, y
+  };
 
   void prepare_faces(const MatrixX3fR& ndc, const MeshArrays& mesh);
   void hard_pass_tile(int tile, std::vector<float>& depth);
-  void soft_pass_tile(int tile);
-  void hard_backward_tile(int tile, const Image& image_gradient, std::vector<Eigen::Vector2f>& xy,
-                          PlanarMap& texture_gradient) const;
-  void soft_backward_tile(int tile, const Image& soft_gradient,
+  void soft_pass_tile(int tile, std::vector<int>& counts);
+  void hard_backward_tile(int tile, const Image& image_gradient, std::vector<FaceMoments>& moments,
+                          PlanarMap& texture_gradient, std::pair<int, int>& texture_rows) const;
+  void soft_backward_tile(int tile, const Image& soft_gradient, std::vector<int>& counts,
                           std::vector<Eigen::Vector2f>& xy) const;
   int thread_count() const;
 
@@ -90,11 +100,18 @@ class Renderer {
   std::vector<PixelBox> soft_boxes_;
   TileBins bins_;
   RenderResult result_;
+  std::vector<double> soft_outside_;      // per pixel Π(1 − exp(−σ d²)); 0 inside a face
+  std::vector<char> tile_fully_covered_;  // per tile: every pixel hard-covered (soft mask 1)
   RenderGradient gradient_;
   // Per-thread buffers, kept between calls (new pages are expensive here).
   std::vector<std::vector<float>> depth_tiles_;
+  std::vector<std::vector<int>> count_tiles_;
+  std::vector<std::vector<FaceMoments>> thread_moments_;
   std::vector<std::vector<Eigen::Vector2f>> thread_xy_gradients_;
+  // Texture gradients of threads 1.. (thread 0 writes gradient_.texture), and the texel rows each
+  // buffer touched last time, which are all that need zeroing and summing.
   std::vector<PlanarMap> thread_texture_gradients_;
+  std::vector<std::pair<int, int>> thread_texture_rows_;
 };
 
 }  // namespace meshinv::render

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace meshinv::render {
 
@@ -27,6 +28,43 @@ inline Eigen::Vector3f barycentrics(const Vec2& p, const std::array<Vec2, 3>& v,
           doubled_area(v[0], v[1], p) * inv};
 }
 
+// Barycentric coordinates of the pixel centres of a width × height image as affine functions of
+// the pixel (col, row): w = c + x·(col − col0) + y·(row − row0), 3 FMAs per pixel. The anchor
+// (col0, row0) is the pixel nearest the face's centroid, so that all three terms stay of the
+// order of the weights themselves (anchored at pixel (0, 0) a small face cancels catastrophically
+// in float). Coefficients are computed in double from the NDC vertices.
+struct BarycentricPlanes {
+  Eigen::Vector3f c, x, y;
+  int col0 = 0, row0 = 0;
+  Eigen::Vector3f at(int col, int row) const {
+    return c + x * float(col - col0) + y * float(row - row0);
+  }
+};
+
+inline BarycentricPlanes barycentric_planes(const std::array<Vec2, 3>& v, float area2, int width,
+                                            int height) {
+  // a_i(p) = doubled_area(p, v_{i+1}, v_{i+2}) = α + β·p.x + γ·p.y, and p is affine in (col, row):
+  // p.x = (2·col + 1 − W)/W, p.y = (H − 2·row − 1)/H.
+  BarycentricPlanes planes;
+  const double cx = (double(v[0].x()) + v[1].x() + v[2].x()) / 3;
+  const double cy = (double(v[0].y()) + v[1].y() + v[2].y()) / 3;
+  // Clamped so that the int conversion is defined for far off-screen faces.
+  planes.col0 = int(std::lround(std::clamp((cx * width + width - 1) / 2, -1e6, 1e6)));
+  planes.row0 = int(std::lround(std::clamp((height - 1 - cy * height) / 2, -1e6, 1e6)));
+  const double px = (2.0 * planes.col0 + 1 - width) / width;
+  const double py = (height - 2.0 * planes.row0 - 1) / height;
+  for (int i = 0; i < 3; ++i) {
+    const Vec2& a = v[size_t((i + 1) % 3)];
+    const Vec2& b = v[size_t((i + 2) % 3)];
+    const double alpha = double(a.x()) * b.y() - double(b.x()) * a.y();
+    const double beta = double(a.y()) - b.y(), gamma = double(b.x()) - a.x();
+    planes.c[i] = float((alpha + beta * px + gamma * py) / area2);
+    planes.x[i] = float(beta * (2.0 / width) / area2);
+    planes.y[i] = float(gamma * (-2.0 / height) / area2);
+  }
+  return planes;
+}
+
 // Accumulates into grad_v[j] the gradient w.r.t. the vertices of Σ_i g_w[i]·w_i(p), where w are
 // the barycentrics of p in v (area2 = doubled_area(v)). w_i = a_i / A with a_i the doubled area
 // of v with v_i replaced by p.
@@ -48,12 +86,29 @@ inline void barycentrics_backward(const Vec2& p, const std::array<Vec2, 3>& v, f
   }
 }
 
+// A triangle's edges e_i = v_{i+1} − v_i with 1/|e_i|², precomputed once per face for the
+// distance queries of the soft pass.
+struct TriangleEdges {
+  std::array<Vec2, 3> edge;
+  std::array<float, 3> inverse_length2;
+};
+
+inline TriangleEdges triangle_edges(const std::array<Vec2, 3>& v) {
+  TriangleEdges e;
+  for (size_t i = 0; i < 3; ++i) {
+    e.edge[i] = v[(i + 1) % 3] - v[i];
+    const float length2 = e.edge[i].squaredNorm();
+    e.inverse_length2[i] = length2 > 0 ? 1.0f / length2 : 0.0f;
+  }
+  return e;
+}
+
 // Squared distance from p to the boundary of triangle v as DIB-R measures it: the minimum over the
 // squared distances to the three vertices and to each edge where the perpendicular foot falls on
 // the segment. `feature` receives what attains it: 0..2 vertex i, 3..5 edge (i, i+1), and `t` the
 // foot's parameter on that edge.
-inline float boundary_distance2(const Vec2& p, const std::array<Vec2, 3>& v, int& feature,
-                                float& t) {
+inline float boundary_distance2(const Vec2& p, const std::array<Vec2, 3>& v,
+                                const TriangleEdges& edges, int& feature, float& t) {
   float best = (p - v[0]).squaredNorm();
   feature = 0;
   t = 0;
@@ -61,18 +116,26 @@ inline float boundary_distance2(const Vec2& p, const std::array<Vec2, 3>& v, int
     const float d = (p - v[size_t(i)]).squaredNorm();
     if (d < best) best = d, feature = i;
   }
-  for (int i = 0; i < 3; ++i) {
-    const Vec2& a = v[size_t(i)];
-    const Vec2 e = v[size_t((i + 1) % 3)] - a;
-    const float length2 = e.squaredNorm();
-    if (length2 <= 0) continue;
-    const float s = (p - a).dot(e) / length2;
+  for (size_t i = 0; i < 3; ++i) {
+    if (edges.inverse_length2[i] == 0) continue;
+    const Vec2 r = p - v[i];
+    const float s = r.dot(edges.edge[i]) * edges.inverse_length2[i];
     if (s < 0 || s > 1) continue;
-    const float d = (p - a - s * e).squaredNorm();
-    if (d < best) best = d, feature = 3 + i, t = s;
+    const float d = (r - s * edges.edge[i]).squaredNorm();
+    if (d < best) best = d, feature = 3 + int(i), t = s;
   }
   return best;
 }
+
+inline float boundary_distance2(const Vec2& p, const std::array<Vec2, 3>& v, int& feature,
+                                float& t) {
+  return boundary_distance2(p, v, triangle_edges(v), feature, t);
+}
+
+// 1 − exp(−x) for x = σ·d² ≥ 0: the probability that a face misses the pixel in the soft
+// silhouette, accurate also for tiny x (expm1). Beyond x = 17, exp(−x) < 2⁻²⁴ and the float
+// result is exactly 1: most faces in a pixel's expanded box are that far, so skip the call.
+inline float soft_miss(float x) { return x > 17.0f ? 1.0f : -std::expm1(-x); }
 
 // Accumulates into grad_v the gradient of g·boundary_distance2(p, v) for the feature found.
 inline void boundary_distance2_backward(const Vec2& p, const std::array<Vec2, 3>& v, int feature,

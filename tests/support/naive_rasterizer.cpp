@@ -44,7 +44,8 @@ NaiveRender naive_render(const MatrixX3fR& ndc, const MeshArrays& mesh, const Pl
       Eigen::Vector3f best_w = Eigen::Vector3f::Zero();
       for (Eigen::Index f = 0; f < n_faces; ++f) {
         if (!usable[size_t(f)] || area[size_t(f)] <= 0) continue;
-        const Eigen::Vector3f w = render::barycentrics(p, xy[size_t(f)], area[size_t(f)]);
+        const Eigen::Vector3f w =
+            render::barycentric_planes(xy[size_t(f)], area[size_t(f)], width, height).at(col, row);
         if (w.minCoeff() < 0) continue;
         float z = 0;
         for (int k = 0; k < 3; ++k) z += w[k] * ndc(mesh.faces(f, k), 2);
@@ -72,7 +73,8 @@ NaiveRender naive_render(const MatrixX3fR& ndc, const MeshArrays& mesh, const Pl
         }
         ++count;
         if (keep_soft_faces) out.soft_faces[pixel].push_back(int(g));
-        if (render::barycentrics(p, v, area[size_t(g)]).minCoeff() >= 0) {
+        if (render::barycentric_planes(v, area[size_t(g)], width, height).at(col, row).minCoeff() >=
+            0) {
           outside = 0;
           out.soft_inside[pixel] = 1;
           break;

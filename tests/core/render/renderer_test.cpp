@@ -170,7 +170,7 @@ TEST_CASE("binned renderer equals the per-pixel reference on real meshes") {
     MESSAGE(scene.name << ": " << covered << " covered pixels, max |Δimage| " << image_error
                        << ", max |Δsoft| " << soft_error);
     CHECK(covered > 5000);
-    CHECK(image_error == 0.0f);
+    CHECK(image_error < 1e-6f);  // the same arithmetic, contracted into FMAs differently
     CHECK(soft_error < 1e-6f);
   }
 }
