@@ -11,5 +11,5 @@ meshinv_target_warnings(meshinv_core)
 target_link_libraries(meshinv_core PUBLIC meshinv::geometry PRIVATE OpenMP::OpenMP_CXX)
 
 install(TARGETS meshinv_core EXPORT meshinvTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-file(GLOB render_headers ${CMAKE_CURRENT_SOURCE_DIR}/render/*.h)
+file(GLOB render_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.h)
 install(FILES ${render_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/render)
