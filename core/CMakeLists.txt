@@ -4,6 +4,7 @@ find_package(OpenMP REQUIRED)
 add_library(meshinv_core STATIC
   render/renderer.cpp
   render/tile_bins.cpp
+  render/turntable.cpp
 )
 add_library(meshinv::core ALIAS meshinv_core)
 set_target_properties(meshinv_core PROPERTIES EXPORT_NAME core)

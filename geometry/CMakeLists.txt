@@ -2,6 +2,8 @@
 add_library(meshinv_geometry STATIC
   atomic_output.cpp
   camera.cpp
+  camera_json.cpp
+  contact_sheet.cpp
   half_map.cpp
   image_io.cpp
   local_frames.cpp
@@ -13,6 +15,7 @@ add_library(meshinv_geometry STATIC
   ply_io.cpp
   symmetry.cpp
   template_sphere.cpp
+  texture_image.cpp
 )
 add_library(meshinv::geometry ALIAS meshinv_geometry)
 set_target_properties(meshinv_geometry PROPERTIES EXPORT_NAME geometry)
@@ -30,9 +33,11 @@ if(MESHINV_SANITIZE)
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(meshinv_geometry PUBLIC -fsanitize=address,undefined)
 endif()
+find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(meshinv_geometry
   PUBLIC OpenMeshCore Eigen3::Eigen
-  PRIVATE OpenImageIO::OpenImageIO)
+  # Header-only and used only inside camera_json.cpp: not a dependency of the installed package.
+  PRIVATE OpenImageIO::OpenImageIO $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 install(TARGETS meshinv_geometry EXPORT meshinvTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 file(GLOB geometry_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)

@@ -9,6 +9,8 @@ add_executable(meshinv_tests
   test_support.cpp
   support/naive_rasterizer.cpp
   core/render/renderer_test.cpp
+  core/render/turntable_test.cpp
+  geometry/camera_json_test.cpp
   geometry/camera_test.cpp
   geometry/image_io_test.cpp
   geometry/local_frames_test.cpp
@@ -61,3 +63,5 @@ set_tests_properties("parity: geometry vs PyTorch" PROPERTIES FIXTURES_REQUIRED 
 add_test(NAME "package: find_package(meshinv) consumer" COMMAND ${CMAKE_COMMAND}
   -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
   -DWORK_DIR=${MESHINV_TEST_SCRATCH_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+add_test(NAME "cli: render command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_command.sh
+  $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data)

@@ -2,9 +2,10 @@
 add_executable(meshinv
   arguments.cpp
   meshinv.cpp
+  render_command.cpp
   template_command.cpp
   uv_checker.cpp
 )
 meshinv_target_warnings(meshinv)
-target_link_libraries(meshinv PRIVATE meshinv::geometry)
+target_link_libraries(meshinv PRIVATE meshinv::core)
 install(TARGETS meshinv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

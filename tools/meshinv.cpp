@@ -10,7 +10,8 @@ namespace {
 constexpr char kUsage[] =
     "usage: meshinv <command> [options]   (meshinv <command> --help for its options)\n"
     "commands:\n"
-    "  template    write the ConvMesh template sphere with a UV checker texture\n";
+    "  template    write the ConvMesh template sphere with a UV checker texture\n"
+    "  render      render a textured mesh from a camera, or the 12-view evaluation turntable\n";
 
 }  // namespace
 
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   try {
     if (command == "template") return meshinv::cli::run_template_command(argc, argv);
+    if (command == "render") return meshinv::cli::run_render_command(argc, argv);
     std::cerr << "meshinv: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const meshinv::Error& error) {

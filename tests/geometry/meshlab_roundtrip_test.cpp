@@ -35,9 +35,9 @@ TEST_CASE("meshlabserver loads our textured PLY and saves the same mesh and wedg
   float uv_error = 0;
   for (int f = 0; f < a.faces.rows(); ++f) {
     for (int k = 0; k < 3; ++k) {
-      uv_error = std::max(uv_error, (a.uvs.row(a.face_uvs(f, k)) - b.uvs.row(b.face_uvs(f, k)))
-                                        .cwiseAbs()
-                                        .maxCoeff());
+      uv_error = std::max(
+          uv_error,
+          (a.uvs.row(a.face_uvs(f, k)) - b.uvs.row(b.face_uvs(f, k))).cwiseAbs().maxCoeff());
     }
   }
   CHECK(uv_error < 1e-6f);
