@@ -38,6 +38,11 @@ Span clip(const PixelBox& box, const TileRect& r) {
           std::max(box.row_min, r.row0), std::min(box.row_max, r.row1 - 1)};
 }
 
+Span clip(const PixelBox& box, const PixelBox& within) {
+  return {std::max(box.col_min, within.col_min), std::min(box.col_max, within.col_max),
+          std::max(box.row_min, within.row_min), std::min(box.row_max, within.row_max)};
+}
+
 // Zeroes texel rows [rows.first, rows.second] of every channel.
 void zero_rows(PlanarMap& map, const std::pair<int, int>& rows) {
   if (rows.first > rows.second) return;
@@ -141,7 +146,7 @@ const RenderResult& Renderer::render(const MatrixX3fR& ndc, const MeshArrays& me
   mesh_ = &mesh;
   vertex_count_ = int(ndc.rows());
   bins_.build(soft_boxes_, w, h, settings_.tile_size);
-  tile_fully_covered_.resize(size_t(bins_.tile_count()));
+  tile_uncovered_.resize(size_t(bins_.tile_count()));
 
   if (result_.image.width != w || result_.image.height != h ||
       result_.image.channels != texture.channels) {
@@ -206,7 +211,7 @@ void Renderer::hard_pass_tile(int tile, std::vector<float>& depth) {
     }
   }
   const int channels = result_.image.channels;
-  bool fully_covered = true;
+  PixelBox uncovered{r.col1, r.col0 - 1, r.row1, r.row0 - 1};
   for (int row = r.row0; row < r.row1; ++row) {
     for (int col = r.col0; col < r.col1; ++col) {
       const size_t pixel = size_t(row) * size_t(w) + size_t(col);
@@ -214,7 +219,10 @@ void Renderer::hard_pass_tile(int tile, std::vector<float>& depth) {
       const int f = result_.face[pixel];
       result_.hard_mask.pixels[pixel] = f >= 0 ? 1.0f : 0.0f;
       if (f < 0) {
-        fully_covered = false;
+        uncovered.col_min = std::min(uncovered.col_min, col);
+        uncovered.col_max = std::max(uncovered.col_max, col);
+        uncovered.row_min = std::min(uncovered.row_min, row);
+        uncovered.row_max = std::max(uncovered.row_max, row);
         std::fill(colour, colour + channels, 0.0f);
         std::fill_n(&result_.barycentrics[pixel * 3], 3, 0.0f);
         continue;
@@ -229,14 +237,15 @@ void Renderer::hard_pass_tile(int tile, std::vector<float>& depth) {
       }
     }
   }
-  tile_fully_covered_[size_t(tile)] = fully_covered;
+  tile_uncovered_[size_t(tile)] = uncovered;
 }
 
 void Renderer::soft_pass_tile(int tile, std::vector<int>& counts) {
   const int w = settings_.width, h = settings_.height, size = settings_.tile_size;
   const TileRect r = tile_rect(bins_, tile, w, h);
   const float sigma = settings_.soft_sharpness;
-  if (tile_fully_covered_[size_t(tile)]) {  // the soft mask is 1 everywhere: nothing to sum
+  const PixelBox& uncovered = tile_uncovered_[size_t(tile)];
+  if (uncovered.empty()) {  // the soft mask is 1 everywhere: nothing to sum
     for (int row = r.row0; row < r.row1; ++row) {
       std::fill_n(&result_.soft_mask.pixels[size_t(row) * size_t(w) + size_t(r.col0)],
                   r.col1 - r.col0, 1.0f);
@@ -251,7 +260,7 @@ void Renderer::soft_pass_tile(int tile, std::vector<int>& counts) {
   for (int i = bins_.begin(tile); i < bins_.end(tile); ++i) {
     const int f = bins_.faces()[size_t(i)];
     const Face& face = faces_[size_t(f)];
-    const Span s = clip(soft_boxes_[size_t(f)], r);
+    const Span s = clip(soft_boxes_[size_t(f)], uncovered);
     for (int row = s.r0; row <= s.r1; ++row) {
       for (int col = s.c0; col <= s.c1; ++col) {
         const size_t pixel = size_t(row) * size_t(w) + size_t(col);
@@ -409,13 +418,14 @@ void Renderer::soft_backward_tile(int tile, const Image& soft_gradient, std::vec
   const int w = settings_.width, h = settings_.height, size = settings_.tile_size;
   const TileRect r = tile_rect(bins_, tile, w, h);
   const float sigma = settings_.soft_sharpness;
-  if (tile_fully_covered_[size_t(tile)]) return;  // soft mask 1: no gradient
+  const PixelBox& uncovered = tile_uncovered_[size_t(tile)];
+  if (uncovered.empty()) return;  // soft mask 1: no gradient
   std::fill(counts.begin(), counts.end(), 0);
   // The forward pass's face-major walk, so that each pixel meets the same faces.
   for (int i = bins_.begin(tile); i < bins_.end(tile); ++i) {
     const int f = bins_.faces()[size_t(i)];
     const Face& face = faces_[size_t(f)];
-    const Span s = clip(soft_boxes_[size_t(f)], r);
+    const Span s = clip(soft_boxes_[size_t(f)], uncovered);
     std::array<Eigen::Vector2f, 3> grad;
     grad.fill(Eigen::Vector2f::Zero());
     for (int row = s.r0; row <= s.r1; ++row) {

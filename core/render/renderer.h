@@ -100,8 +100,10 @@ class Renderer {
   std::vector<PixelBox> soft_boxes_;
   TileBins bins_;
   RenderResult result_;
-  std::vector<double> soft_outside_;      // per pixel Π(1 − exp(−σ d²)); 0 inside a face
-  std::vector<char> tile_fully_covered_;  // per tile: every pixel hard-covered (soft mask 1)
+  std::vector<double> soft_outside_;  // per pixel Π(1 − exp(−σ d²)); 0 inside a face
+  // Per tile: the bounding box of its pixels that no front face covers (the only ones the soft
+  // pass computes); empty when the tile is fully covered.
+  std::vector<PixelBox> tile_uncovered_;
   RenderGradient gradient_;
   // Per-thread buffers, kept between calls (new pages are expensive here).
   std::vector<std::vector<float>> depth_tiles_;

@@ -25,6 +25,7 @@ NaiveRender naive_render(const MatrixX3fR& ndc, const MeshArrays& mesh, const Pl
   std::vector<std::array<Vec2, 3>> xy(face_count);
   std::vector<float> area(face_count);
   std::vector<char> usable(face_count);
+  std::vector<render::BarycentricPlanes> planes(face_count);
   for (Eigen::Index f = 0; f < n_faces; ++f) {
     bool finite = true;
     for (int k = 0; k < 3; ++k) {
@@ -34,6 +35,9 @@ NaiveRender naive_render(const MatrixX3fR& ndc, const MeshArrays& mesh, const Pl
     }
     area[size_t(f)] = render::doubled_area(xy[size_t(f)][0], xy[size_t(f)][1], xy[size_t(f)][2]);
     usable[size_t(f)] = finite && std::abs(area[size_t(f)]) > 1e-12f;
+    if (usable[size_t(f)]) {
+      planes[size_t(f)] = render::barycentric_planes(xy[size_t(f)], area[size_t(f)], width, height);
+    }
   }
   const float grow = render::kSoftBoxExpansion;
   for (int row = 0; row < height; ++row) {
@@ -44,8 +48,7 @@ NaiveRender naive_render(const MatrixX3fR& ndc, const MeshArrays& mesh, const Pl
       Eigen::Vector3f best_w = Eigen::Vector3f::Zero();
       for (Eigen::Index f = 0; f < n_faces; ++f) {
         if (!usable[size_t(f)] || area[size_t(f)] <= 0) continue;
-        const Eigen::Vector3f w =
-            render::barycentric_planes(xy[size_t(f)], area[size_t(f)], width, height).at(col, row);
+        const Eigen::Vector3f w = planes[size_t(f)].at(col, row);
         if (w.minCoeff() < 0) continue;
         float z = 0;
         for (int k = 0; k < 3; ++k) z += w[k] * ndc(mesh.faces(f, k), 2);
@@ -73,8 +76,7 @@ NaiveRender naive_render(const MatrixX3fR& ndc, const MeshArrays& mesh, const Pl
         }
         ++count;
         if (keep_soft_faces) out.soft_faces[pixel].push_back(int(g));
-        if (render::barycentric_planes(v, area[size_t(g)], width, height).at(col, row).minCoeff() >=
-            0) {
+        if (planes[size_t(g)].at(col, row).minCoeff() >= 0) {
           outside = 0;
           out.soft_inside[pixel] = 1;
           break;
