@@ -82,4 +82,31 @@ inline void sample_bilinear_uv_derivative(const PlanarMap& map, const BilinearTa
   }
 }
 
+// Both backward products of one lookup at once, sharing the texel loads: gradient(c, ·) += the
+// adjoint for the output gradient g[c], and the return value is Σ_c g[c]·d out[c] / d(u, v).
+inline void sample_bilinear_backward(const PlanarMap& map, PlanarMap& gradient,
+                                     const BilinearTap& t, const float* g, float& g_u, float& g_v) {
+  const float w00 = (1 - t.wx) * (1 - t.wy), w10 = t.wx * (1 - t.wy);
+  const float w01 = (1 - t.wx) * t.wy, w11 = t.wx * t.wy;
+  const Eigen::Index plane = map.plane_size();
+  const Eigen::Index r0 = Eigen::Index(t.y0) * map.width, r1 = Eigen::Index(t.y1) * map.width;
+  const float* m = map.values.data();
+  float* d = gradient.values.data();
+  float su = 0, sv = 0;
+  for (int c = 0; c < map.channels; ++c) {
+    const Eigen::Index o = c * plane;
+    const float a = m[o + r0 + t.x0], b = m[o + r0 + t.x1], e = m[o + r1 + t.x0],
+                f = m[o + r1 + t.x1];
+    su += g[c] * ((1 - t.wy) * (b - a) + t.wy * (f - e));
+    sv += g[c] * ((1 - t.wx) * (e - a) + t.wx * (f - b));
+    d[o + r0 + t.x0] += w00 * g[c];
+    d[o + r0 + t.x1] += w10 * g[c];
+    d[o + r1 + t.x0] += w01 * g[c];
+    d[o + r1 + t.x1] += w11 * g[c];
+  }
+  // px = u·W − 0.5 and py = (1 − v)(H − 1).
+  g_u = su * float(map.width);
+  g_v = -sv * float(map.height - 1);
+}
+
 }  // namespace meshinv

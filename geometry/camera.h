@@ -56,7 +56,9 @@ ProjectionGradient<Scalar> project_backward(const WeakPerspectiveCamera<Scalar>&
 // NDC of the centre of pixel (col, row) in a width × height image (method-reference §3):
 // x = (2·col + 1 − W)/W, y = (H − 2·row − 1)/H.
 inline Eigen::Vector2f pixel_center_ndc(int col, int row, int width, int height) {
-  return {float(2 * col + 1 - width) / float(width), float(height - 2 * row - 1) / float(height)};
+  // Multiplied by the reciprocal (exact for powers of two): the renderer calls this per pixel.
+  return {float(2 * col + 1 - width) * (1.0f / float(width)),
+          float(height - 2 * row - 1) * (1.0f / float(height))};
 }
 
 // Continuous pixel coordinates (col, row) of an NDC point; pixel centres are at integers.

@@ -15,8 +15,6 @@ namespace {
 
 // Below this |twice the NDC area| a face is degenerate: its barycentric gradients would blow up.
 constexpr float kMinDoubledArea = 1e-12f;
-// Textures are RGB (or RGBA, grey); the backward keeps per-channel derivatives on the stack.
-constexpr int kMaxTextureChannels = 4;
 
 struct TileRect {
   int col0, col1, row0, row1;  // half-open
@@ -127,6 +125,7 @@ void Renderer::prepare_faces(const MatrixX3fR& ndc, const MeshArrays& mesh) {
     }
     const Eigen::Vector2f lo = face.xy[0].cwiseMin(face.xy[1]).cwiseMin(face.xy[2]);
     const Eigen::Vector2f hi = face.xy[0].cwiseMax(face.xy[1]).cwiseMax(face.xy[2]);
+    face.box = pixel_box(lo.x(), hi.x(), lo.y(), hi.y(), settings_.width, settings_.height);
     soft_boxes_[size_t(f)] = pixel_box(lo.x() - grow, hi.x() + grow, lo.y() - grow, hi.y() + grow,
                                        settings_.width, settings_.height);
   }
@@ -134,10 +133,8 @@ void Renderer::prepare_faces(const MatrixX3fR& ndc, const MeshArrays& mesh) {
 
 const RenderResult& Renderer::render(const MatrixX3fR& ndc, const MeshArrays& mesh,
                                      const PlanarMap& texture) {
-  if (texture.channels <= 0 || texture.channels > kMaxTextureChannels || texture.width <= 0 ||
-      texture.height <= 0) {
-    throw Error("renderer: the texture must have 1 to " + std::to_string(kMaxTextureChannels) +
-                " channels and pixels (got " + std::to_string(texture.channels) + " × " +
+  if (texture.channels <= 0 || texture.width <= 0 || texture.height <= 0) {
+    throw Error("renderer: empty texture (" + std::to_string(texture.channels) + " × " +
                 std::to_string(texture.height) + " × " + std::to_string(texture.width) + ")");
   }
   const int w = settings_.width, h = settings_.height;
@@ -193,9 +190,7 @@ void Renderer::hard_pass_tile(int tile, std::vector<float>& depth) {
     const int f = bins_.faces()[size_t(i)];
     const Face& face = faces_[size_t(f)];
     if (!face.front) continue;
-    const Eigen::Vector2f lo = face.xy[0].cwiseMin(face.xy[1]).cwiseMin(face.xy[2]);
-    const Eigen::Vector2f hi = face.xy[0].cwiseMax(face.xy[1]).cwiseMax(face.xy[2]);
-    const Span s = clip(pixel_box(lo.x(), hi.x(), lo.y(), hi.y(), w, h), r);
+    const Span s = clip(face.box, r);
     for (int row = s.r0; row <= s.r1; ++row) {
       float* depth_row = &depth[size_t(row - r.row0) * size_t(size) - size_t(r.col0)];
       for (int col = s.c0; col <= s.c1; ++col) {
@@ -382,7 +377,6 @@ void Renderer::hard_backward_tile(int tile, const Image& image_gradient,
                                   std::pair<int, int>& texture_rows) const {
   const int w = settings_.width, h = settings_.height, channels = result_.image.channels;
   const TileRect r = tile_rect(bins_, tile, w, h);
-  float du[kMaxTextureChannels], dv[kMaxTextureChannels];
   for (int row = r.row0; row < r.row1; ++row) {
     for (int col = r.col0; col < r.col1; ++col) {
       const size_t pixel = size_t(row) * size_t(w) + size_t(col);
@@ -393,12 +387,10 @@ void Renderer::hard_backward_tile(int tile, const Image& image_gradient,
       const float* b = &result_.barycentrics[pixel * 3];
       const Eigen::Vector2f uv = b[0] * face.uv[0] + b[1] * face.uv[1] + b[2] * face.uv[2];
       const BilinearTap tap = bilinear_tap(uv.x(), uv.y(), texture_->width, texture_->height);
-      sample_bilinear_adjoint(texture_gradient, tap, g);
+      float g_u, g_v;
+      sample_bilinear_backward(*texture_, texture_gradient, tap, g, g_u, g_v);
       texture_rows.first = std::min(texture_rows.first, tap.y0);
       texture_rows.second = std::max(texture_rows.second, tap.y1);
-      sample_bilinear_uv_derivative(*texture_, tap, du, dv);
-      float g_u = 0, g_v = 0;
-      for (int c = 0; c < channels; ++c) g_u += g[c] * du[c], g_v += g[c] * dv[c];
       if (g_u == 0 && g_v == 0) continue;
       const Eigen::Vector2f p = pixel_center_ndc(col, row, w, h);
       Eigen::Matrix<double, 3, 3>& m = moments[size_t(f)].m;

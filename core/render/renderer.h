@@ -72,6 +72,7 @@ class Renderer {
     Eigen::Vector3f z;
     BarycentricPlanes planes;
     TriangleEdges edges;
+    PixelBox box;     // pixels whose centres the face's bounding box holds
     float area2 = 0;  // twice the signed NDC area
     float shade = 1;  // Lambert factor when shading is on
     bool usable = false, front = false;
