@@ -150,3 +150,21 @@ TEST_CASE("symmetrize_half_map and adjust_poles adjoints are exact") {
   adjust_poles_adjoint(upstream_half);
   CHECK(lhs == doctest::Approx(dot(half, upstream_half)).epsilon(1e-5));
 }
+
+TEST_CASE("fused bilinear backward equals the separate adjoint and uv derivative") {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+  const PlanarMap map = test::random_map(3, 16, 24, rng);
+  for (int trial = 0; trial < 20; ++trial) {
+    const BilinearTap tap = bilinear_tap(uniform(rng), uniform(rng), 24, 16);
+    const float g[3] = {uniform(rng) - 0.5f, uniform(rng) - 0.5f, uniform(rng) - 0.5f};
+    PlanarMap fused(3, 16, 24), separate(3, 16, 24);
+    float g_u, g_v, du[3], dv[3];
+    sample_bilinear_backward(map, fused, tap, g, g_u, g_v);
+    sample_bilinear_adjoint(separate, tap, g);
+    sample_bilinear_uv_derivative(map, tap, du, dv);
+    CHECK(fused.values == separate.values);
+    CHECK(g_u == doctest::Approx(g[0] * du[0] + g[1] * du[1] + g[2] * du[2]).epsilon(1e-5));
+    CHECK(g_v == doctest::Approx(g[0] * dv[0] + g[1] * dv[1] + g[2] * dv[2]).epsilon(1e-5));
+  }
+}
