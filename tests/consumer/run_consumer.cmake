@@ -13,7 +13,7 @@ run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -DCMAKE_PREFIX_PATH=$
     -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run(${WORK_DIR}/build/consumer)
-if(NOT last_output MATCHES "^482 vertices, 960 faces, 257 independent, max \\|v\\| 1\n")
+if(NOT last_output MATCHES "^482 vertices, 960 faces, 257 independent, max \\|v\\| 1, covered 1\n")
   message(FATAL_ERROR "unexpected consumer output: ${last_output}")
 endif()
 message(STATUS "consumer output: ${last_output}")
