@@ -144,6 +144,7 @@ const RenderResult& Renderer::render(const MatrixX3fR& ndc, const MeshArrays& me
   vertex_count_ = int(ndc.rows());
   bins_.build(soft_boxes_, w, h, settings_.tile_size);
   tile_uncovered_.resize(size_t(bins_.tile_count()));
+  tile_soft_terms_.resize(size_t(bins_.tile_count()));
 
   if (result_.image.width != w || result_.image.height != h ||
       result_.image.channels != texture.channels) {
@@ -247,6 +248,8 @@ void Renderer::soft_pass_tile(int tile, std::vector<int>& counts) {
     }
     return;
   }
+  std::vector<SoftTerm>& terms = tile_soft_terms_[size_t(tile)];
+  terms.clear();
   std::fill(counts.begin(), counts.end(), 0);
   for (int row = r.row0; row < r.row1; ++row) {
     std::fill_n(&soft_outside_[size_t(row) * size_t(w) + size_t(r.col0)], r.col1 - r.col0, 1.0);
@@ -268,11 +271,12 @@ void Renderer::soft_pass_tile(int tile, std::vector<int>& counts) {
           outside = 0.0;  // inside a (back) face
           continue;
         }
-        int feature;
-        float t;
-        const float d2 =
-            boundary_distance2(pixel_center_ndc(col, row, w, h), face.xy, face.edges, feature, t);
-        outside *= soft_miss(sigma * d2);
+        SoftTerm term{int(pixel), f, 0, 0.0f, 0.0f};
+        const float d2 = boundary_distance2(pixel_center_ndc(col, row, w, h), face.xy, face.edges,
+                                            term.feature, term.t);
+        term.q = soft_miss(sigma * d2);
+        outside *= term.q;
+        terms.push_back(term);
       }
     }
   }
@@ -309,7 +313,6 @@ const RenderGradient& Renderer::backward(const Image& image_gradient,
   thread_texture_gradients_.resize(size_t(threads));
   thread_texture_rows_.resize(size_t(threads), {0, -1});
   thread_moments_.resize(size_t(threads));
-  count_tiles_.resize(size_t(threads));
 #pragma omp parallel num_threads(threads)
   {
     const size_t t = size_t(omp_get_thread_num());
@@ -317,8 +320,6 @@ const RenderGradient& Renderer::backward(const Image& image_gradient,
     xy.assign(size_t(vertex_count_), Eigen::Vector2f::Zero());
     std::vector<FaceMoments>& moments = thread_moments_[t];
     moments.assign(faces_.size(), FaceMoments{Eigen::Matrix<double, 3, 3>::Zero()});
-    std::vector<int>& counts = count_tiles_[t];
-    counts.resize(size_t(settings_.tile_size) * size_t(settings_.tile_size));
     PlanarMap& texture_gradient = t == 0 ? gradient_.texture : thread_texture_gradients_[t];
     std::pair<int, int>& rows = thread_texture_rows_[t];
     if (!texture_gradient.same_shape(*texture_)) {
@@ -330,7 +331,7 @@ const RenderGradient& Renderer::backward(const Image& image_gradient,
 #pragma omp for schedule(static)
     for (int tile = 0; tile < bins_.tile_count(); ++tile) {
       hard_backward_tile(tile, image_gradient, moments, texture_gradient, rows);
-      if (soft_mask_gradient) soft_backward_tile(tile, *soft_mask_gradient, counts, xy);
+      if (soft_mask_gradient) soft_backward_tile(tile, *soft_mask_gradient, xy);
     }
   }
   for (size_t t = 1; t < size_t(threads); ++t) {
@@ -405,41 +406,23 @@ void Renderer::hard_backward_tile(int tile, const Image& image_gradient,
   }
 }
 
-void Renderer::soft_backward_tile(int tile, const Image& soft_gradient, std::vector<int>& counts,
+void Renderer::soft_backward_tile(int tile, const Image& soft_gradient,
                                   std::vector<Eigen::Vector2f>& xy) const {
-  const int w = settings_.width, h = settings_.height, size = settings_.tile_size;
-  const TileRect r = tile_rect(bins_, tile, w, h);
-  const float sigma = settings_.soft_sharpness;
-  const PixelBox& uncovered = tile_uncovered_[size_t(tile)];
-  if (uncovered.empty()) return;  // soft mask 1: no gradient
-  std::fill(counts.begin(), counts.end(), 0);
-  // The forward pass's face-major walk, so that each pixel meets the same faces.
-  for (int i = bins_.begin(tile); i < bins_.end(tile); ++i) {
-    const int f = bins_.faces()[size_t(i)];
-    const Face& face = faces_[size_t(f)];
-    const Span s = clip(soft_boxes_[size_t(f)], uncovered);
+  if (tile_uncovered_[size_t(tile)].empty()) return;  // soft mask 1: no gradient
+  const int w = settings_.width, h = settings_.height;
+  const double sigma = settings_.soft_sharpness;
+  for (const SoftTerm& term : tile_soft_terms_[size_t(tile)]) {
+    const double outside = soft_outside_[size_t(term.pixel)];
+    const float g = soft_gradient.pixels[size_t(term.pixel)];
+    if (outside == 0.0 || g == 0) continue;  // inside a face: mask 1, no gradient
+    // soft = 1 − Π q_j, so d soft / d d²_k = −σ·exp(−σ d²_k)·Π_{j≠k} q_j (every q > 0 here).
+    const float g_d2 = float(-double(g) * sigma * (1.0 - term.q) * (outside / term.q));
+    const Face& face = faces_[size_t(term.face)];
     std::array<Eigen::Vector2f, 3> grad;
     grad.fill(Eigen::Vector2f::Zero());
-    for (int row = s.r0; row <= s.r1; ++row) {
-      for (int col = s.c0; col <= s.c1; ++col) {
-        const size_t pixel = size_t(row) * size_t(w) + size_t(col);
-        int& count = counts[size_t(row - r.row0) * size_t(size) + size_t(col - r.col0)];
-        if (result_.face[pixel] >= 0 || count >= settings_.soft_max_faces) continue;
-        ++count;
-        const double outside = soft_outside_[pixel];
-        const float g = soft_gradient.pixels[pixel];
-        if (outside == 0.0 || g == 0) continue;  // inside a face: mask 1, no gradient
-        const Eigen::Vector2f p = pixel_center_ndc(col, row, w, h);
-        int feature;
-        float t;
-        const float d2 = boundary_distance2(p, face.xy, face.edges, feature, t);
-        const double q = soft_miss(sigma * d2);
-        // soft = 1 − Π q_j, so d soft / d d²_k = −σ·exp(−σ d²_k)·Π_{j≠k} q_j (every q > 0 here).
-        const float g_d2 = float(-double(g) * sigma * (1.0 - q) * (outside / q));
-        boundary_distance2_backward(p, face.xy, feature, t, g_d2, grad);
-      }
-    }
-    for (int k = 0; k < 3; ++k) xy[size_t(mesh_->faces(f, k))] += grad[size_t(k)];
+    boundary_distance2_backward(pixel_center_ndc(term.pixel % w, term.pixel / w, w, h), face.xy,
+                                term.feature, term.t, g_d2, grad);
+    for (int k = 0; k < 3; ++k) xy[size_t(mesh_->faces(term.face, k))] += grad[size_t(k)];
   }
 }
 

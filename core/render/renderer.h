@@ -77,6 +77,11 @@ class Renderer {
     float shade = 1;  // Lambert factor when shading is on
     bool usable = false, front = false;
   };
+  // One (pixel, face) factor of a soft-mask product, kept by the forward pass for the backward.
+  struct SoftTerm {
+    int pixel, face, feature;  // feature and t: what attains the face's boundary distance
+    float t, q;                // q = 1 − exp(−σ d²)
+  };
   // Per thread: what the image gradient asks of each face, Σ g_w, Σ g_w·x, Σ g_w·y over its
   // pixels (barycentric weights are affine in the pixel position, so these moments give the
   // exact vertex gradient once per face instead of once per pixel).
@@ -89,7 +94,7 @@ class Renderer {
   void soft_pass_tile(int tile, std::vector<int>& counts);
   void hard_backward_tile(int tile, const Image& image_gradient, std::vector<FaceMoments>& moments,
                           PlanarMap& texture_gradient, std::pair<int, int>& texture_rows) const;
-  void soft_backward_tile(int tile, const Image& soft_gradient, std::vector<int>& counts,
+  void soft_backward_tile(int tile, const Image& soft_gradient,
                           std::vector<Eigen::Vector2f>& xy) const;
   int thread_count() const;
 
@@ -102,6 +107,7 @@ class Renderer {
   TileBins bins_;
   RenderResult result_;
   std::vector<double> soft_outside_;  // per pixel Π(1 − exp(−σ d²)); 0 inside a face
+  std::vector<std::vector<SoftTerm>> tile_soft_terms_;  // per tile, in evaluation order
   // Per tile: the bounding box of its pixels that no front face covers (the only ones the soft
   // pass computes); empty when the tile is fully covered.
   std::vector<PixelBox> tile_uncovered_;
