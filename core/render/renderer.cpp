@@ -144,6 +144,7 @@ const RenderResult& Renderer::render(const MatrixX3fR& ndc, const MeshArrays& me
   vertex_count_ = int(ndc.rows());
   bins_.build(soft_boxes_, w, h, settings_.tile_size);
   tile_uncovered_.resize(size_t(bins_.tile_count()));
+  tile_uncovered_rows_.resize(size_t(bins_.tile_count()) * size_t(settings_.tile_size));
   tile_soft_terms_.resize(size_t(bins_.tile_count()));
 
   if (result_.image.width != w || result_.image.height != h ||
@@ -208,7 +209,10 @@ void Renderer::hard_pass_tile(int tile, std::vector<float>& depth) {
   }
   const int channels = result_.image.channels;
   PixelBox uncovered{r.col1, r.col0 - 1, r.row1, r.row0 - 1};
+  std::pair<int, int>* uncovered_rows = &tile_uncovered_rows_[size_t(tile) * size_t(size)];
   for (int row = r.row0; row < r.row1; ++row) {
+    std::pair<int, int>& row_span = uncovered_rows[row - r.row0];
+    row_span = {r.col1, r.col0 - 1};
     for (int col = r.col0; col < r.col1; ++col) {
       const size_t pixel = size_t(row) * size_t(w) + size_t(col);
       float* colour = &result_.image.pixels[pixel * size_t(channels)];
@@ -219,6 +223,8 @@ void Renderer::hard_pass_tile(int tile, std::vector<float>& depth) {
         uncovered.col_max = std::max(uncovered.col_max, col);
         uncovered.row_min = std::min(uncovered.row_min, row);
         uncovered.row_max = std::max(uncovered.row_max, row);
+        row_span.first = std::min(row_span.first, col);
+        row_span.second = std::max(row_span.second, col);
         std::fill(colour, colour + channels, 0.0f);
         std::fill_n(&result_.barycentrics[pixel * 3], 3, 0.0f);
         continue;
@@ -259,8 +265,11 @@ void Renderer::soft_pass_tile(int tile, std::vector<int>& counts) {
     const int f = bins_.faces()[size_t(i)];
     const Face& face = faces_[size_t(f)];
     const Span s = clip(soft_boxes_[size_t(f)], uncovered);
+    const std::pair<int, int>* uncovered_rows = &tile_uncovered_rows_[size_t(tile) * size_t(size)];
     for (int row = s.r0; row <= s.r1; ++row) {
-      for (int col = s.c0; col <= s.c1; ++col) {
+      const std::pair<int, int>& row_span = uncovered_rows[row - r.row0];
+      const int c0 = std::max(s.c0, row_span.first), c1 = std::min(s.c1, row_span.second);
+      for (int col = c0; col <= c1; ++col) {
         const size_t pixel = size_t(row) * size_t(w) + size_t(col);
         int& count = counts[size_t(row - r.row0) * size_t(size) + size_t(col - r.col0)];
         if (result_.face[pixel] >= 0 || count >= settings_.soft_max_faces) continue;

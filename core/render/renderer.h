@@ -111,6 +111,8 @@ class Renderer {
   // Per tile: the bounding box of its pixels that no front face covers (the only ones the soft
   // pass computes); empty when the tile is fully covered.
   std::vector<PixelBox> tile_uncovered_;
+  // Per tile and tile row: first and last uncovered column (first > last: none).
+  std::vector<std::pair<int, int>> tile_uncovered_rows_;
   RenderGradient gradient_;
   // Per-thread buffers, kept between calls (new pages are expensive here).
   std::vector<std::vector<float>> depth_tiles_;

@@ -46,7 +46,7 @@ TEST_CASE("turntable pictures are on white and the sphere fills the same area in
   REQUIRE(pictures.size() == 12);
   for (const Image& picture : pictures) {
     CHECK(picture.at(0, 0, 0) == 1.0f);    // background
-    CHECK(picture.at(32, 32, 0) == 0.0f);  // object centre
+    CHECK(picture.at(32, 32, 0) < 1e-6f);  // object centre: black, up to rounding
   }
   const Image sheet = contact_sheet(pictures, 4);
   CHECK(sheet.width == 4 * 64 + 5 * 4);
