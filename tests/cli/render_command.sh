@@ -2,12 +2,11 @@
 # meshinv render: one camera and the turntable on real files, and clean failures on bad input.
 # Usage: render_command.sh MESHINV_BINARY SCRATCH_DIR DATA_DIR
 set -u
+source "$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/cli_checks.sh"
 meshinv=$1
 scratch=$2/render_command
 data=$3
 rm -rf "$scratch" && mkdir -p "$scratch" && cd "$scratch" || exit 1
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 png_size() { oiiotool --info "$1" 2>/dev/null | grep -o '[0-9]* *x *[0-9]*, [0-9] channel' | tr -s ' '; }
 
 "$meshinv" template -o sphere.obj > /dev/null || fail "template"
@@ -32,13 +31,6 @@ for az in 000 030 090 180 330; do [ -s "turntable_$az.png" ] || fail "turntable_
   > /dev/null || fail "real textured OBJ with its own texture"
 [ -s chicken.png ] || fail "chicken contact sheet missing"
 
-expect_error() {  # expect_error "pattern" args...: non-zero exit, message on stderr, no new file
-  local pattern=$1; shift
-  local before; before=$(ls | sort)
-  if "$meshinv" "$@" > /dev/null 2> err.txt; then fail "meshinv $* succeeded"; fi
-  grep -q -- "$pattern" err.txt || fail "meshinv $*: stderr lacks '$pattern': $(cat err.txt)"
-  [ "$(ls | grep -v err.txt | sort)" = "$(echo "$before" | grep -v err.txt)" ] || fail "meshinv $* left files"
-}
 echo '{"scale": 0.7, "translation": [0, 0]}' > no_rotation.json
 echo '{"scale": 0.7, translation' > broken.json
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > bare.obj

@@ -2,11 +2,10 @@
 # meshinv template: writes the files it names, and fails cleanly (message, non-zero exit, no
 # files) on bad input. Usage: template_command.sh MESHINV_BINARY SCRATCH_DIR
 set -u
+source "$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/cli_checks.sh"
 meshinv=$1
 scratch=$2/template_command
 rm -rf "$scratch" && mkdir -p "$scratch" && cd "$scratch" || exit 1
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
 "$meshinv" template -o sphere.obj > out.txt || fail "template -o sphere.obj exited $?"
 for f in sphere.obj sphere.mtl sphere.png; do [ -s "$f" ] || fail "$f missing"; done
@@ -18,13 +17,6 @@ grep -q '^map_Kd sphere.png$' sphere.mtl || fail "sphere.mtl has no map_Kd spher
 "$meshinv" template --rings 31 --texture-size 64 -o cars.ply > /dev/null || fail "31-ring PLY"
 head -c 300 cars.ply | grep -q "element vertex 962" || fail "cars.ply vertex count"
 
-expect_error() {  # expect_error "pattern" args...: non-zero exit, message on stderr, no new file
-  local pattern=$1; shift
-  local before; before=$(ls | sort)
-  if "$meshinv" "$@" > /dev/null 2> err.txt; then fail "meshinv $* succeeded"; fi
-  grep -q -- "$pattern" err.txt || fail "meshinv $*: stderr lacks '$pattern': $(cat err.txt)"
-  [ "$(ls | grep -v err.txt | sort)" = "$(echo "$before" | grep -v err.txt)" ] || fail "meshinv $* left files"
-}
 expect_error "unknown option --ringz" template --ringz 3 -o bad.obj
 expect_error "expects an integer" template --rings many -o bad.obj
 expect_error "at least 2 rings" template --rings 1 -o bad.obj
