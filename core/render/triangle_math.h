@@ -133,9 +133,13 @@ inline float boundary_distance2(const Vec2& p, const std::array<Vec2, 3>& v, int
 }
 
 // 1 − exp(−x) for x = σ·d² ≥ 0: the probability that a face misses the pixel in the soft
-// silhouette, accurate also for tiny x (expm1). Beyond x = 17, exp(−x) < 2⁻²⁴ and the float
-// result is exactly 1: most faces in a pixel's expanded box are that far, so skip the call.
-inline float soft_miss(float x) { return x > 17.0f ? 1.0f : -std::expm1(-x); }
+// silhouette. Beyond x = 17, exp(−x) < 2⁻²⁴ and the float result is exactly 1 (most faces in a
+// pixel's expanded box are that far); above 0.5 the result is ≥ 0.39, so 1 − expf loses nothing
+// and is cheaper than expm1f, which only the near faces (tiny x) need.
+inline float soft_miss(float x) {
+  if (x > 17.0f) return 1.0f;
+  return x > 0.5f ? 1.0f - std::exp(-x) : -std::expm1(-x);
+}
 
 // Accumulates into grad_v the gradient of g·boundary_distance2(p, v) for the feature found.
 inline void boundary_distance2_backward(const Vec2& p, const std::array<Vec2, 3>& v, int feature,
