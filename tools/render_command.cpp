@@ -105,6 +105,9 @@ int run_render_command(int argc, char** argv) {
   settings.shading = args.has("shading");
 
   if (args.has("views")) {
+    if (args.has("mask-out") || args.has("soft-mask-out")) {
+      throw Error("--mask-out and --soft-mask-out go with --camera, not with --views");
+    }
     const int views = args.get_int("views", render::kTurntableViews);
     if (views < 1 || views > 360) throw Error("option --views must be in [1, 360]");
     const std::vector<Image> pictures = render::render_turntable(mesh, texture, settings, views);

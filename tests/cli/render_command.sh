@@ -41,6 +41,7 @@ expect_error "bare.obj: has no texture coordinates" render bare.obj --camera cam
 expect_error "exactly one of --camera and --views" render sphere.obj --camera camera.json --views 12 -o x.png
 expect_error "nothing.png: no such file" render sphere.obj --texture nothing.png --camera camera.json -o x.png
 expect_error "missing.obj: no such file" render missing.obj --camera camera.json -o x.png
+expect_error "go with --camera" render sphere.obj --views 12 --mask-out m.png -o x.png
 
 [ "$failures" = 0 ] && echo "render command: all checks passed"
 exit "$failures"
