@@ -66,22 +66,6 @@ inline void sample_bilinear_adjoint(PlanarMap& gradient, const BilinearTap& t, c
   }
 }
 
-// d out / d(u, v), per channel: du[c], dv[c] (zero across the row clamp; the wrap is smooth).
-inline void sample_bilinear_uv_derivative(const PlanarMap& map, const BilinearTap& t, float* du,
-                                          float* dv) {
-  const Eigen::Index plane = map.plane_size();
-  const float* row0 = map.values.data() + Eigen::Index(t.y0) * map.width;
-  const float* row1 = map.values.data() + Eigen::Index(t.y1) * map.width;
-  // px = u·W − 0.5 and py = (1 − v)(H − 1): chain d/dpx by W and d/dpy by −(H − 1).
-  const float dpx_du = float(map.width), dpy_dv = -float(map.height - 1);
-  for (int c = 0; c < map.channels; ++c) {
-    const Eigen::Index o = c * plane;
-    const float a = row0[o + t.x0], b = row0[o + t.x1], d = row1[o + t.x0], e = row1[o + t.x1];
-    du[c] = ((1 - t.wy) * (b - a) + t.wy * (e - d)) * dpx_du;
-    dv[c] = ((1 - t.wx) * (d - a) + t.wx * (e - b)) * dpy_dv;
-  }
-}
-
 // Both backward products of one lookup at once, sharing the texel loads: gradient(c, ·) += the
 // adjoint for the output gradient g[c], and the return value is Σ_c g[c]·d out[c] / d(u, v).
 inline void sample_bilinear_backward(const PlanarMap& map, PlanarMap& gradient,

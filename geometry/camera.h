@@ -61,10 +61,4 @@ inline Eigen::Vector2f pixel_center_ndc(int col, int row, int width, int height)
           float(height - 2 * row - 1) * (1.0f / float(height))};
 }
 
-// Continuous pixel coordinates (col, row) of an NDC point; pixel centres are at integers.
-inline Eigen::Vector2f ndc_to_pixel(const Eigen::Vector2f& ndc, int width, int height) {
-  return {(ndc.x() * float(width) + float(width) - 1.0f) * 0.5f,
-          (float(height) - 1.0f - ndc.y() * float(height)) * 0.5f};
-}
-
 }  // namespace meshinv

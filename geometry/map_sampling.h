@@ -27,8 +27,6 @@ class PointSampler {
   // `samples_gradient` (#P by channels).
   PlanarMap sample_adjoint(const Eigen::MatrixXf& samples_gradient) const;
 
-  int point_count() const { return int(taps_.size()); }
-
  private:
   void check_map(const PlanarMap& map) const;
   std::vector<BilinearTap> taps_;

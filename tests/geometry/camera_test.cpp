@@ -117,7 +117,7 @@ TEST_CASE("pixel centres follow the rasterizer convention") {
   const Eigen::Vector2f bottom_right = pixel_center_ndc(255, 255, 256, 256);
   CHECK(bottom_right.x() == doctest::Approx(255.0 / 256));
   CHECK(bottom_right.y() == doctest::Approx(-255.0 / 256));
-  const Eigen::Vector2f back = ndc_to_pixel(pixel_center_ndc(17, 200, 256, 128), 256, 128);
-  CHECK(back.x() == doctest::Approx(17.0));
-  CHECK(back.y() == doctest::Approx(200.0));
+  const Eigen::Vector2f wide = pixel_center_ndc(17, 100, 256, 128);  // non-square: per-axis size
+  CHECK(wide.x() == doctest::Approx((2.0 * 17 + 1 - 256) / 256));
+  CHECK(wide.y() == doctest::Approx((128.0 - 2 * 100 - 1) / 128));
 }

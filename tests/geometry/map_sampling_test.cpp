@@ -46,7 +46,7 @@ TEST_CASE("bilinear sampling wraps around in u") {
   CHECK(a == doctest::Approx(b).epsilon(1e-5));
 }
 
-TEST_CASE("bilinear sampling adjoint and uv derivative pass finite-difference checks") {
+TEST_CASE("bilinear backward (map adjoint and uv derivative) passes finite-difference checks") {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
   const PlanarMap map = test::random_map(3, 32, 32, rng);
@@ -54,30 +54,30 @@ TEST_CASE("bilinear sampling adjoint and uv derivative pass finite-difference ch
     const float u = uniform(rng), v = 0.02f + 0.96f * uniform(rng);
     const BilinearTap tap = bilinear_tap(u, v, 32, 32);
     const float g[3] = {0.3f, -1.2f, 0.7f};
-    // Adjoint: ⟨sample(map), g⟩ is linear in the map, so its gradient is exact.
-    PlanarMap gradient(3, 32, 32);
-    sample_bilinear_adjoint(gradient, tap, g);
+    PlanarMap gradient(3, 32, 32), adjoint_only(3, 32, 32);
+    float g_u, g_v;
+    sample_bilinear_backward(map, gradient, tap, g, g_u, g_v);
+    sample_bilinear_adjoint(adjoint_only, tap, g);
+    CHECK(gradient.values == adjoint_only.values);
+    // Map adjoint: ⟨sample(map), g⟩ is linear in the map, so its gradient is exact.
     float out[3];
     sample_bilinear(map, tap, out);
     CHECK(dot(gradient, map) ==
           doctest::Approx(out[0] * g[0] + out[1] * g[1] + out[2] * g[2]).epsilon(1e-5));
-    // uv derivative, by central differences inside one texel cell.
-    float du[3], dv[3], plus[3], minus[3];
-    sample_bilinear_uv_derivative(map, tap, du, dv);
+    // uv derivative of ⟨sample, g⟩, by central differences inside one texel cell.
+    auto loss = [&](float uu, float vv) {
+      float o[3];
+      sample_bilinear(map, bilinear_tap(uu, vv, 32, 32), o);
+      return double(o[0]) * g[0] + double(o[1]) * g[1] + double(o[2]) * g[2];
+    };
     const float h = 1e-4f;
     if (bilinear_tap(u + h, v, 32, 32).x0 == tap.x0 &&
         bilinear_tap(u - h, v, 32, 32).x0 == tap.x0) {
-      sample_bilinear(map, bilinear_tap(u + h, v, 32, 32), plus);
-      sample_bilinear(map, bilinear_tap(u - h, v, 32, 32), minus);
-      for (int c = 0; c < 3; ++c)
-        CHECK(du[c] == doctest::Approx((plus[c] - minus[c]) / (2 * h)).epsilon(2e-2));
+      CHECK(g_u == doctest::Approx((loss(u + h, v) - loss(u - h, v)) / (2 * h)).epsilon(2e-2));
     }
     if (bilinear_tap(u, v + h, 32, 32).y0 == tap.y0 &&
         bilinear_tap(u, v - h, 32, 32).y0 == tap.y0) {
-      sample_bilinear(map, bilinear_tap(u, v + h, 32, 32), plus);
-      sample_bilinear(map, bilinear_tap(u, v - h, 32, 32), minus);
-      for (int c = 0; c < 3; ++c)
-        CHECK(dv[c] == doctest::Approx((plus[c] - minus[c]) / (2 * h)).epsilon(2e-2));
+      CHECK(g_v == doctest::Approx((loss(u, v + h) - loss(u, v - h)) / (2 * h)).epsilon(2e-2));
     }
   }
 }
@@ -149,22 +149,4 @@ TEST_CASE("symmetrize_half_map and adjust_poles adjoints are exact") {
   const double lhs = dot(adjusted, upstream_half);
   adjust_poles_adjoint(upstream_half);
   CHECK(lhs == doctest::Approx(dot(half, upstream_half)).epsilon(1e-5));
-}
-
-TEST_CASE("fused bilinear backward equals the separate adjoint and uv derivative") {
-  std::mt19937 rng(8);
-  std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
-  const PlanarMap map = test::random_map(3, 16, 24, rng);
-  for (int trial = 0; trial < 20; ++trial) {
-    const BilinearTap tap = bilinear_tap(uniform(rng), uniform(rng), 24, 16);
-    const float g[3] = {uniform(rng) - 0.5f, uniform(rng) - 0.5f, uniform(rng) - 0.5f};
-    PlanarMap fused(3, 16, 24), separate(3, 16, 24);
-    float g_u, g_v, du[3], dv[3];
-    sample_bilinear_backward(map, fused, tap, g, g_u, g_v);
-    sample_bilinear_adjoint(separate, tap, g);
-    sample_bilinear_uv_derivative(map, tap, du, dv);
-    CHECK(fused.values == separate.values);
-    CHECK(g_u == doctest::Approx(g[0] * du[0] + g[1] * du[1] + g[2] * du[2]).epsilon(1e-5));
-    CHECK(g_v == doctest::Approx(g[0] * dv[0] + g[1] * dv[1] + g[2] * dv[2]).epsilon(1e-5));
-  }
 }
