@@ -377,3 +377,32 @@ TEST_CASE("renderer rejects mismatched inputs with a clear error") {
   renderer.render(project_scene(scene), scene.mesh, texture);
   CHECK_THROWS_AS(renderer.backward(Image(128, 256, 3), nullptr), Error);
 }
+
+TEST_CASE("non-square images match the reference and 1024x1024 covers the analytic area") {
+  const PlanarMap texture = smooth_texture(64);
+  const Scene scene = scenes()[0];
+  const MatrixX3fR ndc = project_scene(scene);
+  RenderSettings wide;
+  wide.width = 96;
+  wide.height = 64;
+  Renderer renderer(wide);
+  const RenderResult& ours = renderer.render(ndc, scene.mesh, texture);
+  const test::NaiveRender naive = test::naive_render(ndc, scene.mesh, texture, 96, 64);
+  CHECK(ours.face == naive.face);
+  float soft_error = 0;
+  for (size_t i = 0; i < ours.soft_mask.pixels.size(); ++i) {
+    soft_error =
+        std::max(soft_error, std::abs(ours.soft_mask.pixels[i] - naive.soft_mask.pixels[i]));
+  }
+  CHECK(soft_error < 1e-6f);
+
+  RenderSettings large;
+  large.width = large.height = 1024;
+  Renderer big(large);
+  const RenderResult& r = big.render(ndc, scene.mesh, texture);
+  double covered = 0;
+  for (const float m : r.hard_mask.pixels) covered += m;
+  // A unit sphere at scale 0.7 covers the disc of radius 0.7 NDC, less the polygon's shortfall.
+  const double disc = std::acos(-1.0) * 0.35 * 0.35 * 1024 * 1024;
+  CHECK(covered / disc == doctest::Approx(0.99).epsilon(0.01));
+}
