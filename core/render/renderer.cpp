@@ -194,13 +194,14 @@ void Renderer::hard_pass_tile(int tile, std::vector<float>& depth) {
     if (!face.front) continue;
     const Span s = clip(face.box, r);
     for (int row = s.r0; row <= s.r1; ++row) {
-      float* depth_row = &depth[size_t(row - r.row0) * size_t(size) - size_t(r.col0)];
+      float* depth_row = depth.data() + size_t(row - r.row0) * size_t(size);
       for (int col = s.c0; col <= s.c1; ++col) {
         const Eigen::Vector3f b = face.planes.at(col, row);
         if (b.minCoeff() < 0) continue;
         const float z = b.dot(face.z);
-        if (z <= depth_row[col]) continue;
-        depth_row[col] = z;
+        float& nearest = depth_row[col - r.col0];
+        if (z <= nearest) continue;
+        nearest = z;
         const size_t pixel = size_t(row) * size_t(w) + size_t(col);
         result_.face[pixel] = f;
         for (int k = 0; k < 3; ++k) result_.barycentrics[pixel * 3 + size_t(k)] = b[k];
