@@ -1,7 +1,5 @@
 #include "geometry/texture_image.h"
 
-#include <algorithm>
-
 namespace meshinv {
 
 PlanarMap texture_from_image(const Image& image) {
@@ -21,7 +19,7 @@ Image image_from_texture(const PlanarMap& texture) {
   for (int c = 0; c < texture.channels; ++c) {
     for (int y = 0; y < texture.height; ++y) {
       for (int x = 0; x < texture.width; ++x) {
-        image.at(x, y, c) = std::clamp(0.5f * texture.at(c, y, x) + 0.5f, 0.0f, 1.0f);
+        image.at(x, y, c) = image_value(texture.at(c, y, x));
       }
     }
   }

@@ -54,8 +54,7 @@ Image rgba_picture(const render::RenderResult& r) {
   Image picture(r.image.width, r.image.height, 4);
   for (size_t p = 0; p < r.hard_mask.pixels.size(); ++p) {
     for (int c = 0; c < 3; ++c) {
-      picture.pixels[p * 4 + size_t(c)] =
-          std::clamp(r.image.pixels[p * 3 + size_t(c)] * 0.5f + 0.5f, 0.0f, 1.0f);
+      picture.pixels[p * 4 + size_t(c)] = image_value(r.image.pixels[p * 3 + size_t(c)]);
     }
     picture.pixels[p * 4 + 3] = r.hard_mask.pixels[p];
   }
