@@ -51,50 +51,43 @@ const Scene& scene(int faces) {
   return s;
 }
 
-RenderSettings one_thread(bool soft) {
+RenderSettings settings_for(bool soft, int threads) {
   RenderSettings settings;
-  settings.threads = 1;
+  settings.threads = threads;
   settings.soft_silhouette = soft;
   return settings;
 }
 
-void BM_Render_Hard(benchmark::State& state) {
+// Forward only: the hard pass alone, or with the soft silhouette (the inversion forward).
+void BM_Render_Forward(benchmark::State& state, bool soft) {
   const Scene& s = scene(int(state.range(0)));
-  Renderer renderer(one_thread(false));
-  for (auto _ : state)
+  Renderer renderer(settings_for(soft, 1));
+  for (auto _ : state) {
     benchmark::DoNotOptimize(renderer.render(s.ndc, s.mesh, s.texture).image.pixels.data());
+  }
 }
-BENCHMARK(BM_Render_Hard)->Arg(960)->Arg(19800)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Render_Forward, Hard, false)
+    ->Arg(960)
+    ->Arg(19800)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Render_Forward, HardAndSoft, true)
+    ->Arg(960)
+    ->Arg(19800)
+    ->Unit(benchmark::kMillisecond);
 
-void BM_Render_HardAndSoft(benchmark::State& state) {
+void BM_Render_ForwardBackward(benchmark::State& state, int threads) {
   const Scene& s = scene(int(state.range(0)));
-  Renderer renderer(one_thread(true));
-  for (auto _ : state)
-    benchmark::DoNotOptimize(renderer.render(s.ndc, s.mesh, s.texture).image.pixels.data());
-}
-BENCHMARK(BM_Render_HardAndSoft)->Arg(960)->Arg(19800)->Unit(benchmark::kMillisecond);
-
-void BM_Render_ForwardBackward(benchmark::State& state) {
-  const Scene& s = scene(int(state.range(0)));
-  Renderer renderer(one_thread(true));
+  Renderer renderer(settings_for(true, threads));
   for (auto _ : state) {
     renderer.render(s.ndc, s.mesh, s.texture);
     benchmark::DoNotOptimize(renderer.backward(s.image_gradient, &s.soft_gradient).ndc.data());
   }
 }
-BENCHMARK(BM_Render_ForwardBackward)->Arg(960)->Arg(19800)->Unit(benchmark::kMillisecond);
-
-void BM_Render_ForwardBackward_TwoThreads(benchmark::State& state) {
-  const Scene& s = scene(int(state.range(0)));
-  RenderSettings settings;
-  settings.threads = 2;
-  Renderer renderer(settings);
-  for (auto _ : state) {
-    renderer.render(s.ndc, s.mesh, s.texture);
-    benchmark::DoNotOptimize(renderer.backward(s.image_gradient, &s.soft_gradient).ndc.data());
-  }
-}
-BENCHMARK(BM_Render_ForwardBackward_TwoThreads)
+BENCHMARK_CAPTURE(BM_Render_ForwardBackward, OneThread, 1)
+    ->Arg(960)
+    ->Arg(19800)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Render_ForwardBackward, TwoThreads, 2)
     ->Arg(960)
     ->Arg(19800)
     ->Unit(benchmark::kMillisecond);
