@@ -22,13 +22,16 @@ inline BilinearTap bilinear_tap(float u, float v, int width, int height) {
   const double px = double(u) * width - 0.5;
   const double fx = std::floor(px);
   tap.wx = float(px - fx);
-  const int x = int(fx) % width;
+  // u in [0, 1] gives x in [−1, W − 1]; only far-off u needs the division.
+  int x = int(fx);
+  if (x < 0 || x >= width) x %= width;
   tap.x0 = x < 0 ? x + width : x;
   tap.x1 = tap.x0 + 1 == width ? 0 : tap.x0 + 1;
 
   if (height == 1) return tap;
   double py = (1.0 - double(v)) * (height - 1);
-  py = std::fmin(std::fmax(py, 0.0), double(height - 1));
+  py = py > 0 ? py : 0.0;  // also maps NaN to row 0
+  py = py < height - 1 ? py : double(height - 1);
   const int y0 = std::min(int(py), height - 2);
   tap.y0 = y0;
   tap.y1 = y0 + 1;
@@ -66,31 +69,24 @@ inline void sample_bilinear_adjoint(PlanarMap& gradient, const BilinearTap& t, c
   }
 }
 
-// Both backward products of one lookup at once, sharing the texel loads: gradient(c, ·) += the
-// adjoint for the output gradient g[c], and the return value is Σ_c g[c]·d out[c] / d(u, v).
-inline void sample_bilinear_backward(const PlanarMap& map, PlanarMap& gradient,
-                                     const BilinearTap& t, const float* g, float& g_u, float& g_v) {
+// sample_bilinear, plus each channel's derivatives d out[c] / du and d out[c] / dv, from the same
+// texel loads (the renderer keeps them from its forward pass for the uv part of its backward).
+inline void sample_bilinear_with_derivatives(const PlanarMap& map, const BilinearTap& t, float* out,
+                                             float* d_du, float* d_dv) {
+  const Eigen::Index plane = map.plane_size();
+  const float* row0 = map.values.data() + Eigen::Index(t.y0) * map.width;
+  const float* row1 = map.values.data() + Eigen::Index(t.y1) * map.width;
+  // px = u·W − 0.5 and py = (1 − v)(H − 1).
+  const float du_scale = float(map.width), dv_scale = -float(map.height - 1);
   const float w00 = (1 - t.wx) * (1 - t.wy), w10 = t.wx * (1 - t.wy);
   const float w01 = (1 - t.wx) * t.wy, w11 = t.wx * t.wy;
-  const Eigen::Index plane = map.plane_size();
-  const Eigen::Index r0 = Eigen::Index(t.y0) * map.width, r1 = Eigen::Index(t.y1) * map.width;
-  const float* m = map.values.data();
-  float* d = gradient.values.data();
-  float su = 0, sv = 0;
   for (int c = 0; c < map.channels; ++c) {
     const Eigen::Index o = c * plane;
-    const float a = m[o + r0 + t.x0], b = m[o + r0 + t.x1], e = m[o + r1 + t.x0],
-                f = m[o + r1 + t.x1];
-    su += g[c] * ((1 - t.wy) * (b - a) + t.wy * (f - e));
-    sv += g[c] * ((1 - t.wx) * (e - a) + t.wx * (f - b));
-    d[o + r0 + t.x0] += w00 * g[c];
-    d[o + r0 + t.x1] += w10 * g[c];
-    d[o + r1 + t.x0] += w01 * g[c];
-    d[o + r1 + t.x1] += w11 * g[c];
+    const float a = row0[o + t.x0], b = row0[o + t.x1], e = row1[o + t.x0], f = row1[o + t.x1];
+    out[c] = w00 * a + w10 * b + w01 * e + w11 * f;  // the same sum as sample_bilinear
+    d_du[c] = du_scale * ((1 - t.wy) * (b - a) + t.wy * (f - e));
+    d_dv[c] = dv_scale * ((1 - t.wx) * (e - a) + t.wx * (f - b));
   }
-  // px = u·W − 0.5 and py = (1 − v)(H − 1).
-  g_u = su * float(map.width);
-  g_v = -sv * float(map.height - 1);
 }
 
 }  // namespace meshinv

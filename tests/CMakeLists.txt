@@ -9,6 +9,7 @@ add_executable(meshinv_tests
   test_support.cpp
   support/naive_rasterizer.cpp
   core/render/renderer_test.cpp
+  core/render/span_kernels_test.cpp
   core/render/turntable_test.cpp
   geometry/camera_json_test.cpp
   geometry/camera_test.cpp

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/render/span_kernels.h"
 #include "geometry/camera.h"
 #include "geometry/error.h"
 #include "geometry/map_sampling.h"
@@ -155,7 +156,9 @@ const RenderResult& Renderer::render(const MatrixX3fR& ndc, const MeshArrays& me
     result_.hard_mask = Image(w, h, 1);
     result_.face.assign(size_t(w) * size_t(h), -1);
     result_.barycentrics.assign(size_t(w) * size_t(h) * 3, 0.0f);
+    pixel_taps_.resize(size_t(w) * size_t(h));
   }
+  pixel_uv_derivatives_.resize(size_t(w) * size_t(h) * 2 * size_t(texture.channels));
   if (settings_.soft_silhouette &&
       (result_.soft_mask.width != w || result_.soft_mask.height != h)) {
     result_.soft_mask = Image(w, h, 1);
@@ -163,48 +166,39 @@ const RenderResult& Renderer::render(const MatrixX3fR& ndc, const MeshArrays& me
   }
 
   const int threads = thread_count();
-  depth_tiles_.resize(size_t(threads));
-  count_tiles_.resize(size_t(threads));
-  const size_t tile_pixels = size_t(settings_.tile_size) * size_t(settings_.tile_size);
+  tile_scratch_.resize(size_t(threads));
+  const size_t tile_pixels = size_t(settings_.tile_size) * size_t(settings_.tile_size + kSpanLanes);
 #pragma omp parallel num_threads(threads)
   {
-    std::vector<float>& depth = depth_tiles_[size_t(omp_get_thread_num())];
-    std::vector<int>& counts = count_tiles_[size_t(omp_get_thread_num())];
-    depth.resize(tile_pixels);
-    counts.resize(tile_pixels);
+    TileScratch& scratch = tile_scratch_[size_t(omp_get_thread_num())];
+    scratch.depth.resize(tile_pixels);
+    scratch.winner.resize(tile_pixels);
+    scratch.counts.resize(tile_pixels);
 #pragma omp for schedule(static)
     for (int tile = 0; tile < bins_.tile_count(); ++tile) {
-      hard_pass_tile(tile, depth);
-      if (settings_.soft_silhouette) soft_pass_tile(tile, counts);
+      hard_pass_tile(tile, scratch);
+      if (settings_.soft_silhouette) soft_pass_tile(tile, scratch);
     }
   }
   return result_;
 }
 
-void Renderer::hard_pass_tile(int tile, std::vector<float>& depth) {
+void Renderer::hard_pass_tile(int tile, TileScratch& scratch) {
   const int w = settings_.width, h = settings_.height, size = settings_.tile_size;
+  const int stride = size + kSpanLanes;
   const TileRect r = tile_rect(bins_, tile, w, h);
-  std::fill(depth.begin(), depth.end(), kInitialDepth);
-  for (int row = r.row0; row < r.row1; ++row) {
-    std::fill_n(&result_.face[size_t(row) * size_t(w) + size_t(r.col0)], r.col1 - r.col0, -1);
-  }
+  std::fill(scratch.depth.begin(), scratch.depth.end(), kInitialDepth);
+  std::fill(scratch.winner.begin(), scratch.winner.end(), -1);
   for (int i = bins_.begin(tile); i < bins_.end(tile); ++i) {
     const int f = bins_.faces()[size_t(i)];
     const Face& face = faces_[size_t(f)];
     if (!face.front) continue;
     const Span s = clip(face.box, r);
     for (int row = s.r0; row <= s.r1; ++row) {
-      float* depth_row = depth.data() + size_t(row - r.row0) * size_t(size);
-      for (int col = s.c0; col <= s.c1; ++col) {
-        const Eigen::Vector3f b = face.planes.at(col, row);
-        if (b.minCoeff() < 0) continue;
-        const float z = b.dot(face.z);
-        float& nearest = depth_row[col - r.col0];
-        if (z <= nearest) continue;
-        nearest = z;
-        const size_t pixel = size_t(row) * size_t(w) + size_t(col);
-        result_.face[pixel] = f;
-        for (int k = 0; k < 3; ++k) result_.barycentrics[pixel * 3 + size_t(k)] = b[k];
+      for (int col = s.c0; col <= s.c1; col += kSpanLanes) {
+        const size_t offset = size_t(row - r.row0) * size_t(stride) + size_t(col - r.col0);
+        span_depth_test(face.planes, face.z, f, col, row, std::min(kSpanLanes, s.c1 - col + 1),
+                        scratch.depth.data() + offset, scratch.winner.data() + offset);
       }
     }
   }
@@ -214,10 +208,12 @@ void Renderer::hard_pass_tile(int tile, std::vector<float>& depth) {
   for (int row = r.row0; row < r.row1; ++row) {
     std::pair<int, int>& row_span = uncovered_rows[row - r.row0];
     row_span = {r.col1, r.col0 - 1};
+    const int* winner = scratch.winner.data() + size_t(row - r.row0) * size_t(stride);
     for (int col = r.col0; col < r.col1; ++col) {
       const size_t pixel = size_t(row) * size_t(w) + size_t(col);
       float* colour = &result_.image.pixels[pixel * size_t(channels)];
-      const int f = result_.face[pixel];
+      const int f = winner[col - r.col0];
+      result_.face[pixel] = f;
       result_.hard_mask.pixels[pixel] = f >= 0 ? 1.0f : 0.0f;
       if (f < 0) {
         uncovered.col_min = std::min(uncovered.col_min, col);
@@ -231,10 +227,13 @@ void Renderer::hard_pass_tile(int tile, std::vector<float>& depth) {
         continue;
       }
       const Face& face = faces_[size_t(f)];
-      const float* b = &result_.barycentrics[pixel * 3];
+      const Eigen::Vector3f b = face.planes.at(col, row);
+      std::copy_n(b.data(), 3, &result_.barycentrics[pixel * 3]);
       const Eigen::Vector2f uv = b[0] * face.uv[0] + b[1] * face.uv[1] + b[2] * face.uv[2];
-      sample_bilinear(*texture_, bilinear_tap(uv.x(), uv.y(), texture_->width, texture_->height),
-                      colour);
+      BilinearTap& tap = pixel_taps_[pixel];
+      tap = bilinear_tap(uv.x(), uv.y(), texture_->width, texture_->height);
+      float* d_du = &pixel_uv_derivatives_[pixel * 2 * size_t(channels)];
+      sample_bilinear_with_derivatives(*texture_, tap, colour, d_du, d_du + channels);
       if (face.shade != 1.0f) {
         for (int c = 0; c < channels; ++c) colour[c] *= face.shade;
       }
@@ -243,10 +242,10 @@ void Renderer::hard_pass_tile(int tile, std::vector<float>& depth) {
   tile_uncovered_[size_t(tile)] = uncovered;
 }
 
-void Renderer::soft_pass_tile(int tile, std::vector<int>& counts) {
+void Renderer::soft_pass_tile(int tile, TileScratch& scratch) {
   const int w = settings_.width, h = settings_.height, size = settings_.tile_size;
+  const int stride = size + kSpanLanes;
   const TileRect r = tile_rect(bins_, tile, w, h);
-  const float sigma = settings_.soft_sharpness;
   const PixelBox& uncovered = tile_uncovered_[size_t(tile)];
   if (uncovered.empty()) {  // the soft mask is 1 everywhere: nothing to sum
     for (int row = r.row0; row < r.row1; ++row) {
@@ -257,36 +256,39 @@ void Renderer::soft_pass_tile(int tile, std::vector<int>& counts) {
   }
   std::vector<SoftTerm>& terms = tile_soft_terms_[size_t(tile)];
   terms.clear();
-  std::fill(counts.begin(), counts.end(), 0);
+  std::fill(scratch.counts.begin(), scratch.counts.end(), 0);
   for (int row = r.row0; row < r.row1; ++row) {
     std::fill_n(&soft_outside_[size_t(row) * size_t(w) + size_t(r.col0)], r.col1 - r.col0, 1.0);
   }
+  const std::pair<int, int>* uncovered_rows = &tile_uncovered_rows_[size_t(tile) * size_t(size)];
+  SpanSoftTerms span;
   // Face-major in ascending face order, so that each pixel sees its first soft_max_faces faces.
   for (int i = bins_.begin(tile); i < bins_.end(tile); ++i) {
     const int f = bins_.faces()[size_t(i)];
     const Face& face = faces_[size_t(f)];
     const Span s = clip(soft_boxes_[size_t(f)], uncovered);
-    const std::pair<int, int>* uncovered_rows = &tile_uncovered_rows_[size_t(tile) * size_t(size)];
     for (int row = s.r0; row <= s.r1; ++row) {
       const std::pair<int, int>& row_span = uncovered_rows[row - r.row0];
       const int c0 = std::max(s.c0, row_span.first), c1 = std::min(s.c1, row_span.second);
-      for (int col = c0; col <= c1; ++col) {
-        const size_t pixel = size_t(row) * size_t(w) + size_t(col);
-        int& count = counts[size_t(row - r.row0) * size_t(size) + size_t(col - r.col0)];
-        if (result_.face[pixel] >= 0 || count >= settings_.soft_max_faces) continue;
-        ++count;
-        double& outside = soft_outside_[pixel];
-        if (outside == 0.0) continue;
-        if (face.planes.at(col, row).minCoeff() >= 0) {
-          outside = 0.0;  // inside a (back) face
-          continue;
+      for (int col = c0; col <= c1; col += kSpanLanes) {
+        span_soft_terms(face.planes, face.xy, face.edges, settings_.soft_sharpness, col, row, w, h,
+                        span);
+        const int lanes = std::min(kSpanLanes, c1 - col + 1);
+        int* counts =
+            scratch.counts.data() + size_t(row - r.row0) * size_t(stride) + size_t(col - r.col0);
+        for (int l = 0; l < lanes; ++l) {
+          const size_t pixel = size_t(row) * size_t(w) + size_t(col + l);
+          if (result_.face[pixel] >= 0 || counts[l] >= settings_.soft_max_faces) continue;
+          ++counts[l];
+          double& outside = soft_outside_[pixel];
+          if (outside == 0.0) continue;
+          if (span.inside[l]) {
+            outside = 0.0;  // inside a (back) face
+            continue;
+          }
+          outside *= span.miss[l];
+          terms.push_back({int(pixel), f, span.feature[l], span.t[l], span.miss[l]});
         }
-        SoftTerm term{int(pixel), f, 0, 0.0f, 0.0f};
-        const float d2 = boundary_distance2(pixel_center_ndc(col, row, w, h), face.xy, face.edges,
-                                            term.feature, term.t);
-        term.q = soft_miss(sigma * d2);
-        outside *= term.q;
-        terms.push_back(term);
       }
     }
   }
@@ -395,13 +397,16 @@ void Renderer::hard_backward_tile(int tile, const Image& image_gradient,
       if (f < 0) continue;
       const float* g = &image_gradient.pixels[pixel * size_t(channels)];
       const Face& face = faces_[size_t(f)];
-      const float* b = &result_.barycentrics[pixel * 3];
-      const Eigen::Vector2f uv = b[0] * face.uv[0] + b[1] * face.uv[1] + b[2] * face.uv[2];
-      const BilinearTap tap = bilinear_tap(uv.x(), uv.y(), texture_->width, texture_->height);
-      float g_u, g_v;
-      sample_bilinear_backward(*texture_, texture_gradient, tap, g, g_u, g_v);
+      const BilinearTap& tap = pixel_taps_[pixel];
+      sample_bilinear_adjoint(texture_gradient, tap, g);
       texture_rows.first = std::min(texture_rows.first, tap.y0);
       texture_rows.second = std::max(texture_rows.second, tap.y1);
+      const float* d_du = &pixel_uv_derivatives_[pixel * 2 * size_t(channels)];
+      float g_u = 0, g_v = 0;
+      for (int c = 0; c < channels; ++c) {
+        g_u += g[c] * d_du[c];
+        g_v += g[c] * d_du[channels + c];
+      }
       if (g_u == 0 && g_v == 0) continue;
       const Eigen::Vector2f p = pixel_center_ndc(col, row, w, h);
       Eigen::Matrix<double, 3, 3>& m = moments[size_t(f)].m;

@@ -24,6 +24,7 @@
 #include "core/render/render_settings.h"
 #include "core/render/tile_bins.h"
 #include "core/render/triangle_math.h"
+#include "geometry/bilinear.h"
 #include "geometry/image_io.h"
 #include "geometry/mesh_arrays.h"
 #include "geometry/planar_map.h"
@@ -90,8 +91,16 @@ class Renderer {
   };
 
   void prepare_faces(const MatrixX3fR& ndc, const MeshArrays& mesh);
-  void hard_pass_tile(int tile, std::vector<float>& depth);
-  void soft_pass_tile(int tile, std::vector<int>& counts);
+  // Per-thread tile buffers of the forward passes; rows padded by kSpanLanes so that a span
+  // starting anywhere in the tile fits.
+  struct TileScratch {
+    std::vector<float> depth;
+    std::vector<int> winner;  // front-most face so far, or −1
+    std::vector<int> counts;  // faces the soft pass has visited per pixel
+  };
+
+  void hard_pass_tile(int tile, TileScratch& scratch);
+  void soft_pass_tile(int tile, TileScratch& scratch);
   void hard_backward_tile(int tile, const Image& image_gradient, std::vector<FaceMoments>& moments,
                           PlanarMap& texture_gradient, std::pair<int, int>& texture_rows) const;
   void soft_backward_tile(int tile, const Image& soft_gradient,
@@ -106,6 +115,10 @@ class Renderer {
   std::vector<PixelBox> soft_boxes_;
   TileBins bins_;
   RenderResult result_;
+  // Per covered pixel, from the hard pass for the backward: the texture tap and the colour's
+  // derivatives w.r.t. the interpolated (u, v), channels × d/du then channels × d/dv.
+  std::vector<BilinearTap> pixel_taps_;
+  std::vector<float> pixel_uv_derivatives_;
   std::vector<double> soft_outside_;  // per pixel Π(1 − exp(−σ d²)); 0 inside a face
   std::vector<std::vector<SoftTerm>> tile_soft_terms_;  // per tile, in evaluation order
   // Per tile: the bounding box of its pixels that no front face covers (the only ones the soft
@@ -115,8 +128,7 @@ class Renderer {
   std::vector<std::pair<int, int>> tile_uncovered_rows_;
   RenderGradient gradient_;
   // Per-thread buffers, kept between calls (new pages are expensive here).
-  std::vector<std::vector<float>> depth_tiles_;
-  std::vector<std::vector<int>> count_tiles_;
+  std::vector<TileScratch> tile_scratch_;
   std::vector<std::vector<FaceMoments>> thread_moments_;
   std::vector<std::vector<Eigen::Vector2f>> thread_xy_gradients_;
   // Texture gradients of threads 1.. (thread 0 writes gradient_.texture), and the texel rows each

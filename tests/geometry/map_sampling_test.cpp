@@ -46,7 +46,7 @@ TEST_CASE("bilinear sampling wraps around in u") {
   CHECK(a == doctest::Approx(b).epsilon(1e-5));
 }
 
-TEST_CASE("bilinear backward (map adjoint and uv derivative) passes finite-difference checks") {
+TEST_CASE("bilinear map adjoint and uv derivatives pass finite-difference checks") {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
   const PlanarMap map = test::random_map(3, 32, 32, rng);
@@ -54,30 +54,35 @@ TEST_CASE("bilinear backward (map adjoint and uv derivative) passes finite-diffe
     const float u = uniform(rng), v = 0.02f + 0.96f * uniform(rng);
     const BilinearTap tap = bilinear_tap(u, v, 32, 32);
     const float g[3] = {0.3f, -1.2f, 0.7f};
-    PlanarMap gradient(3, 32, 32), adjoint_only(3, 32, 32);
-    float g_u, g_v;
-    sample_bilinear_backward(map, gradient, tap, g, g_u, g_v);
-    sample_bilinear_adjoint(adjoint_only, tap, g);
-    CHECK(gradient.values == adjoint_only.values);
-    // Map adjoint: ⟨sample(map), g⟩ is linear in the map, so its gradient is exact.
-    float out[3];
+    PlanarMap gradient(3, 32, 32);
+    sample_bilinear_adjoint(gradient, tap, g);
+    float out[3], with_derivatives[3], d_du[3], d_dv[3];
     sample_bilinear(map, tap, out);
+    sample_bilinear_with_derivatives(map, tap, with_derivatives, d_du, d_dv);
+    for (int c = 0; c < 3; ++c) CHECK(with_derivatives[c] == out[c]);
+    // Map adjoint: ⟨sample(map), g⟩ is linear in the map, so its gradient is exact.
     CHECK(dot(gradient, map) ==
           doctest::Approx(out[0] * g[0] + out[1] * g[1] + out[2] * g[2]).epsilon(1e-5));
-    // uv derivative of ⟨sample, g⟩, by central differences inside one texel cell.
-    auto loss = [&](float uu, float vv) {
+    // uv derivatives of each channel, by central differences inside one texel cell.
+    auto channel = [&](int c, float uu, float vv) {
       float o[3];
       sample_bilinear(map, bilinear_tap(uu, vv, 32, 32), o);
-      return double(o[0]) * g[0] + double(o[1]) * g[1] + double(o[2]) * g[2];
+      return double(o[c]);
     };
     const float h = 1e-4f;
-    if (bilinear_tap(u + h, v, 32, 32).x0 == tap.x0 &&
-        bilinear_tap(u - h, v, 32, 32).x0 == tap.x0) {
-      CHECK(g_u == doctest::Approx((loss(u + h, v) - loss(u - h, v)) / (2 * h)).epsilon(2e-2));
-    }
-    if (bilinear_tap(u, v + h, 32, 32).y0 == tap.y0 &&
-        bilinear_tap(u, v - h, 32, 32).y0 == tap.y0) {
-      CHECK(g_v == doctest::Approx((loss(u, v + h) - loss(u, v - h)) / (2 * h)).epsilon(2e-2));
+    const bool same_column = bilinear_tap(u + h, v, 32, 32).x0 == tap.x0 &&
+                             bilinear_tap(u - h, v, 32, 32).x0 == tap.x0;
+    const bool same_row = bilinear_tap(u, v + h, 32, 32).y0 == tap.y0 &&
+                          bilinear_tap(u, v - h, 32, 32).y0 == tap.y0;
+    for (int c = 0; c < 3; ++c) {
+      if (same_column) {
+        const double fd = (channel(c, u + h, v) - channel(c, u - h, v)) / (2 * h);
+        CHECK(d_du[c] == doctest::Approx(fd).epsilon(2e-2));
+      }
+      if (same_row) {
+        const double fd = (channel(c, u, v + h) - channel(c, u, v - h)) / (2 * h);
+        CHECK(d_dv[c] == doctest::Approx(fd).epsilon(2e-2));
+      }
     }
   }
 }

@@ -20,6 +20,9 @@ using namespace meshinv::render;
 
 namespace {
 
+// Soft mask against the double-precision per-pixel reference.
+constexpr float kSoftMaskTolerance = 4e-6f;
+
 // A texture without sharp texel-to-texel slope changes, so that finite differences through the
 // bilinear lookup are not dominated by its kinks.
 PlanarMap smooth_texture(int size) {
@@ -171,7 +174,8 @@ TEST_CASE("binned renderer equals the per-pixel reference on real meshes") {
                        << ", max |Δsoft| " << soft_error);
     CHECK(covered > 5000);
     CHECK(image_error < 1e-6f);  // the same arithmetic, contracted into FMAs differently
-    CHECK(soft_error < 1e-6f);
+    // Up to 30 float miss factors per pixel, each from a ≤ 3-ulp vector exp (span_kernels.h).
+    CHECK(soft_error < kSoftMaskTolerance);
   }
 }
 
@@ -394,7 +398,7 @@ TEST_CASE("non-square images match the reference and 1024x1024 covers the analyt
     soft_error =
         std::max(soft_error, std::abs(ours.soft_mask.pixels[i] - naive.soft_mask.pixels[i]));
   }
-  CHECK(soft_error < 1e-6f);
+  CHECK(soft_error < kSoftMaskTolerance);
 
   RenderSettings large;
   large.width = large.height = 1024;
