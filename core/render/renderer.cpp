@@ -209,9 +209,13 @@ void Renderer::hard_pass_tile(int tile, TileScratch& scratch) {
     std::pair<int, int>& row_span = uncovered_rows[row - r.row0];
     row_span = {r.col1, r.col0 - 1};
     const int* winner = scratch.winner.data() + size_t(row - r.row0) * size_t(stride);
+    // Background first, one fill per tile row (per-pixel fills were memset calls).
+    const size_t row_start = size_t(row) * size_t(w) + size_t(r.col0);
+    std::fill_n(&result_.image.pixels[row_start * size_t(channels)],
+                size_t(r.col1 - r.col0) * size_t(channels), 0.0f);
+    std::fill_n(&result_.barycentrics[row_start * 3], size_t(r.col1 - r.col0) * 3, 0.0f);
     for (int col = r.col0; col < r.col1; ++col) {
       const size_t pixel = size_t(row) * size_t(w) + size_t(col);
-      float* colour = &result_.image.pixels[pixel * size_t(channels)];
       const int f = winner[col - r.col0];
       result_.face[pixel] = f;
       result_.hard_mask.pixels[pixel] = f >= 0 ? 1.0f : 0.0f;
@@ -222,20 +226,27 @@ void Renderer::hard_pass_tile(int tile, TileScratch& scratch) {
         uncovered.row_max = std::max(uncovered.row_max, row);
         row_span.first = std::min(row_span.first, col);
         row_span.second = std::max(row_span.second, col);
-        std::fill(colour, colour + channels, 0.0f);
-        std::fill_n(&result_.barycentrics[pixel * 3], 3, 0.0f);
         continue;
       }
       const Face& face = faces_[size_t(f)];
       const Eigen::Vector3f b = face.planes.at(col, row);
       std::copy_n(b.data(), 3, &result_.barycentrics[pixel * 3]);
       const Eigen::Vector2f uv = b[0] * face.uv[0] + b[1] * face.uv[1] + b[2] * face.uv[2];
-      BilinearTap& tap = pixel_taps_[pixel];
-      tap = bilinear_tap(uv.x(), uv.y(), texture_->width, texture_->height);
+      pixel_taps_[pixel] = bilinear_tap(uv.x(), uv.y(), texture_->width, texture_->height);
+    }
+    // Texture lookups in a loop of their own: with nothing else in flight, the core overlaps
+    // more of their cache misses.
+    for (int col = r.col0; col < r.col1; ++col) {
+      const int f = winner[col - r.col0];
+      if (f < 0) continue;
+      const size_t pixel = size_t(row) * size_t(w) + size_t(col);
+      float* colour = &result_.image.pixels[pixel * size_t(channels)];
       float* d_du = &pixel_uv_derivatives_[pixel * 2 * size_t(channels)];
-      sample_bilinear_with_derivatives(*texture_, tap, colour, d_du, d_du + channels);
-      if (face.shade != 1.0f) {
-        for (int c = 0; c < channels; ++c) colour[c] *= face.shade;
+      sample_bilinear_with_derivatives(*texture_, pixel_taps_[pixel], colour, d_du,
+                                       d_du + channels);
+      const float shade = faces_[size_t(f)].shade;
+      if (shade != 1.0f) {
+        for (int c = 0; c < channels; ++c) colour[c] *= shade;
       }
     }
   }
