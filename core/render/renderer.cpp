@@ -42,27 +42,6 @@ Span clip(const PixelBox& box, const PixelBox& within) {
           std::max(box.row_min, within.row_min), std::min(box.row_max, within.row_max)};
 }
 
-// Zeroes texel rows [rows.first, rows.second] of every channel.
-void zero_rows(PlanarMap& map, const std::pair<int, int>& rows) {
-  if (rows.first > rows.second) return;
-  for (int c = 0; c < map.channels; ++c) {
-    std::fill_n(&map.at(c, rows.first, 0), size_t(rows.second - rows.first + 1) * size_t(map.width),
-                0.0f);
-  }
-}
-
-// target += source over texel rows [rows.first, rows.second] of every channel.
-void add_rows(const PlanarMap& source, const std::pair<int, int>& rows, PlanarMap& target) {
-  if (rows.first > rows.second) return;
-  const size_t n = size_t(rows.second - rows.first + 1) * size_t(source.width);
-  for (int c = 0; c < source.channels; ++c) {
-    const float* from =
-        source.values.data() + (Eigen::Index(c) * source.height + rows.first) * source.width;
-    float* to = &target.at(c, rows.first, 0);
-    for (size_t i = 0; i < n; ++i) to[i] += from[i];
-  }
-}
-
 }  // namespace
 
 Renderer::Renderer(const RenderSettings& settings) : settings_(settings) {
@@ -334,7 +313,7 @@ const RenderGradient& Renderer::backward(const Image& image_gradient,
   const int threads = thread_count();
   thread_xy_gradients_.resize(size_t(threads));
   thread_texture_gradients_.resize(size_t(threads));
-  thread_texture_rows_.resize(size_t(threads), {0, -1});
+  thread_touched_texels_.resize(size_t(threads));
   thread_moments_.resize(size_t(threads));
 #pragma omp parallel num_threads(threads)
   {
@@ -344,21 +323,23 @@ const RenderGradient& Renderer::backward(const Image& image_gradient,
     std::vector<FaceMoments>& moments = thread_moments_[t];
     moments.assign(faces_.size(), FaceMoments{Eigen::Matrix<double, 3, 3>::Zero()});
     PlanarMap& texture_gradient = t == 0 ? gradient_.texture : thread_texture_gradients_[t];
-    std::pair<int, int>& rows = thread_texture_rows_[t];
+    TouchedTexels& touched = thread_touched_texels_[t];
     if (!texture_gradient.same_shape(*texture_)) {
       texture_gradient = PlanarMap(texture_->channels, texture_->height, texture_->width);
     } else {
-      zero_rows(texture_gradient, rows);
+      touched.zero(texture_gradient);
     }
-    rows = {texture_->height, -1};
+    touched.reset(texture_->height);
 #pragma omp for schedule(static)
     for (int tile = 0; tile < bins_.tile_count(); ++tile) {
-      hard_backward_tile(tile, image_gradient, moments, texture_gradient, rows);
+      hard_backward_tile(tile, image_gradient, moments, texture_gradient, touched);
       if (soft_mask_gradient) soft_backward_tile(tile, *soft_mask_gradient, xy);
     }
   }
   for (size_t t = 1; t < size_t(threads); ++t) {
-    add_rows(thread_texture_gradients_[t], thread_texture_rows_[t], gradient_.texture);
+    thread_touched_texels_[t].add_to(thread_texture_gradients_[t], gradient_.texture);
+    // gradient_.texture now holds these texels too: the next backward must zero them.
+    thread_touched_texels_[0].merge(thread_touched_texels_[t]);
   }
   // Vertex gradients of the image from the per-face moments: the barycentric backward is linear
   // in g_w and affine in the pixel position, so its sum over a face's pixels is its value at the
@@ -398,7 +379,7 @@ const RenderGradient& Renderer::backward(const Image& image_gradient,
 
 void Renderer::hard_backward_tile(int tile, const Image& image_gradient,
                                   std::vector<FaceMoments>& moments, PlanarMap& texture_gradient,
-                                  std::pair<int, int>& texture_rows) const {
+                                  TouchedTexels& touched) const {
   const int w = settings_.width, h = settings_.height, channels = result_.image.channels;
   const TileRect r = tile_rect(bins_, tile, w, h);
   for (int row = r.row0; row < r.row1; ++row) {
@@ -410,8 +391,7 @@ void Renderer::hard_backward_tile(int tile, const Image& image_gradient,
       const Face& face = faces_[size_t(f)];
       const BilinearTap& tap = pixel_taps_[pixel];
       sample_bilinear_adjoint(texture_gradient, tap, g);
-      texture_rows.first = std::min(texture_rows.first, tap.y0);
-      texture_rows.second = std::max(texture_rows.second, tap.y1);
+      touched.add(tap);
       const float* d_du = &pixel_uv_derivatives_[pixel * 2 * size_t(channels)];
       float g_u = 0, g_v = 0;
       for (int c = 0; c < channels; ++c) {

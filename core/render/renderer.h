@@ -23,6 +23,7 @@
 
 #include "core/render/render_settings.h"
 #include "core/render/tile_bins.h"
+#include "core/render/touched_texels.h"
 #include "core/render/triangle_math.h"
 #include "geometry/bilinear.h"
 #include "geometry/image_io.h"
@@ -102,7 +103,7 @@ class Renderer {
   void hard_pass_tile(int tile, TileScratch& scratch);
   void soft_pass_tile(int tile, TileScratch& scratch);
   void hard_backward_tile(int tile, const Image& image_gradient, std::vector<FaceMoments>& moments,
-                          PlanarMap& texture_gradient, std::pair<int, int>& texture_rows) const;
+                          PlanarMap& texture_gradient, TouchedTexels& touched) const;
   void soft_backward_tile(int tile, const Image& soft_gradient,
                           std::vector<Eigen::Vector2f>& xy) const;
   int thread_count() const;
@@ -131,10 +132,10 @@ class Renderer {
   std::vector<TileScratch> tile_scratch_;
   std::vector<std::vector<FaceMoments>> thread_moments_;
   std::vector<std::vector<Eigen::Vector2f>> thread_xy_gradients_;
-  // Texture gradients of threads 1.. (thread 0 writes gradient_.texture), and the texel rows each
+  // Texture gradients of threads 1.. (thread 0 writes gradient_.texture), and the texels each
   // buffer touched last time, which are all that need zeroing and summing.
   std::vector<PlanarMap> thread_texture_gradients_;
-  std::vector<std::pair<int, int>> thread_texture_rows_;
+  std::vector<TouchedTexels> thread_touched_texels_;
 };
 
 }  // namespace meshinv::render

@@ -196,6 +196,23 @@ TEST_CASE("renderer results do not depend on the thread count") {
   CHECK((a.ndc - b.ndc).cwiseAbs().maxCoeff() <= 1e-4f * a.ndc.cwiseAbs().maxCoeff());
 }
 
+TEST_CASE("a renderer reused for another pose gives the gradients of a fresh one") {
+  // The backward zeroes and sums only the texels it touched last time: a second pose that
+  // touches other texels must not see the first one's.
+  const PlanarMap texture = smooth_texture(64);
+  const std::vector<Scene> all = scenes();
+  RenderSettings two_threads;
+  two_threads.threads = 2;
+  Renderer reused(two_threads), fresh(two_threads);
+  const Image g = random_image(256, 256, 3, 15), s = random_image(256, 256, 1, 16);
+  reused.render(project_scene(all[0]), all[0].mesh, texture);
+  reused.backward(g, &s);
+  reused.render(project_scene(all[2]), all[2].mesh, texture);
+  fresh.render(project_scene(all[2]), all[2].mesh, texture);
+  CHECK(reused.backward(g, &s).texture.values == fresh.backward(g, &s).texture.values);
+  CHECK(reused.backward(g, &s).ndc == fresh.backward(g, &s).ndc);
+}
+
 TEST_CASE("texture gradient is the exact adjoint of the hard render") {
   const PlanarMap texture = smooth_texture(64);
   for (const Scene& scene : scenes()) {
