@@ -144,6 +144,9 @@ const RenderResult& Renderer::render(const MatrixX3fR& ndc, const MeshArrays& me
     soft_outside_.assign(size_t(w) * size_t(h), 1.0);
   }
 
+  // Background first, in two fills: per-pixel or per-tile-row fills cost thousands of memset calls.
+  std::fill(result_.image.pixels.begin(), result_.image.pixels.end(), 0.0f);
+  std::fill(result_.barycentrics.begin(), result_.barycentrics.end(), 0.0f);
   const int threads = thread_count();
   tile_scratch_.resize(size_t(threads));
   const size_t tile_pixels = size_t(settings_.tile_size) * size_t(settings_.tile_size + kSpanLanes);
@@ -188,11 +191,6 @@ void Renderer::hard_pass_tile(int tile, TileScratch& scratch) {
     std::pair<int, int>& row_span = uncovered_rows[row - r.row0];
     row_span = {r.col1, r.col0 - 1};
     const int* winner = scratch.winner.data() + size_t(row - r.row0) * size_t(stride);
-    // Background first, one fill per tile row (per-pixel fills were memset calls).
-    const size_t row_start = size_t(row) * size_t(w) + size_t(r.col0);
-    std::fill_n(&result_.image.pixels[row_start * size_t(channels)],
-                size_t(r.col1 - r.col0) * size_t(channels), 0.0f);
-    std::fill_n(&result_.barycentrics[row_start * 3], size_t(r.col1 - r.col0) * 3, 0.0f);
     for (int col = r.col0; col < r.col1; ++col) {
       const size_t pixel = size_t(row) * size_t(w) + size_t(col);
       const int f = winner[col - r.col0];
@@ -276,6 +274,7 @@ void Renderer::soft_pass_tile(int tile, TileScratch& scratch) {
             outside = 0.0;  // inside a (back) face
             continue;
           }
+          if (span.miss[l] == 1.0f) continue;  // exp(−σ d²) rounds to 0: no value, no gradient
           outside *= span.miss[l];
           terms.push_back({int(pixel), f, span.feature[l], span.t[l], span.miss[l]});
         }
