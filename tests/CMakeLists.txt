@@ -59,6 +59,19 @@ set_tests_properties("parity: dump geometry outputs" PROPERTIES
   FIXTURES_REQUIRED parity_folder FIXTURES_SETUP geometry_parity_data)
 set_tests_properties("parity: geometry vs PyTorch" PROPERTIES FIXTURES_REQUIRED geometry_parity_data)
 
+add_executable(loss_parity_dump parity/loss_parity_dump.cpp)
+meshinv_target_warnings(loss_parity_dump)
+target_link_libraries(loss_parity_dump PRIVATE meshinv::core)
+set(loss_parity_dir ${MESHINV_TEST_SCRATCH_DIR}/loss_parity)
+add_test(NAME "parity: dump losses" COMMAND ${CMAKE_COMMAND} -E make_directory ${loss_parity_dir})
+add_test(NAME "parity: dump loss outputs" COMMAND loss_parity_dump ${loss_parity_dir})
+add_test(NAME "parity: losses vs PyTorch" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/parity/loss_parity.py ${loss_parity_dir})
+set_tests_properties("parity: dump losses" PROPERTIES FIXTURES_SETUP loss_parity_folder)
+set_tests_properties("parity: dump loss outputs" PROPERTIES
+  FIXTURES_REQUIRED loss_parity_folder FIXTURES_SETUP loss_parity_data)
+set_tests_properties("parity: losses vs PyTorch" PROPERTIES FIXTURES_REQUIRED loss_parity_data)
+
 # find_package(meshinv) works for a downstream project (install, configure, build, run).
 add_test(NAME "package: find_package(meshinv) consumer" COMMAND ${CMAKE_COMMAND}
   -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer

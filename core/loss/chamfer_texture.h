@@ -1,0 +1,57 @@
+#pragma once
+// The Chamfer texture loss on point sets (method-reference §5.2, §5.3): a random subset of at most
+// `resolution` points per side, the cost w_xy(D_p)·(D_c + ε_a) with
+// w_xy = max(0.8976 + D_p, 1) (squared NDC distance D_p, squared attribute distance D_c), and
+//   prediction → target:  L = mean_i min_j cost(i, j)                  (pixel level)
+//   both directions:      L = ½ (mean_i min_j cost + mean_j min_i cost)  (feature level).
+// The spatial term is a weight only: the gradient is w.r.t. the prediction's attributes.
+// chamfer_texture_pixel.h and chamfer_texture_feature.h build the point sets from images.
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/loss/loss_options.h"
+#include "core/loss/nearest_match.h"
+#include "core/loss/random_subset.h"
+
+namespace meshinv::loss {
+
+// Points with NDC positions (mask2proj coordinates) and one attribute vector each (a colour or a
+// feature).
+struct TexturePoints {
+  Eigen::MatrixX2d positions;  // #P by 2
+  Eigen::MatrixXd attributes;  // #P by D
+};
+
+enum class ChamferDirections { prediction_to_target, both };
+
+struct ChamferTextureValue {
+  double value = 0;
+  Eigen::MatrixXd gradient;  // #P by D: d value / d prediction attributes; 0 off the subset
+  std::vector<int> prediction_subset, target_subset;  // the indices drawn this time
+  std::string warning;  // set when a point set was empty (value kEmptyInputLoss, gradient 0)
+};
+
+// Keeps the random stream and the matcher's buffers across calls. Each call draws fresh subsets,
+// as the reference does; the same seed gives the same sequence of subsets.
+class ChamferTexture {
+ public:
+  ChamferTexture(const ChamferTextureSettings& settings, std::uint64_t seed);
+
+  // Throws meshinv::Error when the attribute counts differ or a value is not finite.
+  const ChamferTextureValue& evaluate(const TexturePoints& prediction, const TexturePoints& target,
+                                      ChamferDirections directions);
+
+  const ChamferTextureSettings& settings() const { return settings_; }
+
+ private:
+  ChamferTextureSettings settings_;
+  RandomSubset subset_;
+  NearestMatcher matcher_;
+  TexturePoints prediction_, target_;  // the drawn subsets
+  Matches to_target_, to_prediction_;
+  ChamferTextureValue result_;
+};
+
+}  // namespace meshinv::loss
