@@ -8,6 +8,19 @@ add_executable(meshinv_tests
   test_main.cpp
   test_support.cpp
   support/naive_rasterizer.cpp
+  core/loss/chamfer_mask_test.cpp
+  core/loss/chamfer_texture_test.cpp
+  core/loss/chamfer_texture_feature_test.cpp
+  core/loss/chamfer_texture_pixel_test.cpp
+  core/loss/latent_test.cpp
+  core/loss/loss_options_test.cpp
+  core/loss/mask_points_test.cpp
+  core/loss/nearest_match_test.cpp
+  core/loss/point_sampling_test.cpp
+  core/loss/random_subset_test.cpp
+  core/loss/silhouette_baselines_test.cpp
+  core/loss/smoothness_test.cpp
+  core/loss/texture_l1_test.cpp
   core/render/renderer_test.cpp
   core/render/turntable_test.cpp
   geometry/camera_json_test.cpp
