@@ -184,77 +184,119 @@ void NearestMatcher::sweep_lanes(const Eigen::MatrixX2d& row_positions,
   if (column_matches) merge_columns(threads, n_columns, *column_matches);
 }
 
-void NearestMatcher::sweep_gemm(const Eigen::MatrixX2d& row_positions,
-                                const Eigen::MatrixXd& row_attributes,
-                                const Eigen::MatrixX2d& column_positions,
-                                const Eigen::MatrixXd& column_attributes, const WeightedCost& cost,
-                                Matches* row_matches, Matches* column_matches) {
-  // Tiles: 64 rows × 256 columns of the cost matrix (128 KiB) per thread.
-  constexpr int kTileRows = 64, kTileColumns = 256;
+void NearestMatcher::sweep_dot(const Eigen::MatrixX2d& row_positions,
+                               const Eigen::MatrixXd& row_attributes,
+                               const Eigen::MatrixX2d& column_positions,
+                               const Eigen::MatrixXd& column_attributes, const WeightedCost& cost,
+                               Matches* row_matches, Matches* column_matches) {
+  // Columns in chunks that stay in L2 while every row block of a thread sweeps them; per row
+  // block, 4 rows × 16 columns of dot products in 8 vector accumulators.
+  constexpr int kChunk = 256, kColumnStep = 2 * kLanes;
+  const int d = int(row_attributes.cols());
   const int n_rows = int(row_positions.rows()), n_columns = int(column_positions.rows());
-  const Eigen::VectorXd row_norms = row_attributes.rowwise().squaredNorm();
-  const Eigen::VectorXd column_norms = column_attributes.rowwise().squaredNorm();
-  if (row_matches) {
-    row_matches->cost.assign(size_t(n_rows), kInfinity);
-    row_matches->index.assign(size_t(n_rows), 0);
+  const int row_length = padded(n_rows, kRowBlock), column_length = padded(n_columns, kChunk);
+  to_padded_soa(row_positions, &row_attributes, d, row_length, rows_);
+  to_padded_soa(column_positions, &column_attributes, d, column_length, columns_);
+  row_norms_.assign(size_t(row_length), 0.0);
+  column_norms_.assign(size_t(column_length), 0.0);
+  for (int c = 0; c < d; ++c) {
+    const double* a = rows_.data() + size_t(2 + c) * row_length;
+    for (int i = 0; i < row_length; ++i) row_norms_[size_t(i)] += a[i] * a[i];
+    const double* b = columns_.data() + size_t(2 + c) * column_length;
+    for (int j = 0; j < column_length; ++j) column_norms_[size_t(j)] += b[j] * b[j];
   }
-  const int row_tiles = (n_rows + kTileRows - 1) / kTileRows;
-  const int threads = std::max(1, std::min(thread_count(), row_tiles));
-  thread_tiles_.resize(size_t(threads));
+  row_cost_.assign(size_t(row_length), kInfinity);
+  row_index_.assign(size_t(row_length), 0);
+  const int blocks = row_length / kRowBlock;
+  const int threads = std::max(1, std::min(thread_count(), blocks));
   if (column_matches) {
     thread_column_cost_.resize(size_t(threads));
     thread_column_index_.resize(size_t(threads));
   }
+  const double* rows = rows_.data();
+  const double* columns = columns_.data();
+  const Vec lane_index = {0, 1, 2, 3, 4, 5, 6, 7};
+  const Vec one = splat(1.0), two = splat(2.0), spatial_offset = splat(cost.spatial_offset),
+            spatial_slope = splat(cost.spatial_slope),
+            attribute_offset = splat(cost.attribute_offset);
+
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
-    const int first = int(int64_t(row_tiles) * t / threads);
-    const int last = int(int64_t(row_tiles) * (t + 1) / threads);
-    Eigen::MatrixXd& tile = thread_tiles_[size_t(t)];
+    const int first = int(int64_t(blocks) * t / threads);
+    const int last = int(int64_t(blocks) * (t + 1) / threads);
     double* column_cost = nullptr;
     double* column_index = nullptr;
     if (column_matches) {
-      thread_column_cost_[size_t(t)].assign(size_t(n_columns), kInfinity);
-      thread_column_index_[size_t(t)].assign(size_t(n_columns), 0.0);
+      thread_column_cost_[size_t(t)].assign(size_t(column_length), kInfinity);
+      thread_column_index_[size_t(t)].assign(size_t(column_length), 0.0);
       column_cost = thread_column_cost_[size_t(t)].data();
       column_index = thread_column_index_[size_t(t)].data();
     }
-    for (int row_tile = first; row_tile < last; ++row_tile) {
-      const int i0 = row_tile * kTileRows, ni = std::min(kTileRows, n_rows - i0);
-      for (int j0 = 0; j0 < n_columns; j0 += kTileColumns) {
-        const int nj = std::min(kTileColumns, n_columns - j0);
-        tile.resize(ni, nj);
-        tile.noalias() =
-            row_attributes.middleRows(i0, ni) * column_attributes.middleRows(j0, nj).transpose();
-        for (int jj = 0; jj < nj; ++jj) {
-          const int j = j0 + jj;
-          const double qx = column_positions(j, 0), qy = column_positions(j, 1);
-          double* g = tile.col(jj).data();
-          // Turn the dot products into costs in place, then reduce.
-          for (int ii = 0; ii < ni; ++ii) {
-            const double dx = row_positions(i0 + ii, 0) - qx, dy = row_positions(i0 + ii, 1) - qy;
-            const double da = row_norms[i0 + ii] + column_norms[j] - 2 * g[ii];
-            g[ii] = cost.spatial_weight(dx * dx + dy * dy) * (da + cost.attribute_offset);
-          }
-          if (row_matches) {
-            for (int ii = 0; ii < ni; ++ii) {
-              if (g[ii] < row_matches->cost[size_t(i0 + ii)]) {
-                row_matches->cost[size_t(i0 + ii)] = g[ii];
-                row_matches->index[size_t(i0 + ii)] = j;
-              }
+    for (int j0 = 0; j0 < column_length; j0 += kChunk) {
+      for (int block = first; block < last; ++block) {
+        const int i0 = block * kRowBlock;
+        Vec best[kRowBlock], best_index[kRowBlock];
+        for (int r = 0; r < kRowBlock; ++r) {
+          best[r] = splat(kInfinity);
+          best_index[r] = splat(0.0);
+        }
+        for (int j = j0; j < j0 + kChunk; j += kColumnStep) {
+          Vec dot[kRowBlock][2] = {};
+          for (int c = 0; c < d; ++c) {
+            const double* b = columns + size_t(2 + c) * column_length + j;
+            const Vec b0 = load(b), b1 = load(b + kLanes);
+            const double* a = rows + size_t(2 + c) * row_length + i0;
+            for (int r = 0; r < kRowBlock; ++r) {
+              const Vec ar = splat(a[r]);
+              dot[r][0] += ar * b0;
+              dot[r][1] += ar * b1;
             }
           }
-          if (column_matches) {
-            for (int ii = 0; ii < ni; ++ii) {
-              if (g[ii] < column_cost[j]) {
-                column_cost[j] = g[ii];
-                column_index[j] = double(i0 + ii);
-              }
+          for (int h = 0; h < 2; ++h) {
+            const int jh = j + h * kLanes;
+            const Vec qx = load(columns + jh), qy = load(columns + column_length + jh);
+            const Vec qn = load(column_norms_.data() + jh);
+            const Vec j_index = lane_index + double(jh);
+            Vec block_min = splat(kInfinity), block_index = splat(0.0);
+            for (int r = 0; r < kRowBlock; ++r) {
+              const Vec dx = splat(rows[i0 + r]) - qx, dy = splat(rows[row_length + i0 + r]) - qy;
+              Vec w = spatial_offset + spatial_slope * (dx * dx + dy * dy);
+              w = w > one ? w : one;
+              // |a|² + |b|² − 2 a·b, as the reference forms it.
+              const Vec da = splat(row_norms_[size_t(i0 + r)]) + qn - two * dot[r][h];
+              const Vec value = w * (da + attribute_offset);
+              const auto better = value < best[r];
+              best[r] = better ? value : best[r];
+              best_index[r] = better ? j_index : best_index[r];
+              const auto lower = value < block_min;
+              block_min = lower ? value : block_min;
+              block_index = lower ? splat(double(i0 + r)) : block_index;
             }
+            if (column_matches) {
+              const Vec held = load(column_cost + jh), held_index = load(column_index + jh);
+              const auto lower = block_min < held;
+              store(column_cost + jh, lower ? block_min : held);
+              store(column_index + jh, lower ? block_index : held_index);
+            }
+          }
+        }
+        // Chunks arrive in column order: a strictly smaller cost keeps the first index.
+        for (int r = 0; r < kRowBlock; ++r) {
+          double chunk_cost;
+          int chunk_index;
+          reduce_lanes(best[r], best_index[r], chunk_cost, chunk_index);
+          if (chunk_cost < row_cost_[size_t(i0 + r)]) {
+            row_cost_[size_t(i0 + r)] = chunk_cost;
+            row_index_[size_t(i0 + r)] = chunk_index;
           }
         }
       }
     }
+  }
+  if (row_matches) {
+    row_matches->cost.assign(row_cost_.begin(), row_cost_.begin() + n_rows);
+    row_matches->index.assign(row_index_.begin(), row_index_.begin() + n_rows);
   }
   if (column_matches) merge_columns(threads, n_columns, *column_matches);
 }
@@ -295,8 +337,8 @@ void NearestMatcher::match_weighted(const Eigen::MatrixX2d& row_positions,
     sweep_lanes<3, true>(row_positions, &row_attributes, column_positions, &column_attributes, cost,
                          row_matches, column_matches);
   } else {
-    sweep_gemm(row_positions, row_attributes, column_positions, column_attributes, cost,
-               row_matches, column_matches);
+    sweep_dot(row_positions, row_attributes, column_positions, column_attributes, cost, row_matches,
+              column_matches);
   }
 }
 

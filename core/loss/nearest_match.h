@@ -6,8 +6,9 @@
 // - Low-dimensional sets (positions only, or positions with 3 attributes: colours) sweep column
 //   blocks with 8-lane vectors (GCC vector extensions: one AVX-512 register where available),
 //   four rows at a time.
-// - Other attribute counts (features) form |a|² + |b|² − 2 a·b from Eigen GEMM tiles, as the
-//   reference does.
+// - Other attribute counts (features) form |a|² + |b|² − 2 a·b, as the reference does, from dot
+//   products accumulated in registers (4 rows × 16 columns) over column chunks that stay in
+//   cache; the costs and minima are taken on the accumulators, so no tile is stored either.
 // Rows are split over threads in contiguous ranges (static), column minima are merged in thread
 // order: the result is the first index attaining the minimum, for any thread count.
 #include <Eigen/Core>
@@ -56,10 +57,9 @@ class NearestMatcher {
                    const Eigen::MatrixX2d& column_positions,
                    const Eigen::MatrixXd* column_attributes, const WeightedCost& cost,
                    Matches* row_matches, Matches* column_matches);
-  void sweep_gemm(const Eigen::MatrixX2d& row_positions, const Eigen::MatrixXd& row_attributes,
-                  const Eigen::MatrixX2d& column_positions,
-                  const Eigen::MatrixXd& column_attributes, const WeightedCost& cost,
-                  Matches* row_matches, Matches* column_matches);
+  void sweep_dot(const Eigen::MatrixX2d& row_positions, const Eigen::MatrixXd& row_attributes,
+                 const Eigen::MatrixX2d& column_positions, const Eigen::MatrixXd& column_attributes,
+                 const WeightedCost& cost, Matches* row_matches, Matches* column_matches);
   int thread_count() const;
   void merge_columns(int threads, int columns, Matches& column_matches) const;
 
@@ -68,7 +68,9 @@ class NearestMatcher {
   // Per thread: column minima and their row indices over that thread's rows.
   std::vector<std::vector<double>> thread_column_cost_;
   std::vector<std::vector<double>> thread_column_index_;
-  std::vector<Eigen::MatrixXd> thread_tiles_;  // GEMM tiles
+  std::vector<double> row_norms_, column_norms_;  // |a|², |b|² of the padded copies
+  std::vector<double> row_cost_;                  // running row minima over column chunks
+  std::vector<int> row_index_;
 };
 
 }  // namespace meshinv::loss
