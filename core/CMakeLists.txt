@@ -2,6 +2,19 @@
 find_package(OpenMP REQUIRED)
 
 add_library(meshinv_core STATIC
+  nn/activations.cpp
+  nn/adam.cpp
+  nn/batch_norm.cpp
+  nn/conditional_batch_norm.cpp
+  nn/conv2d.cpp
+  nn/embedding.cpp
+  nn/instance_norm.cpp
+  nn/linear.cpp
+  nn/padding.cpp
+  nn/pooling.cpp
+  nn/spectral_norm.cpp
+  nn/tensor.cpp
+  nn/upsample.cpp
   render/renderer.cpp
   render/tile_bins.cpp
   render/turntable.cpp
@@ -14,3 +27,5 @@ target_link_libraries(meshinv_core PUBLIC meshinv::geometry PRIVATE OpenMP::Open
 install(TARGETS meshinv_core EXPORT meshinvTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 file(GLOB render_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.h)
 install(FILES ${render_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/render)
+file(GLOB nn_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nn/*.h)
+install(FILES ${nn_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/nn)

@@ -8,6 +8,11 @@ add_executable(meshinv_tests
   test_main.cpp
   test_support.cpp
   support/naive_rasterizer.cpp
+  core/nn/activations_test.cpp
+  core/nn/batch_norm_test.cpp
+  core/nn/conv2d_test.cpp
+  core/nn/linear_test.cpp
+  core/nn/spectral_norm_test.cpp
   core/render/renderer_test.cpp
   core/render/turntable_test.cpp
   geometry/camera_json_test.cpp

@@ -1,0 +1,34 @@
+#include "core/nn/adam.h"
+
+#include <cmath>
+
+namespace meshinv::nn {
+
+Adam::Adam(std::vector<Parameter*> parameters, const AdamOptions& adam_options)
+    : options(adam_options), parameters_(std::move(parameters)) {
+  for (const Parameter* p : parameters_) {
+    first_.push_back(Eigen::VectorXf::Zero(p->value.size()));
+    second_.push_back(Eigen::VectorXf::Zero(p->value.size()));
+  }
+}
+
+void Adam::step() {
+  ++steps_;
+  const float b1 = options.beta1, b2 = options.beta2;
+  const float step_size = options.learning_rate / (1.0f - std::pow(b1, float(steps_)));
+  const float root_correction = std::sqrt(1.0f - std::pow(b2, float(steps_)));
+  for (size_t i = 0; i < parameters_.size(); ++i) {
+    const auto g = parameters_[i]->gradient.flat().array();
+    first_[i].array() = b1 * first_[i].array() + (1.0f - b1) * g;
+    second_[i].array() = b2 * second_[i].array() + (1.0f - b2) * g.square();
+    parameters_[i]->value.flat().array() -=
+        step_size * first_[i].array() /
+        (second_[i].array().sqrt() / root_correction + options.epsilon);
+  }
+}
+
+void Adam::zero_gradients() {
+  for (Parameter* p : parameters_) p->gradient.set_zero();
+}
+
+}  // namespace meshinv::nn

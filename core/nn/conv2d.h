@@ -1,0 +1,77 @@
+#pragma once
+// 2D convolution (PyTorch's nn.Conv2d cross-correlation, same weight layout) with any kernel,
+// stride and padding, the padding mode chosen per axis, so that the reference's
+// `F.pad(replicate in x)` + `Conv2d(padding=(p, 0))` is one layer here.
+//
+// Computed as im2col + Eigen GEMM over bands of output rows (a band's column matrix stays around
+// a megabyte), the bands of all samples in parallel (OpenMP). The object keeps its per-thread
+// buffers between calls.
+#include <vector>
+
+#include "core/nn/padding.h"
+#include "core/nn/tensor.h"
+
+namespace meshinv::nn {
+
+struct Conv2dOptions {
+  int kernel_h = 3, kernel_w = 3;
+  int stride_h = 1, stride_w = 1;
+  int pad_h = 0, pad_w = 0;  // rows / columns read beyond each side
+  PaddingMode mode_h = PaddingMode::zeros, mode_w = PaddingMode::zeros;
+  bool bias = true;
+};
+
+class Conv2d {
+ public:
+  // weight: out × in × kernel_h × kernel_w, bias: out; both start at zero.
+  Conv2d(const std::string& name, int in_channels, int out_channels, const Conv2dOptions& options);
+
+  // x: N × in × H × W → y: N × out × Ho × Wo with Ho = (H + 2·pad_h − kernel_h)/stride_h + 1
+  // (likewise Wo). Caches &x for backward: x must stay alive and unchanged until then.
+  void forward(const Tensor& x, Tensor& y);
+  // For dy (N × out × Ho × Wo): writes the input gradient into *dx (skipped when null) and, when
+  // `weight_gradients`, adds dL/dW and dL/db to the parameters' gradients.
+  void backward(const Tensor& dy, Tensor* dx, bool weight_gradients);
+
+  Shape output_shape(const Shape& input) const;
+  const Conv2dOptions& options() const { return options_; }
+  int in_channels() const { return in_; }
+  int out_channels() const { return out_; }
+  // Multiply-adds ×2 of one forward for an input of this shape.
+  double forward_flops(const Shape& input) const;
+  std::vector<Parameter*> parameters();
+
+  Parameter weight, bias;
+
+ private:
+  struct Workspace {
+    Eigen::VectorXf columns, column_gradient, input_gradient;
+    MatrixXfR weight_gradient;
+  };
+  struct Band {
+    int sample, first_row, rows;
+  };
+
+  void check_input(const Shape& input) const;
+  void plan_bands(const Shape& input);
+  bool is_pointwise() const;
+  // Column matrix (K × rows·Wo, K = in·kh·kw) of one band of sample `b` of x.
+  void gather_columns(const Tensor& x, const Band& band, float* columns) const;
+  // Adjoint of gather_columns: adds the columns' gradient into one sample's input gradient.
+  void scatter_columns(const float* column_gradient, const Band& band,
+                       float* sample_gradient) const;
+  void backward_band(const Tensor& dy, const Band& band, Workspace& work, float* sample_gradient,
+                     bool input_gradient, bool weight_gradients);
+
+  int in_, out_;
+  Conv2dOptions options_;
+  const Tensor* input_ = nullptr;
+  Shape output_;
+  std::vector<Band> bands_;
+  int bands_per_sample_ = 0;
+  // Per output column and kernel column: the input column read, or −1 for a zero.
+  std::vector<int> column_source_;
+  std::vector<Workspace> workspaces_;
+};
+
+}  // namespace meshinv::nn

@@ -1,0 +1,30 @@
+#pragma once
+// Pooling over non-overlapping windows (stride = window, no padding): average pooling as
+// F.avg_pool2d(x, k) (the discriminators' α masks, method-reference §2.2) and 2 × 2 max pooling
+// (VGG-19).
+#include <vector>
+
+#include "core/nn/tensor.h"
+
+namespace meshinv::nn {
+
+// x: N × C × H × W → y: N × C × ⌊H/k⌋ × ⌊W/k⌋, the mean of each k × k window (rows and
+// columns beyond the last whole window are dropped, as PyTorch does).
+void average_pool(const Tensor& x, int k, Tensor& y);
+// Input gradient (shaped `input`) for the output gradient dy.
+void average_pool_backward(const Tensor& dy, int k, const Shape& input, Tensor& dx);
+
+class MaxPool2x2 {
+ public:
+  // x → y: N × C × ⌊H/2⌋ × ⌊W/2⌋; remembers which input each maximum came from (the first in
+  // row-major order on ties, as PyTorch).
+  void forward(const Tensor& x, Tensor& y);
+  // dx is zero except at the remembered maxima, which get dy.
+  void backward(const Tensor& dy, Tensor& dx) const;
+
+ private:
+  Shape input_;
+  std::vector<int> argmax_;  // per output element: index inside its input plane
+};
+
+}  // namespace meshinv::nn
