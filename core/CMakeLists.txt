@@ -1,5 +1,6 @@
 # meshinv::core — the method: renderer (and, with later issues, generator, losses, inversion).
 find_package(OpenMP REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(meshinv_core STATIC
   nn/activations.cpp
@@ -12,6 +13,7 @@ add_library(meshinv_core STATIC
   nn/linear.cpp
   nn/padding.cpp
   nn/pooling.cpp
+  nn/safetensors.cpp
   nn/spectral_norm.cpp
   nn/tensor.cpp
   nn/upsample.cpp
@@ -22,7 +24,9 @@ add_library(meshinv_core STATIC
 add_library(meshinv::core ALIAS meshinv_core)
 set_target_properties(meshinv_core PROPERTIES EXPORT_NAME core)
 meshinv_target_warnings(meshinv_core)
-target_link_libraries(meshinv_core PUBLIC meshinv::geometry PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(meshinv_core PUBLIC meshinv::geometry
+  # Header-only and used only inside nn/safetensors.cpp: not a dependency of the installed package.
+  PRIVATE OpenMP::OpenMP_CXX $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 install(TARGETS meshinv_core EXPORT meshinvTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 file(GLOB render_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.h)

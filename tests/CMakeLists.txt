@@ -12,6 +12,7 @@ add_executable(meshinv_tests
   core/nn/batch_norm_test.cpp
   core/nn/conv2d_test.cpp
   core/nn/linear_test.cpp
+  core/nn/safetensors_test.cpp
   core/nn/spectral_norm_test.cpp
   core/render/renderer_test.cpp
   core/render/turntable_test.cpp
