@@ -15,8 +15,13 @@ add_library(meshinv_core STATIC
   nn/pooling.cpp
   nn/safetensors.cpp
   nn/spectral_norm.cpp
+  nn/state_dict.cpp
   nn/tensor.cpp
   nn/upsample.cpp
+  prior/generator.cpp
+  prior/generator_config.cpp
+  prior/generator_file.cpp
+  prior/res_block_up.cpp
   render/renderer.cpp
   render/tile_bins.cpp
   render/turntable.cpp
@@ -33,3 +38,5 @@ file(GLOB render_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.
 install(FILES ${render_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/render)
 file(GLOB nn_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nn/*.h)
 install(FILES ${nn_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/nn)
+file(GLOB prior_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/prior/*.h)
+install(FILES ${prior_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/prior)

@@ -65,6 +65,48 @@ set_tests_properties("parity: dump geometry outputs" PROPERTIES
   FIXTURES_REQUIRED parity_folder FIXTURES_SETUP geometry_parity_data)
 set_tests_properties("parity: geometry vs PyTorch" PROPERTIES FIXTURES_REQUIRED geometry_parity_data)
 
+# The generator against a PyTorch re-implementation (random weights, small configuration, saved in
+# the official checkpoint layout and converted by tools/convert_checkpoint.py) and against the
+# official code's outputs in ../shared/oracle (skipped, visibly, where that folder is absent).
+add_executable(generator_parity_dump parity/generator_parity_dump.cpp)
+meshinv_target_warnings(generator_parity_dump)
+target_link_libraries(generator_parity_dump PRIVATE meshinv::core)
+set(generator_dir ${MESHINV_TEST_SCRATCH_DIR}/generator_parity)
+set(converter ${PROJECT_SOURCE_DIR}/tools/convert_checkpoint.py)
+add_test(NAME "parity: small generator checkpoint from PyTorch" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/parity/reference_generator.py ${generator_dir})
+add_test(NAME "parity: convert small generator checkpoint" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${converter} ${generator_dir}/checkpoint_latest.pth ${generator_dir}/model.safetensors)
+add_test(NAME "parity: run small generator" COMMAND generator_parity_dump
+  ${generator_dir}/model.safetensors ${generator_dir} ${generator_dir}/ours)
+add_test(NAME "parity: small generator vs PyTorch" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/parity/generator_parity.py ${generator_dir} ${generator_dir}/ours)
+set_tests_properties("parity: small generator checkpoint from PyTorch" PROPERTIES
+  FIXTURES_SETUP generator_checkpoint)
+set_tests_properties("parity: convert small generator checkpoint" PROPERTIES
+  FIXTURES_REQUIRED generator_checkpoint FIXTURES_SETUP generator_model)
+set_tests_properties("parity: run small generator" PROPERTIES
+  FIXTURES_REQUIRED generator_model FIXTURES_SETUP generator_outputs)
+set_tests_properties("parity: small generator vs PyTorch" PROPERTIES
+  FIXTURES_REQUIRED generator_outputs)
+
+set(MESHINV_ORACLE_DIR ${PROJECT_SOURCE_DIR}/../shared/oracle CACHE PATH
+  "Official-code reference outputs (checkpoint_latest.pth, expected_*.npy); tests skip without it")
+set(oracle_out ${MESHINV_TEST_SCRATCH_DIR}/oracle_generator)
+add_test(NAME "oracle: convert official-layout checkpoint" COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/parity/convert_oracle.sh ${MESHINV_TORCH_PYTHON} ${converter}
+  ${MESHINV_ORACLE_DIR} ${oracle_out}/model.safetensors)
+add_test(NAME "oracle: run generator" COMMAND generator_parity_dump ${oracle_out}/model.safetensors
+  ${MESHINV_ORACLE_DIR} ${oracle_out}/ours ${CMAKE_CURRENT_SOURCE_DIR}/data/oracle/templates/uvsphere_16rings.obj)
+add_test(NAME "oracle: generator vs official outputs" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/parity/generator_parity.py ${MESHINV_ORACLE_DIR} ${oracle_out}/ours)
+set_tests_properties("oracle: convert official-layout checkpoint" PROPERTIES
+  FIXTURES_SETUP oracle_model SKIP_RETURN_CODE 77)
+set_tests_properties("oracle: run generator" PROPERTIES
+  FIXTURES_REQUIRED oracle_model FIXTURES_SETUP oracle_outputs SKIP_RETURN_CODE 77)
+set_tests_properties("oracle: generator vs official outputs" PROPERTIES
+  FIXTURES_REQUIRED oracle_outputs SKIP_RETURN_CODE 77)
+
 # find_package(meshinv) works for a downstream project (install, configure, build, run).
 add_test(NAME "package: find_package(meshinv) consumer" COMMAND ${CMAKE_COMMAND}
   -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer

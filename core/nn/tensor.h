@@ -3,10 +3,12 @@
 // layout (batch, channel, row, column). Vectors and matrices are tensors with h = w = 1 (Linear
 // weights are out × in × 1 × 1, conv kernels Cout × Cin × kh × kw, as PyTorch stores them).
 //
-// Resizing to a shape with the same element count keeps the storage: layers resize their output
-// tensors on every call, and fresh pages are expensive here (build-notes: ~15 µs per 4 KiB page).
+// Storage only grows: resizing to a smaller or equal element count keeps it (and, for an equal
+// count, the values). Layers resize their outputs on every call and networks reuse gradient
+// buffers across scales, and fresh pages are expensive here (build-notes: ~15 µs per 4 KiB page).
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 namespace meshinv::nn {
 
@@ -30,22 +32,23 @@ class Tensor {
   // (then they are kept, reinterpreted in the new shape).
   void resize(Shape shape) {
     shape_ = shape;
-    values_.resize(shape.count());
+    size_ = shape.count();
+    if (Eigen::Index(storage_.size()) < size_) storage_.resize(size_t(size_));
   }
   void resize(int n, int c, int h = 1, int w = 1) { resize({n, c, h, w}); }
-  void set_zero() { values_.setZero(); }
+  void set_zero() { flat().setZero(); }
 
   const Shape& shape() const { return shape_; }
   int n() const { return shape_.n; }
   int c() const { return shape_.c; }
   int h() const { return shape_.h; }
   int w() const { return shape_.w; }
-  Eigen::Index size() const { return values_.size(); }
+  Eigen::Index size() const { return size_; }
   Eigen::Index plane_size() const { return Eigen::Index(shape_.h) * shape_.w; }
   Eigen::Index sample_size() const { return Eigen::Index(shape_.c) * plane_size(); }
 
-  float* data() { return values_.data(); }
-  const float* data() const { return values_.data(); }
+  float* data() { return storage_.data(); }
+  const float* data() const { return storage_.data(); }
   float* sample(int b) { return data() + b * sample_size(); }
   const float* sample(int b) const { return data() + b * sample_size(); }
   float* plane(int b, int c) { return sample(b) + c * plane_size(); }
@@ -53,15 +56,16 @@ class Tensor {
   float& at(int b, int c, int y, int x) { return plane(b, c)[Eigen::Index(y) * shape_.w + x]; }
   float at(int b, int c, int y, int x) const { return plane(b, c)[Eigen::Index(y) * shape_.w + x]; }
 
-  Eigen::VectorXf& flat() { return values_; }
-  const Eigen::VectorXf& flat() const { return values_; }
+  Eigen::Map<Eigen::VectorXf> flat() { return {data(), size_}; }
+  Eigen::Map<const Eigen::VectorXf> flat() const { return {data(), size_}; }
   // n by c·h·w: one row per sample (for Linear layers, a batch of vectors).
   Eigen::Map<MatrixXfR> rows() { return {data(), shape_.n, sample_size()}; }
   Eigen::Map<const MatrixXfR> rows() const { return {data(), shape_.n, sample_size()}; }
 
  private:
   Shape shape_;
-  Eigen::VectorXf values_;
+  Eigen::Index size_ = 0;
+  std::vector<float> storage_;  // at least size_ floats
 };
 
 // A trainable tensor and the gradient accumulated for it (same shape); `name` is its key in model

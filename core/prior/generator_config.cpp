@@ -1,0 +1,90 @@
+#include "core/prior/generator_config.h"
+
+#include <algorithm>
+#include <sstream>
+#include <vector>
+
+#include "geometry/error.h"
+
+namespace meshinv::prior {
+namespace {
+
+constexpr int kTextureToMeshRatio = 16;  // blk3a, blk3b, blk4, blk5 each upsample ×2 (§2.1)
+constexpr int kMaxWidth = 4096;
+constexpr int kMaxResolution = 4096;
+
+int parse_int(const std::map<std::string, std::string>& metadata, const std::string& key,
+              const std::string& where) {
+  const auto it = metadata.find(key);
+  if (it == metadata.end()) throw file_error(where, "model metadata has no \"" + key + "\"");
+  size_t used = 0;
+  int value = 0;
+  try {
+    value = std::stoi(it->second, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != it->second.size()) {
+    throw file_error(where, "model metadata \"" + key + "\" = \"" + it->second + "\" is not an integer");
+  }
+  return value;
+}
+
+}  // namespace
+
+void GeneratorConfig::validate(const std::string& where) const {
+  const auto fail = [&](const std::string& problem) { throw file_error(where, problem); };
+  if (latent_dim < 1 || latent_dim > kMaxWidth) fail("latent_dim must be in [1, 4096]");
+  if (class_count < 0 || class_count > 1000000) fail("class_count must be in [0, 10⁶]");
+  if (mesh_resolution < 8 || mesh_resolution % 8 != 0 || mesh_resolution > kMaxResolution) {
+    fail("mesh_resolution " + std::to_string(mesh_resolution) + " is not a multiple of 8 in [8, 4096]");
+  }
+  if (texture_resolution != kTextureToMeshRatio * mesh_resolution) {
+    fail("texture_resolution " + std::to_string(texture_resolution) + " must be 16 × mesh_resolution (" +
+         std::to_string(kTextureToMeshRatio * mesh_resolution) + ")");
+  }
+  for (const int w : widths) {
+    if (w < 1 || w > kMaxWidth) fail("every width must be in [1, 4096]");
+  }
+}
+
+std::map<std::string, std::string> GeneratorConfig::to_metadata() const {
+  std::ostringstream list;
+  for (size_t i = 0; i < widths.size(); ++i) list << (i ? "," : "") << widths[i];
+  return {{"architecture", kGeneratorArchitecture},
+          {"latent_dim", std::to_string(latent_dim)},
+          {"class_count", std::to_string(class_count)},
+          {"mesh_resolution", std::to_string(mesh_resolution)},
+          {"texture_resolution", std::to_string(texture_resolution)},
+          {"widths", list.str()}};
+}
+
+GeneratorConfig generator_config_from_metadata(const std::map<std::string, std::string>& metadata,
+                                               const std::string& where) {
+  const auto architecture = metadata.find("architecture");
+  if (architecture == metadata.end() || architecture->second != kGeneratorArchitecture) {
+    throw file_error(where, std::string("not a generator model (metadata \"architecture\" must be \"") +
+                                kGeneratorArchitecture + "\")");
+  }
+  GeneratorConfig config;
+  config.latent_dim = parse_int(metadata, "latent_dim", where);
+  config.class_count = parse_int(metadata, "class_count", where);
+  config.mesh_resolution = parse_int(metadata, "mesh_resolution", where);
+  config.texture_resolution = parse_int(metadata, "texture_resolution", where);
+  const auto widths = metadata.find("widths");
+  if (widths == metadata.end()) throw file_error(where, "model metadata has no \"widths\"");
+  std::istringstream in(widths->second);
+  std::vector<int> values;
+  for (std::string item; std::getline(in, item, ',');) {
+    values.push_back(parse_int({{"widths", item}}, "widths", where));
+  }
+  if (values.size() != config.widths.size()) {
+    throw file_error(where, "model metadata \"widths\" must list 9 integers, got \"" +
+                                widths->second + "\"");
+  }
+  std::copy(values.begin(), values.end(), config.widths.begin());
+  config.validate(where);
+  return config;
+}
+
+}  // namespace meshinv::prior

@@ -1,0 +1,42 @@
+#pragma once
+// The ConvMesh generator's configuration (method-reference §2.1): what differs between the
+// official model and the smaller ones we train. Stored in the model file's metadata.
+#include <array>
+#include <map>
+#include <string>
+
+namespace meshinv::prior {
+
+// The architecture name in model files.
+inline constexpr char kGeneratorArchitecture[] = "convmesh_generator";
+
+// The official CUB model (method-reference §2.1, Appendix A): latent 64, 200 classes, 512²
+// texture, 32² mesh map, 13.06 M parameters.
+struct GeneratorConfig {
+  int latent_dim = 64;
+  int class_count = 200;  // 0: unconditional (no class embedding; the code is z alone)
+  int mesh_resolution = 32;
+  int texture_resolution = 512;
+  // Output channels of: the fc map, blk1, blk2 (the shared trunk), blk3a, blk3b, blk4, blk5,
+  // blk6 and blk3_mesh.
+  std::array<int, 9> widths = {512, 512, 256, 256, 256, 128, 128, 64, 64};
+
+  // Size of the code w = cat(z, embedding(class)) every conditional layer sees.
+  int code_dim() const { return class_count > 0 ? 2 * latent_dim : latent_dim; }
+  // The fc map is (mesh/4) × (mesh/8): half width, two trunk upsamplings to the mesh map.
+  int base_height() const { return mesh_resolution / 4; }
+  int base_width() const { return mesh_resolution / 8; }
+
+  // Throws meshinv::Error (prefixed by `where`) unless the sizes fit the fixed block layout:
+  // mesh resolution a multiple of 8, texture = 16 × mesh (four upsampling texture blocks),
+  // positive widths and latent size.
+  void validate(const std::string& where) const;
+
+  std::map<std::string, std::string> to_metadata() const;
+};
+
+// Reads a configuration from model-file metadata (`where` names the file in errors).
+GeneratorConfig generator_config_from_metadata(const std::map<std::string, std::string>& metadata,
+                                               const std::string& where);
+
+}  // namespace meshinv::prior
