@@ -14,6 +14,8 @@ add_executable(meshinv_tests
   core/nn/linear_test.cpp
   core/nn/safetensors_test.cpp
   core/nn/spectral_norm_test.cpp
+  core/prior/generator_test.cpp
+  core/prior/res_block_up_test.cpp
   core/render/renderer_test.cpp
   core/render/turntable_test.cpp
   geometry/camera_json_test.cpp

@@ -12,7 +12,8 @@ void read_state(SafetensorsReader& reader, const std::vector<StateEntry>& entrie
 void write_state(const std::string& path, const std::map<std::string, std::string>& metadata,
                  const std::vector<StateEntry>& entries) {
   std::vector<SafetensorsTensor> tensors;
-  for (const StateEntry& entry : entries) tensors.push_back({entry.name, entry.file_shape, entry.tensor});
+  for (const StateEntry& entry : entries)
+    tensors.push_back({entry.name, entry.file_shape, entry.tensor});
   write_safetensors(path, metadata, tensors);
 }
 

@@ -29,7 +29,8 @@ void symmetrize(const nn::Tensor& half, bool average_poles, nn::Tensor& full) {
   for (int b = 0; b < half.n(); ++b) {
     map.values = Eigen::Map<const Eigen::VectorXf>(half.sample(b), half.sample_size());
     if (average_poles) adjust_poles(map);
-    Eigen::Map<Eigen::VectorXf>(full.sample(b), full.sample_size()) = symmetrize_half_map(map).values;
+    Eigen::Map<Eigen::VectorXf>(full.sample(b), full.sample_size()) =
+        symmetrize_half_map(map).values;
   }
 }
 
@@ -67,12 +68,14 @@ Generator::Generator(const GeneratorConfig& config)
       conv_mesh_("conv_mesh", config.widths[8], kMapChannels, head_conv()),
       block_out_(6),
       block_up_(6) {
-  if (config.class_count > 0) emb_class_.emplace("emb_class", config.class_count, config.latent_dim);
+  if (config.class_count > 0)
+    emb_class_.emplace("emb_class", config.class_count, config.latent_dim);
 }
 
 std::vector<ResBlockUp*> Generator::texture_blocks() { return {&blk3a_, &blk3b_, &blk4_, &blk5_}; }
 
-const GeneratorOutput& Generator::forward(const nn::Tensor& z, const std::vector<int64_t>& classes) {
+const GeneratorOutput& Generator::forward(const nn::Tensor& z,
+                                          const std::vector<int64_t>& classes) {
   const int n = z.n();
   if (n < 1 || z.sample_size() != config_.latent_dim) {
     throw Error("generator: z must be N × " + std::to_string(config_.latent_dim) + ", got " +
@@ -185,7 +188,8 @@ std::vector<nn::Parameter*> Generator::parameters() {
 std::vector<nn::StateEntry> Generator::state() {
   std::vector<nn::StateEntry> entries;
   if (emb_class_) {
-    entries.push_back({emb_class_->weight.name, &emb_class_->weight.value,
+    entries.push_back({emb_class_->weight.name,
+                       &emb_class_->weight.value,
                        {emb_class_->count(), emb_class_->dim()}});
   }
   entries.push_back({fc_.weight.name, &fc_.weight.value, {fc_.out_features(), fc_.in_features()}});

@@ -25,7 +25,8 @@ int parse_int(const std::map<std::string, std::string>& metadata, const std::str
     used = 0;
   }
   if (used == 0 || used != it->second.size()) {
-    throw file_error(where, "model metadata \"" + key + "\" = \"" + it->second + "\" is not an integer");
+    throw file_error(where,
+                     "model metadata \"" + key + "\" = \"" + it->second + "\" is not an integer");
   }
   return value;
 }
@@ -37,11 +38,13 @@ void GeneratorConfig::validate(const std::string& where) const {
   if (latent_dim < 1 || latent_dim > kMaxWidth) fail("latent_dim must be in [1, 4096]");
   if (class_count < 0 || class_count > 1000000) fail("class_count must be in [0, 10⁶]");
   if (mesh_resolution < 8 || mesh_resolution % 8 != 0 || mesh_resolution > kMaxResolution) {
-    fail("mesh_resolution " + std::to_string(mesh_resolution) + " is not a multiple of 8 in [8, 4096]");
+    fail("mesh_resolution " + std::to_string(mesh_resolution) +
+         " is not a multiple of 8 in [8, 4096]");
   }
   if (texture_resolution != kTextureToMeshRatio * mesh_resolution) {
-    fail("texture_resolution " + std::to_string(texture_resolution) + " must be 16 × mesh_resolution (" +
-         std::to_string(kTextureToMeshRatio * mesh_resolution) + ")");
+    fail("texture_resolution " + std::to_string(texture_resolution) +
+         " must be 16 × mesh_resolution (" + std::to_string(kTextureToMeshRatio * mesh_resolution) +
+         ")");
   }
   for (const int w : widths) {
     if (w < 1 || w > kMaxWidth) fail("every width must be in [1, 4096]");
@@ -63,8 +66,9 @@ GeneratorConfig generator_config_from_metadata(const std::map<std::string, std::
                                                const std::string& where) {
   const auto architecture = metadata.find("architecture");
   if (architecture == metadata.end() || architecture->second != kGeneratorArchitecture) {
-    throw file_error(where, std::string("not a generator model (metadata \"architecture\" must be \"") +
-                                kGeneratorArchitecture + "\")");
+    throw file_error(where,
+                     std::string("not a generator model (metadata \"architecture\" must be \"") +
+                         kGeneratorArchitecture + "\")");
   }
   GeneratorConfig config;
   config.latent_dim = parse_int(metadata, "latent_dim", where);
@@ -79,8 +83,8 @@ GeneratorConfig generator_config_from_metadata(const std::map<std::string, std::
     values.push_back(parse_int({{"widths", item}}, "widths", where));
   }
   if (values.size() != config.widths.size()) {
-    throw file_error(where, "model metadata \"widths\" must list 9 integers, got \"" +
-                                widths->second + "\"");
+    throw file_error(
+        where, "model metadata \"widths\" must list 9 integers, got \"" + widths->second + "\"");
   }
   std::copy(values.begin(), values.end(), config.widths.begin());
   config.validate(where);

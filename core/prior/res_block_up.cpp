@@ -26,7 +26,8 @@ ResBlockUp::ResBlockUp(const std::string& name, int in_channels, int out_channel
       norm2(name + ".norm2", out_channels, code_dim),
       in_(in_channels),
       out_(out_channels) {
-  if (in_channels != out_channels) shortcut.emplace(name + ".shortcut", in_channels, out_channels, block_conv(1));
+  if (in_channels != out_channels)
+    shortcut.emplace(name + ".shortcut", in_channels, out_channels, block_conv(1));
 }
 
 void ResBlockUp::forward(const nn::Tensor& x, const nn::Tensor& code, nn::Tensor& y) {

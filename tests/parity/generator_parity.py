@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Compares generator_parity_dump's outputs (OURS) with the reference outputs of a folder
-(EXPECTED): expected_texture.npy, expected_mesh_map.npy, and where present expected_vertices.npy
-and expected_z_gradient.npy. Checks the exact u-symmetry and pole constancy of our maps too.
+(EXPECTED): expected_texture.npy, expected_mesh_map.npy and, where present, expected_vertices.npy,
+expected_z_gradient.npy, expected_gradient_<weight>.npy and expected_train_*.npy. Checks the
+exact u-symmetry and pole constancy of our maps too.
 Exits 77 (skipped) when OURS holds no outputs because the reference data was unavailable.
 
 Usage: generator_parity.py EXPECTED OURS
@@ -56,6 +57,19 @@ if os.path.exists(f"{expected_folder}/expected_z_gradient.npy"):
     expected = np.load(f"{expected_folder}/expected_z_gradient.npy")
     # A sum over every texel: relative to its size.
     compare("z gradient (VJP)", np.load(f"{ours_folder}/z_gradient.npy"), expected,
+            TOLERANCE * max(1.0, np.abs(expected).max()))
+for name in sorted(os.listdir(expected_folder)):
+    if name.startswith("expected_gradient_"):
+        expected = np.load(f"{expected_folder}/{name}")
+        ours = np.load(f"{ours_folder}/{name[len('expected_'):]}").reshape(expected.shape)
+        compare(name[len("expected_"):-4], ours, expected, TOLERANCE * max(1.0, np.abs(expected).max()))
+if os.path.exists(f"{expected_folder}/expected_train_texture.npy"):
+    compare("texture, batch statistics", np.load(f"{ours_folder}/train_texture.npy"),
+            np.load(f"{expected_folder}/expected_train_texture.npy"))
+    compare("mesh map, batch statistics", np.load(f"{ours_folder}/train_mesh_map.npy"),
+            np.load(f"{expected_folder}/expected_train_mesh_map.npy"))
+    expected = np.load(f"{expected_folder}/expected_train_z_gradient.npy")
+    compare("z gradient, batch statistics", np.load(f"{ours_folder}/train_z_gradient.npy"), expected,
             TOLERANCE * max(1.0, np.abs(expected).max()))
 if failures:
     sys.exit(f"generator parity failed: {', '.join(failures)}")

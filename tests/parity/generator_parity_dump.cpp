@@ -5,7 +5,8 @@
 // Reads INPUT_FOLDER/z.npy (N × latent, float32) and classes.npy (N, int64); writes texture.npy,
 // mesh_map.npy and, with a template, vertices.npy (the 16-ring decoding of our mesh map and of
 // the folder's expected_mesh_map.npy as vertices_from_expected.npy). When the folder holds
-// upstream_texture.npy and upstream_mesh_map.npy it also writes z_gradient.npy, the VJP.
+// upstream_texture.npy and upstream_mesh_map.npy it also writes z_gradient.npy (the VJP),
+// gradient_<weight>.npy (flat), and train_{texture,mesh_map,z_gradient}.npy with batch statistics.
 // Exits 77 (ctest's "skipped") when MODEL does not exist, e.g. the oracle is not checked out.
 #include <filesystem>
 #include <iostream>
@@ -80,8 +81,18 @@ int main(int argc, char** argv) {
       const nn::Tensor texture_upstream = load(in + "/upstream_texture.npy", t);
       const nn::Tensor mesh_upstream = load(in + "/upstream_mesh_map.npy", m);
       nn::Tensor z_gradient;
-      generator->backward(texture_upstream, mesh_upstream, &z_gradient, false);
+      for (nn::Parameter* p : generator->parameters()) p->gradient.set_zero();
+      generator->backward(texture_upstream, mesh_upstream, &z_gradient, true);
       dump(out + "/z_gradient.npy", z_gradient, {size_t(n), size_t(latent)});
+      for (const nn::Parameter* p : generator->parameters()) {
+        dump(out + "/gradient_" + p->name + ".npy", p->gradient, {size_t(p->gradient.size())});
+      }
+      generator->set_training(true);
+      const prior::GeneratorOutput& trained = generator->forward(z, classes.values);
+      dump(out + "/train_texture.npy", trained.texture, {size_t(n), 3, size_t(t.h), size_t(t.w)});
+      dump(out + "/train_mesh_map.npy", trained.mesh_map, {size_t(n), 3, size_t(m.h), size_t(m.w)});
+      generator->backward(texture_upstream, mesh_upstream, &z_gradient, false);
+      dump(out + "/train_z_gradient.npy", z_gradient, {size_t(n), size_t(latent)});
     }
     std::cout << "wrote " << out << "\n";
   } catch (const Error& e) {

@@ -29,7 +29,8 @@ inline double dot(const nn::Tensor& a, const nn::Tensor& b) {
 }
 
 // Checks ⟨analytic, d⟩ ≈ (L(x + h·d) − L(x − h·d)) / 2h for `directions` random unit-variance
-// directions d; `loss` evaluates L at the current value of `x` (which is restored).
+// directions d, to `tolerance` relative to max(|either|, ‖analytic‖); `loss` evaluates L at the
+// current value of `x` (which is restored).
 inline void check_directional_derivatives(const std::string& what, nn::Tensor& x,
                                           const nn::Tensor& analytic,
                                           const std::function<double()>& loss, std::mt19937& rng,
@@ -46,8 +47,11 @@ inline void check_directional_derivatives(const std::string& what, nn::Tensor& x
     x = original;
     const double numeric = (plus - minus) / (2.0 * double(step));
     const double exact = dot(analytic, direction);
+    // Relative to the typical size of a directional derivative, ‖analytic‖ (d has unit
+    // variance), so that a direction nearly orthogonal to the gradient is not held to a relative
+    // bound its float rounding cannot meet.
     const double scale =
-        std::max({std::abs(numeric), std::abs(exact), 1e-3 * std::sqrt(double(x.size()))});
+        std::max({std::abs(numeric), std::abs(exact), analytic.flat().cast<double>().norm(), 1e-6});
     INFO(what << ": analytic " << exact << ", central difference " << numeric);
     CHECK(std::abs(numeric - exact) <= tolerance * scale);
   }
