@@ -16,6 +16,7 @@ add_library(meshinv_core STATIC
   loss/silhouette_baselines.cpp
   loss/smoothness.cpp
   loss/texture_l1.cpp
+  loss/vgg_features.cpp
   nn/activations.cpp
   nn/adam.cpp
   nn/batch_norm.cpp

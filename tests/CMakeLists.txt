@@ -21,6 +21,7 @@ add_executable(meshinv_tests
   core/loss/silhouette_baselines_test.cpp
   core/loss/smoothness_test.cpp
   core/loss/texture_l1_test.cpp
+  core/loss/vgg_features_test.cpp
   core/nn/activations_test.cpp
   core/nn/batch_norm_test.cpp
   core/nn/conv2d_test.cpp
@@ -92,6 +93,27 @@ set_tests_properties("parity: dump losses" PROPERTIES FIXTURES_SETUP loss_parity
 set_tests_properties("parity: dump loss outputs" PROPERTIES
   FIXTURES_REQUIRED loss_parity_folder FIXTURES_SETUP loss_parity_data)
 set_tests_properties("parity: losses vs PyTorch" PROPERTIES FIXTURES_REQUIRED loss_parity_data)
+
+# VGG-19 up to relu3_1 on random weights in torchvision's layout, converted by tools/convert_vgg.py.
+add_executable(vgg_parity_dump parity/vgg_parity_dump.cpp)
+meshinv_target_warnings(vgg_parity_dump)
+target_link_libraries(vgg_parity_dump PRIVATE meshinv::core)
+set(vgg_dir ${MESHINV_TEST_SCRATCH_DIR}/vgg_parity)
+add_test(NAME "parity: random vgg19 from PyTorch" COMMAND ${MESHINV_TORCH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/parity/reference_vgg.py make ${vgg_dir})
+add_test(NAME "parity: vgg folder" COMMAND ${CMAKE_COMMAND} -E make_directory ${vgg_dir})
+add_test(NAME "parity: convert vgg19" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${PROJECT_SOURCE_DIR}/tools/convert_vgg.py ${vgg_dir}/vgg19.pth ${vgg_dir}/vgg.safetensors)
+add_test(NAME "parity: run vgg19" COMMAND vgg_parity_dump ${vgg_dir}/vgg.safetensors ${vgg_dir})
+add_test(NAME "parity: vgg19 vs PyTorch" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/parity/reference_vgg.py compare ${vgg_dir})
+set_tests_properties("parity: vgg folder" PROPERTIES FIXTURES_SETUP vgg_folder)
+set_tests_properties("parity: random vgg19 from PyTorch" PROPERTIES
+  FIXTURES_REQUIRED vgg_folder FIXTURES_SETUP vgg_checkpoint)
+set_tests_properties("parity: convert vgg19" PROPERTIES
+  FIXTURES_REQUIRED vgg_checkpoint FIXTURES_SETUP vgg_model)
+set_tests_properties("parity: run vgg19" PROPERTIES
+  FIXTURES_REQUIRED vgg_model FIXTURES_SETUP vgg_outputs)
+set_tests_properties("parity: vgg19 vs PyTorch" PROPERTIES FIXTURES_REQUIRED vgg_outputs)
 
 # The generator against a PyTorch re-implementation (random weights, small configuration, saved in
 # the official checkpoint layout and converted by tools/convert_checkpoint.py) and against the

@@ -1,0 +1,71 @@
+#!/usr/bin/env python3
+"""Converts the standard torchvision `vgg19` state dict (e.g. `vgg19-dcbb9e9d.pth`, a plain
+state dict or a dict holding one under "state_dict") into the meshinv VGG-19 feature model used
+by the feature-level Chamfer texture loss: the five convolutions up to relu3_1
+(`features.{0,2,5,7,10}.{weight,bias}`, method-reference §5.3), float32, safetensors, with
+`architecture = vgg19_features_relu3_1` in the metadata. Every other entry (deeper layers, the
+classifier) is dropped.
+
+Runs with Debian's python3 (python3-torch, numpy); the meshinv tool itself never imports torch.
+
+Usage: convert_vgg.py VGG19_STATE_DICT.pth OUTPUT.safetensors
+"""
+import argparse
+import os
+import sys
+
+import torch
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from convert_checkpoint import write_safetensors  # noqa: E402
+
+ARCHITECTURE = "vgg19_features_relu3_1"
+# torchvision vgg19.features index, input and output channels of each convolution up to relu3_1.
+LAYERS = [(0, 3, 64), (2, 64, 64), (5, 64, 128), (7, 128, 128), (10, 128, 256)]
+
+
+class ConversionError(Exception):
+    pass
+
+
+def convert_state(state):
+    tensors = []
+    for index, in_channels, out_channels in LAYERS:
+        for suffix, shape in (("weight", (out_channels, in_channels, 3, 3)),
+                              ("bias", (out_channels,))):
+            name = f"features.{index}.{suffix}"
+            if name not in state:
+                raise ConversionError(f"state dict has no {name} (not a torchvision vgg19?)")
+            tensor = state[name].detach().to(torch.float32)
+            if tuple(tensor.shape) != shape:
+                raise ConversionError(f"{name} has shape {tuple(tensor.shape)}, expected {shape}")
+            if not torch.isfinite(tensor).all():
+                raise ConversionError(f"{name} holds non-finite values")
+            tensors.append((name, tensor.contiguous().numpy()))
+    return {"architecture": ARCHITECTURE}, tensors
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("state_dict")
+    parser.add_argument("output")
+    args = parser.parse_args()
+    try:
+        state = torch.load(args.state_dict, map_location="cpu")
+    except Exception as error:  # torch raises many types for a bad file
+        sys.exit(f"convert_vgg: {args.state_dict}: cannot load ({error})")
+    if isinstance(state, dict) and "state_dict" in state:
+        state = state["state_dict"]
+    if not isinstance(state, dict):
+        sys.exit(f"convert_vgg: {args.state_dict}: not a state dict")
+    try:
+        metadata, tensors = convert_state(state)
+    except ConversionError as error:
+        sys.exit(f"convert_vgg: {args.state_dict}: {error}")
+    write_safetensors(args.output, metadata, tensors)
+    print(f"wrote {args.output}: {len(tensors)} tensors, "
+          f"{sum(a.size for _, a in tensors)} parameters")
+
+
+if __name__ == "__main__":
+    main()
