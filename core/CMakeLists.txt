@@ -1,7 +1,41 @@
 # meshinv::core — the method: renderer (and, with later issues, generator, losses, inversion).
 find_package(OpenMP REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(meshinv_core STATIC
+  loss/chamfer_mask.cpp
+  loss/chamfer_texture.cpp
+  loss/chamfer_texture_feature.cpp
+  loss/chamfer_texture_pixel.cpp
+  loss/latent.cpp
+  loss/loss_options.cpp
+  loss/mask_points.cpp
+  loss/nearest_match.cpp
+  loss/point_sampling.cpp
+  loss/random_subset.cpp
+  loss/silhouette_baselines.cpp
+  loss/smoothness.cpp
+  loss/texture_l1.cpp
+  loss/vgg_features.cpp
+  nn/activations.cpp
+  nn/adam.cpp
+  nn/batch_norm.cpp
+  nn/conditional_batch_norm.cpp
+  nn/conv2d.cpp
+  nn/embedding.cpp
+  nn/instance_norm.cpp
+  nn/linear.cpp
+  nn/padding.cpp
+  nn/pooling.cpp
+  nn/safetensors.cpp
+  nn/spectral_norm.cpp
+  nn/state_dict.cpp
+  nn/tensor.cpp
+  nn/upsample.cpp
+  prior/generator.cpp
+  prior/generator_config.cpp
+  prior/generator_file.cpp
+  prior/res_block_up.cpp
   render/renderer.cpp
   render/tile_bins.cpp
   render/turntable.cpp
@@ -9,8 +43,16 @@ add_library(meshinv_core STATIC
 add_library(meshinv::core ALIAS meshinv_core)
 set_target_properties(meshinv_core PROPERTIES EXPORT_NAME core)
 meshinv_target_warnings(meshinv_core)
-target_link_libraries(meshinv_core PUBLIC meshinv::geometry PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(meshinv_core PUBLIC meshinv::geometry
+  # Header-only and used only inside nn/safetensors.cpp: not a dependency of the installed package.
+  PRIVATE OpenMP::OpenMP_CXX $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 install(TARGETS meshinv_core EXPORT meshinvTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 file(GLOB render_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.h)
 install(FILES ${render_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/render)
+file(GLOB loss_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/loss/*.h)
+install(FILES ${loss_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/loss)
+file(GLOB nn_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nn/*.h)
+install(FILES ${nn_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/nn)
+file(GLOB prior_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/prior/*.h)
+install(FILES ${prior_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/prior)

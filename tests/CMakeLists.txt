@@ -8,6 +8,28 @@ add_executable(meshinv_tests
   test_main.cpp
   test_support.cpp
   support/naive_rasterizer.cpp
+  core/loss/chamfer_mask_test.cpp
+  core/loss/chamfer_texture_test.cpp
+  core/loss/chamfer_texture_feature_test.cpp
+  core/loss/chamfer_texture_pixel_test.cpp
+  core/loss/latent_test.cpp
+  core/loss/loss_options_test.cpp
+  core/loss/mask_points_test.cpp
+  core/loss/nearest_match_test.cpp
+  core/loss/point_sampling_test.cpp
+  core/loss/random_subset_test.cpp
+  core/loss/silhouette_baselines_test.cpp
+  core/loss/smoothness_test.cpp
+  core/loss/texture_l1_test.cpp
+  core/loss/vgg_features_test.cpp
+  core/nn/activations_test.cpp
+  core/nn/batch_norm_test.cpp
+  core/nn/conv2d_test.cpp
+  core/nn/linear_test.cpp
+  core/nn/safetensors_test.cpp
+  core/nn/spectral_norm_test.cpp
+  core/prior/generator_test.cpp
+  core/prior/res_block_up_test.cpp
   core/render/renderer_test.cpp
   core/render/span_kernels_test.cpp
   core/render/turntable_test.cpp
@@ -59,6 +81,82 @@ set_tests_properties("parity: dump geometry" PROPERTIES FIXTURES_SETUP parity_fo
 set_tests_properties("parity: dump geometry outputs" PROPERTIES
   FIXTURES_REQUIRED parity_folder FIXTURES_SETUP geometry_parity_data)
 set_tests_properties("parity: geometry vs PyTorch" PROPERTIES FIXTURES_REQUIRED geometry_parity_data)
+
+add_executable(loss_parity_dump parity/loss_parity_dump.cpp)
+meshinv_target_warnings(loss_parity_dump)
+target_link_libraries(loss_parity_dump PRIVATE meshinv::core)
+set(loss_parity_dir ${MESHINV_TEST_SCRATCH_DIR}/loss_parity)
+add_test(NAME "parity: dump losses" COMMAND ${CMAKE_COMMAND} -E make_directory ${loss_parity_dir})
+add_test(NAME "parity: dump loss outputs" COMMAND loss_parity_dump ${loss_parity_dir})
+add_test(NAME "parity: losses vs PyTorch" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/parity/loss_parity.py ${loss_parity_dir})
+set_tests_properties("parity: dump losses" PROPERTIES FIXTURES_SETUP loss_parity_folder)
+set_tests_properties("parity: dump loss outputs" PROPERTIES
+  FIXTURES_REQUIRED loss_parity_folder FIXTURES_SETUP loss_parity_data)
+set_tests_properties("parity: losses vs PyTorch" PROPERTIES FIXTURES_REQUIRED loss_parity_data)
+
+# VGG-19 up to relu3_1 on random weights in torchvision's layout, converted by tools/convert_vgg.py.
+add_executable(vgg_parity_dump parity/vgg_parity_dump.cpp)
+meshinv_target_warnings(vgg_parity_dump)
+target_link_libraries(vgg_parity_dump PRIVATE meshinv::core)
+set(vgg_dir ${MESHINV_TEST_SCRATCH_DIR}/vgg_parity)
+add_test(NAME "parity: random vgg19 from PyTorch" COMMAND ${MESHINV_TORCH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/parity/reference_vgg.py make ${vgg_dir})
+add_test(NAME "parity: vgg folder" COMMAND ${CMAKE_COMMAND} -E make_directory ${vgg_dir})
+add_test(NAME "parity: convert vgg19" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${PROJECT_SOURCE_DIR}/tools/convert_vgg.py ${vgg_dir}/vgg19.pth ${vgg_dir}/vgg.safetensors)
+add_test(NAME "parity: run vgg19" COMMAND vgg_parity_dump ${vgg_dir}/vgg.safetensors ${vgg_dir})
+add_test(NAME "parity: vgg19 vs PyTorch" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/parity/reference_vgg.py compare ${vgg_dir})
+set_tests_properties("parity: vgg folder" PROPERTIES FIXTURES_SETUP vgg_folder)
+set_tests_properties("parity: random vgg19 from PyTorch" PROPERTIES
+  FIXTURES_REQUIRED vgg_folder FIXTURES_SETUP vgg_checkpoint)
+set_tests_properties("parity: convert vgg19" PROPERTIES
+  FIXTURES_REQUIRED vgg_checkpoint FIXTURES_SETUP vgg_model)
+set_tests_properties("parity: run vgg19" PROPERTIES
+  FIXTURES_REQUIRED vgg_model FIXTURES_SETUP vgg_outputs)
+set_tests_properties("parity: vgg19 vs PyTorch" PROPERTIES FIXTURES_REQUIRED vgg_outputs)
+
+# The generator against a PyTorch re-implementation (random weights, small configuration, saved in
+# the official checkpoint layout and converted by tools/convert_checkpoint.py) and against the
+# official code's outputs in ../shared/oracle (skipped, visibly, where that folder is absent).
+add_executable(generator_parity_dump parity/generator_parity_dump.cpp)
+meshinv_target_warnings(generator_parity_dump)
+target_link_libraries(generator_parity_dump PRIVATE meshinv::core)
+set(generator_dir ${MESHINV_TEST_SCRATCH_DIR}/generator_parity)
+set(converter ${PROJECT_SOURCE_DIR}/tools/convert_checkpoint.py)
+add_test(NAME "parity: small generator checkpoint from PyTorch" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/parity/reference_generator.py ${generator_dir})
+add_test(NAME "parity: convert small generator checkpoint" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${converter} ${generator_dir}/checkpoint_latest.pth ${generator_dir}/model.safetensors)
+add_test(NAME "parity: run small generator" COMMAND generator_parity_dump
+  ${generator_dir}/model.safetensors ${generator_dir} ${generator_dir}/ours)
+add_test(NAME "parity: small generator vs PyTorch" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/parity/generator_parity.py ${generator_dir} ${generator_dir}/ours)
+set_tests_properties("parity: small generator checkpoint from PyTorch" PROPERTIES
+  FIXTURES_SETUP generator_checkpoint)
+set_tests_properties("parity: convert small generator checkpoint" PROPERTIES
+  FIXTURES_REQUIRED generator_checkpoint FIXTURES_SETUP generator_model)
+set_tests_properties("parity: run small generator" PROPERTIES
+  FIXTURES_REQUIRED generator_model FIXTURES_SETUP generator_outputs)
+set_tests_properties("parity: small generator vs PyTorch" PROPERTIES
+  FIXTURES_REQUIRED generator_outputs)
+
+set(MESHINV_ORACLE_DIR ${PROJECT_SOURCE_DIR}/../shared/oracle CACHE PATH
+  "Official-code reference outputs (checkpoint_latest.pth, expected_*.npy); tests skip without it")
+set(oracle_out ${MESHINV_TEST_SCRATCH_DIR}/oracle_generator)
+add_test(NAME "oracle: convert official-layout checkpoint" COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/parity/convert_oracle.sh ${MESHINV_TORCH_PYTHON} ${converter}
+  ${MESHINV_ORACLE_DIR} ${oracle_out}/model.safetensors)
+add_test(NAME "oracle: run generator" COMMAND generator_parity_dump ${oracle_out}/model.safetensors
+  ${MESHINV_ORACLE_DIR} ${oracle_out}/ours ${CMAKE_CURRENT_SOURCE_DIR}/data/oracle/templates/uvsphere_16rings.obj)
+add_test(NAME "oracle: generator vs official outputs" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/parity/generator_parity.py ${MESHINV_ORACLE_DIR} ${oracle_out}/ours)
+set_tests_properties("oracle: convert official-layout checkpoint" PROPERTIES
+  FIXTURES_SETUP oracle_model SKIP_RETURN_CODE 77)
+set_tests_properties("oracle: run generator" PROPERTIES
+  FIXTURES_REQUIRED oracle_model FIXTURES_SETUP oracle_outputs SKIP_RETURN_CODE 77)
+set_tests_properties("oracle: generator vs official outputs" PROPERTIES
+  FIXTURES_REQUIRED oracle_outputs SKIP_RETURN_CODE 77)
 
 # find_package(meshinv) works for a downstream project (install, configure, build, run).
 add_test(NAME "package: find_package(meshinv) consumer" COMMAND ${CMAKE_COMMAND}
