@@ -15,6 +15,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(MESHINV_BUILD_TESTS "Build the test suite (doctest, run by ctest)" ON)
 option(MESHINV_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ON)
 option(MESHINV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MESHINV_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; not for CI)" OFF)
 # -march=native and the sanitizers are PUBLIC options of our libraries (geometry/CMakeLists.txt),
 # so that everything linking them (tools, tests, the plugin, find_package(meshinv) consumers)
 # builds the same way: Eigen objects shared across an alignment mismatch corrupt the heap (seen:
@@ -30,6 +31,14 @@ find_package(OpenMesh CONFIG REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenImageIO REQUIRED)
 
+if(MESHINV_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MESHINV_BUILD_FUZZERS needs clang (libFuzzer): configure with CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(geometry)
 add_subdirectory(core)
 add_subdirectory(tools)
@@ -40,6 +49,9 @@ if(MESHINV_BUILD_TESTS)
 endif()
 if(MESHINV_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(MESHINV_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 # Exported CMake package: find_package(meshinv) gives meshinv::geometry (and later meshinv::core).

@@ -8,3 +8,7 @@ find_package(embree 3 REQUIRED)
 add_executable(render_bench render_bench.cpp ${PROJECT_SOURCE_DIR}/tests/support/naive_rasterizer.cpp)
 meshinv_target_warnings(render_bench)
 target_link_libraries(render_bench PRIVATE meshinv::core benchmark::benchmark embree)
+
+add_executable(generator_bench generator_bench.cpp)
+meshinv_target_warnings(generator_bench)
+target_link_libraries(generator_bench PRIVATE meshinv::core benchmark::benchmark)

@@ -21,6 +21,7 @@ add_library(meshinv_core STATIC
   prior/generator.cpp
   prior/generator_config.cpp
   prior/generator_file.cpp
+  prior/latent_sampling.cpp
   prior/res_block_up.cpp
   render/renderer.cpp
   render/tile_bins.cpp

@@ -92,6 +92,10 @@ set_tests_properties("parity: run small generator" PROPERTIES
 set_tests_properties("parity: small generator vs PyTorch" PROPERTIES
   FIXTURES_REQUIRED generator_outputs)
 
+add_test(NAME "cli: generate command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/generate_command.sh
+  $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors)
+set_tests_properties("cli: generate command" PROPERTIES FIXTURES_REQUIRED generator_model)
+
 set(MESHINV_ORACLE_DIR ${PROJECT_SOURCE_DIR}/../shared/oracle CACHE PATH
   "Official-code reference outputs (checkpoint_latest.pth, expected_*.npy); tests skip without it")
 set(oracle_out ${MESHINV_TEST_SCRATCH_DIR}/oracle_generator)

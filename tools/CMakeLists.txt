@@ -1,6 +1,7 @@
 # The `meshinv` command line.
 add_executable(meshinv
   arguments.cpp
+  generate_command.cpp
   meshinv.cpp
   render_command.cpp
   template_command.cpp

@@ -1,6 +1,7 @@
 #include "tools/arguments.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "geometry/error.h"
 
@@ -53,6 +54,22 @@ int Arguments::get_int(const std::string& name, int fallback) const {
   }
   if (used == 0 || used != value->size()) {
     throw Error("option --" + name + " expects an integer, got '" + *value + "'");
+  }
+  return parsed;
+}
+
+std::optional<double> Arguments::get_number(const std::string& name) const {
+  const auto value = get(name);
+  if (!value) return std::nullopt;
+  size_t used = 0;
+  double parsed = 0;
+  try {
+    parsed = std::stod(*value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != value->size() || !std::isfinite(parsed)) {
+    throw Error("option --" + name + " expects a number, got '" + *value + "'");
   }
   return parsed;
 }

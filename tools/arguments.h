@@ -25,6 +25,8 @@ class Arguments {
   std::optional<std::string> get(const std::string& name) const;
   std::string require(const std::string& name) const;
   int get_int(const std::string& name, int fallback) const;
+  // The option's value as a finite number, if given; throws meshinv::Error for anything else.
+  std::optional<double> get_number(const std::string& name) const;
   const std::vector<std::string>& positionals() const { return positionals_; }
 
  private:

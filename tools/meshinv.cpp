@@ -11,7 +11,8 @@ constexpr char kUsage[] =
     "usage: meshinv <command> [options]   (meshinv <command> --help for its options)\n"
     "commands:\n"
     "  template    write the ConvMesh template sphere with a UV checker texture\n"
-    "  render      render a textured mesh from a camera, or the 12-view evaluation turntable\n";
+    "  render      render a textured mesh from a camera, or the 12-view evaluation turntable\n"
+    "  generate    sample a textured mesh from a generator model\n";
 
 }  // namespace
 
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "template") return meshinv::cli::run_template_command(argc, argv);
     if (command == "render") return meshinv::cli::run_render_command(argc, argv);
+    if (command == "generate") return meshinv::cli::run_generate_command(argc, argv);
     std::cerr << "meshinv: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const meshinv::Error& error) {

@@ -1,0 +1,130 @@
+// The official-size ConvMesh generator (13.06 M parameters, 512² texture) on this machine's
+// threads (OMP_NUM_THREADS, 2 for the figures): forward and forward + VJP to z (the inversion's
+// step) at batch 1 and 8, plus single convolutions of the two kinds the network has: 3×3 with
+// many channels (most of the work) and the 5×5, 3-channel texture head at 512 × 256. The PyTorch
+// CPU peer runs the same architecture in the same session: bench/generator_torch_peer.py.
+// Run: OMP_NUM_THREADS=2 build/bench/generator_bench  (docs/performance.md has the figures)
+#include <benchmark/benchmark.h>
+#include <malloc.h>
+
+#include <random>
+
+#include "core/prior/generator.h"
+
+using namespace meshinv;
+
+namespace {
+
+prior::Generator& official_generator() {
+  static prior::Generator generator = [] {
+    prior::Generator g{prior::GeneratorConfig()};
+    g.initialize_weights(1);
+    std::mt19937 rng(2);
+    std::normal_distribution<float> normal(0.0f, 0.01f);
+    for (const nn::StateEntry& e : g.state()) {
+      if (e.name.rfind("conv_mesh", 0) == 0) {
+        for (Eigen::Index i = 0; i < e.tensor->size(); ++i) e.tensor->data()[i] = normal(rng);
+      }
+    }
+    return g;
+  }();
+  return generator;
+}
+
+nn::Tensor random_tensor(nn::Shape shape, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> normal;
+  nn::Tensor t(shape);
+  for (Eigen::Index i = 0; i < t.size(); ++i) t.data()[i] = normal(rng);
+  return t;
+}
+
+std::vector<int64_t> classes(int batch) {
+  std::vector<int64_t> result;
+  for (int b = 0; b < batch; ++b) result.push_back((17 * b) % 200);
+  return result;
+}
+
+void report(benchmark::State& state, double flops) {
+  state.counters["GFLOP/s"] =
+      benchmark::Counter(flops * double(state.iterations()) * 1e-9, benchmark::Counter::kIsRate);
+}
+
+void BM_GeneratorForward(benchmark::State& state) {
+  const int batch = int(state.range(0));
+  prior::Generator& g = official_generator();
+  const nn::Tensor z = random_tensor({batch, 64, 1, 1}, 3);
+  g.forward(z, classes(batch));  // buffers
+  for (auto _ : state) benchmark::DoNotOptimize(g.forward(z, classes(batch)).texture.data());
+  report(state, g.forward_flops_per_sample() * batch);
+}
+
+void BM_GeneratorForwardVjp(benchmark::State& state) {
+  const int batch = int(state.range(0));
+  prior::Generator& g = official_generator();
+  const nn::Tensor z = random_tensor({batch, 64, 1, 1}, 4);
+  const prior::GeneratorOutput& out = g.forward(z, classes(batch));
+  const nn::Tensor texture_gradient = random_tensor(out.texture.shape(), 5);
+  const nn::Tensor mesh_gradient = random_tensor(out.mesh_map.shape(), 6);
+  nn::Tensor z_gradient;
+  g.backward(texture_gradient, mesh_gradient, &z_gradient, false);
+  for (auto _ : state) {
+    g.forward(z, classes(batch));
+    g.backward(texture_gradient, mesh_gradient, &z_gradient, false);
+    benchmark::DoNotOptimize(z_gradient.data());
+  }
+  // The input-gradient convolutions cost what the forward ones do.
+  report(state, 2.0 * g.forward_flops_per_sample() * batch);
+}
+
+// One convolution: args = in, out, kernel, height, width, batch.
+void BM_Conv(benchmark::State& state) {
+  const int in = int(state.range(0)), out = int(state.range(1)), k = int(state.range(2));
+  nn::Conv2dOptions options;
+  options.kernel_h = options.kernel_w = k;
+  options.pad_h = options.pad_w = k / 2;
+  options.mode_w = nn::PaddingMode::replicate;
+  options.bias = false;
+  nn::Conv2d conv("conv", in, out, options);
+  conv.weight.value = random_tensor(conv.weight.value.shape(), 7);
+  const nn::Tensor x =
+      random_tensor({int(state.range(5)), in, int(state.range(3)), int(state.range(4))}, 8);
+  nn::Tensor y;
+  conv.forward(x, y);
+  for (auto _ : state) {
+    conv.forward(x, y);
+    benchmark::DoNotOptimize(y.data());
+  }
+  report(state, conv.forward_flops(x.shape()));
+}
+
+}  // namespace
+
+BENCHMARK(BM_GeneratorForward)
+    ->Arg(1)
+    ->Arg(8)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2)
+    ->UseRealTime();
+BENCHMARK(BM_GeneratorForwardVjp)
+    ->Arg(1)
+    ->Arg(8)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2)
+    ->UseRealTime();
+BENCHMARK(BM_Conv)
+    ->Args({128, 128, 3, 256, 128, 1})  // blk5 convs
+    ->Args({256, 256, 3, 64, 32, 1})    // blk3b
+    ->Args({128, 64, 3, 512, 256, 1})   // blk6 conv1
+    ->Args({64, 3, 5, 512, 256, 1})     // conv_final: small-channel, high-resolution
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+int main(int argc, char** argv) {
+  // Fresh pages cost ~15 µs each here (build-notes): keep freed memory in the process.
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  return 0;
+}

@@ -1,0 +1,116 @@
+// meshinv generate: one textured mesh from the generator, for a given or sampled latent code.
+#include <filesystem>
+#include <iostream>
+
+#include "core/prior/generator_file.h"
+#include "core/prior/latent_sampling.h"
+#include "geometry/error.h"
+#include "geometry/mesh_io.h"
+#include "geometry/mesh_map_decoder.h"
+#include "geometry/npy.h"
+#include "geometry/template_sphere.h"
+#include "geometry/texture_image.h"
+#include "tools/arguments.h"
+#include "tools/commands.h"
+
+namespace meshinv::cli {
+namespace {
+
+constexpr int kCubTemplateRings = 16;  // method-reference §1.2
+
+const std::vector<OptionSpec> kOptions = {
+    {"model", true, "generator model (.safetensors, from tools/convert_checkpoint.py)"},
+    {"z", true, "latent code: .npy of latent_dim float32 values (shape (D,) or (1, D))"},
+    {"seed", true, "sample z ~ N(0, I) with this seed instead of --z"},
+    {"truncation", true, "with --seed: redraw components with |z_i| > σ (CUB class models: 0.25)"},
+    {"class", true, "class index (required for a class-conditional model)"},
+    {"rings", true, "template rings for the mesh: 16 (CUB, default) or 31 (cars)"},
+    {"output", true, "output folder: sample.obj/.mtl/.png (mesh + texture), mesh_map.npy, z.npy"},
+    {"help", false, "show this help"},
+};
+
+nn::Tensor read_latent(const std::string& path, int dim) {
+  const NpyArray<float> array = read_npy_float32(path);
+  const bool vector = array.shape.size() == 1 && array.shape[0] == size_t(dim);
+  const bool row = array.shape.size() == 2 && array.shape[0] == 1 && array.shape[1] == size_t(dim);
+  if (!vector && !row) {
+    throw file_error(path, "latent code must have shape (" + std::to_string(dim) + ",) or (1, " +
+                               std::to_string(dim) + ") for this model");
+  }
+  nn::Tensor z(1, dim);
+  for (int i = 0; i < dim; ++i) {
+    if (!std::isfinite(array.values[size_t(i)]))
+      throw file_error(path, "latent code is not finite");
+    z.data()[i] = array.values[size_t(i)];
+  }
+  return z;
+}
+
+}  // namespace
+
+int run_generate_command(int argc, char** argv) {
+  const Arguments args(argc, argv, 2, kOptions);
+  if (args.has("help")) {
+    std::cout << "usage: meshinv generate --model M (--z z.npy | --seed S [--truncation σ]) "
+                 "[--class K] -o out/\n"
+              << usage_lines(kOptions);
+    return 0;
+  }
+  const std::string model_path = args.require("model");
+  const std::string output = args.require("output");
+  if (args.has("z") == args.has("seed")) throw Error("give exactly one of --z and --seed");
+  if (args.has("truncation") && !args.has("seed")) throw Error("--truncation needs --seed");
+  const int rings = args.get_int("rings", kCubTemplateRings);
+
+  auto generator = prior::load_generator(model_path);
+  const prior::GeneratorConfig& config = generator->config();
+  std::vector<int64_t> classes;
+  if (config.class_count > 0) {
+    if (!args.has("class")) {
+      throw Error("the model is class-conditional: give --class in [0, " +
+                  std::to_string(config.class_count) + ")");
+    }
+    const int k = args.get_int("class", 0);
+    if (k < 0 || k >= config.class_count) {
+      throw Error("option --class must be in [0, " + std::to_string(config.class_count) +
+                  "), got " + std::to_string(k));
+    }
+    classes.push_back(k);
+  } else if (args.has("class")) {
+    throw Error("the model is unconditional: --class does not apply");
+  }
+  std::optional<float> truncation;
+  if (const auto sigma = args.get_number("truncation")) truncation = float(*sigma);
+  const nn::Tensor z = args.has("z")
+                           ? read_latent(*args.get("z"), config.latent_dim)
+                           : prior::sample_latent(1, config.latent_dim,
+                                                  uint64_t(args.get_int("seed", 0)), truncation);
+  const Mesh sphere = make_template_sphere(rings);
+
+  const prior::GeneratorOutput& out = generator->forward(z, classes);
+  const nn::Tensor& maps = out.mesh_map;
+  PlanarMap mesh_map(maps.c(), maps.h(), maps.w());
+  mesh_map.values = maps.flat();
+  PlanarMap texture(out.texture.c(), out.texture.h(), out.texture.w());
+  texture.values = out.texture.flat();
+  const MeshMapDecoder decoder(sphere, maps.w(), maps.h());
+  const MatrixX3fR vertices = decoder.vertices(mesh_map);
+  Mesh mesh = sphere;
+  for (const auto vertex : mesh.vertices()) {
+    const auto p = vertices.row(vertex.idx());
+    mesh.set_point(vertex, Mesh::Point(p[0], p[1], p[2]));
+  }
+
+  std::filesystem::create_directories(output);
+  const std::string folder = std::filesystem::path(output).string() + "/";
+  write_textured_mesh(folder + "sample.obj", mesh, image_from_texture(texture));
+  write_npy(folder + "mesh_map.npy", {{1, size_t(maps.c()), size_t(maps.h()), size_t(maps.w())},
+                                      std::vector<float>(maps.data(), maps.data() + maps.size())});
+  write_npy(folder + "z.npy",
+            {{1, size_t(config.latent_dim)}, std::vector<float>(z.data(), z.data() + z.size())});
+  std::cout << "wrote " << folder << "sample.obj (" << mesh.n_vertices() << " vertices, "
+            << out.texture.h() << "² texture), mesh_map.npy, z.npy\n";
+  return 0;
+}
+
+}  // namespace meshinv::cli
