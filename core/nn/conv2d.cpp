@@ -99,6 +99,16 @@ void Conv2d::plan_bands(const Shape& input) {
           padded_source(x * o.stride_w - o.pad_w + kx, input.w, o.mode_w);
     }
   }
+  // Per kernel column, the output columns whose input column is c·stride − pad + kx, inside the
+  // input (stride 1 only): those copy/add as one contiguous run.
+  interior_.assign(size_t(o.kernel_w), {0, 0});
+  if (o.stride_w == 1) {
+    for (int kx = 0; kx < o.kernel_w; ++kx) {
+      const int begin = std::clamp(o.pad_w - kx, 0, output_.w);
+      const int end = std::clamp(input.w + o.pad_w - kx, begin, output_.w);
+      interior_[size_t(kx)] = {begin, end};
+    }
+  }
   workspaces_.resize(size_t(omp_get_max_threads()));
   const Eigen::Index band_columns = k * rows * output_.w;
   for (Workspace& work : workspaces_) {
@@ -124,7 +134,12 @@ void Conv2d::gather_columns(const Tensor& x, const Band& band, float* columns) c
             continue;
           }
           const float* in = plane + Eigen::Index(sy) * x.w();
-          for (int c = 0; c < wo; ++c) row[c] = source[c] >= 0 ? in[source[c]] : 0.0f;
+          const auto [begin, end] = interior_[size_t(kx)];
+          for (int c = 0; c < begin; ++c) row[c] = source[c] >= 0 ? in[source[c]] : 0.0f;
+          if (end > begin)
+            std::memcpy(row + begin, in + source[begin], sizeof(float) * size_t(end - begin));
+          for (int c = std::max(begin, end); c < wo; ++c)
+            row[c] = source[c] >= 0 ? in[source[c]] : 0.0f;
         }
       }
     }
@@ -149,7 +164,15 @@ void Conv2d::scatter_columns(const float* column_gradient, const Band& band,
               padded_source((band.first_row + r) * o.stride_h - o.pad_h + ky, input.h, o.mode_h);
           if (sy < 0) continue;
           float* in = plane + Eigen::Index(sy) * input.w;
-          for (int c = 0; c < wo; ++c) {
+          const auto [begin, end] = interior_[size_t(kx)];
+          for (int c = 0; c < begin; ++c) {
+            if (source[c] >= 0) in[source[c]] += row[c];
+          }
+          if (end > begin) {
+            Eigen::Map<Eigen::ArrayXf>(in + source[begin], end - begin) +=
+                Eigen::Map<const Eigen::ArrayXf>(row + begin, end - begin);
+          }
+          for (int c = std::max(begin, end); c < wo; ++c) {
             if (source[c] >= 0) in[source[c]] += row[c];
           }
         }

@@ -6,6 +6,7 @@
 // Computed as im2col + Eigen GEMM over bands of output rows (a band's column matrix stays around
 // a megabyte), the bands of all samples in parallel (OpenMP). The object keeps its per-thread
 // buffers between calls.
+#include <utility>
 #include <vector>
 
 #include "core/nn/padding.h"
@@ -71,6 +72,7 @@ class Conv2d {
   int bands_per_sample_ = 0;
   // Per output column and kernel column: the input column read, or −1 for a zero.
   std::vector<int> column_source_;
+  std::vector<std::pair<int, int>> interior_;  // per kernel column: contiguous [begin, end)
   std::vector<Workspace> workspaces_;
 };
 

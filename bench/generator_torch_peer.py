@@ -1,0 +1,62 @@
+#!/usr/bin/env python3
+"""PyTorch CPU peer of bench/generator_bench.cpp: the same official-size ConvMesh generator
+(tests/parity/reference_generator.py, 13.06 M parameters, 512² texture, eval mode) with Debian's
+torch 1.13 (oneDNN), forward and forward + VJP to z at batch 1 and 8, on N threads (default 2).
+Prints ms per call (median of the repetitions) and GFLOP/s from the same FLOP count as ours.
+
+Run with glibc's allocator tuned as our benchmark tunes it (build-notes pitfall 7):
+  MALLOC_MMAP_MAX_=0 MALLOC_TRIM_THRESHOLD_=1073741824 /usr/bin/python3 bench/generator_torch_peer.py
+"""
+import os
+import statistics
+import sys
+import time
+
+import torch
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "parity"))
+import reference_generator as ref  # noqa: E402
+
+THREADS = int(sys.argv[1]) if len(sys.argv) > 1 else 2
+FORWARD_GFLOP_PER_SAMPLE = 66.55  # Generator::forward_flops_per_sample() of the official config
+
+
+def timed(function, repetitions):
+    function()  # warm-up: allocations, oneDNN primitive cache
+    times = []
+    for _ in range(repetitions):
+        start = time.perf_counter()
+        function()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def main():
+    torch.set_num_threads(THREADS)
+    torch.manual_seed(1)
+    generator = ref.Generator(64, 200, 32, [512, 512, 256, 256, 256, 128, 128, 64, 64]).eval()
+    print(f"torch {torch.__version__}, {THREADS} threads, "
+          f"{sum(p.numel() for p in generator.parameters()) / 1e6:.2f} M parameters")
+    for batch in (1, 8):
+        z = torch.randn(batch, 64)
+        labels = (torch.arange(batch) * 17 % 200)[:, None]
+        repetitions = 5 if batch == 1 else 3
+
+        def forward():
+            with torch.no_grad():
+                generator(z, labels)
+
+        def forward_vjp():
+            code = z.clone().requires_grad_(True)
+            texture, mesh = generator(code, labels)
+            torch.autograd.grad([texture, mesh], [code],
+                                [torch.ones_like(texture), torch.ones_like(mesh)])
+
+        for name, function, factor in (("forward", forward, 1), ("forward+VJP(z)", forward_vjp, 2)):
+            seconds = timed(function, repetitions)
+            gflops = factor * FORWARD_GFLOP_PER_SAMPLE * batch / seconds
+            print(f"{name:16s} batch {batch}: {seconds * 1e3:9.1f} ms  {gflops:6.1f} GFLOP/s")
+
+
+if __name__ == "__main__":
+    main()
