@@ -12,3 +12,7 @@ target_link_libraries(render_bench PRIVATE meshinv::core benchmark::benchmark em
 add_executable(loss_bench loss_bench.cpp)
 meshinv_target_warnings(loss_bench)
 target_link_libraries(loss_bench PRIVATE meshinv::core benchmark::benchmark)
+
+add_executable(generator_bench generator_bench.cpp)
+meshinv_target_warnings(generator_bench)
+target_link_libraries(generator_bench PRIVATE meshinv::core benchmark::benchmark)
