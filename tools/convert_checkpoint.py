@@ -138,6 +138,10 @@ def write_safetensors(path, metadata, tensors):
             out.write(text)
             for _, array in tensors:
                 out.write(np.ascontiguousarray(array, dtype="<f4").tobytes())
+        # mkstemp creates the file 0600; a model file is as readable as any other output.
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(temporary, 0o666 & ~umask)
         os.replace(temporary, path)
     except BaseException:
         os.unlink(temporary)
