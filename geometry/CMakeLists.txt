@@ -42,3 +42,5 @@ target_link_libraries(meshinv_geometry
 install(TARGETS meshinv_geometry EXPORT meshinvTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 file(GLOB geometry_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 install(FILES ${geometry_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/geometry)
+
+add_subdirectory(postprocess)

@@ -41,11 +41,19 @@ add_executable(meshinv_tests
   geometry/mesh_io_test.cpp
   geometry/mesh_map_decoder_test.cpp
   geometry/npy_test.cpp
+  geometry/postprocess/mesh_checks_test.cpp
+  geometry/postprocess/postprocess_test.cpp
+  geometry/postprocess/subdivide_test.cpp
+  geometry/postprocess/surface_mesh_conversion_test.cpp
+  geometry/postprocess/test_meshes.cpp
+  geometry/postprocess/weld_seams_test.cpp
   geometry/symmetry_test.cpp
   geometry/template_sphere_test.cpp
 )
 meshinv_target_warnings(meshinv_tests)
-target_link_libraries(meshinv_tests PRIVATE meshinv::core doctest::doctest)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::postprocess doctest::doctest
+  nlohmann_json::nlohmann_json)
 target_compile_definitions(meshinv_tests PRIVATE
   MESHINV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MESHINV_TEST_SCRATCH_DIR="${MESHINV_TEST_SCRATCH_DIR}")
@@ -55,7 +63,8 @@ doctest_discover_tests(meshinv_tests TEST_PREFIX "unit: ")
 find_program(MESHINV_MESHLABSERVER meshlabserver)
 find_program(MESHINV_XVFB_RUN xvfb-run)
 if(MESHINV_MESHLABSERVER AND MESHINV_XVFB_RUN)
-  target_sources(meshinv_tests PRIVATE geometry/meshlab_roundtrip_test.cpp)
+  target_sources(meshinv_tests PRIVATE geometry/meshlab_roundtrip_test.cpp
+    geometry/postprocess/meshlab_postprocess_test.cpp)
   target_compile_definitions(meshinv_tests PRIVATE
     MESHINV_MESHLABSERVER="${MESHINV_MESHLABSERVER}" MESHINV_XVFB_RUN="${MESHINV_XVFB_RUN}")
 else()
@@ -166,5 +175,8 @@ set_tests_properties("oracle: generator vs official outputs" PROPERTIES
 add_test(NAME "package: find_package(meshinv) consumer" COMMAND ${CMAKE_COMMAND}
   -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
   -DWORK_DIR=${MESHINV_TEST_SCRATCH_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+add_test(NAME "cli: postprocess command" COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/postprocess_command.sh $<TARGET_FILE:meshinv>
+  ${MESHINV_TEST_SCRATCH_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME "cli: render command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_command.sh
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data)

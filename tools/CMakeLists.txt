@@ -3,10 +3,11 @@ add_executable(meshinv
   arguments.cpp
   generate_command.cpp
   meshinv.cpp
+  postprocess_command.cpp
   render_command.cpp
   template_command.cpp
   uv_checker.cpp
 )
 meshinv_target_warnings(meshinv)
-target_link_libraries(meshinv PRIVATE meshinv::core)
+target_link_libraries(meshinv PRIVATE meshinv::core meshinv::postprocess)
 install(TARGETS meshinv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
