@@ -16,3 +16,7 @@ target_link_libraries(loss_bench PRIVATE meshinv::core benchmark::benchmark)
 add_executable(generator_bench generator_bench.cpp)
 meshinv_target_warnings(generator_bench)
 target_link_libraries(generator_bench PRIVATE meshinv::core benchmark::benchmark)
+
+add_executable(postprocess_bench postprocess_bench.cpp)
+meshinv_target_warnings(postprocess_bench)
+target_link_libraries(postprocess_bench PRIVATE meshinv::postprocess benchmark::benchmark)

@@ -30,6 +30,8 @@ Uv midpoint(const Uv& a, const Uv& b) { return 0.5f * (a + b); }
 
 Mesh build(const std::vector<Point>& points, const std::vector<Triangle>& triangles) {
   Mesh refined;
+  // Closed-mesh Euler count for the edges; reserving avoids regrowing every property array.
+  refined.reserve(points.size(), points.size() + triangles.size(), triangles.size());
   for (const Point& p : points) {
     refined.add_vertex(Mesh::Point(float(p.x()), float(p.y()), float(p.z())));
   }

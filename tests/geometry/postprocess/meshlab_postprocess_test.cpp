@@ -1,7 +1,7 @@
 // A post-processed mesh with the defaults (and subdivided) opens cleanly in the real MeshLab
 // (meshlabserver under Xvfb): the same vertex and face counts come back from its re-save.
 // PLY only: Debian's meshlabserver (2020.09) aborts on every OBJ, even a one-triangle file or the
-// official template (vcg import_obj.h:640 assertion), so OBJ cannot be checked this way.
+// official template (vcg import_obj.h:640 assertion; Debian #1054006, README).
 #include <doctest/doctest.h>
 
 #include <cstdlib>
