@@ -62,6 +62,11 @@ PostprocessReport postprocess(Mesh& mesh, const PostprocessOptions& options) {
   report.input = check_mesh(mesh);
   if (options.weld) {
     report.weld = weld_seams(mesh, options.weld_tolerance * bounding_box_diagonal(mesh));
+    if (mesh.n_faces() == 0) {
+      throw Error(
+          "post-processing: every face collapsed when welding (the mesh has no area at "
+          "the weld tolerance)");
+    }
   }
   subdivide(mesh, options.scheme, options.subdivision_levels);
   report.output = check_mesh(mesh);

@@ -41,7 +41,8 @@ struct PostprocessReport {
 // Welds (if asked), subdivides `options.subdivision_levels` times and checks `mesh`, in place.
 // Wedge UVs are kept per corner throughout, so the mesh keeps its texture.
 // Throws meshinv::Error for options out of range (negative tolerance, levels outside
-// [0, kMaxSubdivisionLevels]) or a mesh without faces.
+// [0, kMaxSubdivisionLevels]) or a mesh without faces (also after welding). On a throw the mesh
+// may have been welded already.
 PostprocessReport postprocess(Mesh& mesh, const PostprocessOptions& options);
 
 // The report (and the options that produced it) as a JSON object, for report files.

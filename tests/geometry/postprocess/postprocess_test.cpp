@@ -6,8 +6,10 @@
 
 #include "geometry/error.h"
 #include "geometry/mesh_arrays.h"
+#include "geometry/npy.h"
 #include "geometry/template_sphere.h"
 #include "tests/geometry/postprocess/test_meshes.h"
+#include "tests/test_support.h"
 
 using namespace meshinv;
 using namespace meshinv::postprocess;
@@ -73,6 +75,23 @@ TEST_CASE("post-processing reports self-intersections as a warning and in JSON")
   CHECK(json["warnings"].size() == report.warnings.size());
 }
 
+TEST_CASE("post-processing turns an inside-out official random-weights sample outward") {
+  // The official code's random-weights generator folds the template: it encloses a negative
+  // volume and intersects itself. Welding turns it outward; the self-intersections stay reported.
+  const NpyArray<float> official =
+      read_npy_float32(test::data_path("oracle/expected_vertices.npy"));
+  REQUIRE(official.shape == std::vector<size_t>{3, 482, 3});
+  Mesh mesh = make_template_sphere(16);
+  set_mesh_vertices(mesh, Eigen::Map<const MatrixX3fR>(official.values.data(), 482, 3));
+  const PostprocessReport report = postprocess::postprocess(mesh, PostprocessOptions());
+  CHECK(report.input.inward_components == 1);
+  CHECK(report.weld.reversed_faces == 960);
+  CHECK(report.output.outward_oriented);
+  CHECK(report.output.volume == doctest::Approx(-report.input.volume));
+  CHECK(report.output.self_intersections == report.input.self_intersections);
+  CHECK_FALSE(report.warnings.empty());
+}
+
 TEST_CASE("post-processing refuses bad options and an empty mesh") {
   Mesh sphere = make_template_sphere(16);
   PostprocessOptions options;
@@ -85,4 +104,10 @@ TEST_CASE("post-processing refuses bad options and an empty mesh") {
   CHECK_THROWS_WITH_AS(postprocess::postprocess(empty, PostprocessOptions()),
                        "post-processing: the mesh has no faces", Error);
   CHECK(sphere.n_faces() == 960);  // refused options leave the mesh alone
+
+  Mesh collapsing = make_template_sphere(16);
+  options = PostprocessOptions();
+  options.weld_tolerance = 2.0;  // twice the bounding-box diagonal: every vertex merges
+  CHECK_THROWS_WITH_AS(postprocess::postprocess(collapsing, options),
+                       doctest::Contains("every face collapsed"), Error);
 }
