@@ -17,9 +17,10 @@ using namespace meshinv;
 
 namespace {
 
-// meshlabserver loads `input` and saves it as `output` (with wedge UVs); its log is returned.
-std::string meshlab_resave(const test::ScratchFolder& folder, const std::string& input,
-                           const std::string& output) {
+// meshlabserver loads `input` and saves it as `output` (with wedge UVs); its log is shown when it
+// fails.
+void meshlab_resave(const test::ScratchFolder& folder, const std::string& input,
+                    const std::string& output) {
   const std::string log = folder.file(output + ".log");
   const std::string command = std::string(MESHINV_XVFB_RUN) + " -a " + MESHINV_MESHLABSERVER +
                               " -i " + folder.file(input) + " -o " + folder.file(output) +
@@ -30,7 +31,6 @@ std::string meshlab_resave(const test::ScratchFolder& folder, const std::string&
   text << in.rdbuf();
   CAPTURE(text.str());
   REQUIRE(status == 0);
-  return text.str();
 }
 
 }  // namespace
@@ -43,7 +43,7 @@ TEST_CASE("meshlabserver opens post-processed meshes with their counts") {
   const postprocess::PostprocessReport report = postprocess::postprocess(mesh, options);
   REQUIRE(report.warnings.empty());
   write_textured_mesh(folder.file("mesh.ply"), mesh, Image(8, 8, 3));
-  const std::string log = meshlab_resave(folder, "mesh.ply", "resaved.ply");
+  meshlab_resave(folder, "mesh.ply", "resaved.ply");
   const MeshFile resaved = read_mesh(folder.file("resaved.ply"));
   CHECK(resaved.has_wedge_uvs);
   CHECK(resaved.texture_file == "mesh.png");
