@@ -16,3 +16,8 @@ target_link_libraries(loss_bench PRIVATE meshinv::core benchmark::benchmark)
 add_executable(generator_bench generator_bench.cpp)
 meshinv_target_warnings(generator_bench)
 target_link_libraries(generator_bench PRIVATE meshinv::core benchmark::benchmark)
+
+# Not a benchmark: the inversion's accuracy over seeds on known samples (docs/reconstruction.md).
+add_executable(reconstruction_eval reconstruction_eval.cpp)
+meshinv_target_warnings(reconstruction_eval)
+target_link_libraries(reconstruction_eval PRIVATE meshinv::core)

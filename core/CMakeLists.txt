@@ -3,6 +3,12 @@ find_package(OpenMP REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(meshinv_core STATIC
+  inversion/camera_estimation.cpp
+  inversion/inversion_options.cpp
+  inversion/inverter.cpp
+  inversion/objective.cpp
+  inversion/prepare_photo.cpp
+  inversion/synthetic_photo.cpp
   loss/chamfer_mask.cpp
   loss/chamfer_texture.cpp
   loss/chamfer_texture_feature.cpp
@@ -55,5 +61,7 @@ file(GLOB loss_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/loss/*.h)
 install(FILES ${loss_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/loss)
 file(GLOB nn_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nn/*.h)
 install(FILES ${nn_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/nn)
+file(GLOB inversion_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/inversion/*.h)
+install(FILES ${inversion_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/inversion)
 file(GLOB prior_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/prior/*.h)
 install(FILES ${prior_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/prior)

@@ -8,6 +8,9 @@ add_executable(meshinv_tests
   test_main.cpp
   test_support.cpp
   support/naive_rasterizer.cpp
+  core/inversion/inverter_test.cpp
+  core/inversion/objective_test.cpp
+  core/inversion/prepare_photo_test.cpp
   core/loss/chamfer_mask_test.cpp
   core/loss/chamfer_texture_test.cpp
   core/loss/chamfer_texture_feature_test.cpp
@@ -168,3 +171,7 @@ add_test(NAME "package: find_package(meshinv) consumer" COMMAND ${CMAKE_COMMAND}
   -DWORK_DIR=${MESHINV_TEST_SCRATCH_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 add_test(NAME "cli: render command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_command.sh
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+add_test(NAME "cli: reconstruct command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct_command.sh
+  $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors)
+set_tests_properties("cli: reconstruct command" PROPERTIES FIXTURES_REQUIRED generator_model)

@@ -1,12 +1,16 @@
 # The `meshinv` command line.
 add_executable(meshinv
   arguments.cpp
+  file_hash.cpp
+  loss_curves_svg.cpp
   generate_command.cpp
   meshinv.cpp
+  reconstruct_command.cpp
   render_command.cpp
   template_command.cpp
   uv_checker.cpp
 )
 meshinv_target_warnings(meshinv)
-target_link_libraries(meshinv PRIVATE meshinv::core)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(meshinv PRIVATE meshinv::core nlohmann_json::nlohmann_json)
 install(TARGETS meshinv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

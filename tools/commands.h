@@ -5,5 +5,6 @@ namespace meshinv::cli {
 int run_template_command(int argc, char** argv);
 int run_render_command(int argc, char** argv);
 int run_generate_command(int argc, char** argv);
+int run_reconstruct_command(int argc, char** argv);
 
 }  // namespace meshinv::cli

@@ -12,7 +12,8 @@ constexpr char kUsage[] =
     "commands:\n"
     "  template    write the ConvMesh template sphere with a UV checker texture\n"
     "  render      render a textured mesh from a camera, or the 12-view evaluation turntable\n"
-    "  generate    sample a textured mesh from a generator model\n";
+    "  generate    sample a textured mesh from a generator model\n"
+    "  reconstruct fit the generator to a photo and its mask: a textured mesh and a report\n";
 
 }  // namespace
 
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
     if (command == "template") return meshinv::cli::run_template_command(argc, argv);
     if (command == "render") return meshinv::cli::run_render_command(argc, argv);
     if (command == "generate") return meshinv::cli::run_generate_command(argc, argv);
+    if (command == "reconstruct") return meshinv::cli::run_reconstruct_command(argc, argv);
     std::cerr << "meshinv: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const meshinv::Error& error) {

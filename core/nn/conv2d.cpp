@@ -268,13 +268,15 @@ void Conv2d::backward(const Tensor& dy, Tensor* dx, bool weight_gradients) {
     }
   } else {
     // Fewer samples than threads: the bands of a sample overlap in the input, so each thread
-    // accumulates into its own copy and the copies are summed.
+    // accumulates into its own copy and the copies are summed. A static schedule fixes which
+    // bands each copy sums, so the result is bit-identical from run to run (the inversion's
+    // reproducibility depends on it).
     for (int b = 0; b < samples; ++b) {
 #pragma omp parallel
       {
         Workspace& work = workspaces_[size_t(omp_get_thread_num())];
         work.input_gradient.setZero(input_->sample_size());
-#pragma omp for schedule(dynamic)
+#pragma omp for schedule(static)
         for (int j = 0; j < bands_per_sample_; ++j) {
           backward_band(dy, bands_[size_t(b * bands_per_sample_ + j)], work,
                         work.input_gradient.data(), true, weight_gradients);

@@ -7,6 +7,7 @@
 // count, the values). Layers resize their outputs on every call and networks reuse gradient
 // buffers across scales, and fresh pages are expensive here (build-notes: ~15 µs per 4 KiB page).
 #include <Eigen/Core>
+#include <Eigen/StdVector>
 #include <string>
 #include <vector>
 
@@ -65,7 +66,11 @@ class Tensor {
  private:
   Shape shape_;
   Eigen::Index size_ = 0;
-  std::vector<float> storage_;  // at least size_ floats
+  // At least size_ floats, aligned for Eigen's widest packets: Eigen's vectorised reductions
+  // start at an alignment boundary, so with unaligned storage their summation order, and the
+  // rounding, would depend on where the allocator put the buffer (the inversion promises
+  // bit-identical results for the same inputs).
+  std::vector<float, Eigen::aligned_allocator<float>> storage_;
 };
 
 // A trainable tensor and the gradient accumulated for it (same shape); `name` is its key in model

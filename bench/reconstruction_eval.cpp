@@ -1,0 +1,114 @@
+// The inversion's accuracy where the answer is known (not a CI test: minutes): for each seed, a
+// random small generator with a shape head, a sample (known z, class, camera) rendered as the
+// photo, inversion from a perturbed camera and a random z; prints mask IoU and the 3D error
+// (mean vertex distance / bounding-box diagonal of the true mesh) per seed and their summary.
+// Usage: reconstruction_eval [seeds=20] [init_samples=32] [iterations=50,50,50,50] [--estimate]
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/inversion/inverter.h"
+#include "core/inversion/synthetic_photo.h"
+#include "core/nn/state_dict.h"
+#include "core/prior/latent_sampling.h"
+#include "core/render/turntable.h"
+
+using namespace meshinv;
+using namespace meshinv::inversion;
+
+namespace {
+
+std::unique_ptr<prior::Generator> small_generator(uint32_t seed) {
+  prior::GeneratorConfig config;
+  config.latent_dim = 8;
+  config.class_count = 5;
+  config.mesh_resolution = 8;
+  config.texture_resolution = 128;
+  config.widths = {16, 16, 12, 8, 8, 8, 8, 8, 8};
+  auto generator = std::make_unique<prior::Generator>(config);
+  generator->initialize_weights(seed);
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> normal(0.0f, 0.03f);
+  for (const nn::StateEntry& entry : generator->state()) {
+    if (entry.name.find("conv_mesh.weight") == std::string::npos) continue;
+    for (float& w : entry.tensor->flat()) w = normal(rng);
+  }
+  return generator;
+}
+
+WeakPerspectiveCamera<float> perturbed(WeakPerspectiveCamera<float> camera, std::mt19937& rng) {
+  std::uniform_real_distribution<float> u(-1, 1);
+  camera.scale *= 1 + 0.1f * u(rng);
+  camera.tx += 0.05f * u(rng);
+  camera.ty += 0.05f * u(rng);
+  const Eigen::Vector3f axis = Eigen::Vector3f(u(rng), u(rng), u(rng)).normalized();
+  const Eigen::Quaternionf q(camera.quaternion[0], camera.quaternion[1], camera.quaternion[2],
+                             camera.quaternion[3]);
+  const Eigen::Quaternionf p = Eigen::Quaternionf(Eigen::AngleAxisf(0.17f, axis)) * q;
+  camera.quaternion = {p.w(), p.x(), p.y(), p.z()};
+  return camera;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int seeds = argc > 1 ? std::atoi(argv[1]) : 20;
+  InversionOptions options;
+  options.init_samples = argc > 2 ? std::atoi(argv[2]) : 32;
+  if (argc > 3) {
+    options.iterations.clear();
+    std::stringstream in(argv[3]);
+    for (std::string item; std::getline(in, item, ',');)
+      options.iterations.push_back(std::stoi(item));
+  }
+  const bool estimate = argc > 4 && std::strcmp(argv[4], "--estimate") == 0;
+  std::printf(
+      "| seed | mask IoU | 3D error (start) | 3D error | seconds |\n|---|---|---|---|---|\n");
+  std::vector<double> ious, errors;
+  double seconds = 0;
+  for (int seed = 0; seed < seeds; ++seed) {
+    auto generator = small_generator(uint32_t(100 + seed));
+    std::mt19937 rng{uint32_t(seed)};
+    const std::int64_t class_index = seed % 5;
+    const nn::Tensor z = prior::sample_latent(1, 8, uint64_t(1000 + seed), std::nullopt);
+    WeakPerspectiveCamera<float> camera = render::turntable_views(12)[size_t(seed % 12)].camera;
+    camera.scale = 0.55f;
+    const SyntheticPhoto sample =
+        render_generator_sample(*generator, z, {class_index}, camera, kInversionImageSize);
+    const PreparedPhoto prepared = prepare_photo(sample.photo, sample.mask);
+    const WeakPerspectiveCamera<float> start = perturbed(camera_in_crop(camera, prepared), rng);
+    options.seed = uint64_t(seed);
+    Inverter inverter(std::move(generator), options);
+    const InversionResult r = inverter.invert(sample.photo, sample.mask, class_index,
+                                              estimate ? std::nullopt : std::optional(start));
+    const double extent =
+        (sample.vertices.colwise().maxCoeff() - sample.vertices.colwise().minCoeff()).norm();
+    auto error_of = [&](const MatrixX3fR& v) {
+      return (v - sample.vertices).rowwise().norm().mean() / extent;
+    };
+    const double error = error_of(r.vertices);
+    ious.push_back(r.mask_iou);
+    errors.push_back(error);
+    seconds += r.timings.total;
+    std::printf("| %d | %.4f | %.4f | %.4f | %.2f |\n", seed, r.mask_iou,
+                error_of(r.initial_vertices), error, r.timings.total);
+  }
+  std::sort(ious.begin(), ious.end());
+  std::sort(errors.begin(), errors.end());
+  auto mean = [](const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return s / double(v.size());
+  };
+  std::printf(
+      "\nmask IoU: mean %.4f, min %.4f, median %.4f; 3D error: mean %.4f, median %.4f, "
+      "max %.4f; %.1f s per photo\n",
+      mean(ious), ious.front(), ious[ious.size() / 2], mean(errors), errors[errors.size() / 2],
+      errors.back(), seconds / double(ious.size()));
+  return 0;
+}

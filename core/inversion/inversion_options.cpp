@@ -1,0 +1,48 @@
+#include "core/inversion/inversion_options.h"
+
+#include <cmath>
+#include <string>
+
+#include "geometry/error.h"
+
+namespace meshinv::inversion {
+
+void validate(const InversionOptions& options) {
+  if (options.image_size < 8) {
+    throw Error("inversion option image_size must be at least 8, got " +
+                std::to_string(options.image_size));
+  }
+  if (options.iterations.empty() || options.iterations.size() > kStageIterations.size()) {
+    throw Error("inversion option iterations must list 1 to 4 stages, got " +
+                std::to_string(options.iterations.size()));
+  }
+  for (const int n : options.iterations) {
+    if (n < 0) throw Error("inversion option iterations must not be negative");
+  }
+  for (const auto* rates : {&options.latent_learning_rates, &options.pose_learning_rates}) {
+    if (rates->size() < options.iterations.size()) {
+      throw Error("inversion options need a learning rate for each of the " +
+                  std::to_string(options.iterations.size()) + " stages");
+    }
+    for (const float rate : *rates) {
+      if (!(rate > 0) || !std::isfinite(rate)) {
+        throw Error("inversion learning rates must be positive and finite");
+      }
+    }
+  }
+  if (options.init_samples < 0) throw Error("inversion option init_samples must not be negative");
+  if (options.losses.iou_mask.enabled || options.losses.l1_mask.enabled ||
+      options.losses.l1_texture.enabled) {
+    throw Error(
+        "the ablation baselines (IoU / L1 mask, L1 texture) are not supported by the "
+        "inversion loop");
+  }
+  const CameraSearchOptions& search = options.camera_search;
+  if (search.azimuths < 1 || search.elevations_degrees.empty() || search.scale_factors.empty() ||
+      search.refine_iterations < 0) {
+    throw Error("camera search needs at least one azimuth, elevation and scale factor");
+  }
+  loss::validate(options.losses);
+}
+
+}  // namespace meshinv::inversion

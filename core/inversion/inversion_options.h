@@ -1,0 +1,57 @@
+#pragma once
+// Settings of the inversion loop, with the reference code's defaults (method-reference §6).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/inversion/prepare_photo.h"
+#include "core/loss/loss_options.h"
+#include "geometry/camera.h"
+
+namespace meshinv::inversion {
+
+// method-reference §6: 500 candidates for z, 4 stages × 50 iterations, two Adam optimisers with
+// betas (0, 0.99) and per-stage learning rates.
+inline constexpr int kInitSamples = 500;
+inline constexpr std::array<int, 4> kStageIterations = {50, 50, 50, 50};
+inline constexpr std::array<float, 4> kLatentLearningRates = {1e-1f, 5e-2f, 1e-2f, 5e-3f};
+inline constexpr std::array<float, 4> kPoseLearningRates = {1e-2f, 5e-3f, 1e-3f, 5e-4f};
+inline constexpr float kAdamBeta1 = 0.0f, kAdamBeta2 = 0.99f;
+
+// Camera estimation from the mask (ours: the reference takes a CMR-predicted camera, §3).
+struct CameraSearchOptions {
+  int azimuths = 12;  // every 30° about the canonical pose's y
+  std::vector<float> elevations_degrees = {-30, 0, 30};
+  std::vector<float> scale_factors = {0.9f, 1.0f, 1.1f};  // around the bounding-box fit
+  int refine_iterations = 100;  // Adam steps on the camera alone, mask loss, mean shape
+  float refine_learning_rate = 1e-2f;
+};
+
+struct InversionOptions {
+  int image_size = kInversionImageSize;
+  int init_samples = kInitSamples;
+  // Iterations per stage; stage k uses the k-th learning rates (at most 4 stages).
+  std::vector<int> iterations = {kStageIterations.begin(), kStageIterations.end()};
+  // Adam learning rates per stage, at least one per stage.
+  std::vector<float> latent_learning_rates = {kLatentLearningRates.begin(),
+                                              kLatentLearningRates.end()};
+  std::vector<float> pose_learning_rates = {kPoseLearningRates.begin(), kPoseLearningRates.end()};
+  std::uint64_t seed = 1234;  // z candidates and Chamfer subsampling (torch.manual_seed(1234))
+  // The feature-level term needs VGG weights, which reconstruct does not load: it is always off
+  // here and the result says so.
+  loss::LossOptions losses;
+  // Reference quirks (§6, §11.3, §11.4), off by default: Adam moments and step counts carried
+  // from one photo to the next (Inverter only), and the quaternion used raw, never normalised.
+  bool carry_optimizer_state = false;
+  QuaternionMode quaternion_mode = QuaternionMode::normalized;
+  CameraSearchOptions camera_search;
+  int threads = 0;  // renderer and losses; 0: OpenMP's default
+};
+
+// Throws meshinv::Error naming the option for: an image size below 8, no stage or more than 4,
+// a negative iteration or init-sample count, fewer learning rates than stages or one that is not
+// positive and finite, an enabled ablation baseline (not supported here),
+// or invalid loss options.
+void validate(const InversionOptions& options);
+
+}  // namespace meshinv::inversion

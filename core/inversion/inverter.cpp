@@ -1,0 +1,247 @@
+#include "core/inversion/inverter.h"
+
+#include <chrono>
+#include <limits>
+
+#include "core/prior/generator_file.h"
+#include "core/prior/latent_sampling.h"
+#include "geometry/error.h"
+#include "geometry/template_sphere.h"
+
+namespace meshinv::inversion {
+namespace {
+
+constexpr int kCubTemplateRings = 16;  // method-reference §1.2
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+nn::AdamOptions adam_options() {
+  nn::AdamOptions options;
+  options.beta1 = kAdamBeta1;
+  options.beta2 = kAdamBeta2;
+  return options;
+}
+
+}  // namespace
+
+// The optimised variables at a point whose objective was finite, to go back to (§ issue: NaN
+// during optimisation restores the last finite state).
+struct FiniteState {
+  Eigen::VectorXf z, scale, translation, quaternion;
+};
+
+Inverter::Inverter(std::unique_ptr<prior::Generator> generator, const InversionOptions& options)
+    : options_(options),
+      generator_(std::move(generator)),
+      template_(make_template_sphere(kCubTemplateRings)),
+      objective_(*generator_, template_, options_) {
+  generator_->set_training(false);  // eval mode: BN running statistics (method-reference §6)
+  z_.name = "z";
+  z_.resize({1, generator_->config().latent_dim, 1, 1});
+  scale_.name = "scale";
+  scale_.resize({1, 1, 1, 1});
+  translation_.name = "translation";
+  translation_.resize({1, 3, 1, 1});
+  quaternion_.name = "rotation";
+  quaternion_.resize({1, 4, 1, 1});
+}
+
+WeakPerspectiveCamera<float> Inverter::pose() const {
+  WeakPerspectiveCamera<float> camera;
+  camera.scale = scale_.value.data()[0];
+  camera.tx = translation_.value.data()[0];
+  camera.ty = translation_.value.data()[1];
+  camera.quaternion = Eigen::Map<const Eigen::Vector4f>(quaternion_.value.data());
+  return camera;
+}
+
+void Inverter::set_pose(const WeakPerspectiveCamera<float>& camera) {
+  scale_.value.data()[0] = camera.scale;
+  translation_.value.data()[0] = camera.tx;
+  translation_.value.data()[1] = camera.ty;
+  translation_.value.data()[2] = 0;
+  Eigen::Map<Eigen::Vector4f>(quaternion_.value.data()) = camera.quaternion;
+}
+
+InversionResult Inverter::invert(const Image& photo, const Image& mask,
+                                 std::optional<std::int64_t> class_index,
+                                 const std::optional<WeakPerspectiveCamera<float>>& camera,
+                                 const ProgressCallback& progress) {
+  const Clock::time_point start = Clock::now();
+  const prior::GeneratorConfig& config = generator_->config();
+  std::vector<std::int64_t> classes;
+  if (config.class_count > 0) {
+    if (!class_index) {
+      throw Error("the model is class-conditional: a class in [0, " +
+                  std::to_string(config.class_count) + ") is needed");
+    }
+    if (*class_index < 0 || *class_index >= config.class_count) {
+      throw Error("class " + std::to_string(*class_index) + " is out of range [0, " +
+                  std::to_string(config.class_count) + ")");
+    }
+    classes.push_back(*class_index);
+  } else if (class_index) {
+    throw Error("the model is unconditional: a class does not apply");
+  }
+  if (camera && !camera->to_vector().allFinite()) throw Error("the given camera is not finite");
+
+  InversionResult result;
+  result.class_index = class_index.value_or(-1);
+  result.input = prepare_photo(photo, mask, options_.image_size);
+  objective_.set_target(result.input);
+  result.timings.prepare = seconds_since(start);
+
+  // Camera: given, or searched on the mean shape.
+  Clock::time_point phase = Clock::now();
+  const int dim = config.latent_dim;
+  nn::Tensor z(1, dim);
+  if (camera) {
+    result.initial_camera = *camera;
+  } else {
+    if (progress) progress({"camera", 0, 1, 0});
+    z.set_zero();
+    const MatrixX3fR mean_shape = objective_.shape_of(z, classes);
+    result.camera_estimate = estimate_camera(mean_shape, objective_.mask_loss(),
+                                             options_.camera_search, options_.quaternion_mode);
+    result.initial_camera = result.camera_estimate->camera;
+    if (progress) progress({"camera", 1, 1, result.camera_estimate->refined_loss});
+  }
+  result.timings.camera = seconds_since(phase);
+
+  // z: the best of N draws by the full objective (method-reference §6), z = 0 for N = 0.
+  phase = Clock::now();
+  z.set_zero();
+  result.init_samples = options_.init_samples;
+  if (options_.init_samples > 0) {
+    const nn::Tensor candidates =
+        prior::sample_latent(options_.init_samples, dim, options_.seed, std::nullopt);
+    nn::Tensor candidate(1, dim);
+    double best = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < options_.init_samples; ++k) {
+      candidate.flat() = Eigen::Map<const Eigen::VectorXf>(candidates.sample(k), dim);
+      const ObjectiveValue& value =
+          objective_.evaluate(candidate, classes, result.initial_camera, false);
+      if (value.finite && value.terms.total < best) {
+        best = value.terms.total;
+        z.flat() = candidate.flat();
+      }
+      if (progress) progress({"init", k + 1, options_.init_samples, best});
+    }
+  }
+  result.timings.initialisation = seconds_since(phase);
+
+  // Optimisation: two Adams, fresh per photo unless the reference's carry-over is asked for.
+  phase = Clock::now();
+  z_.value.flat() = z.flat();
+  set_pose(result.initial_camera);
+  if (!options_.carry_optimizer_state || !latent_adam_) {
+    latent_adam_.emplace(std::vector<nn::Parameter*>{&z_}, adam_options());
+    pose_adam_.emplace(std::vector<nn::Parameter*>{&scale_, &translation_, &quaternion_},
+                       adam_options());
+  }
+  const ObjectiveValue& initial = objective_.evaluate(z_.value, classes, pose(), false);
+  if (!initial.finite) throw Error("the objective is not finite at the initial z and camera");
+  result.initial_losses = initial.terms;
+  result.initial_vertices = objective_.vertices();
+  FiniteState last_finite{z_.value.flat(), scale_.value.flat(), translation_.value.flat(),
+                          quaternion_.value.flat()};
+  for (size_t stage = 0; stage < options_.iterations.size(); ++stage) {
+    const Clock::time_point stage_start = Clock::now();
+    StageLog log;
+    log.latent_learning_rate = options_.latent_learning_rates[stage];
+    log.pose_learning_rate = options_.pose_learning_rates[stage];
+    latent_adam_->options.learning_rate = log.latent_learning_rate;
+    pose_adam_->options.learning_rate = log.pose_learning_rate;
+    const int iterations = options_.iterations[stage];
+    const std::string name = "stage " + std::to_string(stage + 1);
+    for (int i = 0; i < iterations; ++i) {
+      const ObjectiveValue& value = objective_.evaluate(z_.value, classes, pose(), true);
+      if (!value.finite) {
+        z_.value.flat() = last_finite.z;
+        scale_.value.flat() = last_finite.scale;
+        translation_.value.flat() = last_finite.translation;
+        quaternion_.value.flat() = last_finite.quaternion;
+        log.warning = name + " stopped at iteration " + std::to_string(i + 1) +
+                      ": the objective or its gradient is not finite; the last finite state "
+                      "was restored";
+        result.warnings.push_back(log.warning);
+        break;
+      }
+      last_finite = {z_.value.flat(), scale_.value.flat(), translation_.value.flat(),
+                     quaternion_.value.flat()};
+      log.losses.push_back(value.terms);
+      z_.gradient.flat() = value.z_gradient;
+      scale_.gradient.data()[0] = value.camera_gradient[0];
+      translation_.gradient.data()[0] = value.camera_gradient[1];
+      translation_.gradient.data()[1] = value.camera_gradient[2];
+      translation_.gradient.data()[2] = 0;  // the translation's z has no effect (§3)
+      quaternion_.gradient.flat() = value.camera_gradient.tail<4>();
+      latent_adam_->step();
+      pose_adam_->step();
+      if (progress) progress({name, i + 1, iterations, value.terms.total});
+    }
+    log.seconds = seconds_since(stage_start);
+    result.stages.push_back(std::move(log));
+  }
+  result.timings.optimisation = seconds_since(phase);
+
+  // The final state, rendered (the reference returns the last iterate).
+  const ObjectiveValue& final_value = objective_.evaluate(z_.value, classes, pose(), false);
+  if (!final_value.finite) {
+    z_.value.flat() = last_finite.z;
+    scale_.value.flat() = last_finite.scale;
+    translation_.value.flat() = last_finite.translation;
+    quaternion_.value.flat() = last_finite.quaternion;
+    result.warnings.push_back("the final state is not finite; the last finite state was restored");
+    objective_.evaluate(z_.value, classes, pose(), false);
+  }
+  result.final_losses = objective_.evaluate(z_.value, classes, pose(), false).terms;
+  result.z = z_.value;
+  result.camera = pose();
+  if (options_.quaternion_mode == QuaternionMode::normalized) {
+    result.camera.quaternion.normalize();  // the rotation the objective used
+  }
+  result.vertices = objective_.vertices();
+  result.texture = objective_.texture();
+  result.mesh_map = objective_.mesh_map();
+  const render::RenderResult& rendered =
+      objective_.render(result.vertices, result.texture, result.camera);
+  result.rendered_image = rendered.image;
+  result.rendered_mask = rendered.hard_mask;
+  result.mask_iou = mask_iou(result.input.mask, result.rendered_mask);
+  if (options_.losses.chamfer_texture_feature.enabled) {
+    result.warnings.push_back(
+        "the feature-level Chamfer texture term is off: it needs VGG-19 weights, which "
+        "reconstruct does not load");
+  }
+  result.timings.total = seconds_since(start);
+  return result;
+}
+
+InversionResult reconstruct(const std::string& model_path, const Image& photo, const Image& mask,
+                            std::optional<std::int64_t> class_index,
+                            const std::optional<WeakPerspectiveCamera<float>>& camera,
+                            const InversionOptions& options, const ProgressCallback& progress) {
+  Inverter inverter(prior::load_generator(model_path), options);
+  return inverter.invert(photo, mask, class_index, camera, progress);
+}
+
+double mask_iou(const Image& input_mask, const Image& predicted_mask) {
+  if (input_mask.width != predicted_mask.width || input_mask.height != predicted_mask.height) {
+    throw Error("mask IoU: the masks differ in size");
+  }
+  double intersection = 0, union_ = 0;
+  for (int y = 0; y < input_mask.height; ++y) {
+    for (int x = 0; x < input_mask.width; ++x) {
+      const double a = input_mask.at(x, y, 0), b = predicted_mask.at(x, y, 0);
+      intersection += a * b;
+      union_ += a + b - a * b;
+    }
+  }
+  return union_ > 0 ? intersection / union_ : 0.0;
+}
+
+}  // namespace meshinv::inversion

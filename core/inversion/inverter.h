@@ -1,0 +1,107 @@
+#pragma once
+// GAN inversion of one photo (method-reference §6): pre-process (§9), a camera (given, or estimated
+// from the mask), z = the best of N random draws by the full objective, then stages of joint Adam
+// updates of z and the camera (betas (0, 0.99), per-stage learning rates). The result is the last
+// iterate, as in the reference.
+//
+// `Inverter` keeps the model, the renderer and every buffer for a batch of photos (building it
+// costs a model load); `reconstruct()` is the one-off form.
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/inversion/camera_estimation.h"
+#include "core/inversion/inversion_options.h"
+#include "core/inversion/objective.h"
+#include "core/inversion/prepare_photo.h"
+#include "core/nn/adam.h"
+#include "core/prior/generator.h"
+
+namespace meshinv::inversion {
+
+struct StageLog {
+  float latent_learning_rate = 0, pose_learning_rate = 0;
+  std::vector<LossTerms> losses;  // one per iteration, before its update
+  std::string warning;            // set when the stage stopped on a non-finite value
+  double seconds = 0;
+};
+
+struct Timings {
+  double prepare = 0, camera = 0, initialisation = 0, optimisation = 0, total = 0;
+};
+
+struct InversionResult {
+  PreparedPhoto input;
+  nn::Tensor z;                   // 1 × latent_dim
+  std::int64_t class_index = -1;  // −1: unconditional
+  WeakPerspectiveCamera<float> initial_camera, camera;
+  std::optional<CameraEstimate> camera_estimate;  // set when the camera was estimated
+  LossTerms initial_losses;                       // of the chosen z with the initial camera
+  MatrixX3fR initial_vertices;                    // #V by 3: the shape of the chosen z
+  LossTerms final_losses;                         // of the returned state
+  int init_samples = 0;
+  std::vector<StageLog> stages;
+  MatrixX3fR vertices;          // #V by 3, object space
+  PlanarMap texture, mesh_map;  // generator outputs of z
+  Image rendered_image;         // size × size × 3 in [−1, 1], background 0
+  Image rendered_mask;          // size × size × 1 hard mask
+  double mask_iou = 0;          // vs the pre-processed input mask (method-reference §8)
+  std::vector<std::string> warnings;
+  Timings timings;
+};
+
+// What the inversion is doing, for progress displays.
+struct Progress {
+  std::string phase;  // "camera", "init", "stage 1", …
+  int step = 0, steps = 0;
+  double loss = 0;
+};
+using ProgressCallback = std::function<void(const Progress&)>;
+
+class Inverter {
+ public:
+  // Takes the model; builds the 16-ring template and the objective. Throws meshinv::Error for
+  // invalid options.
+  Inverter(std::unique_ptr<prior::Generator> generator, const InversionOptions& options);
+  // Inverts one photo (any size, RGB) with its mask (same size, one channel). `class_index` is
+  // required for a class-conditional model and must be absent for an unconditional one.
+  // `camera`: the reference's 7-vector camera of the pre-processed crop (§3, §9); estimated from
+  // the mask when absent. Throws meshinv::Error for bad input (see prepare_photo).
+  InversionResult invert(const Image& photo, const Image& mask,
+                         std::optional<std::int64_t> class_index,
+                         const std::optional<WeakPerspectiveCamera<float>>& camera,
+                         const ProgressCallback& progress = {});
+  const prior::Generator& generator() const { return *generator_; }
+  const InversionOptions& options() const { return options_; }
+  const Mesh& template_mesh() const { return template_; }
+
+ private:
+  WeakPerspectiveCamera<float> pose() const;
+  void set_pose(const WeakPerspectiveCamera<float>& camera);
+  LossTerms optimise_stage(int stage, const std::vector<std::int64_t>& classes,
+                           const ProgressCallback& progress, StageLog& log);
+
+  InversionOptions options_;
+  std::unique_ptr<prior::Generator> generator_;
+  Mesh template_;
+  InversionObjective objective_;
+  // Optimised variables, shaped as the reference's (z 1 × D, scale 1, translation 3 whose z has no
+  // effect, quaternion 4).
+  nn::Parameter z_, scale_, translation_, quaternion_;
+  std::optional<nn::Adam> latent_adam_, pose_adam_;
+};
+
+// One photo with a model file: load, invert, return.
+InversionResult reconstruct(const std::string& model_path, const Image& photo, const Image& mask,
+                            std::optional<std::int64_t> class_index,
+                            const std::optional<WeakPerspectiveCamera<float>>& camera,
+                            const InversionOptions& options = InversionOptions(),
+                            const ProgressCallback& progress = {});
+
+// Σ(Mi·Mp) / Σ(Mi + Mp − Mi·Mp) over the first channels (method-reference §8). Throws
+// meshinv::Error when the sizes differ.
+double mask_iou(const Image& input_mask, const Image& predicted_mask);
+
+}  // namespace meshinv::inversion

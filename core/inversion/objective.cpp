@@ -1,0 +1,153 @@
+#include "core/inversion/objective.h"
+
+#include <cmath>
+
+#include "core/loss/latent.h"
+#include "geometry/error.h"
+
+namespace meshinv::inversion {
+namespace {
+
+render::RenderSettings inversion_render_settings(const InversionOptions& options) {
+  render::RenderSettings settings;
+  settings.width = settings.height = options.image_size;
+  // No term of the objective uses the soft silhouette (the mask term compares vertices).
+  settings.soft_silhouette = false;
+  settings.threads = options.threads;
+  return settings;
+}
+
+void copy_map(const nn::Tensor& tensor, PlanarMap& map) {
+  if (map.channels != tensor.c() || map.height != tensor.h() || map.width != tensor.w()) {
+    map = PlanarMap(tensor.c(), tensor.h(), tensor.w());
+  }
+  map.values = Eigen::Map<const Eigen::VectorXf>(tensor.data(), map.values.size());
+}
+
+void copy_map(const PlanarMap& map, nn::Tensor& tensor) {
+  tensor.resize(1, map.channels, map.height, map.width);
+  tensor.flat() = map.values;
+}
+
+}  // namespace
+
+InversionObjective::InversionObjective(prior::Generator& generator, const Mesh& template_mesh,
+                                       const InversionOptions& options)
+    : generator_(generator),
+      options_(options),
+      mesh_(extract_mesh_arrays(template_mesh)),
+      decoder_(template_mesh, generator.config().mesh_resolution,
+               generator.config().mesh_resolution),
+      renderer_(inversion_render_settings(options)) {
+  validate(options_);
+  if (options_.losses.smoothness.enabled) smoothness_.emplace(template_mesh);
+}
+
+void InversionObjective::set_target(const PreparedPhoto& photo) {
+  if (photo.image.width != options_.image_size || photo.image.height != options_.image_size) {
+    throw Error("the prepared photo is " + std::to_string(photo.image.width) + "x" +
+                std::to_string(photo.image.height) + ", the inversion renders at " +
+                std::to_string(options_.image_size));
+  }
+  Image signed_image = photo.image;  // I_t = 2·img − 1 (method-reference §5)
+  for (float& v : signed_image.pixels) v = 2 * v - 1;
+  mask_loss_.emplace(photo.mask, options_.threads);
+  loss::ChamferTextureSettings settings = options_.losses.chamfer_texture;
+  settings.threads = options_.threads;
+  pixel_loss_.emplace(signed_image, photo.mask, settings, options_.losses.seed);
+}
+
+loss::ChamferMask& InversionObjective::mask_loss() {
+  if (!mask_loss_) throw Error("inversion objective: no target photo set");
+  return *mask_loss_;
+}
+
+void InversionObjective::run_generator(const nn::Tensor& z,
+                                       const std::vector<std::int64_t>& classes) {
+  const prior::GeneratorOutput& out = generator_.forward(z, classes);
+  copy_map(out.texture, texture_);
+  copy_map(out.mesh_map, mesh_map_);
+  vertices_ = decoder_.vertices(mesh_map_);
+}
+
+MatrixX3fR InversionObjective::shape_of(const nn::Tensor& z,
+                                        const std::vector<std::int64_t>& classes) {
+  run_generator(z, classes);
+  return vertices_;
+}
+
+const render::RenderResult& InversionObjective::render(const MatrixX3fR& vertices,
+                                                       const PlanarMap& texture,
+                                                       const WeakPerspectiveCamera<float>& camera) {
+  ndc_ = project(camera, vertices, options_.quaternion_mode);
+  return renderer_.render(ndc_, mesh_, texture);
+}
+
+const ObjectiveValue& InversionObjective::evaluate(const nn::Tensor& z,
+                                                   const std::vector<std::int64_t>& classes,
+                                                   const WeakPerspectiveCamera<float>& camera,
+                                                   bool gradient) {
+  if (!mask_loss_) throw Error("inversion objective: no target photo set");
+  const loss::LossOptions& weights = options_.losses;
+  value_ = ObjectiveValue();
+  run_generator(z, classes);
+  ndc_ = project(camera, vertices_, options_.quaternion_mode);
+  if (!ndc_.allFinite()) {
+    value_.finite = false;
+    value_.terms.total = std::nan("");
+    return value_;
+  }
+  LossTerms& terms = value_.terms;
+  ndc_gradient_ = MatrixX3fR::Zero(ndc_.rows(), 3);
+  if (weights.chamfer_mask.enabled) {
+    const loss::ChamferMaskValue& mask = mask_loss_->evaluate(ndc_);
+    terms.chamfer_mask = mask.value;
+    terms.total += weights.chamfer_mask.weight * mask.value;
+    if (gradient) ndc_gradient_ += float(weights.chamfer_mask.weight) * mask.gradient;
+  }
+  const bool pixel_term = weights.chamfer_texture_pixel.enabled;
+  if (pixel_term) {
+    const render::RenderResult& r = renderer_.render(ndc_, mesh_, texture_);
+    const loss::ChamferTextureValue& pixel =
+        pixel_loss_->evaluate(r.image, r.hard_mask, gradient ? &image_gradient_ : nullptr);
+    terms.chamfer_texture_pixel = pixel.value;
+    terms.total += weights.chamfer_texture_pixel.weight * pixel.value;
+  }
+  const Eigen::Map<const Eigen::VectorXf> code(z.data(), z.size());
+  const loss::LatentValue latent = loss::latent_loss(code);
+  if (weights.latent.enabled) {
+    terms.latent = latent.value;
+    terms.total += weights.latent.weight * latent.value;
+  }
+  loss::SmoothnessValue flat;
+  if (smoothness_) {
+    flat = smoothness_->evaluate(vertices_);
+    terms.smoothness = flat.value;
+    terms.total += weights.smoothness.weight * flat.value;
+  }
+  value_.finite = std::isfinite(terms.total);
+  if (!gradient || !value_.finite) return value_;
+
+  // Backward: image → (NDC, texture), NDC → (vertices, camera), vertices → mesh map → z.
+  texture_gradient_.resize(0, 0, 0, 0);
+  if (pixel_term) {
+    const float w = float(weights.chamfer_texture_pixel.weight);
+    for (float& g : image_gradient_.pixels) g *= w;
+    const render::RenderGradient& rg = renderer_.backward(image_gradient_, nullptr);
+    ndc_gradient_ += rg.ndc;
+    copy_map(rg.texture, texture_gradient_);
+  }
+  ndc_gradient_.col(2).setZero();  // depth gets no gradient (method-reference §4)
+  ProjectionGradient<float> pg =
+      project_backward(camera, vertices_, ndc_gradient_, options_.quaternion_mode);
+  if (smoothness_) pg.vertices += float(weights.smoothness.weight) * flat.gradient;
+  copy_map(decoder_.vertices_adjoint(pg.vertices), mesh_gradient_);
+  generator_.backward(texture_gradient_, mesh_gradient_, &z_gradient_, false);
+  value_.z_gradient = z_gradient_.flat();
+  if (weights.latent.enabled) value_.z_gradient += float(weights.latent.weight) * latent.gradient;
+  value_.camera_gradient = pg.camera;
+  value_.finite = value_.z_gradient.allFinite() && value_.camera_gradient.allFinite();
+  return value_;
+}
+
+}  // namespace meshinv::inversion

@@ -1,0 +1,83 @@
+#pragma once
+// The inversion objective (method-reference §5) as one function of the latent code and the camera,
+// with its gradient:
+//   z → generator → mesh map → MeshMapDecoder → vertices → camera → NDC → renderer → losses
+//   L = 10·L_mask + 1·L_pix + 0.05·L_z (+ 5e-5·L_flat when on); the feature term is not available
+// here (no VGG weights) and is left out.
+// The backward pass runs the chain the other way through each piece's vector–Jacobian product.
+// Build once per model (it keeps the renderer's and the generator's buffers); set_target() once
+// per photo.
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/inversion/inversion_options.h"
+#include "core/inversion/prepare_photo.h"
+#include "core/loss/chamfer_mask.h"
+#include "core/loss/chamfer_texture_pixel.h"
+#include "core/loss/smoothness.h"
+#include "core/prior/generator.h"
+#include "core/render/renderer.h"
+#include "geometry/camera.h"
+#include "geometry/mesh_map_decoder.h"
+
+namespace meshinv::inversion {
+
+// Unweighted values of the terms, and the weighted total of those that are on.
+struct LossTerms {
+  double total = 0;
+  double chamfer_mask = 0, chamfer_texture_pixel = 0, latent = 0, smoothness = 0;
+};
+
+struct ObjectiveValue {
+  LossTerms terms;
+  bool finite = true;                          // false: vertices, loss or gradient not finite
+  Eigen::VectorXf z_gradient;                  // latent_dim: dL/dz
+  Eigen::Matrix<float, 7, 1> camera_gradient;  // dL/d[s, tx, ty, qw, qx, qy, qz]
+};
+
+class InversionObjective {
+ public:
+  // `generator` must outlive the objective. Throws meshinv::Error for invalid options or a
+  // template whose vertex count does not match the decoder.
+  InversionObjective(prior::Generator& generator, const Mesh& template_mesh,
+                     const InversionOptions& options);
+  // The photo (pre-processed, at the options' image size) the losses compare against.
+  void set_target(const PreparedPhoto& photo);
+  // L at (z: 1 × latent_dim, class, camera); with `gradient`, also dL/dz and dL/dcamera.
+  // Throws meshinv::Error before set_target() or for a class out of range.
+  const ObjectiveValue& evaluate(const nn::Tensor& z, const std::vector<std::int64_t>& classes,
+                                 const WeakPerspectiveCamera<float>& camera, bool gradient);
+  // Vertex positions of z (the first stage of the chain alone), #V by 3.
+  MatrixX3fR shape_of(const nn::Tensor& z, const std::vector<std::int64_t>& classes);
+  // State of the last evaluate():
+  const MatrixX3fR& vertices() const { return vertices_; }
+  const PlanarMap& texture() const { return texture_; }
+  const PlanarMap& mesh_map() const { return mesh_map_; }
+  const render::RenderResult& render_result() const { return renderer_.result(); }
+  const MeshArrays& mesh() const { return mesh_; }
+  loss::ChamferMask& mask_loss();
+  // Renders `vertices` with `texture` under `camera` (for pictures, not for the losses).
+  const render::RenderResult& render(const MatrixX3fR& vertices, const PlanarMap& texture,
+                                     const WeakPerspectiveCamera<float>& camera);
+
+ private:
+  void run_generator(const nn::Tensor& z, const std::vector<std::int64_t>& classes);
+
+  prior::Generator& generator_;
+  InversionOptions options_;
+  MeshArrays mesh_;
+  MeshMapDecoder decoder_;
+  render::Renderer renderer_;
+  std::optional<loss::Smoothness> smoothness_;
+  std::optional<loss::ChamferMask> mask_loss_;
+  std::optional<loss::ChamferTexturePixel> pixel_loss_;
+  PlanarMap texture_, mesh_map_;
+  MatrixX3fR vertices_, ndc_, ndc_gradient_;
+  Image image_gradient_;
+  nn::Tensor texture_gradient_, mesh_gradient_, z_gradient_;
+  ObjectiveValue value_;
+};
+
+}  // namespace meshinv::inversion

@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# meshinv reconstruct: a photo rendered from the model is inverted into every output file,
+# reproducibly; progress for machines; clean failures (non-zero exit, nothing written) on bad input.
+# Usage: reconstruct_command.sh MESHINV SCRATCH MODEL (MODEL: the small class-conditional
+# generator of the parity fixture: latent 8, 5 classes, 8² mesh map, 128² texture).
+set -u
+source "$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/cli_checks.sh"
+meshinv=$1
+scratch=$2/reconstruct_command
+model=$3
+rm -rf "$scratch" && mkdir -p "$scratch" && cd "$scratch" || exit 1
+py=/usr/bin/python3
+
+# The photo: a generator sample rendered from a known camera (RGBA; alpha = silhouette).
+mkdir inputs
+"$meshinv" generate --model "$model" --seed 3 --class 2 -o inputs/sample > /dev/null || fail "generate"
+cat > inputs/camera.json <<'JSON'
+{"scale": 0.6, "translation": [0.05, -0.03], "rotation": [0.6124, 0.3536, -0.6124, 0.3536]}
+JSON
+cat > inputs/far.json <<'JSON'
+{"scale": 0.6, "translation": [5, 5], "rotation": [1, 0, 0, 0]}
+JSON
+cat > inputs/huge.json <<'JSON'
+{"scale": 20, "translation": [0, 0], "rotation": [1, 0, 0, 0]}
+JSON
+render() { "$meshinv" render inputs/sample/sample.obj "$@" > /dev/null || fail "render $*"; }
+render --camera inputs/camera.json -o inputs/photo.png --mask-out inputs/mask.png
+render --camera inputs/far.json -o inputs/empty.png --mask-out inputs/empty_mask.png
+render --camera inputs/huge.json -o inputs/full.png --mask-out inputs/full_mask.png
+render --camera inputs/camera.json --size 128 -o inputs/small.png --mask-out inputs/small_mask.png
+
+fast=(--model "$model" --class 2 --init-samples 4 --iterations 3,2 --seed 5)
+"$meshinv" reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" \
+  --camera inputs/camera.json -o a > out.txt 2> err.txt || fail "reconstruct exited $?: $(cat err.txt)"
+for f in mesh.obj mesh.mtl mesh.png mesh.ply report.json turntable.png overlay.png loss.svg \
+  camera.json z.npy; do
+  [ -s "a/$f" ] || fail "a/$f missing"
+done
+[ -z "$(ls -A a | grep partial)" ] || fail "staging folder left behind"
+[ "$(grep -c '^v ' a/mesh.obj)" = 482 ] || fail "mesh.obj vertex count"
+grep -q 'feature-level Chamfer texture term is off' err.txt || fail "no warning about the feature term"
+grep -q '<polyline' a/loss.svg || fail "loss.svg has no curve"
+"$py" - <<'PY' || fail "report.json content"
+import json, numpy as np
+r = json.load(open('a/report.json'))
+assert [s['iterations'] for s in r['stages']] == [3, 2], r['stages']
+assert 0 <= r['mask_iou'] <= 1
+assert r['camera_source'] == 'given' and r['class'] == 2
+assert len(r['z']) == 8 and np.allclose(np.load('a/z.npy')[0], r['z'])
+for k in ('chamfer_mask', 'chamfer_texture_pixel', 'latent', 'total'):
+    assert k in r['stages'][0]['losses'][0]
+assert r['options']['chamfer_texture_feature']['enabled'] is False
+assert len(r['model']['fnv1a64']) == 16 and r['timings_seconds']['total'] > 0
+assert r['options']['init_samples'] == 4 and r['options']['seed'] == 5
+PY
+
+# Same seed: the same mesh, bit for bit.
+"$meshinv" reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" \
+  --camera inputs/camera.json -o b --quiet > /dev/null 2>&1 || fail "second reconstruct"
+cmp -s a/mesh.obj b/mesh.obj || fail "same seed, different mesh.obj"
+cmp -s a/mesh.png b/mesh.png || fail "same seed, different texture"
+
+# Camera estimated from the mask (the photo's alpha), progress as JSON lines.
+"$meshinv" reconstruct inputs/photo.png "${fast[@]}" --json-progress -o c > progress.txt 2> /dev/null \
+  || fail "reconstruct without --camera"
+"$py" - <<'PY' || fail "json progress / estimated camera"
+import json
+lines = [json.loads(l) for l in open('progress.txt')]
+assert lines[-1]['done'] is True, lines[-1]
+phases = {l.get('phase') for l in lines}
+assert {'camera', 'init', 'stage 1', 'stage 2'} <= phases, phases
+r = json.load(open('c/report.json'))
+assert r['camera_source'] == 'estimated from the mask' and r['camera_estimate']['hypotheses'] > 0
+PY
+
+# A model of another architecture: the same file with other metadata.
+"$py" - "$model" <<'PY'
+import json, struct, sys
+data = open(sys.argv[1], 'rb').read()
+n = struct.unpack('<Q', data[:8])[0]
+header = json.loads(data[8:8 + n])
+header['__metadata__']['architecture'] = 'vgg19_relu3_1'
+text = json.dumps(header).encode()
+open('other.safetensors', 'wb').write(struct.pack('<Q', len(text)) + text + data[8 + n:])
+PY
+touch not_a_folder
+ok=(--model "$model" --class 2 --init-samples 2 --iterations 1)
+expect_error "empty_mask.png: mask is empty" reconstruct inputs/photo.png --mask inputs/empty_mask.png "${ok[@]}" -o x
+expect_error "whole frame" reconstruct inputs/photo.png --mask inputs/full_mask.png "${ok[@]}" -o x
+expect_error "small_mask.png: mask is 128x128" reconstruct inputs/photo.png --mask inputs/small_mask.png "${ok[@]}" -o x
+expect_error "not a generator model" reconstruct inputs/photo.png --mask inputs/mask.png \
+  --model other.safetensors --class 2 -o x
+expect_error "not_a_folder" reconstruct inputs/photo.png --mask inputs/mask.png "${ok[@]}" -o not_a_folder/x
+expect_error "class-conditional" reconstruct inputs/photo.png --mask inputs/mask.png \
+  --model "$model" --init-samples 2 --iterations 1 -o x
+expect_error "option --iterations" reconstruct inputs/photo.png --mask inputs/mask.png \
+  --model "$model" --class 2 --iterations 1,x -o x
+expect_error "missing.png" reconstruct missing.png --mask inputs/mask.png "${ok[@]}" -o x
+rm -f other.safetensors not_a_folder
+
+[ "$failures" = 0 ] && echo "reconstruct command: all checks passed"
+exit "$failures"

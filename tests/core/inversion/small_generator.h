@@ -1,0 +1,32 @@
+#pragma once
+// A small class-conditional generator for the inversion tests (latent 8, 5 classes, 8² mesh map,
+// 128² texture) with random weights, the mesh head included so that z changes the shape (it is
+// zero after initialisation): milliseconds per forward.
+#include <memory>
+#include <random>
+#include <string>
+
+#include "core/nn/state_dict.h"
+#include "core/prior/generator.h"
+#include "tests/core/nn/gradient_check.h"
+
+namespace meshinv::test {
+
+inline std::unique_ptr<prior::Generator> small_inversion_generator(uint32_t seed) {
+  prior::GeneratorConfig config;
+  config.latent_dim = 8;
+  config.class_count = 5;
+  config.mesh_resolution = 8;
+  config.texture_resolution = 128;
+  config.widths = {16, 16, 12, 8, 8, 8, 8, 8, 8};
+  auto generator = std::make_unique<prior::Generator>(config);
+  generator->initialize_weights(seed);
+  std::mt19937 rng(seed);
+  for (const nn::StateEntry& entry : generator->state()) {
+    if (entry.name.find("conv_mesh.weight") != std::string::npos)
+      fill_normal(*entry.tensor, rng, 0.03f);
+  }
+  return generator;
+}
+
+}  // namespace meshinv::test

@@ -1,0 +1,351 @@
+// meshinv reconstruct: GAN inversion of one photo into a textured mesh (method-reference §5, §6,
+// §9), with a report, pictures and loss curves. Every output appears together or not at all.
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/inversion/inverter.h"
+#include "core/prior/generator_file.h"
+#include "core/render/turntable.h"
+#include "geometry/camera_json.h"
+#include "geometry/contact_sheet.h"
+#include "geometry/error.h"
+#include "geometry/mesh_arrays.h"
+#include "geometry/mesh_io.h"
+#include "geometry/npy.h"
+#include "geometry/texture_image.h"
+#include "tools/arguments.h"
+#include "tools/commands.h"
+#include "tools/file_hash.h"
+#include "tools/loss_curves_svg.h"
+
+namespace meshinv::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+const std::vector<OptionSpec> kOptions = {
+    {"mask", true, "silhouette image (default: the photo's alpha channel)"},
+    {"model", true, "generator model (.safetensors, from tools/convert_checkpoint.py)"},
+    {"class", true, "class index (required for a class-conditional model)"},
+    {"camera", true,
+     "camera JSON of the pre-processed 256² crop (method-reference §3); default: estimated from "
+     "the mask"},
+    {"seed", true, "seed of the z candidates and the Chamfer subsampling (default 1234)"},
+    {"init-samples", true, "random z candidates scored for the start (default 500)"},
+    {"iterations", true,
+     "iterations per stage, comma-separated, 1 to 4 stages (default 50,50,50,50)"},
+    {"smoothness", false, "add the smoothness term (weight 5e-5; off in the reference)"},
+    {"raw-quaternion", false, "reference quirk: optimise the quaternion unnormalised"},
+    {"threads", true, "threads for rendering and losses (default: all)"},
+    {"quiet", false, "no progress output"},
+    {"json-progress", false, "progress as one JSON object per line on stdout"},
+    {"output", true, "output folder"},
+    {"help", false, "show this help"},
+};
+constexpr char kUsage[] =
+    "usage: meshinv reconstruct PHOTO [--mask M] --model MODEL [--class K] [--camera cam.json]\n"
+    "       [--seed S] [--init-samples N] [--iterations a,b,c,d] [--quiet | --json-progress] -o "
+    "out/\n";
+
+std::vector<int> parse_iterations(const std::string& text) {
+  std::vector<int> stages;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    size_t used = 0;
+    int n = -1;
+    try {
+      n = std::stoi(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || item.empty() || n < 0) {
+      throw Error("option --iterations expects 1 to 4 comma-separated counts ≥ 0, got '" + text +
+                  "'");
+    }
+    stages.push_back(n);
+  }
+  if (stages.empty() || stages.size() > 4) {
+    throw Error("option --iterations expects 1 to 4 comma-separated counts ≥ 0, got '" + text +
+                "'");
+  }
+  return stages;
+}
+
+// A staging folder inside the output folder; its files are renamed into place by commit(), and it
+// is removed (with anything left in it) otherwise.
+class StagingFolder {
+ public:
+  explicit StagingFolder(const fs::path& output) : output_(output) {
+    std::error_code error;
+    created_ = !fs::exists(output, error);
+    fs::create_directories(output, error);
+    if (error || !fs::is_directory(output)) {
+      throw file_error(output.string(), "cannot create the output folder" +
+                                            (error ? ": " + error.message() : std::string()));
+    }
+    path_ = output / (".reconstruct-partial-" + std::to_string(::getpid()));
+    fs::create_directory(path_, error);
+    if (error) throw file_error(output.string(), "cannot write here: " + error.message());
+  }
+  ~StagingFolder() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+    if (created_ && !committed_) fs::remove(output_, ignored);  // only if still empty
+  }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  // Moves every file into the output folder.
+  void commit() {
+    for (const auto& entry : fs::directory_iterator(path_)) {
+      std::error_code error;
+      fs::rename(entry.path(), output_ / entry.path().filename(), error);
+      if (error) {
+        throw file_error((output_ / entry.path().filename()).string(),
+                         "cannot write: " + error.message());
+      }
+    }
+    committed_ = true;
+  }
+
+ private:
+  fs::path output_, path_;
+  bool created_ = false, committed_ = false;
+};
+
+class ProgressDisplay {
+ public:
+  ProgressDisplay(bool quiet, bool json) : quiet_(quiet), json_(json), tty_(::isatty(2) != 0) {}
+  void operator()(const inversion::Progress& p) {
+    if (quiet_) return;
+    if (json_) {
+      std::cout
+          << Json{{"phase", p.phase}, {"step", p.step}, {"steps", p.steps}, {"loss", p.loss}}.dump()
+          << "\n"
+          << std::flush;
+      return;
+    }
+    const bool done = p.step == p.steps;
+    if (!tty_ && !done) return;  // logs get one line per phase
+    const auto now = std::chrono::steady_clock::now();
+    if (tty_ && !done && now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    constexpr int kBar = 30;
+    const int filled = p.steps > 0 ? kBar * p.step / p.steps : kBar;
+    std::fprintf(stderr, "\r%-8s [%s%s] %4d/%-4d loss %.5g%s", p.phase.c_str(),
+                 std::string(size_t(filled), '#').c_str(),
+                 std::string(size_t(kBar - filled), '.').c_str(), p.step, p.steps, p.loss,
+                 done ? "\n" : "");
+    std::fflush(stderr);
+  }
+
+ private:
+  bool quiet_, json_, tty_;
+  std::chrono::steady_clock::time_point last_{};
+};
+
+Json terms_json(const inversion::LossTerms& t) {
+  return {{"total", t.total},
+          {"chamfer_mask", t.chamfer_mask},
+          {"chamfer_texture_pixel", t.chamfer_texture_pixel},
+          {"latent", t.latent},
+          {"smoothness", t.smoothness}};
+}
+
+Json camera_json(const WeakPerspectiveCamera<float>& c) {
+  return {{"scale", c.scale},
+          {"translation", {c.tx, c.ty}},
+          {"rotation", {c.quaternion[0], c.quaternion[1], c.quaternion[2], c.quaternion[3]}}};
+}
+
+Json term_option(const loss::LossTerm& term) {
+  return {{"enabled", term.enabled}, {"weight", term.weight}};
+}
+
+Json report_json(const inversion::InversionResult& r, const inversion::InversionOptions& options,
+                 const std::string& photo, const std::string& model, const std::string& hash,
+                 const prior::GeneratorConfig& config) {
+  Json stages = Json::array();
+  for (const inversion::StageLog& stage : r.stages) {
+    Json iterations = Json::array();
+    for (const inversion::LossTerms& t : stage.losses) iterations.push_back(terms_json(t));
+    stages.push_back({{"latent_learning_rate", stage.latent_learning_rate},
+                      {"pose_learning_rate", stage.pose_learning_rate},
+                      {"iterations", iterations.size()},
+                      {"final", stage.losses.empty() ? Json() : terms_json(stage.losses.back())},
+                      {"losses", iterations},
+                      {"seconds", stage.seconds},
+                      {"warning", stage.warning}});
+  }
+  Json camera_estimate;
+  if (r.camera_estimate) {
+    camera_estimate = {{"hypotheses", r.camera_estimate->hypotheses},
+                       {"search_mask_loss", r.camera_estimate->search_loss},
+                       {"refined_mask_loss", r.camera_estimate->refined_loss}};
+  }
+  const loss::LossOptions& l = options.losses;
+  return {
+      {"photo", photo},
+      {"model",
+       {{"path", model},
+        {"fnv1a64", hash},
+        {"latent_dim", config.latent_dim},
+        {"class_count", config.class_count},
+        {"mesh_resolution", config.mesh_resolution},
+        {"texture_resolution", config.texture_resolution}}},
+      {"class", r.class_index},
+      {"mask_iou", r.mask_iou},
+      {"initial_camera", camera_json(r.initial_camera)},
+      {"camera", camera_json(r.camera)},
+      {"camera_source", r.camera_estimate ? "estimated from the mask" : "given"},
+      {"camera_estimate", camera_estimate},
+      {"z", std::vector<float>(r.z.data(), r.z.data() + r.z.size())},
+      {"crop", {{"x0", r.input.crop.x0}, {"y0", r.input.crop.y0}, {"side", r.input.crop.side}}},
+      {"initial_losses", terms_json(r.initial_losses)},
+      {"final_losses", terms_json(r.final_losses)},
+      {"stages", stages},
+      {"timings_seconds",
+       {{"prepare", r.timings.prepare},
+        {"camera", r.timings.camera},
+        {"initialisation", r.timings.initialisation},
+        {"optimisation", r.timings.optimisation},
+        {"total", r.timings.total}}},
+      {"options",
+       {{"image_size", options.image_size},
+        {"init_samples", options.init_samples},
+        {"iterations", options.iterations},
+        {"seed", options.seed},
+        {"quaternion", options.quaternion_mode == QuaternionMode::raw ? "raw" : "normalized"},
+        {"chamfer_mask", term_option(l.chamfer_mask)},
+        {"chamfer_texture_pixel", term_option(l.chamfer_texture_pixel)},
+        {"chamfer_texture_feature",
+         {{"enabled", false},
+          {"weight", l.chamfer_texture_feature.weight},
+          {"note", "needs VGG-19 weights; not loaded"}}},
+        {"latent", term_option(l.latent)},
+        {"smoothness", term_option(l.smoothness)}}},
+      {"warnings", r.warnings},
+  };
+}
+
+// The render (colours x/2 + 1/2) over the pre-processed photo where the mesh covers it.
+Image overlay_picture(const inversion::InversionResult& r) {
+  constexpr float kRenderOpacity = 0.7f;
+  Image picture = r.input.image;
+  for (int y = 0; y < picture.height; ++y) {
+    for (int x = 0; x < picture.width; ++x) {
+      const float a = kRenderOpacity * r.rendered_mask.at(x, y, 0);
+      for (int c = 0; c < 3; ++c) {
+        picture.at(x, y, c) =
+            (1 - a) * picture.at(x, y, c) + a * image_value(r.rendered_image.at(x, y, c));
+      }
+    }
+  }
+  return picture;
+}
+
+}  // namespace
+
+int run_reconstruct_command(int argc, char** argv) {
+  const Arguments args(argc, argv, 2, kOptions);
+  if (args.has("help")) {
+    std::cout << kUsage << usage_lines(kOptions);
+    return 0;
+  }
+  if (args.positionals().size() != 1) throw Error(std::string("expected one PHOTO\n") + kUsage);
+  const std::string photo_path = args.positionals()[0];
+  const std::string model_path = args.require("model");
+  const fs::path output(args.require("output"));
+  if (args.has("quiet") && args.has("json-progress")) {
+    throw Error("give at most one of --quiet and --json-progress");
+  }
+  inversion::InversionOptions options;
+  if (args.has("seed")) {
+    const double seed = *args.get_number("seed");
+    if (seed < 0 || seed != std::floor(seed)) throw Error("option --seed must be an integer ≥ 0");
+    options.seed = std::uint64_t(seed);
+  }
+  options.init_samples = args.get_int("init-samples", inversion::kInitSamples);
+  if (options.init_samples < 0) throw Error("option --init-samples must be ≥ 0");
+  if (args.has("iterations")) options.iterations = parse_iterations(*args.get("iterations"));
+  options.losses.smoothness.enabled = args.has("smoothness");
+  if (args.has("raw-quaternion")) options.quaternion_mode = QuaternionMode::raw;
+  options.threads = args.get_int("threads", 0);
+  if (options.threads < 0) throw Error("option --threads must be ≥ 0");
+  std::optional<std::int64_t> class_index;
+  if (args.has("class")) class_index = args.get_int("class", 0);
+
+  // Everything that can fail on the input fails before the (long) inversion.
+  const PhotoAndMask input = read_photo_and_mask(photo_path, args.get("mask"));
+  std::optional<WeakPerspectiveCamera<float>> camera;
+  if (args.has("camera")) camera = read_camera_json(*args.get("camera"));
+  const std::string hash = file_hash(model_path);
+  auto generator = prior::load_generator(model_path);
+  const prior::GeneratorConfig config = generator->config();
+  try {
+    inversion::prepare_photo(input.photo, input.mask, options.image_size);
+  } catch (const Error& error) {
+    throw file_error(args.get("mask").value_or(photo_path), error.what());
+  }
+  if (config.class_count > 0 && !class_index) {
+    throw Error("the model is class-conditional: give --class in [0, " +
+                std::to_string(config.class_count) + ")");
+  }
+  StagingFolder staging(output);
+
+  inversion::Inverter inverter(std::move(generator), options);
+  ProgressDisplay display(args.has("quiet"), args.has("json-progress"));
+  const inversion::InversionResult result =
+      inverter.invert(input.photo, input.mask, class_index, camera, std::ref(display));
+
+  // The output mesh: the template with the inverted vertices. CGAL post-processing (seam welding,
+  // subdivision, checks: geometry/postprocess/, issue 6) applies here, before export.
+  Mesh mesh = inverter.template_mesh();
+  set_mesh_vertices(mesh, result.vertices);
+  const Image texture = image_from_texture(result.texture);
+  write_textured_mesh(staging.file("mesh.obj"), mesh, texture);
+  write_textured_mesh(staging.file("mesh.ply"), mesh, texture);
+
+  MeshArrays arrays = extract_mesh_arrays(mesh);
+  render::RenderSettings settings;
+  settings.width = settings.height = options.image_size;
+  settings.threads = options.threads;
+  const std::vector<Image> views = render::render_turntable(arrays, result.texture, settings);
+  write_image(staging.file("turntable.png"), contact_sheet(views, 4));
+  write_image(staging.file("overlay.png"), overlay_picture(result));
+  write_camera_json(staging.file("camera.json"), result.camera);
+  write_npy(staging.file("z.npy"),
+            {{1, size_t(result.z.size())},
+             std::vector<float>(result.z.data(), result.z.data() + result.z.size())});
+  {
+    std::ofstream svg(staging.file("loss.svg"));
+    svg << loss_curves_svg(result.stages, options.losses);
+    std::ofstream report(staging.file("report.json"));
+    report << report_json(result, options, photo_path, model_path, hash, config).dump(2) << "\n";
+    if (!svg || !report) throw file_error(output.string(), "cannot write the report");
+  }
+  staging.commit();
+  for (const std::string& warning : result.warnings) {
+    std::cerr << "meshinv reconstruct: warning: " << warning << "\n";
+  }
+  if (args.has("json-progress")) {
+    std::cout
+        << Json{{"done", true}, {"output", output.string()}, {"mask_iou", result.mask_iou}}.dump()
+        << "\n";
+  } else if (!args.has("quiet")) {
+    std::cout << "wrote " << output.string() << "/mesh.obj (mask IoU " << result.mask_iou << ", "
+              << result.timings.total << " s)\n";
+  }
+  return 0;
+}
+
+}  // namespace meshinv::cli
