@@ -21,3 +21,8 @@ target_link_libraries(generator_bench PRIVATE meshinv::core benchmark::benchmark
 add_executable(reconstruction_eval reconstruction_eval.cpp)
 meshinv_target_warnings(reconstruction_eval)
 target_link_libraries(reconstruction_eval PRIVATE meshinv::core)
+
+# End-to-end inversion time by stage (docs/performance.md).
+add_executable(inversion_timing inversion_timing.cpp)
+meshinv_target_warnings(inversion_timing)
+target_link_libraries(inversion_timing PRIVATE meshinv::core)

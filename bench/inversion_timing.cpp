@@ -1,0 +1,56 @@
+// End-to-end inversion time by stage on a synthetic photo (a sample of the same random-weights
+// generator), for the small test configuration or the official architecture (13.06 M
+// parameters, 512² texture). Prints the measured phases and, from their per-evaluation cost, the
+// time the reference's defaults (500 candidates, 4 × 50 iterations) take.
+// Usage: inversion_timing (small|official) [init_samples=8] [iterations_per_stage=5]
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "core/inversion/inverter.h"
+#include "core/inversion/synthetic_photo.h"
+#include "core/prior/latent_sampling.h"
+#include "core/render/turntable.h"
+
+using namespace meshinv;
+using namespace meshinv::inversion;
+
+int main(int argc, char** argv) {
+  const bool official = argc > 1 && std::strcmp(argv[1], "official") == 0;
+  prior::GeneratorConfig config;
+  if (!official) {
+    config.latent_dim = 8;
+    config.class_count = 5;
+    config.mesh_resolution = 8;
+    config.texture_resolution = 128;
+    config.widths = {16, 16, 12, 8, 8, 8, 8, 8, 8};
+  }
+  auto generator = std::make_unique<prior::Generator>(config);
+  generator->initialize_weights(1);
+  WeakPerspectiveCamera<float> camera = render::turntable_views(12)[1].camera;
+  camera.scale = 0.55f;
+  const nn::Tensor z = prior::sample_latent(1, config.latent_dim, 2, std::nullopt);
+  const SyntheticPhoto photo =
+      render_generator_sample(*generator, z, {1}, camera, kInversionImageSize);
+  InversionOptions options;
+  options.init_samples = argc > 2 ? std::atoi(argv[2]) : 8;
+  const int per_stage = argc > 3 ? std::atoi(argv[3]) : 5;
+  options.iterations = {per_stage, per_stage, per_stage, per_stage};
+  Inverter inverter(std::move(generator), options);
+  const InversionResult r = inverter.invert(photo.photo, photo.mask, 1, std::nullopt);
+  const double per_candidate = r.timings.initialisation / std::max(1, options.init_samples);
+  const double per_iteration = r.timings.optimisation / std::max(1, 4 * per_stage);
+  std::printf("model: %s\n", official ? "official architecture (random weights)" : "small");
+  std::printf("| phase | measured | per unit | at the reference's defaults |\n|---|---|---|---|\n");
+  std::printf("| pre-processing | %.3f s | | %.3f s |\n", r.timings.prepare, r.timings.prepare);
+  std::printf("| camera search (mean shape, mask loss) | %.3f s | %d hypotheses | %.3f s |\n",
+              r.timings.camera, r.camera_estimate->hypotheses, r.timings.camera);
+  std::printf(
+      "| z initialisation (%d candidates) | %.3f s | %.1f ms / candidate | %.1f s (500) |\n",
+      options.init_samples, r.timings.initialisation, 1e3 * per_candidate, 500 * per_candidate);
+  std::printf("| optimisation (%d iterations) | %.3f s | %.1f ms / iteration | %.1f s (200) |\n",
+              4 * per_stage, r.timings.optimisation, 1e3 * per_iteration, 200 * per_iteration);
+  std::printf("| total | %.3f s | | %.1f s |\n", r.timings.total,
+              r.timings.prepare + r.timings.camera + 500 * per_candidate + 200 * per_iteration);
+  return 0;
+}
