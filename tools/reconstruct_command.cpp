@@ -11,6 +11,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 #include "core/inversion/inverter.h"
 #include "core/prior/generator_file.h"
@@ -49,13 +51,18 @@ const std::vector<OptionSpec> kOptions = {
     {"threads", true, "threads for rendering and losses (default: all)"},
     {"quiet", false, "no progress output"},
     {"json-progress", false, "progress as one JSON object per line on stdout"},
+    {"batch", true,
+     "CSV list (photo,mask,class,camera; header first) instead of PHOTO: one "
+     "subfolder per photo, finished ones skipped"},
+    {"shard", true, "with --batch: run only items k with k mod N = i (i/N)"},
     {"output", true, "output folder"},
     {"help", false, "show this help"},
 };
 constexpr char kUsage[] =
     "usage: meshinv reconstruct PHOTO [--mask M] --model MODEL [--class K] [--camera cam.json]\n"
     "       [--seed S] [--init-samples N] [--iterations a,b,c,d] [--quiet | --json-progress] -o "
-    "out/\n";
+    "out/\n"
+    "       meshinv reconstruct --batch list.csv [--shard i/N] --model MODEL [...] -o outdir/\n";
 
 std::vector<int> parse_iterations(const std::string& text) {
   std::vector<int> stages;
@@ -253,59 +260,38 @@ Image overlay_picture(const inversion::InversionResult& r) {
   return picture;
 }
 
-}  // namespace
-
-int run_reconstruct_command(int argc, char** argv) {
-  const Arguments args(argc, argv, 2, kOptions);
-  if (args.has("help")) {
-    std::cout << kUsage << usage_lines(kOptions);
-    return 0;
-  }
-  if (args.positionals().size() != 1) throw Error(std::string("expected one PHOTO\n") + kUsage);
-  const std::string photo_path = args.positionals()[0];
-  const std::string model_path = args.require("model");
-  const fs::path output(args.require("output"));
-  if (args.has("quiet") && args.has("json-progress")) {
-    throw Error("give at most one of --quiet and --json-progress");
-  }
-  inversion::InversionOptions options;
-  if (args.has("seed")) {
-    const double seed = *args.get_number("seed");
-    if (seed < 0 || seed != std::floor(seed)) throw Error("option --seed must be an integer ≥ 0");
-    options.seed = std::uint64_t(seed);
-  }
-  options.init_samples = args.get_int("init-samples", inversion::kInitSamples);
-  if (options.init_samples < 0) throw Error("option --init-samples must be ≥ 0");
-  if (args.has("iterations")) options.iterations = parse_iterations(*args.get("iterations"));
-  options.losses.smoothness.enabled = args.has("smoothness");
-  if (args.has("raw-quaternion")) options.quaternion_mode = QuaternionMode::raw;
-  options.threads = args.get_int("threads", 0);
-  if (options.threads < 0) throw Error("option --threads must be ≥ 0");
+// One photo to reconstruct into `output`.
+struct Job {
+  std::string photo;
+  std::optional<std::string> mask, camera;
   std::optional<std::int64_t> class_index;
-  if (args.has("class")) class_index = args.get_int("class", 0);
+  fs::path output;
+};
 
-  // Everything that can fail on the input fails before the (long) inversion.
-  const PhotoAndMask input = read_photo_and_mask(photo_path, args.get("mask"));
+struct Model {
+  std::string path, hash;
+  prior::GeneratorConfig config;
+};
+
+// Reads and checks the job's input (before the long inversion), inverts, writes every output.
+inversion::InversionResult reconstruct_one(inversion::Inverter& inverter, const Job& job,
+                                           const Model& model, ProgressDisplay& display) {
+  const inversion::InversionOptions& options = inverter.options();
+  const PhotoAndMask input = read_photo_and_mask(job.photo, job.mask);
   std::optional<WeakPerspectiveCamera<float>> camera;
-  if (args.has("camera")) camera = read_camera_json(*args.get("camera"));
-  const std::string hash = file_hash(model_path);
-  auto generator = prior::load_generator(model_path);
-  const prior::GeneratorConfig config = generator->config();
+  if (job.camera) camera = read_camera_json(*job.camera);
   try {
     inversion::prepare_photo(input.photo, input.mask, options.image_size);
   } catch (const Error& error) {
-    throw file_error(args.get("mask").value_or(photo_path), error.what());
+    throw file_error(job.mask.value_or(job.photo), error.what());
   }
-  if (config.class_count > 0 && !class_index) {
+  if (model.config.class_count > 0 && !job.class_index) {
     throw Error("the model is class-conditional: give --class in [0, " +
-                std::to_string(config.class_count) + ")");
+                std::to_string(model.config.class_count) + ")");
   }
-  StagingFolder staging(output);
-
-  inversion::Inverter inverter(std::move(generator), options);
-  ProgressDisplay display(args.has("quiet"), args.has("json-progress"));
+  StagingFolder staging(job.output);
   const inversion::InversionResult result =
-      inverter.invert(input.photo, input.mask, class_index, camera, std::ref(display));
+      inverter.invert(input.photo, input.mask, job.class_index, camera, std::ref(display));
 
   // The output mesh: the template with the inverted vertices. CGAL post-processing (seam welding,
   // subdivision, checks: geometry/postprocess/, issue 6) applies here, before export.
@@ -329,23 +315,163 @@ int run_reconstruct_command(int argc, char** argv) {
   {
     std::ofstream svg(staging.file("loss.svg"));
     svg << loss_curves_svg(result.stages, options.losses);
+    // report.json last: its presence marks a finished item for --batch.
     std::ofstream report(staging.file("report.json"));
-    report << report_json(result, options, photo_path, model_path, hash, config).dump(2) << "\n";
-    if (!svg || !report) throw file_error(output.string(), "cannot write the report");
+    report << report_json(result, options, job.photo, model.path, model.hash, model.config).dump(2)
+           << "\n";
+    if (!svg || !report) throw file_error(job.output.string(), "cannot write the report");
   }
   staging.commit();
   for (const std::string& warning : result.warnings) {
     std::cerr << "meshinv reconstruct: warning: " << warning << "\n";
   }
-  if (args.has("json-progress")) {
-    std::cout
-        << Json{{"done", true}, {"output", output.string()}, {"mask_iou", result.mask_iou}}.dump()
-        << "\n";
-  } else if (!args.has("quiet")) {
-    std::cout << "wrote " << output.string() << "/mesh.obj (mask IoU " << result.mask_iou << ", "
-              << result.timings.total << " s)\n";
+  return result;
+}
+
+// CSV rows `photo,mask,class,camera` (a header line first; mask, class and camera may be empty;
+// relative paths are relative to the list's folder). Each item goes to output/<photo stem>/.
+std::vector<Job> read_batch(const std::string& path, const fs::path& output) {
+  std::ifstream in(path);
+  if (!in) throw file_error(path, "cannot read the batch list");
+  const fs::path folder = fs::path(path).parent_path();
+  auto resolve = [&](const std::string& p) {
+    return fs::path(p).is_absolute() || folder.empty() ? p : (folder / p).string();
+  };
+  std::vector<Job> jobs;
+  std::string line;
+  std::getline(in, line);  // header
+  for (int row = 2; std::getline(in, line); ++row) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    std::vector<std::string> fields;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
+    fields.resize(4);
+    if (fields[0].empty()) throw file_error(path, "row " + std::to_string(row) + " has no photo");
+    Job job;
+    job.photo = resolve(fields[0]);
+    if (!fields[1].empty()) job.mask = resolve(fields[1]);
+    if (!fields[2].empty()) {
+      size_t used = 0;
+      try {
+        job.class_index = std::stoll(fields[2], &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != fields[2].size()) {
+        throw file_error(
+            path, "row " + std::to_string(row) + ": class '" + fields[2] + "' is not an integer");
+      }
+    }
+    if (!fields[3].empty()) job.camera = resolve(fields[3]);
+    job.output = output / fs::path(fields[0]).stem();
+    jobs.push_back(job);
   }
-  return 0;
+  return jobs;
+}
+
+// "i/N" with 0 ≤ i < N.
+std::pair<int, int> parse_shard(const std::string& text) {
+  const size_t slash = text.find('/');
+  try {
+    if (slash != std::string::npos) {
+      size_t a = 0, b = 0;
+      const int i = std::stoi(text.substr(0, slash), &a);
+      const int n = std::stoi(text.substr(slash + 1), &b);
+      if (a == slash && b == text.size() - slash - 1 && n >= 1 && i >= 0 && i < n) return {i, n};
+    }
+  } catch (const std::exception&) {
+  }
+  throw Error("option --shard expects i/N with 0 <= i < N, got '" + text + "'");
+}
+
+}  // namespace
+
+int run_reconstruct_command(int argc, char** argv) {
+  const Arguments args(argc, argv, 2, kOptions);
+  if (args.has("help")) {
+    std::cout << kUsage << usage_lines(kOptions);
+    return 0;
+  }
+  const bool batch = args.has("batch");
+  if (batch == (args.positionals().size() == 1) || args.positionals().size() > 1) {
+    throw Error(std::string("give one PHOTO or --batch LIST\n") + kUsage);
+  }
+  if (!batch && args.has("shard")) throw Error("--shard goes with --batch");
+  Model model{args.require("model"), "", {}};
+  const fs::path output(args.require("output"));
+  if (args.has("quiet") && args.has("json-progress")) {
+    throw Error("give at most one of --quiet and --json-progress");
+  }
+  inversion::InversionOptions options;
+  if (args.has("seed")) {
+    const double seed = *args.get_number("seed");
+    if (seed < 0 || seed != std::floor(seed)) throw Error("option --seed must be an integer ≥ 0");
+    options.seed = std::uint64_t(seed);
+  }
+  options.init_samples = args.get_int("init-samples", inversion::kInitSamples);
+  if (options.init_samples < 0) throw Error("option --init-samples must be ≥ 0");
+  if (args.has("iterations")) options.iterations = parse_iterations(*args.get("iterations"));
+  options.losses.smoothness.enabled = args.has("smoothness");
+  if (args.has("raw-quaternion")) options.quaternion_mode = QuaternionMode::raw;
+  options.threads = args.get_int("threads", 0);
+  if (options.threads < 0) throw Error("option --threads must be ≥ 0");
+
+  std::vector<Job> jobs;
+  int shard = 0, shards = 1;
+  if (batch) {
+    if (args.has("class") || args.has("mask") || args.has("camera")) {
+      throw Error("with --batch, the mask, class and camera come from the list's columns");
+    }
+    if (args.has("shard")) std::tie(shard, shards) = parse_shard(*args.get("shard"));
+    jobs = read_batch(*args.get("batch"), output);
+  } else {
+    Job job{args.positionals()[0], args.get("mask"), args.get("camera"), std::nullopt, output};
+    if (args.has("class")) job.class_index = args.get_int("class", 0);
+    jobs.push_back(job);
+  }
+
+  model.hash = file_hash(model.path);
+  auto generator = prior::load_generator(model.path);
+  model.config = generator->config();
+  inversion::Inverter inverter(std::move(generator), options);
+  ProgressDisplay display(args.has("quiet"), args.has("json-progress"));
+  if (!batch) {
+    const inversion::InversionResult result = reconstruct_one(inverter, jobs[0], model, display);
+    if (args.has("json-progress")) {
+      std::cout
+          << Json{{"done", true}, {"output", output.string()}, {"mask_iou", result.mask_iou}}.dump()
+          << "\n";
+    } else if (!args.has("quiet")) {
+      std::cout << "wrote " << output.string() << "/mesh.obj (mask IoU " << result.mask_iou << ", "
+                << result.timings.total << " s)\n";
+    }
+    return 0;
+  }
+  // Resumable: an item whose report.json exists is done. Items fail one by one.
+  int done = 0, skipped = 0, failed = 0;
+  for (size_t k = size_t(shard); k < jobs.size(); k += size_t(shards)) {
+    const Job& job = jobs[k];
+    if (fs::exists(job.output / "report.json")) {
+      ++skipped;
+      continue;
+    }
+    try {
+      const inversion::InversionResult result = reconstruct_one(inverter, job, model, display);
+      ++done;
+      if (!args.has("quiet")) {
+        std::cout << "item " << k << ": wrote " << job.output.string() << " (mask IoU "
+                  << result.mask_iou << ")\n";
+      }
+    } catch (const Error& error) {
+      ++failed;
+      std::cerr << "meshinv reconstruct: error: item " << k << " (" << job.photo
+                << "): " << error.what() << "\n";
+    }
+  }
+  std::cout << "batch shard " << shard << "/" << shards << ": " << done << " reconstructed, "
+            << skipped << " already done, " << failed << " failed\n";
+  return failed > 0 ? 1 : 0;
 }
 
 }  // namespace meshinv::cli

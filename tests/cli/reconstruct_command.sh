@@ -73,6 +73,26 @@ r = json.load(open('c/report.json'))
 assert r['camera_source'] == 'estimated from the mask' and r['camera_estimate']['hypotheses'] > 0
 PY
 
+# Batch: one Inverter for the list, items in shards, finished items skipped, a bad item fails alone.
+cp inputs/photo.png inputs/second.png && cp inputs/photo.png inputs/third.png
+cat > inputs/list.csv <<'CSV'
+photo,mask,class,camera
+photo.png,mask.png,2,camera.json
+second.png,,2,
+third.png,full_mask.png,2,
+CSV
+batch=(--model "$model" --init-samples 2 --iterations 2 --quiet --batch inputs/list.csv -o batch)
+"$meshinv" reconstruct "${batch[@]}" --shard 1/2 > shard1.txt 2>&1 || fail "shard 1/2: $(cat shard1.txt)"
+grep -q "1 reconstructed, 0 already done, 0 failed" shard1.txt || fail "shard 1/2: $(cat shard1.txt)"
+[ -s batch/second/report.json ] && [ ! -e batch/photo ] || fail "shard 1/2 ran the wrong items"
+"$meshinv" reconstruct "${batch[@]}" --shard 0/2 > shard0.txt 2>&1 && fail "a failing item gave exit 0"
+grep -q "1 reconstructed, 0 already done, 1 failed" shard0.txt || fail "shard 0/2: $(cat shard0.txt)"
+grep -q "item 2 .*whole frame" shard0.txt || fail "item 2's error: $(cat shard0.txt)"
+[ -s batch/photo/report.json ] || fail "batch/photo missing"
+"$meshinv" reconstruct "${batch[@]}" > again.txt 2>&1
+grep -q "0 reconstructed, 2 already done, 1 failed" again.txt || fail "resume: $(cat again.txt)"
+expect_error "option --shard expects i/N" reconstruct "${batch[@]}" --shard 2/2
+
 # A model of another architecture: the same file with other metadata.
 "$py" - "$model" <<'PY'
 import json, struct, sys
