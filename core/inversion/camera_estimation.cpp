@@ -36,12 +36,14 @@ Eigen::Vector4f about_x(float degrees) {
   return {std::cos(half), std::sin(half), 0, 0};
 }
 
+using Vector7Map = Eigen::Map<Eigen::Matrix<float, 7, 1>>;
+
 // Adam on [s, tx, ty, q] with the mask loss alone.
 double refine(const MatrixX3fR& shape, loss::ChamferMask& mask_loss, int iterations,
               float learning_rate, QuaternionMode mode, WeakPerspectiveCamera<float>& camera) {
   nn::Parameter parameters;
   parameters.resize({1, 7, 1, 1});
-  parameters.value.flat() = camera.to_vector();
+  Vector7Map(parameters.value.data()) = camera.to_vector();
   nn::AdamOptions adam_options;
   adam_options.learning_rate = learning_rate;
   adam_options.beta1 = kAdamBeta1;
@@ -51,16 +53,17 @@ double refine(const MatrixX3fR& shape, loss::ChamferMask& mask_loss, int iterati
   WeakPerspectiveCamera<float> best_camera = camera;
   for (int i = 0; i < iterations; ++i) {
     const WeakPerspectiveCamera<float> current =
-        WeakPerspectiveCamera<float>::from_vector(parameters.value.flat());
+        WeakPerspectiveCamera<float>::from_vector(Vector7Map(parameters.value.data()));
     const loss::ChamferMaskValue& value = mask_loss.evaluate(project(current, shape, mode));
     if (!std::isfinite(value.value)) break;
     if (value.value < best) best = value.value, best_camera = current;
-    parameters.gradient.flat() = project_backward(current, shape, value.gradient, mode).camera;
+    Vector7Map(parameters.gradient.data()) =
+        project_backward(current, shape, value.gradient, mode).camera;
     adam.step();
     if (!parameters.value.flat().allFinite()) break;
   }
   const WeakPerspectiveCamera<float> last =
-      WeakPerspectiveCamera<float>::from_vector(parameters.value.flat());
+      WeakPerspectiveCamera<float>::from_vector(Vector7Map(parameters.value.data()));
   if (parameters.value.flat().allFinite()) {
     const MatrixX3fR ndc = project(last, shape, mode);
     if (ndc.allFinite()) {
