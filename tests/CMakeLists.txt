@@ -52,7 +52,10 @@ target_link_libraries(meshinv_tests PRIVATE meshinv::core doctest::doctest)
 target_compile_definitions(meshinv_tests PRIVATE
   MESHINV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MESHINV_TEST_SCRATCH_DIR="${MESHINV_TEST_SCRATCH_DIR}")
-doctest_discover_tests(meshinv_tests TEST_PREFIX "unit: ")
+# Passive OpenMP waiting: under ctest -j2 on 2 cores, spinning threads wait for a descheduled
+# partner (the inversion tests ran 5-15x slower, docs/performance.md); results do not change.
+doctest_discover_tests(meshinv_tests TEST_PREFIX "unit: "
+  PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
 
 # Loading our files in the real MeshLab needs meshlabserver and an X server (Xvfb).
 find_program(MESHINV_MESHLABSERVER meshlabserver)
@@ -174,4 +177,5 @@ add_test(NAME "cli: render command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli
 
 add_test(NAME "cli: reconstruct command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct_command.sh
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors)
-set_tests_properties("cli: reconstruct command" PROPERTIES FIXTURES_REQUIRED generator_model)
+set_tests_properties("cli: reconstruct command" PROPERTIES FIXTURES_REQUIRED generator_model
+  ENVIRONMENT OMP_WAIT_POLICY=passive)
