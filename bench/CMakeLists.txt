@@ -20,3 +20,13 @@ target_link_libraries(generator_bench PRIVATE meshinv::core benchmark::benchmark
 add_executable(postprocess_bench postprocess_bench.cpp)
 meshinv_target_warnings(postprocess_bench)
 target_link_libraries(postprocess_bench PRIVATE meshinv::postprocess benchmark::benchmark)
+
+# Not a benchmark: the inversion's accuracy over seeds on known samples (docs/reconstruction.md).
+add_executable(reconstruction_eval reconstruction_eval.cpp)
+meshinv_target_warnings(reconstruction_eval)
+target_link_libraries(reconstruction_eval PRIVATE meshinv::core)
+
+# End-to-end inversion time by stage (docs/performance.md).
+add_executable(inversion_timing inversion_timing.cpp)
+meshinv_target_warnings(inversion_timing)
+target_link_libraries(inversion_timing PRIVATE meshinv::core)
