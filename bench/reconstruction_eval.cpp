@@ -14,32 +14,14 @@
 
 #include "core/inversion/inverter.h"
 #include "core/inversion/synthetic_photo.h"
-#include "core/nn/state_dict.h"
 #include "core/prior/latent_sampling.h"
 #include "core/render/turntable.h"
+#include "tests/core/inversion/small_generator.h"
 
 using namespace meshinv;
 using namespace meshinv::inversion;
 
 namespace {
-
-std::unique_ptr<prior::Generator> small_generator(uint32_t seed) {
-  prior::GeneratorConfig config;
-  config.latent_dim = 8;
-  config.class_count = 5;
-  config.mesh_resolution = 8;
-  config.texture_resolution = 128;
-  config.widths = {16, 16, 12, 8, 8, 8, 8, 8, 8};
-  auto generator = std::make_unique<prior::Generator>(config);
-  generator->initialize_weights(seed);
-  std::mt19937 rng(seed);
-  std::normal_distribution<float> normal(0.0f, 0.03f);
-  for (const nn::StateEntry& entry : generator->state()) {
-    if (entry.name.find("conv_mesh.weight") == std::string::npos) continue;
-    for (float& w : entry.tensor->flat()) w = normal(rng);
-  }
-  return generator;
-}
 
 WeakPerspectiveCamera<float> perturbed(WeakPerspectiveCamera<float> camera, std::mt19937& rng) {
   std::uniform_real_distribution<float> u(-1, 1);
@@ -72,7 +54,7 @@ int main(int argc, char** argv) {
   std::vector<double> ious, errors;
   double seconds = 0;
   for (int seed = 0; seed < seeds; ++seed) {
-    auto generator = small_generator(uint32_t(100 + seed));
+    auto generator = test::small_inversion_generator(uint32_t(100 + seed));
     std::mt19937 rng{uint32_t(seed)};
     const std::int64_t class_index = seed % 5;
     const nn::Tensor z = prior::sample_latent(1, 8, uint64_t(1000 + seed), std::nullopt);

@@ -1,14 +1,14 @@
 #pragma once
 // A small class-conditional generator for the inversion tests (latent 8, 5 classes, 8² mesh map,
 // 128² texture) with random weights, the mesh head included so that z changes the shape (it is
-// zero after initialisation): milliseconds per forward.
+// zero after initialisation): milliseconds per forward. Also used by bench/reconstruction_eval,
+// so it needs nothing of doctest.
 #include <memory>
 #include <random>
 #include <string>
 
 #include "core/nn/state_dict.h"
 #include "core/prior/generator.h"
-#include "tests/core/nn/gradient_check.h"
 
 namespace meshinv::test {
 
@@ -23,8 +23,9 @@ inline std::unique_ptr<prior::Generator> small_inversion_generator(uint32_t seed
   generator->initialize_weights(seed);
   std::mt19937 rng(seed);
   for (const nn::StateEntry& entry : generator->state()) {
-    if (entry.name.find("conv_mesh.weight") != std::string::npos)
-      fill_normal(*entry.tensor, rng, 0.03f);
+    if (entry.name.find("conv_mesh.weight") == std::string::npos) continue;
+    std::normal_distribution<float> normal(0.0f, 0.03f);
+    for (float& w : entry.tensor->flat()) w = normal(rng);
   }
   return generator;
 }
