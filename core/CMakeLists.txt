@@ -3,6 +3,10 @@ find_package(OpenMP REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(meshinv_core STATIC
+  dataset/backgrounds.cpp
+  dataset/dataset_manifest.cpp
+  dataset/dataset_view.cpp
+  dataset/random_view.cpp
   inversion/camera_estimation.cpp
   inversion/inversion_options.cpp
   inversion/inverter.cpp
@@ -55,6 +59,8 @@ target_link_libraries(meshinv_core PUBLIC meshinv::geometry
   PRIVATE OpenMP::OpenMP_CXX $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 install(TARGETS meshinv_core EXPORT meshinvTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+file(GLOB dataset_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dataset/*.h)
+install(FILES ${dataset_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/dataset)
 file(GLOB render_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.h)
 install(FILES ${render_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/render)
 file(GLOB loss_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/loss/*.h)

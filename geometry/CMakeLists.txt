@@ -4,6 +4,7 @@ add_library(meshinv_geometry STATIC
   camera.cpp
   camera_json.cpp
   contact_sheet.cpp
+  csv.cpp
   half_map.cpp
   image_io.cpp
   local_frames.cpp
@@ -43,4 +44,5 @@ install(TARGETS meshinv_geometry EXPORT meshinvTargets ARCHIVE DESTINATION ${CMA
 file(GLOB geometry_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 install(FILES ${geometry_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/geometry)
 
+add_subdirectory(assets)
 add_subdirectory(postprocess)

@@ -12,6 +12,8 @@ packages=(
   # libraries of the product
   libopenmesh-dev libeigen3-dev libembree-dev libcgal-dev nlohmann-json3-dev
   libopenimageio-dev openimageio-tools libopencv-core-dev
+  # real 3D assets for the datasets (geometry/assets/asset_import.cpp); unzip: scripts/fetch-assets.sh
+  libassimp-dev unzip
   # Imath's CMake config names a Python binding that only this package installs (else a warning)
   python3-imath
   # tests and benchmarks

@@ -8,6 +8,7 @@ add_executable(meshinv_tests
   test_main.cpp
   test_support.cpp
   support/naive_rasterizer.cpp
+  core/dataset/dataset_test.cpp
   core/inversion/inverter_test.cpp
   core/inversion/objective_test.cpp
   core/inversion/prepare_photo_test.cpp
@@ -36,6 +37,8 @@ add_executable(meshinv_tests
   core/render/renderer_test.cpp
   core/render/span_kernels_test.cpp
   core/render/turntable_test.cpp
+  geometry/assets/canonical_frame_test.cpp
+  geometry/assets/texture_atlas_test.cpp
   geometry/camera_json_test.cpp
   geometry/camera_test.cpp
   geometry/image_io_test.cpp
@@ -55,7 +58,7 @@ add_executable(meshinv_tests
 )
 meshinv_target_warnings(meshinv_tests)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::postprocess doctest::doctest
+target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::assets meshinv::postprocess doctest::doctest
   nlohmann_json::nlohmann_json)
 target_compile_definitions(meshinv_tests PRIVATE
   MESHINV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -190,4 +193,24 @@ add_test(NAME "cli: render command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli
 add_test(NAME "cli: reconstruct command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct_command.sh
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors)
 set_tests_properties("cli: reconstruct command" PROPERTIES FIXTURES_REQUIRED generator_model
+  ENVIRONMENT OMP_WAIT_POLICY=passive)
+
+# Real 3D assets (scripts/fetch-assets.sh; scripts/test.sh fetches the small packages) through
+# assimp, the canonical frame, and `meshinv dataset render` end to end. Skipped (exit 77) when the
+# assets are absent.
+set(MESHINV_ASSETS_DIR ${PROJECT_SOURCE_DIR}/data/assets CACHE PATH
+  "Assets fetched by scripts/fetch-assets.sh; the asset tests skip without them")
+add_executable(meshinv_asset_tests assets/asset_tests.cpp test_support.cpp)
+meshinv_target_warnings(meshinv_asset_tests)
+target_link_libraries(meshinv_asset_tests PRIVATE meshinv::core meshinv::assets doctest::doctest
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(meshinv_asset_tests PRIVATE
+  MESHINV_ASSETS_DIR="${MESHINV_ASSETS_DIR}"
+  MESHINV_ASSET_TABLE="${PROJECT_SOURCE_DIR}/samples/datasets/cars.csv"
+  MESHINV_CLI="$<TARGET_FILE:meshinv>"
+  MESHINV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  MESHINV_TEST_SCRATCH_DIR="${MESHINV_TEST_SCRATCH_DIR}")
+add_dependencies(meshinv_asset_tests meshinv)
+add_test(NAME "assets: real assets and dataset render" COMMAND meshinv_asset_tests)
+set_tests_properties("assets: real assets and dataset render" PROPERTIES SKIP_RETURN_CODE 77
   ENVIRONMENT OMP_WAIT_POLICY=passive)

@@ -1,11 +1,13 @@
 # The `meshinv` command line.
 add_executable(meshinv
   arguments.cpp
+  dataset_command.cpp
   file_hash.cpp
   loss_curves_svg.cpp
   generate_command.cpp
   meshinv.cpp
   postprocess_command.cpp
+  progress_bar.cpp
   reconstruct_command.cpp
   render_command.cpp
   template_command.cpp
@@ -13,5 +15,8 @@ add_executable(meshinv
 )
 meshinv_target_warnings(meshinv)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(meshinv PRIVATE meshinv::core meshinv::postprocess nlohmann_json::nlohmann_json)
+target_link_libraries(meshinv PRIVATE meshinv::core meshinv::assets meshinv::postprocess
+  nlohmann_json::nlohmann_json)
+# The committed asset tables (samples/datasets/), the default of `meshinv dataset render --table`.
+target_compile_definitions(meshinv PRIVATE MESHINV_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 install(TARGETS meshinv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
