@@ -35,7 +35,9 @@ Image rgb_of(const Image& image) {
   return rgb;
 }
 
-// Region sizes before scaling: a texture's texels over its UV box, a patch for a flat colour.
+// Region sizes before scaling: a flat colour gets a patch; a texture the texels its UVs reach,
+// the UV box widened to whole texels (columns between pixel edges, rows between pixel centres, as
+// bilinear.h samples them) so that at scale 1 every texel is copied, not resampled.
 std::vector<Region> natural_regions(const std::vector<AtlasPart>& parts) {
   std::vector<Region> regions(parts.size());
   for (size_t p = 0; p < parts.size(); ++p) {
@@ -44,17 +46,22 @@ std::vector<Region> natural_regions(const std::vector<AtlasPart>& parts) {
       r.width = r.height = kColourPatchSide;
       continue;
     }
-    r.uv_min = r.uv_max = parts[p].uvs.front();
+    Eigen::Vector2f low = parts[p].uvs.front(), high = low;
     for (const Eigen::Vector2f& uv : parts[p].uvs) {
-      r.uv_min = r.uv_min.cwiseMin(uv);
-      r.uv_max = r.uv_max.cwiseMax(uv);
+      low = low.cwiseMin(uv);
+      high = high.cwiseMax(uv);
     }
-    const Eigen::Vector2f extent = r.uv_max - r.uv_min;
-    auto side = [](float span, int texels) {
-      return std::clamp(int(std::ceil(span * float(texels))), kColourPatchSide, kMaxRegionSide);
-    };
-    r.width = side(extent.x(), parts[p].texture->width);
-    r.height = side(extent.y(), parts[p].texture->height);
+    const double columns = parts[p].texture->width;
+    const double rows = std::max(1, parts[p].texture->height - 1);
+    double c0 = std::floor(double(low.x()) * columns), c1 = std::ceil(double(high.x()) * columns);
+    c1 = std::max(c1, c0 + kColourPatchSide);
+    double r0 = std::floor((1.0 - double(high.y())) * rows);
+    double r1 = std::ceil((1.0 - double(low.y())) * rows);
+    r1 = std::max(r1, r0 + kColourPatchSide - 1);
+    r.width = int(std::min<double>(c1 - c0, kMaxRegionSide));
+    r.height = int(std::min<double>(r1 - r0 + 1, kMaxRegionSide));
+    r.uv_min = Eigen::Vector2f(float(c0 / columns), float(1.0 - r1 / rows));
+    r.uv_max = Eigen::Vector2f(float(c1 / columns), float(1.0 - r0 / rows));
   }
   return regions;
 }
@@ -130,14 +137,19 @@ TextureAtlas bake_texture_atlas(const std::vector<AtlasPart>& parts, int max_sid
   for (const Region& r : natural) {
     area += double(r.width + 2 * kAtlasGutter) * double(r.height + 2 * kAtlasGutter);
   }
-  // Square-ish atlas: the side that holds the area with some packing slack, at most max_side;
-  // regions shrink (textures resampled) until they fit.
-  const int side = std::min(max_side, std::max(16, int(std::ceil(std::sqrt(area * 1.3)))));
-  double scale = std::min(1.0, double(side) * double(side) / (area * 1.3));
-  scale = std::sqrt(scale);
-  std::vector<Region> regions;
+  // Square-ish atlas: the smallest side (growing by 1/4 from the area's square root) that holds
+  // every region at full resolution; past max_side the regions shrink (resampled) until they fit.
+  std::vector<Region> regions = natural;
+  int side = std::max(16, int(std::ceil(std::sqrt(area))));
   int height = -1;
-  for (int attempt = 0; attempt < 64 && (height < 0 || height > side); ++attempt, scale *= 0.9) {
+  for (;; side = std::min(max_side, side + side / 4 + 1)) {
+    side = std::min(side, max_side);
+    height = pack(regions, side);
+    if ((height >= 0 && height <= side) || side == max_side) break;
+  }
+  double scale = 1.0;
+  for (int attempt = 0; attempt < 64 && (height < 0 || height > side); ++attempt) {
+    scale *= 0.9;
     regions = natural;
     for (size_t p = 0; p < regions.size(); ++p) {
       Region& r = regions[p];

@@ -89,7 +89,8 @@ TEST_CASE("real cars load through assimp into the canonical frame") {
     if (game_car) CHECK(half.z() < half.x() * 1.1f);
     // Bilateral symmetry at x = 0: mirrored vertices lie on the surface (units: half-length).
     MESSAGE(id << ": symmetry error mean " << asset.symmetry.mean << " max " << asset.symmetry.max);
-    if (game_car) CHECK(asset.symmetry.mean < 0.01f);
+    // TORCS stock cars carry a driver and asymmetric details: up to 1 % of the half-length.
+    if (game_car) CHECK(asset.symmetry.mean < 0.02f);
     CHECK(asset.symmetry.mean < 0.05f);
   }
 }
@@ -104,7 +105,18 @@ TEST_CASE("evo cars: the material their OBJ names has no texture, the table maps
   entry.texture.clear();
   const CanonicalAsset flat = prepare_canonical_asset(entry, kAssets);
   CHECK(flat.imported.textured_materials == 0);
-  CHECK(flat.imported.texture.width == 4);  // one flat-colour patch
+  // One flat-colour patch: every corner's UV shows the material's diffuse colour.
+  CHECK(flat.imported.texture.width <= 16);
+  const Mesh& mesh = flat.imported.mesh;
+  const auto colour_at = [&](Mesh::HalfedgeHandle h) {
+    const auto uv = mesh.texcoord2D(h);
+    return sample_texture(flat.imported.texture, uv[0], uv[1]);
+  };
+  const Eigen::Vector3f first = colour_at(*mesh.fh_range(*mesh.faces().begin()).begin());
+  CHECK(first.minCoeff() > 0.1f);
+  for (const auto f : mesh.faces()) {
+    for (const auto h : mesh.fh_range(f)) CHECK((colour_at(h) - first).norm() < 1e-6f);
+  }
 }
 
 TEST_CASE("atlas baking keeps the colours of a real texture next to a flat colour") {

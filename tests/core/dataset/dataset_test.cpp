@@ -125,7 +125,7 @@ TEST_CASE("backgrounds: plain colours, photo crops, and a clear error without ph
   std::string what;
   const Image crop = photos.draw(16, rng, &what);
   CHECK(what == "photo a.png");
-  CHECK(crop.at(3, 8, 2) == doctest::Approx(0.5f));
+  CHECK(crop.at(3, 8, 2) == doctest::Approx(0.5f).epsilon(0.01));  // 8-bit PNG
   // A crop of a ramp is a ramp (maybe mirrored): rows grow in green.
   CHECK(crop.at(5, 15, 1) > crop.at(5, 0, 1));
   const Backgrounds plain(BackgroundKind::plain, {});

@@ -2,6 +2,7 @@
 
 #include <doctest/doctest.h>
 
+#include <Eigen/LU>
 #include <fstream>
 
 #include "geometry/assets/asset_table.h"

@@ -4,6 +4,8 @@
 
 #include <random>
 
+#include "geometry/error.h"
+
 using namespace meshinv;
 
 namespace {
