@@ -140,7 +140,7 @@ PreparedAsset prepare(const AssetEntry& entry, const std::string& assets, const 
   return p;
 }
 
-// Pictures of every usable asset at fixed views, one row each: side (the canonical pose without
+// Pictures of every usable asset at fixed views, four each: side (the canonical pose without
 // its roll), front, three-quarter from above, and the evaluation turntable's canonical pose R0.
 Image canonical_sheet(const std::vector<PreparedAsset>& assets, int size) {
   render::RenderSettings settings;
@@ -165,7 +165,7 @@ Image canonical_sheet(const std::vector<PreparedAsset>& assets, int size) {
           dataset::render_dataset_view(renderer, a.mesh, a.texture, camera, white).photo);
     }
   }
-  return contact_sheet(pictures, 4);
+  return contact_sheet(pictures, 8);  // two assets per row
 }
 
 }  // namespace
@@ -335,7 +335,7 @@ int run_dataset_command(int argc, char** argv) {
     write_image((out / "contact_sheet.png").string(), contact_sheet(sheet, kSheetColumns));
   if (std::any_of(prepared.begin(), prepared.end(),
                   [](const PreparedAsset& p) { return p.reason.empty(); })) {
-    write_image((out / "assets" / "canonical_views.png").string(), canonical_sheet(prepared, 128));
+    write_image((out / "assets" / "canonical_views.png").string(), canonical_sheet(prepared, 96));
   }
 
   const int rendered =
