@@ -6,8 +6,8 @@
 # copyright file is copied to DEST/licences/ and DEST/ATTRIBUTION.md lists what came from where.
 #
 # Usage: scripts/fetch-assets.sh [--only PKG]... [DEST]
-#   PKG: trigger-rally-data (9 car bodies, OBJ+PNG), torcs-data (17 race cars, AC3D + SGI .rgb;
-#        a 333 MB download), assimp-testmodels (CesiumMilkTruck glTF, MS3D jeep), darknet and
+#   PKG: trigger-rally-data (9 cars: 3 bodies x 3 paints, OBJ+PNG), torcs-data (17 cars,
+#        AC3D + SGI .rgb; a 333 MB download), assimp-testmodels (CesiumMilkTruck glTF, MS3D jeep), darknet and
 #        python3-skimage (real photos for backgrounds). Default: all of them.
 # Needs apt-get (with a reachable Debian archive), dpkg-deb and unzip; no root.
 set -euo pipefail
@@ -24,7 +24,7 @@ while [ $# -gt 0 ]; do
       shift 2
       ;;
     -h | --help)
-      sed -n '2,13p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+      sed -n '2,12p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
       exit 0
       ;;
     -*)

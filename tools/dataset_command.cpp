@@ -379,6 +379,10 @@ int run_dataset_command(int argc, char** argv) {
   std::cout << "wrote " << (out / "manifest.csv").string() << ": " << counts["train"] << " train + "
             << counts["val"] << " val items (" << rendered << " rendered, " << resumed << " kept), "
             << skipped.size() << " skipped\n";
+  if (counts["train"] + counts["val"] == 0) {
+    std::cerr << "meshinv dataset: error: no item could be rendered (see the skipped reasons)\n";
+    return 1;
+  }
   return 0;
 }
 

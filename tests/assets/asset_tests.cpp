@@ -182,6 +182,12 @@ TEST_CASE("dataset render: manifest, masks = renderer coverage, cameras, resume,
   fs::create_symlink(fs::absolute(kAssets) / "trigger-rally", assets / "trigger-rally");
   fs::create_symlink(fs::absolute(kAssets) / "assimp-testmodels", assets / "assimp-testmodels");
   std::ofstream(assets / "broken" / "broken.obj") << "v 0 0 0\nf 1 1 1\n";
+  // Two real photos are enough backgrounds (each run decodes all it is given).
+  const fs::path photos = scratch.file("photos");
+  fs::create_directories(photos);
+  for (const char* name : {"darknet-dog.jpg", "darknet-eagle.jpg"}) {
+    fs::create_symlink(fs::absolute(kAssets) / "backgrounds" / "darknet" / name, photos / name);
+  }
   {
     std::ofstream table(assets / "cars.csv");
     table << "id,source,axes,texture,split,note\n";
@@ -194,7 +200,7 @@ TEST_CASE("dataset render: manifest, masks = renderer coverage, cameras, resume,
   }
   const std::string command = std::string(MESHINV_CLI) + " dataset render " + assets.string() +
                               " -o " + out.string() + " --views 3 --size 64 --seed 4" +
-                              " --photos " + kAssets + "/backgrounds --quiet";
+                              " --photos " + photos.string() + " --quiet";
   REQUIRE(run(command + " --threads 2") == 0);
 
   const std::vector<dataset::DatasetRow> rows =
@@ -277,10 +283,21 @@ TEST_CASE("dataset render: manifest, masks = renderer coverage, cameras, resume,
   CHECK(slurp(out / rows[1].photo) == second);
   const fs::path single = scratch.file("single");
   REQUIRE(run(std::string(MESHINV_CLI) + " dataset render " + assets.string() + " -o " +
-              single.string() + " --views 3 --size 64 --seed 4 --photos " + kAssets +
-              "/backgrounds --quiet --threads 1") == 0);
+              single.string() + " --views 3 --size 64 --seed 4 --photos " + photos.string() +
+              " --quiet --threads 1") == 0);
   CHECK(slurp(single / rows[4].photo) == slurp(out / rows[4].photo));
   CHECK(slurp(single / rows[4].camera) == slurp(out / rows[4].camera));
+
+  // Nothing renderable: the manifest still says why, and the exit status is an error.
+  const fs::path broken_only = scratch.file("broken_only.csv"), none = scratch.file("none");
+  std::ofstream(broken_only) << "id,source,axes,texture,split,note\n"
+                             << "broken,broken/broken.obj,\"x,y,z\",,val,\n";
+  CHECK(run(std::string(MESHINV_CLI) + " dataset render " + assets.string() + " -o " +
+            none.string() + " --views 2 --size 32 --backgrounds plain --quiet --table " +
+            broken_only.string()) == 1);
+  const auto none_rows = dataset::read_dataset_manifest((none / "manifest.csv").string());
+  REQUIRE(none_rows.size() == 2);
+  CHECK(none_rows[0].status == "skipped");
 }
 
 int main(int argc, char** argv) {
