@@ -43,6 +43,9 @@ add_library(meshinv_core STATIC
   prior/generator_file.cpp
   prior/latent_sampling.cpp
   prior/res_block_up.cpp
+  pseudogt/gradient_visibility.cpp
+  pseudogt/mesh_fit.cpp
+  pseudogt/visibility_agreement.cpp
   render/renderer.cpp
   render/tile_bins.cpp
   render/turntable.cpp
@@ -63,5 +66,7 @@ file(GLOB nn_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nn/*.h)
 install(FILES ${nn_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/nn)
 file(GLOB inversion_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/inversion/*.h)
 install(FILES ${inversion_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/inversion)
+file(GLOB pseudogt_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pseudogt/*.h)
+install(FILES ${pseudogt_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/pseudogt)
 file(GLOB prior_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/prior/*.h)
 install(FILES ${prior_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/prior)

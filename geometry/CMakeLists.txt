@@ -4,6 +4,7 @@ add_library(meshinv_geometry STATIC
   camera.cpp
   camera_json.cpp
   contact_sheet.cpp
+  embree_scene.cpp
   half_map.cpp
   image_io.cpp
   local_frames.cpp
@@ -13,9 +14,12 @@ add_library(meshinv_geometry STATIC
   mesh_map_decoder.cpp
   npy.cpp
   ply_io.cpp
+  surface_visibility.cpp
   symmetry.cpp
   template_sphere.cpp
   texture_image.cpp
+  texture_projection.cpp
+  uv_atlas.cpp
 )
 add_library(meshinv::geometry ALIAS meshinv_geometry)
 set_target_properties(meshinv_geometry PROPERTIES EXPORT_NAME geometry)
@@ -34,10 +38,12 @@ if(MESHINV_SANITIZE)
   target_link_options(meshinv_geometry PUBLIC -fsanitize=address,undefined)
 endif()
 find_package(nlohmann_json 3 REQUIRED)
+find_package(embree 3 REQUIRED)
 target_link_libraries(meshinv_geometry
   PUBLIC OpenMeshCore Eigen3::Eigen
   # Header-only and used only inside camera_json.cpp: not a dependency of the installed package.
-  PRIVATE OpenImageIO::OpenImageIO $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+  # Embree handles stay inside embree_scene/surface_visibility (forward-declared in the header).
+  PRIVATE embree OpenImageIO::OpenImageIO $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 install(TARGETS meshinv_geometry EXPORT meshinvTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 file(GLOB geometry_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)

@@ -33,6 +33,8 @@ add_executable(meshinv_tests
   core/nn/spectral_norm_test.cpp
   core/prior/generator_test.cpp
   core/prior/res_block_up_test.cpp
+  core/pseudogt/gradient_visibility_test.cpp
+  core/pseudogt/mesh_fit_test.cpp
   core/render/renderer_test.cpp
   core/render/span_kernels_test.cpp
   core/render/turntable_test.cpp
@@ -52,6 +54,8 @@ add_executable(meshinv_tests
   geometry/postprocess/weld_seams_test.cpp
   geometry/symmetry_test.cpp
   geometry/template_sphere_test.cpp
+  geometry/texture_projection_test.cpp
+  geometry/embree_scene_test.cpp
 )
 meshinv_target_warnings(meshinv_tests)
 find_package(nlohmann_json 3 REQUIRED)
@@ -191,3 +195,7 @@ add_test(NAME "cli: reconstruct command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors)
 set_tests_properties("cli: reconstruct command" PROPERTIES FIXTURES_REQUIRED generator_model
   ENVIRONMENT OMP_WAIT_POLICY=passive)
+
+add_test(NAME "cli: pseudogt command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/pseudogt_command.sh
+  $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties("cli: pseudogt command" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)

@@ -1,11 +1,13 @@
 # The `meshinv` command line.
 add_executable(meshinv
   arguments.cpp
+  csv_table.cpp
   file_hash.cpp
   loss_curves_svg.cpp
   generate_command.cpp
   meshinv.cpp
   postprocess_command.cpp
+  pseudogt_command.cpp
   reconstruct_command.cpp
   render_command.cpp
   template_command.cpp
@@ -13,5 +15,7 @@ add_executable(meshinv
 )
 meshinv_target_warnings(meshinv)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(meshinv PRIVATE meshinv::core meshinv::postprocess nlohmann_json::nlohmann_json)
+find_package(OpenMP REQUIRED)
+target_link_libraries(meshinv PRIVATE meshinv::core meshinv::postprocess nlohmann_json::nlohmann_json
+  OpenMP::OpenMP_CXX)
 install(TARGETS meshinv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,137 @@
+#include "core/pseudogt/mesh_fit.h"
+
+#include <algorithm>
+#include <string>
+
+#include "core/inversion/inverter.h"
+#include "core/inversion/prepare_photo.h"
+#include "core/loss/chamfer_mask.h"
+#include "core/loss/silhouette_baselines.h"
+#include "core/loss/smoothness.h"
+#include "core/nn/adam.h"
+#include "geometry/error.h"
+#include "geometry/half_map.h"
+
+namespace meshinv::pseudogt {
+namespace {
+
+// The renderer needs a texture; the fit only uses silhouettes, so any one will do.
+PlanarMap blank_texture() { return PlanarMap(3, 2, 2); }
+
+render::RenderSettings fit_render_settings(int size, int threads) {
+  render::RenderSettings settings;
+  settings.width = settings.height = size;
+  settings.threads = threads;
+  return settings;
+}
+
+// 1 over the first half of `n` iterations, then linearly down to `last` at iteration n − 1
+// (MeshFitOptions' schedule).
+double second_half_ramp(int i, int n, double last) {
+  const double half = 0.5 * n;
+  if (i < half) return 1.0;
+  return 1.0 - (1.0 - last) * (i - half) / std::max(1.0, n - 1 - half);
+}
+
+}  // namespace
+
+MeshFitter::MeshFitter(const Mesh& template_mesh, const MeshFitOptions& options)
+    : options_(options),
+      template_(template_mesh),
+      mesh_(extract_mesh_arrays(template_mesh)),
+      decoder_(template_mesh, kMeshMapSize, kMeshMapSize) {
+  if (options_.iterations < 0 || options_.fit_size < 16) {
+    throw Error("mesh fit: needs iterations ≥ 0 and a fit size ≥ 16");
+  }
+}
+
+MatrixX3fR MeshFitter::vertices_of_half_map(const PlanarMap& half_map, PlanarMap* full_map) const {
+  PlanarMap adjusted = half_map;
+  adjust_poles(adjusted);
+  PlanarMap full = symmetrize_half_map(adjusted);
+  MatrixX3fR vertices = decoder_.vertices(full);
+  if (full_map) *full_map = std::move(full);
+  return vertices;
+}
+
+MeshFit MeshFitter::fit(const Image& mask, const WeakPerspectiveCamera<float>& camera) {
+  // prepare_photo wants a photo: the mask stands in (only the mask crop is used).
+  const inversion::PreparedPhoto prepared = inversion::prepare_photo(mask, mask, options_.fit_size);
+  const WeakPerspectiveCamera<float> crop_camera = inversion::camera_in_crop(camera, prepared);
+  {
+    const MatrixX3fR ndc = project(camera, decoder_.template_vertices(), options_.quaternion_mode);
+    const Eigen::Vector3f lo = ndc.colwise().minCoeff(), hi = ndc.colwise().maxCoeff();
+    if (!ndc.allFinite() || lo.x() > 1 || lo.y() > 1 || hi.x() < -1 || hi.y() < -1) {
+      throw Error("the camera puts the object off-screen");
+    }
+  }
+
+  loss::ChamferMask chamfer(prepared.mask, options_.threads);
+  const loss::Smoothness smoothness(template_);
+  render::Renderer renderer(fit_render_settings(options_.fit_size, options_.threads));
+  const PlanarMap texture = blank_texture();
+  const Image zero_image_gradient(options_.fit_size, options_.fit_size, 3);
+
+  nn::Parameter half;
+  half.name = "half_mesh_map";
+  half.resize({1, 3, kMeshMapSize, kMeshMapSize / 2});
+  half.value.set_zero();
+  nn::AdamOptions adam_options;
+  adam_options.learning_rate = options_.learning_rate;
+  nn::Adam adam({&half}, adam_options);
+
+  MeshFit result;
+  PlanarMap half_map(3, kMeshMapSize, kMeshMapSize / 2);
+  for (int it = 0; it < options_.iterations; ++it) {
+    std::copy_n(half.value.data(), half_map.values.size(), half_map.values.data());
+    const MatrixX3fR vertices = vertices_of_half_map(half_map);
+    const MatrixX3fR ndc = project(crop_camera, vertices, options_.quaternion_mode);
+
+    const double chamfer_weight =
+        options_.chamfer_mask_weight *
+        second_half_ramp(it, options_.iterations, options_.chamfer_mask_final_fraction);
+    const loss::ChamferMaskValue& mask_term = chamfer.evaluate(ndc);
+    const render::RenderResult& r = renderer.render(ndc, mesh_, texture);
+    const loss::ImageLossValue silhouette = loss::iou_mask_loss(r.soft_mask, prepared.mask);
+    const loss::SmoothnessValue flat = smoothness.evaluate(vertices);
+    result.losses.push_back(chamfer_weight * mask_term.value +
+                            options_.silhouette_weight * silhouette.value +
+                            options_.smoothness_weight * flat.value);
+
+    Image soft_gradient = silhouette.gradient;
+    for (float& g : soft_gradient.pixels) g *= float(options_.silhouette_weight);
+    const render::RenderGradient& rg = renderer.backward(zero_image_gradient, &soft_gradient);
+    const MatrixX3fR ndc_gradient = rg.ndc + float(chamfer_weight) * mask_term.gradient;
+    ProjectionGradient<float> pg =
+        project_backward(crop_camera, vertices, ndc_gradient, options_.quaternion_mode);
+    pg.vertices += float(options_.smoothness_weight) * flat.gradient;
+    PlanarMap map_gradient = symmetrize_half_map_adjoint(decoder_.vertices_adjoint(pg.vertices));
+    adjust_poles_adjoint(map_gradient);
+    std::copy_n(map_gradient.values.data(), map_gradient.values.size(), half.gradient.data());
+
+    adam.options.learning_rate =
+        options_.learning_rate * float(second_half_ramp(it, options_.iterations, 0.1));
+    adam.step();
+  }
+
+  std::copy_n(half.value.data(), half_map.values.size(), half_map.values.data());
+  result.vertices = vertices_of_half_map(half_map, &result.mesh_map);
+
+  // The IoU at the photo's own resolution, against its own mask.
+  render::RenderSettings full = fit_render_settings(mask.width, options_.threads);
+  full.height = mask.height;
+  full.soft_silhouette = false;
+  render::Renderer full_renderer(full);
+  const render::RenderResult& final_render = full_renderer.render(
+      project(camera, result.vertices, options_.quaternion_mode), mesh_, texture);
+  Image binary(mask.width, mask.height, 1);
+  for (int y = 0; y < mask.height; ++y) {
+    for (int x = 0; x < mask.width; ++x) {
+      binary.at(x, y, 0) = mask.at(x, y, 0) > kMaskThreshold ? 1.0f : 0.0f;
+    }
+  }
+  result.mask_iou = inversion::mask_iou(binary, final_render.hard_mask);
+  return result;
+}
+
+}  // namespace meshinv::pseudogt

@@ -1,0 +1,115 @@
+#include "geometry/texture_projection.h"
+
+#include <Eigen/Geometry>
+#include <string>
+
+#include "geometry/bilinear.h"
+#include "geometry/error.h"
+#include "geometry/planar_map.h"
+
+namespace meshinv {
+namespace {
+
+// A bilinear mask value at or above this lets a texel take the photo's colour: the projected
+// point lies on the object's side of the silhouette.
+constexpr float kFilledMaskLevel = 0.5f;
+
+// Photo colour premultiplied by the binary mask, and the mask, as 4 planes: one bilinear lookup
+// then gives the mask-weighted colour (Σ w·m·c / Σ w·m) and the mask level.
+PlanarMap masked_photo_planes(const Image& photo, const Image& mask) {
+  PlanarMap planes(4, photo.height, photo.width);
+  for (int y = 0; y < photo.height; ++y) {
+    for (int x = 0; x < photo.width; ++x) {
+      const float m = mask.at(x, y, 0) > kMaskThreshold ? 1.0f : 0.0f;
+      for (int c = 0; c < 3; ++c) {
+        planes.at(c, y, x) = m * photo.at(x, y, photo.channels >= 3 ? c : 0);
+      }
+      planes.at(3, y, x) = m;
+    }
+  }
+  return planes;
+}
+
+}  // namespace
+
+TextureProjector::TextureProjector(const Mesh& mesh_with_wedge_uvs,
+                                   const TextureProjectionOptions& options)
+    : options_(options),
+      mesh_(extract_mesh_arrays(mesh_with_wedge_uvs)),
+      atlas_(rasterize_uv_atlas(mesh_, options.width, options.height, options.rows)) {}
+
+ProjectedTexture TextureProjector::project(const MatrixX3fR& vertices,
+                                           const WeakPerspectiveCamera<float>& camera,
+                                           const Image& photo, const Image& mask) {
+  if (vertices.rows() != mesh_.vertices.rows()) {
+    throw Error("texture projection: " + std::to_string(vertices.rows()) +
+                " vertex positions for a mesh of " + std::to_string(mesh_.vertices.rows()));
+  }
+  if (photo.width != mask.width || photo.height != mask.height) {
+    throw Error("texture projection: the photo is " + std::to_string(photo.width) + "×" +
+                std::to_string(photo.height) + " but the mask " + std::to_string(mask.width) + "×" +
+                std::to_string(mask.height));
+  }
+  if (photo.width < 2 || photo.height < 2 || photo.channels < 1 || mask.channels < 1) {
+    throw Error("texture projection: the photo is smaller than 2×2 or has no channel");
+  }
+  const MatrixX3fR ndc = meshinv::project(camera, vertices, options_.quaternion_mode);
+  if (!ndc.allFinite()) throw Error("texture projection: a projected vertex is not finite");
+  if (scene_) {
+    scene_->set_vertices(ndc);
+  } else {
+    scene_ = std::make_unique<EmbreeScene>(ndc, mesh_.faces);
+  }
+
+  const MatrixX3fR points = sample_points(atlas_, mesh_.faces, ndc);
+  const std::vector<unsigned char> unoccluded = unoccluded_in_ndc(
+      *scene_, points, visibility_tolerance(*scene_, options_.relative_tolerance));
+  std::vector<unsigned char> front(size_t(mesh_.faces.rows()));
+  for (Eigen::Index f = 0; f < mesh_.faces.rows(); ++f) {
+    const Eigen::Vector3f a = ndc.row(mesh_.faces(f, 0)), b = ndc.row(mesh_.faces(f, 1)),
+                          c = ndc.row(mesh_.faces(f, 2));
+    front[size_t(f)] = (b - a).cross(c - a).z() > 0.0f ? 1 : 0;
+  }
+
+  const PlanarMap planes = masked_photo_planes(photo, mask);
+  ProjectedTexture result;
+  result.texture = Image(options_.width, options_.height, 4);
+  result.visible.assign(size_t(options_.width) * options_.height, 0);
+  result.covered_texels = atlas_.covered_texels;
+  const float W = float(photo.width), H = float(photo.height);
+  for (size_t i = 0; i < atlas_.texel.size(); ++i) {
+    const int texel = atlas_.texel[i];
+    const int col = texel % options_.width, row = texel / options_.width;
+    if (result.texture.at(col, row, 3) > 0.0f) continue;  // an earlier sample filled it
+    if (!front[size_t(atlas_.face[i])] || !unoccluded[i]) continue;
+    result.visible[size_t(texel)] = 1;
+    // NDC → pixel coordinates of pixel centres (method-reference §3).
+    const float px = 0.5f * (points(Eigen::Index(i), 0) * W + W - 1.0f);
+    const float py = 0.5f * (H - 1.0f - points(Eigen::Index(i), 1) * H);
+    if (!(px >= -0.5f && px <= W - 0.5f && py >= -0.5f && py <= H - 0.5f)) continue;
+    // bilinear_tap's UV conventions: column u·W − 0.5, row (1 − v)(H − 1); clamping to the
+    // outer pixel centres keeps its u-wrap out of play.
+    const float cx = std::min(std::max(px, 0.0f), W - 1.0f);
+    const float cy = std::min(std::max(py, 0.0f), H - 1.0f);
+    const BilinearTap tap =
+        bilinear_tap((cx + 0.5f) / W, 1.0f - cy / (H - 1.0f), photo.width, photo.height);
+    float sample[4];
+    sample_bilinear(planes, tap, sample);
+    if (sample[3] < kFilledMaskLevel) continue;
+    for (int c = 0; c < 3; ++c) result.texture.at(col, row, c) = sample[c] / sample[3];
+    result.texture.at(col, row, 3) = 1.0f;
+    ++result.filled_texels;
+  }
+  for (unsigned char v : result.visible) result.visible_texels += v;
+  return result;
+}
+
+ProjectedTexture project_photo_to_texture(const Mesh& mesh_with_wedge_uvs,
+                                          const WeakPerspectiveCamera<float>& camera,
+                                          const Image& photo, const Image& mask,
+                                          const TextureProjectionOptions& options) {
+  TextureProjector projector(mesh_with_wedge_uvs, options);
+  return projector.project(projector.mesh().vertices, camera, photo, mask);
+}
+
+}  // namespace meshinv
