@@ -5,6 +5,7 @@
 
 #include "geometry/bilinear.h"
 #include "geometry/error.h"
+#include "geometry/image_io.h"
 #include "geometry/planar_map.h"
 
 namespace meshinv {

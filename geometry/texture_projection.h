@@ -15,7 +15,7 @@
 
 #include "geometry/camera.h"
 #include "geometry/embree_scene.h"
-#include "geometry/image_io.h"
+#include "geometry/image.h"
 #include "geometry/mesh.h"
 #include "geometry/mesh_arrays.h"
 #include "geometry/surface_visibility.h"
@@ -53,8 +53,8 @@ class TextureProjector {
 
   // Projects `photo` (H × W × ≥1; grey gives grey) through `camera` onto the texture of the mesh
   // with positions `vertices` (#V by 3, the mesh's vertex order) where `mask` (H × W × ≥1,
-  // channel 0, foreground > 0.5) allows. Throws meshinv::Error when the sizes disagree or a
-  // position is not finite.
+  // channel 0, foreground > 0.5, image_io.h's kMaskThreshold) allows. Throws meshinv::Error when
+  // the sizes disagree or a position is not finite.
   ProjectedTexture project(const MatrixX3fR& vertices, const WeakPerspectiveCamera<float>& camera,
                            const Image& photo, const Image& mask);
 

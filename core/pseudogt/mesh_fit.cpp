@@ -1,6 +1,7 @@
 #include "core/pseudogt/mesh_fit.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "core/inversion/inverter.h"
@@ -33,6 +34,32 @@ double second_half_ramp(int i, int n, double last) {
   return 1.0 - (1.0 - last) * (i - half) / std::max(1.0, n - 1 - half);
 }
 
+// The binary mask cropped and resized as prepare_photo does (cv2 INTER_LINEAR pixel centres), but
+// thresholded at 0.5: prepare_photo's 0.95 (the inversion's, method-reference §5) erodes the
+// outline by about half a pixel, and a fit to an eroded mask comes out shrunk.
+Image fit_target_mask(const Image& mask, const inversion::CropBox& crop, int size) {
+  Image target(size, size, 1);
+  const double step = crop.side / double(size);
+  auto binary = [&](int x, int y) {
+    if (x < 0 || y < 0 || x >= mask.width || y >= mask.height) return 0.0;
+    return mask.at(x, y, 0) > kMaskThreshold ? 1.0 : 0.0;
+  };
+  for (int y = 0; y < size; ++y) {
+    const double sy = crop.y0 + (y + 0.5) * step - 0.5;
+    const int y0 = int(std::floor(sy));
+    const double fy = sy - y0;
+    for (int x = 0; x < size; ++x) {
+      const double sx = crop.x0 + (x + 0.5) * step - 0.5;
+      const int x0 = int(std::floor(sx));
+      const double fx = sx - x0;
+      const double value = (1 - fy) * ((1 - fx) * binary(x0, y0) + fx * binary(x0 + 1, y0)) +
+                           fy * ((1 - fx) * binary(x0, y0 + 1) + fx * binary(x0 + 1, y0 + 1));
+      target.at(x, y, 0) = value >= 0.5 ? 1.0f : 0.0f;
+    }
+  }
+  return target;
+}
+
 }  // namespace
 
 MeshFitter::MeshFitter(const Mesh& template_mesh, const MeshFitOptions& options)
@@ -58,6 +85,7 @@ MeshFit MeshFitter::fit(const Image& mask, const WeakPerspectiveCamera<float>& c
   // prepare_photo wants a photo: the mask stands in (only the mask crop is used).
   const inversion::PreparedPhoto prepared = inversion::prepare_photo(mask, mask, options_.fit_size);
   const WeakPerspectiveCamera<float> crop_camera = inversion::camera_in_crop(camera, prepared);
+  const Image target = fit_target_mask(mask, prepared.crop, options_.fit_size);
   {
     const MatrixX3fR ndc = project(camera, decoder_.template_vertices(), options_.quaternion_mode);
     const Eigen::Vector3f lo = ndc.colwise().minCoeff(), hi = ndc.colwise().maxCoeff();
@@ -66,7 +94,7 @@ MeshFit MeshFitter::fit(const Image& mask, const WeakPerspectiveCamera<float>& c
     }
   }
 
-  loss::ChamferMask chamfer(prepared.mask, options_.threads);
+  loss::ChamferMask chamfer(target, options_.threads);
   const loss::Smoothness smoothness(template_);
   render::Renderer renderer(fit_render_settings(options_.fit_size, options_.threads));
   const PlanarMap texture = blank_texture();
@@ -92,7 +120,7 @@ MeshFit MeshFitter::fit(const Image& mask, const WeakPerspectiveCamera<float>& c
         second_half_ramp(it, options_.iterations, options_.chamfer_mask_final_fraction);
     const loss::ChamferMaskValue& mask_term = chamfer.evaluate(ndc);
     const render::RenderResult& r = renderer.render(ndc, mesh_, texture);
-    const loss::ImageLossValue silhouette = loss::iou_mask_loss(r.soft_mask, prepared.mask);
+    const loss::ImageLossValue silhouette = loss::iou_mask_loss(r.soft_mask, target);
     const loss::SmoothnessValue flat = smoothness.evaluate(vertices);
     result.losses.push_back(chamfer_weight * mask_term.value +
                             options_.silhouette_weight * silhouette.value +
