@@ -30,3 +30,8 @@ target_link_libraries(reconstruction_eval PRIVATE meshinv::core)
 add_executable(inversion_timing inversion_timing.cpp)
 meshinv_target_warnings(inversion_timing)
 target_link_libraries(inversion_timing PRIVATE meshinv::core)
+
+# Pseudo-GT visibility and projection (docs/performance.md).
+add_executable(pseudogt_bench pseudogt_bench.cpp)
+meshinv_target_warnings(pseudogt_bench)
+target_link_libraries(pseudogt_bench PRIVATE meshinv::core benchmark::benchmark embree)

@@ -38,6 +38,9 @@ EmbreeScene::EmbreeScene(const MatrixX3fR& vertices, const MatrixX3iR& faces)
   if (!device_) throw Error("Embree: cannot create a device");
   rtcSetDeviceErrorFunction(device_, record_error, &embree_error_);
   scene_ = rtcNewScene(device_);
+  // Without the dynamic flag a commit after rtcUpdateGeometryBuffer rebuilt the whole BVH: the
+  // "refit" cost as much as a new scene (449 vs 423 µs CPU for 1920 faces; 36 µs with it).
+  rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_DYNAMIC);
   rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_LOW);
   geometry_ = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
   rtcSetGeometryBuildQuality(geometry_, RTC_BUILD_QUALITY_REFIT);
