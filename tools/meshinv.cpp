@@ -17,6 +17,8 @@ constexpr char kUsage[] =
     "  postprocess weld, check (self-intersections, closedness, orientation) and subdivide a "
     "mesh\n"
     "  dataset     dataset render: photos, masks and cameras of real 3D assets, with a manifest\n";
+    "  pseudogt    pseudo-ground-truth set of a rendered dataset: fitted mesh maps and partial "
+    "textures\n";
 
 }  // namespace
 
@@ -33,6 +35,7 @@ int main(int argc, char** argv) {
     if (command == "postprocess") return meshinv::cli::run_postprocess_command(argc, argv);
     if (command == "reconstruct") return meshinv::cli::run_reconstruct_command(argc, argv);
     if (command == "dataset") return meshinv::cli::run_dataset_command(argc, argv);
+    if (command == "pseudogt") return meshinv::cli::run_pseudogt_command(argc, argv);
     std::cerr << "meshinv: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const meshinv::Error& error) {
