@@ -30,3 +30,10 @@ target_link_libraries(reconstruction_eval PRIVATE meshinv::core)
 add_executable(inversion_timing inversion_timing.cpp)
 meshinv_target_warnings(inversion_timing)
 target_link_libraries(inversion_timing PRIVATE meshinv::core)
+
+# GAN training throughput by component (docs/performance.md, docs/training.md).
+add_executable(train_timing train_timing.cpp ${PROJECT_SOURCE_DIR}/tests/support/tiny_pseudogt.cpp)
+meshinv_target_warnings(train_timing)
+target_link_libraries(train_timing PRIVATE meshinv::core)
+target_compile_definitions(train_timing PRIVATE
+  MESHINV_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")

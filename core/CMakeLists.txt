@@ -46,6 +46,19 @@ add_library(meshinv_core STATIC
   render/renderer.cpp
   render/tile_bins.cpp
   render/turntable.cpp
+  train/batch_renderer.cpp
+  train/gan_losses.cpp
+  train/gan_trainer.cpp
+  train/generator_average.cpp
+  train/patch_discriminator.cpp
+  train/pseudogt_dataset.cpp
+  train/sample_grid.cpp
+  train/spectral_norm_binding.cpp
+  train/trainable_generator.cpp
+  train/training_config.cpp
+  train/uv_discriminator.cpp
+  train/uv_discriminators.cpp
+  train/virtual_mirroring.cpp
 )
 add_library(meshinv::core ALIAS meshinv_core)
 set_target_properties(meshinv_core PROPERTIES EXPORT_NAME core)
@@ -63,5 +76,7 @@ file(GLOB nn_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nn/*.h)
 install(FILES ${nn_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/nn)
 file(GLOB inversion_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/inversion/*.h)
 install(FILES ${inversion_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/inversion)
+file(GLOB train_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/train/*.h)
+install(FILES ${train_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/train)
 file(GLOB prior_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/prior/*.h)
 install(FILES ${prior_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/prior)

@@ -8,6 +8,7 @@ add_executable(meshinv_tests
   test_main.cpp
   test_support.cpp
   support/naive_rasterizer.cpp
+  support/tiny_pseudogt.cpp
   core/inversion/inverter_test.cpp
   core/inversion/objective_test.cpp
   core/inversion/prepare_photo_test.cpp
@@ -36,6 +37,13 @@ add_executable(meshinv_tests
   core/render/renderer_test.cpp
   core/render/span_kernels_test.cpp
   core/render/turntable_test.cpp
+  core/train/gan_losses_test.cpp
+  core/train/gan_trainer_test.cpp
+  core/train/patch_discriminator_test.cpp
+  core/train/pseudogt_dataset_test.cpp
+  core/train/spectral_norm_binding_test.cpp
+  core/train/uv_discriminator_test.cpp
+  core/train/virtual_mirroring_test.cpp
   geometry/camera_json_test.cpp
   geometry/camera_test.cpp
   geometry/image_io_test.cpp
@@ -176,6 +184,28 @@ set_tests_properties("oracle: run generator" PROPERTIES
   FIXTURES_REQUIRED oracle_model FIXTURES_SETUP oracle_outputs SKIP_RETURN_CODE 77)
 set_tests_properties("oracle: generator vs official outputs" PROPERTIES
   FIXTURES_REQUIRED oracle_outputs SKIP_RETURN_CODE 77)
+
+# The UV discriminators and the PatchGAN against a PyTorch re-implementation of §2.2 / §2.3.
+add_executable(discriminator_parity_dump parity/discriminator_parity_dump.cpp)
+meshinv_target_warnings(discriminator_parity_dump)
+target_link_libraries(discriminator_parity_dump PRIVATE meshinv::core)
+set(discriminator_dir ${MESHINV_TEST_SCRATCH_DIR}/discriminator_parity)
+add_test(NAME "parity: run discriminators" COMMAND discriminator_parity_dump ${discriminator_dir})
+add_test(NAME "parity: discriminators vs PyTorch" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/parity/discriminator_parity.py ${discriminator_dir})
+set_tests_properties("parity: run discriminators" PROPERTIES FIXTURES_SETUP discriminator_outputs)
+set_tests_properties("parity: discriminators vs PyTorch" PROPERTIES
+  FIXTURES_REQUIRED discriminator_outputs)
+
+# A tiny pseudo-GT set for the train command's test (tests/support/tiny_pseudogt.h).
+add_executable(make_tiny_pseudogt support/make_tiny_pseudogt.cpp support/tiny_pseudogt.cpp)
+meshinv_target_warnings(make_tiny_pseudogt)
+target_link_libraries(make_tiny_pseudogt PRIVATE meshinv::core)
+target_compile_definitions(make_tiny_pseudogt PRIVATE
+  MESHINV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_test(NAME "cli: train command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_command.sh
+  $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} $<TARGET_FILE:make_tiny_pseudogt>)
+set_tests_properties("cli: train command" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
 
 # find_package(meshinv) works for a downstream project (install, configure, build, run).
 add_test(NAME "package: find_package(meshinv) consumer" COMMAND ${CMAKE_COMMAND}

@@ -9,6 +9,7 @@ add_executable(meshinv
   reconstruct_command.cpp
   render_command.cpp
   template_command.cpp
+  train_command.cpp
   uv_checker.cpp
 )
 meshinv_target_warnings(meshinv)

@@ -7,5 +7,6 @@ int run_render_command(int argc, char** argv);
 int run_generate_command(int argc, char** argv);
 int run_postprocess_command(int argc, char** argv);
 int run_reconstruct_command(int argc, char** argv);
+int run_train_command(int argc, char** argv);
 
 }  // namespace meshinv::cli

@@ -13,54 +13,41 @@ namespace {
 constexpr double kWidth = 720, kHeight = 400;
 constexpr double kLeft = 70, kRight = 150, kTop = 20, kBottom = 40;
 
-struct Curve {
-  std::string name, colour;
-  std::function<double(const inversion::LossTerms&)> value;
-};
-
 }  // namespace
 
-std::string loss_curves_svg(const std::vector<inversion::StageLog>& stages,
-                            const loss::LossOptions& weights) {
-  std::vector<Curve> curves = {{"total", "#000000", [](const auto& t) { return t.total; }}};
-  if (weights.chamfer_mask.enabled) {
-    const double w = weights.chamfer_mask.weight;
-    curves.push_back({"mask ×" + std::to_string(int(w)), "#d62728",
-                      [w](const auto& t) { return w * t.chamfer_mask; }});
-  }
-  if (weights.chamfer_texture_pixel.enabled) {
-    const double w = weights.chamfer_texture_pixel.weight;
-    curves.push_back(
-        {"pixel texture", "#1f77b4", [w](const auto& t) { return w * t.chamfer_texture_pixel; }});
-  }
-  if (weights.latent.enabled) {
-    const double w = weights.latent.weight;
-    curves.push_back({"latent", "#2ca02c", [w](const auto& t) { return w * t.latent; }});
-  }
-  if (weights.smoothness.enabled) {
-    const double w = weights.smoothness.weight;
-    curves.push_back({"smoothness", "#9467bd", [w](const auto& t) { return w * t.smoothness; }});
-  }
-  std::vector<inversion::LossTerms> all;
-  std::vector<size_t> boundaries;
-  for (const inversion::StageLog& stage : stages) {
-    all.insert(all.end(), stage.losses.begin(), stage.losses.end());
-    boundaries.push_back(all.size());
-  }
-  double low = std::numeric_limits<double>::infinity(), high = 0;
-  for (const auto& terms : all) {
-    for (const Curve& curve : curves) {
-      const double v = curve.value(terms);
-      if (v > 0 && std::isfinite(v)) low = std::min(low, v), high = std::max(high, v);
+std::string curves_svg(const std::vector<CurveSeries>& series,
+                       const std::vector<double>& separators, const std::string& x_label,
+                       bool log_scale) {
+  const auto usable = [&](double v) { return std::isfinite(v) && (!log_scale || v > 0); };
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  double x_low = low, x_high = -low;
+  for (const CurveSeries& s : series) {
+    for (const auto& [x, v] : s.points) {
+      if (!usable(v)) continue;
+      low = std::min(low, v), high = std::max(high, v);
+      x_low = std::min(x_low, x), x_high = std::max(x_high, x);
     }
   }
-  if (!(high > 0)) low = 1e-3, high = 1;
-  const double log_low = std::floor(std::log10(low)), log_high = std::ceil(std::log10(high));
-  const double span = std::max(1.0, log_high - log_low);
+  if (!(high >= low)) low = log_scale ? 1e-3 : 0, high = 1, x_low = 0, x_high = 1;
+  if (x_high <= x_low) x_high = x_low + 1;
+  double axis_low, axis_high, tick;
+  if (log_scale) {
+    axis_low = std::floor(std::log10(low));
+    axis_high = std::max(axis_low + 1, std::ceil(std::log10(high)));
+    tick = 1;
+  } else {
+    if (high <= low) high = low + 1;
+    tick = std::pow(10.0, std::floor(std::log10((high - low) / 4)));
+    axis_low = std::floor(low / tick) * tick;
+    axis_high = std::ceil(high / tick) * tick;
+    while ((axis_high - axis_low) / tick > 10) tick *= 2;
+  }
   const double plot_w = kWidth - kLeft - kRight, plot_h = kHeight - kTop - kBottom;
-  const double count = std::max<double>(1, double(all.size()) - 1);
-  auto x_of = [&](double i) { return kLeft + plot_w * i / count; };
-  auto y_of = [&](double v) { return kTop + plot_h * (1 - (std::log10(v) - log_low) / span); };
+  auto x_of = [&](double x) { return kLeft + plot_w * (x - x_low) / (x_high - x_low); };
+  auto y_of = [&](double v) {
+    const double a = log_scale ? std::log10(v) : v;
+    return kTop + plot_h * (1 - (a - axis_low) / (axis_high - axis_low));
+  };
 
   std::ostringstream svg;
   svg << std::fixed << std::setprecision(2);
@@ -69,27 +56,32 @@ std::string loss_curves_svg(const std::vector<inversion::StageLog>& stages,
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       << "<rect x=\"" << kLeft << "\" y=\"" << kTop << "\" width=\"" << plot_w << "\" height=\""
       << plot_h << "\" fill=\"none\" stroke=\"#888\"/>\n";
-  for (double e = log_low; e <= log_low + span; e += 1) {
-    const double y = y_of(std::pow(10.0, e));
+  for (double a = axis_low; a <= axis_high + 1e-9 * tick; a += tick) {
+    const double y = y_of(log_scale ? std::pow(10.0, a) : a);
+    std::ostringstream label;
+    if (log_scale) {
+      label << "1e" << int(std::lround(a));
+    } else {
+      label << std::setprecision(4) << std::defaultfloat << a;
+    }
     svg << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft + plot_w << "\" y1=\"" << y << "\" y2=\""
         << y << "\" stroke=\"#eee\"/>\n"
-        << "<text x=\"" << kLeft - 6 << "\" y=\"" << y + 4 << "\" text-anchor=\"end\">1e" << int(e)
-        << "</text>\n";
+        << "<text x=\"" << kLeft - 6 << "\" y=\"" << y + 4 << "\" text-anchor=\"end\">"
+        << label.str() << "</text>\n";
   }
-  for (size_t s = 0; s + 1 < boundaries.size(); ++s) {
-    const double x = x_of(double(boundaries[s]) - 0.5);
+  for (const double s : separators) {
+    const double x = x_of(s);
     svg << "<line x1=\"" << x << "\" x2=\"" << x << "\" y1=\"" << kTop << "\" y2=\""
         << kTop + plot_h << "\" stroke=\"#999\" stroke-dasharray=\"4 3\"/>\n";
   }
   svg << "<text x=\"" << kLeft + plot_w / 2 << "\" y=\"" << kHeight - 10
-      << "\" text-anchor=\"middle\">iteration (" << stages.size() << " stages)</text>\n";
-  for (size_t c = 0; c < curves.size(); ++c) {
-    const Curve& curve = curves[c];
+      << "\" text-anchor=\"middle\">" << x_label << "</text>\n";
+  for (size_t c = 0; c < series.size(); ++c) {
+    const CurveSeries& curve = series[c];
     svg << "<polyline fill=\"none\" stroke=\"" << curve.colour
         << "\" stroke-width=\"1.5\" points=\"";
-    for (size_t i = 0; i < all.size(); ++i) {
-      const double v = curve.value(all[i]);
-      if (v > 0 && std::isfinite(v)) svg << x_of(double(i)) << "," << y_of(v) << " ";
+    for (const auto& [x, v] : curve.points) {
+      if (usable(v)) svg << x_of(x) << "," << y_of(v) << " ";
     }
     svg << "\"/>\n";
     const double y = kTop + 16 + 18 * double(c);
@@ -100,6 +92,49 @@ std::string loss_curves_svg(const std::vector<inversion::StageLog>& stages,
   }
   svg << "</svg>\n";
   return svg.str();
+}
+
+std::string loss_curves_svg(const std::vector<inversion::StageLog>& stages,
+                            const loss::LossOptions& weights) {
+  struct Term {
+    std::string name, colour;
+    std::function<double(const inversion::LossTerms&)> value;
+  };
+  std::vector<Term> terms = {{"total", "#000000", [](const auto& t) { return t.total; }}};
+  if (weights.chamfer_mask.enabled) {
+    const double w = weights.chamfer_mask.weight;
+    terms.push_back({"mask ×" + std::to_string(int(w)), "#d62728",
+                     [w](const auto& t) { return w * t.chamfer_mask; }});
+  }
+  if (weights.chamfer_texture_pixel.enabled) {
+    const double w = weights.chamfer_texture_pixel.weight;
+    terms.push_back(
+        {"pixel texture", "#1f77b4", [w](const auto& t) { return w * t.chamfer_texture_pixel; }});
+  }
+  if (weights.latent.enabled) {
+    const double w = weights.latent.weight;
+    terms.push_back({"latent", "#2ca02c", [w](const auto& t) { return w * t.latent; }});
+  }
+  if (weights.smoothness.enabled) {
+    const double w = weights.smoothness.weight;
+    terms.push_back({"smoothness", "#9467bd", [w](const auto& t) { return w * t.smoothness; }});
+  }
+  std::vector<CurveSeries> series;
+  for (const Term& term : terms) series.push_back({term.name, term.colour, {}});
+  std::vector<double> separators;
+  size_t index = 0;
+  for (const inversion::StageLog& stage : stages) {
+    for (const inversion::LossTerms& t : stage.losses) {
+      for (size_t k = 0; k < terms.size(); ++k) {
+        series[k].points.emplace_back(double(index), terms[k].value(t));
+      }
+      ++index;
+    }
+    separators.push_back(double(index) - 0.5);
+  }
+  if (!separators.empty()) separators.pop_back();
+  return curves_svg(series, separators, "iteration (" + std::to_string(stages.size()) + " stages)",
+                    true);
 }
 
 }  // namespace meshinv::cli

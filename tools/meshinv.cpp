@@ -15,7 +15,8 @@ constexpr char kUsage[] =
     "  generate    sample a textured mesh from a generator model\n"
     "  reconstruct fit the generator to a photo and its mask: a textured mesh and a report\n"
     "  postprocess weld, check (self-intersections, closedness, orientation) and subdivide a "
-    "mesh\n";
+    "mesh\n"
+    "  train       GAN pre-training of a generator on a pseudo-GT set (checkpoints, resume)\n";
 
 }  // namespace
 
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
     if (command == "generate") return meshinv::cli::run_generate_command(argc, argv);
     if (command == "postprocess") return meshinv::cli::run_postprocess_command(argc, argv);
     if (command == "reconstruct") return meshinv::cli::run_reconstruct_command(argc, argv);
+    if (command == "train") return meshinv::cli::run_train_command(argc, argv);
     std::cerr << "meshinv: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const meshinv::Error& error) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "geometry/error.h"
+
 namespace meshinv::nn {
 
 Adam::Adam(std::vector<Parameter*> parameters, const AdamOptions& adam_options)
@@ -25,6 +27,23 @@ void Adam::step() {
         step_size * first_[i].array() /
         (second_[i].array().sqrt() / root_correction + options.epsilon);
   }
+}
+
+void Adam::restore(int steps, std::vector<Eigen::VectorXf> first,
+                   std::vector<Eigen::VectorXf> second) {
+  if (steps < 0 || first.size() != parameters_.size() || second.size() != parameters_.size()) {
+    throw Error("Adam state: expected moments of " + std::to_string(parameters_.size()) +
+                " parameters");
+  }
+  for (size_t i = 0; i < parameters_.size(); ++i) {
+    if (first[i].size() != parameters_[i]->value.size() ||
+        second[i].size() != parameters_[i]->value.size()) {
+      throw Error("Adam state: the moments of " + parameters_[i]->name + " have the wrong size");
+    }
+  }
+  steps_ = steps;
+  first_ = std::move(first);
+  second_ = std::move(second);
 }
 
 void Adam::zero_gradients() {

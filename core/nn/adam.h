@@ -26,6 +26,13 @@ class Adam {
   AdamOptions options;
   int steps() const { return steps_; }
 
+  // The moments, one vector per parameter in the constructor's order (for checkpoints).
+  const std::vector<Eigen::VectorXf>& first_moments() const { return first_; }
+  const std::vector<Eigen::VectorXf>& second_moments() const { return second_; }
+  // Continues from a checkpoint: the step count and both moments. Throws meshinv::Error unless
+  // the moments have one vector per parameter, sized like it.
+  void restore(int steps, std::vector<Eigen::VectorXf> first, std::vector<Eigen::VectorXf> second);
+
  private:
   std::vector<Parameter*> parameters_;
   std::vector<Eigen::VectorXf> first_, second_;

@@ -255,8 +255,10 @@ void Conv2d::backward(const Tensor& dy, Tensor* dx, bool weight_gradients) {
   if (dx) dx->resize(input_->shape());
   const int threads = int(workspaces_.size());
   if (samples >= threads || !dx) {
-    // Whole samples per thread: each writes only its own sample's input gradient.
-#pragma omp parallel for schedule(dynamic)
+    // Whole samples per thread: each writes only its own sample's input gradient. A static
+    // schedule fixes which samples each thread's weight-gradient copy sums, so that training is
+    // bit-identical from run to run (exact resume, core/train/gan_trainer.h).
+#pragma omp parallel for schedule(static)
     for (int b = 0; b < samples; ++b) {
       Workspace& work = workspaces_[size_t(omp_get_thread_num())];
       float* gradient = dx ? dx->sample(b) : nullptr;

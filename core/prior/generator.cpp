@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "core/nn/activations.h"
 #include "core/nn/upsample.h"
@@ -74,6 +75,15 @@ Generator::Generator(const GeneratorConfig& config)
 
 std::vector<ResBlockUp*> Generator::texture_blocks() { return {&blk3a_, &blk3b_, &blk4_, &blk5_}; }
 
+std::vector<nn::Conv2d*> Generator::spectral_normalized_convolutions() {
+  std::vector<nn::Conv2d*> result;
+  for (ResBlockUp* block :
+       {&blk1_, &blk2_, &blk3a_, &blk3b_, &blk4_, &blk5_, &blk6_, &blk3_mesh_}) {
+    for (nn::Conv2d* conv : block->convolutions()) result.push_back(conv);
+  }
+  return result;
+}
+
 const GeneratorOutput& Generator::forward(const nn::Tensor& z,
                                           const std::vector<int64_t>& classes) {
   const int n = z.n();
@@ -99,11 +109,17 @@ const GeneratorOutput& Generator::forward(const nn::Tensor& z,
   blk2_.forward(block_up_[0], code_, block_out_[1]);
   nn::upsample_nearest2x(block_out_[1], block_up_[1]);
   const std::vector<ResBlockUp*> blocks = texture_blocks();
+  const nn::Tensor* input = &block_up_[1];
   for (size_t i = 0; i < blocks.size(); ++i) {
-    blocks[i]->forward(block_up_[i + 1], code_, block_out_[i + 2]);
-    nn::upsample_nearest2x(block_out_[i + 2], block_up_[i + 2]);
+    blocks[i]->forward(*input, code_, block_out_[i + 2]);
+    if (int(i) < config_.texture_upsamplings()) {
+      nn::upsample_nearest2x(block_out_[i + 2], block_up_[i + 2]);
+      input = &block_up_[i + 2];
+    } else {
+      input = &block_out_[i + 2];
+    }
   }
-  blk6_.forward(block_up_[5], code_, blk6_out_);
+  blk6_.forward(*input, code_, blk6_out_);
   nn::leaky_relu(blk6_out_, nn::kLeakyReluSlope, blk6_out_);
   conv_final_.forward(blk6_out_, texture_half_);
   nn::tanh(texture_half_, texture_half_);
@@ -133,7 +149,11 @@ void Generator::backward(const nn::Tensor& texture_gradient, const nn::Tensor& m
     blk6_.backward(gradient_b_, gradient_a_, code_gradient_, w);
     const std::vector<ResBlockUp*> blocks = texture_blocks();
     for (size_t i = blocks.size(); i-- > 0;) {
-      nn::upsample_nearest2x_backward(gradient_a_, gradient_b_);
+      if (int(i) < config_.texture_upsamplings()) {
+        nn::upsample_nearest2x_backward(gradient_a_, gradient_b_);
+      } else {
+        std::swap(gradient_a_, gradient_b_);
+      }
       blocks[i]->backward(gradient_b_, gradient_a_, code_gradient_, w);
     }
     trunk_gradient_.flat() += gradient_a_.flat();
@@ -233,9 +253,11 @@ double Generator::forward_flops_per_sample() {
   }
   flops += block_flops(blk3_mesh_, shape);
   flops += conv_mesh_.forward_flops({1, config_.widths[8], shape.h, shape.w});
-  for (ResBlockUp* block : texture_blocks()) {
-    flops += block_flops(*block, shape);
-    shape = {1, block->out_channels(), 2 * shape.h, 2 * shape.w};
+  const std::vector<ResBlockUp*> blocks = texture_blocks();
+  for (size_t i = 0; i < blocks.size(); ++i) {
+    flops += block_flops(*blocks[i], shape);
+    const int scale = int(i) < config_.texture_upsamplings() ? 2 : 1;
+    shape = {1, blocks[i]->out_channels(), scale * shape.h, scale * shape.w};
   }
   flops += block_flops(blk6_, shape);
   flops += conv_final_.forward_flops({1, config_.widths[7], shape.h, shape.w});

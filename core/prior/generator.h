@@ -6,7 +6,8 @@
 //   blk1 ↑ blk2 ↑                                      shared trunk    widths[2] × M × M/2
 //   texture: blk3a ↑ blk3b ↑ blk4 ↑ blk5 ↑ blk6, LeakyReLU, conv5×5 (bias), tanh, symmetrize
 //   mesh:    blk3_mesh, LeakyReLU, conv5×5 (bias, zero-initialised), adjust_poles, symmetrize
-// (↑: nearest ×2; every block conditioned on w through its CBNs; M = mesh resolution.)
+// (↑: nearest ×2; every block conditioned on w through its CBNs; M = mesh resolution. Models
+// with a texture smaller than 16·M upsample in only the first texture blocks.)
 //
 // Forward for a batch, vector–Jacobian products to z (inversion) and to the weights (training).
 // The object keeps every activation and buffer between calls: build it once per model.
@@ -53,6 +54,9 @@ class Generator {
 
   const GeneratorConfig& config() const { return config_; }
   std::vector<nn::Parameter*> parameters();
+  // The block convolutions the reference spectral-normalises (20 in the official model, §9):
+  // training keeps W_orig, u, v for them (core/train) and folds W_orig/σ into their weights.
+  std::vector<nn::Conv2d*> spectral_normalized_convolutions();
   // Every stored tensor in the reference's state-dict order, spectral norms folded.
   std::vector<nn::StateEntry> state();
   int64_t parameter_count();

@@ -9,7 +9,9 @@
 namespace meshinv::prior {
 namespace {
 
-constexpr int kTextureToMeshRatio = 16;  // blk3a, blk3b, blk4, blk5 each upsample ×2 (§2.1)
+// The official model's blk3a, blk3b, blk4, blk5 each upsample ×2 (§2.1): texture = 16 × mesh.
+// Smaller models upsample in only the first of them.
+constexpr int kMaxTextureUpsamplings = 4;
 constexpr int kMaxWidth = 4096;
 constexpr int kMaxResolution = 4096;
 
@@ -33,6 +35,13 @@ int parse_int(const std::map<std::string, std::string>& metadata, const std::str
 
 }  // namespace
 
+int GeneratorConfig::texture_upsamplings() const {
+  for (int k = 1; k <= kMaxTextureUpsamplings; ++k) {
+    if (texture_resolution == (mesh_resolution << k)) return k;
+  }
+  return 0;
+}
+
 void GeneratorConfig::validate(const std::string& where) const {
   const auto fail = [&](const std::string& problem) { throw file_error(where, problem); };
   if (latent_dim < 1 || latent_dim > kMaxWidth) fail("latent_dim must be in [1, 4096]");
@@ -41,10 +50,9 @@ void GeneratorConfig::validate(const std::string& where) const {
     fail("mesh_resolution " + std::to_string(mesh_resolution) +
          " is not a multiple of 8 in [8, 4096]");
   }
-  if (texture_resolution != kTextureToMeshRatio * mesh_resolution) {
+  if (texture_upsamplings() < 1) {
     fail("texture_resolution " + std::to_string(texture_resolution) +
-         " must be 16 × mesh_resolution (" + std::to_string(kTextureToMeshRatio * mesh_resolution) +
-         ")");
+         " must be 2, 4, 8 or 16 × mesh_resolution (" + std::to_string(mesh_resolution) + ")");
   }
   for (const int w : widths) {
     if (w < 1 || w > kMaxWidth) fail("every width must be in [1, 4096]");

@@ -27,9 +27,13 @@ struct GeneratorConfig {
   int base_height() const { return mesh_resolution / 4; }
   int base_width() const { return mesh_resolution / 8; }
 
-  // Throws meshinv::Error (prefixed by `where`) unless the sizes fit the fixed block layout:
-  // mesh resolution a multiple of 8, texture = 16 × mesh (four upsampling texture blocks),
-  // positive widths and latent size.
+  // How many of the four texture blocks (blk3a, blk3b, blk4, blk5, in order) upsample ×2:
+  // log2(texture / mesh), 4 for the official model (512 / 32), 2 for a 128² texture on a 32² mesh
+  // map; 0 when the ratio is not 2, 4, 8 or 16.
+  int texture_upsamplings() const;
+
+  // Throws meshinv::Error (prefixed by `where`) unless the sizes fit the block layout: mesh
+  // resolution a multiple of 8, texture = 2, 4, 8 or 16 × mesh, positive widths and latent size.
   void validate(const std::string& where) const;
 
   std::map<std::string, std::string> to_metadata() const;

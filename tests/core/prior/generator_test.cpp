@@ -181,7 +181,7 @@ TEST_CASE("generator files round-trip and bad ones are rejected by file and tens
   // Bad metadata.
   std::map<std::string, std::string> metadata = small_config().to_metadata();
   metadata["texture_resolution"] = "256";
-  expect_error(write("sizes.safetensors", metadata, entries), "must be 16 × mesh_resolution (128)");
+  expect_error(write("sizes.safetensors", metadata, entries), "must be 2, 4, 8 or 16 × mesh_resolution (8)");
   metadata = small_config().to_metadata();
   metadata["widths"] = "8,8,6";
   expect_error(write("widths.safetensors", metadata, entries), "must list 9 integers");
