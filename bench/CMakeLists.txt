@@ -35,3 +35,9 @@ target_link_libraries(inversion_timing PRIVATE meshinv::core)
 add_executable(pseudogt_bench pseudogt_bench.cpp)
 meshinv_target_warnings(pseudogt_bench)
 target_link_libraries(pseudogt_bench PRIVATE meshinv::core benchmark::benchmark embree)
+# GAN training throughput by component (docs/performance.md, docs/training.md).
+add_executable(train_timing train_timing.cpp ${PROJECT_SOURCE_DIR}/tests/support/tiny_pseudogt.cpp)
+meshinv_target_warnings(train_timing)
+target_link_libraries(train_timing PRIVATE meshinv::core)
+target_compile_definitions(train_timing PRIVATE
+  MESHINV_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")

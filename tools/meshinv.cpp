@@ -16,9 +16,10 @@ constexpr char kUsage[] =
     "  reconstruct fit the generator to a photo and its mask: a textured mesh and a report\n"
     "  postprocess weld, check (self-intersections, closedness, orientation) and subdivide a "
     "mesh\n"
-    "  dataset     dataset render: photos, masks and cameras of real 3D assets, with a manifest\n";
+    "  dataset     dataset render: photos, masks and cameras of real 3D assets, with a manifest\n"
     "  pseudogt    pseudo-ground-truth set of a rendered dataset: fitted mesh maps and partial "
-    "textures\n";
+    "textures\n"
+    "  train       GAN pre-training of a generator on a pseudo-GT set (checkpoints, resume)\n";
 
 }  // namespace
 
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
     if (command == "reconstruct") return meshinv::cli::run_reconstruct_command(argc, argv);
     if (command == "dataset") return meshinv::cli::run_dataset_command(argc, argv);
     if (command == "pseudogt") return meshinv::cli::run_pseudogt_command(argc, argv);
+    if (command == "train") return meshinv::cli::run_train_command(argc, argv);
     std::cerr << "meshinv: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const meshinv::Error& error) {
