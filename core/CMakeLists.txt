@@ -44,6 +44,7 @@ add_library(meshinv_core STATIC
   prior/latent_sampling.cpp
   prior/res_block_up.cpp
   render/renderer.cpp
+  render/texture_splats.cpp
   render/tile_bins.cpp
   render/turntable.cpp
 )

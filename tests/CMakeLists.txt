@@ -35,6 +35,7 @@ add_executable(meshinv_tests
   core/prior/res_block_up_test.cpp
   core/render/renderer_test.cpp
   core/render/span_kernels_test.cpp
+  core/render/texture_splats_test.cpp
   core/render/turntable_test.cpp
   geometry/camera_json_test.cpp
   geometry/camera_test.cpp

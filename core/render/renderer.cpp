@@ -134,7 +134,6 @@ const RenderResult& Renderer::render(const MatrixX3fR& ndc, const MeshArrays& me
   if (result_.hard_mask.width != w || result_.hard_mask.height != h) {
     result_.hard_mask = Image(w, h, 1);
     result_.face.assign(size_t(w) * size_t(h), -1);
-    result_.barycentrics.assign(size_t(w) * size_t(h) * 3, 0.0f);
     pixel_taps_.resize(size_t(w) * size_t(h));
   }
   pixel_uv_derivatives_.resize(size_t(w) * size_t(h) * 2 * size_t(texture.channels));
@@ -144,9 +143,8 @@ const RenderResult& Renderer::render(const MatrixX3fR& ndc, const MeshArrays& me
     soft_outside_.assign(size_t(w) * size_t(h), 1.0);
   }
 
-  // Background first, in two fills: per-pixel or per-tile-row fills cost thousands of memset calls.
+  // Background first, in one fill: per-pixel or per-tile-row fills cost thousands of memset calls.
   std::fill(result_.image.pixels.begin(), result_.image.pixels.end(), 0.0f);
-  std::fill(result_.barycentrics.begin(), result_.barycentrics.end(), 0.0f);
   const int threads = thread_count();
   tile_scratch_.resize(size_t(threads));
   const size_t tile_pixels = size_t(settings_.tile_size) * size_t(settings_.tile_size + kSpanLanes);
@@ -163,6 +161,17 @@ const RenderResult& Renderer::render(const MatrixX3fR& ndc, const MeshArrays& me
     }
   }
   return result_;
+}
+
+Eigen::Vector3f Renderer::barycentrics(int col, int row) const {
+  if (col < 0 || row < 0 || col >= settings_.width || row >= settings_.height) {
+    throw Error("renderer: pixel (" + std::to_string(col) + ", " + std::to_string(row) +
+                ") is outside the " + std::to_string(settings_.width) + "x" +
+                std::to_string(settings_.height) + " image");
+  }
+  const size_t pixel = size_t(row) * size_t(settings_.width) + size_t(col);
+  if (pixel >= result_.face.size() || result_.face[pixel] < 0) return Eigen::Vector3f::Zero();
+  return faces_[size_t(result_.face[pixel])].planes.at(col, row);
 }
 
 void Renderer::hard_pass_tile(int tile, TileScratch& scratch) {
@@ -207,7 +216,6 @@ void Renderer::hard_pass_tile(int tile, TileScratch& scratch) {
       }
       const Face& face = faces_[size_t(f)];
       const Eigen::Vector3f b = face.planes.at(col, row);
-      std::copy_n(b.data(), 3, &result_.barycentrics[pixel * 3]);
       const Eigen::Vector2f uv = b[0] * face.uv[0] + b[1] * face.uv[1] + b[2] * face.uv[2];
       pixel_taps_[pixel] = bilinear_tap(uv.x(), uv.y(), texture_->width, texture_->height);
     }
@@ -311,34 +319,30 @@ const RenderGradient& Renderer::backward(const Image& image_gradient,
   }
   const int threads = thread_count();
   thread_xy_gradients_.resize(size_t(threads));
-  thread_texture_gradients_.resize(size_t(threads));
-  thread_touched_texels_.resize(size_t(threads));
   thread_moments_.resize(size_t(threads));
+  texture_splats_.start(gradient_.texture, texture_->channels, texture_->height, texture_->width,
+                        threads);
 #pragma omp parallel num_threads(threads)
   {
-    const size_t t = size_t(omp_get_thread_num());
-    std::vector<Eigen::Vector2f>& xy = thread_xy_gradients_[t];
+    const int t = omp_get_thread_num();
+    std::vector<Eigen::Vector2f>& xy = thread_xy_gradients_[size_t(t)];
     xy.assign(size_t(vertex_count_), Eigen::Vector2f::Zero());
-    std::vector<FaceMoments>& moments = thread_moments_[t];
-    moments.assign(faces_.size(), FaceMoments{Eigen::Matrix<double, 3, 3>::Zero()});
-    PlanarMap& texture_gradient = t == 0 ? gradient_.texture : thread_texture_gradients_[t];
-    TouchedTexels& touched = thread_touched_texels_[t];
-    if (!texture_gradient.same_shape(*texture_)) {
-      texture_gradient = PlanarMap(texture_->channels, texture_->height, texture_->width);
-    } else {
-      touched.zero(texture_gradient);
-    }
-    touched.reset(texture_->height);
+    std::vector<FaceMoments>& moments = thread_moments_[size_t(t)];
+    moments.assign(faces_.size(), FaceMoments{UvMoments::Zero()});
+    // The same static schedule twice: each thread records the pixels it counted, in that order.
+#pragma omp for schedule(static)
+    for (int tile = 0; tile < bins_.tile_count(); ++tile) count_texture_splats_tile(tile, t);
+#pragma omp single
+    texture_splats_.place();
 #pragma omp for schedule(static)
     for (int tile = 0; tile < bins_.tile_count(); ++tile) {
-      hard_backward_tile(tile, image_gradient, moments, texture_gradient, touched);
+      hard_backward_tile(tile, t, image_gradient, moments);
       if (soft_mask_gradient) soft_backward_tile(tile, *soft_mask_gradient, xy);
     }
-  }
-  for (size_t t = 1; t < size_t(threads); ++t) {
-    thread_touched_texels_[t].add_to(thread_texture_gradients_[t], gradient_.texture);
-    // gradient_.texture now holds these texels too: the next backward must zero them.
-    thread_touched_texels_[0].merge(thread_touched_texels_[t]);
+    texture_splats_.accumulate(t, gradient_.texture);
+#pragma omp barrier
+#pragma omp single
+    texture_splats_.add_borders(gradient_.texture);
   }
   // Vertex gradients of the image from the per-face moments: the barycentric backward is linear
   // in g_w and affine in the pixel position, so its sum over a face's pixels is its value at the
@@ -346,10 +350,16 @@ const RenderGradient& Renderer::backward(const Image& image_gradient,
   std::vector<Eigen::Vector2f>& xy = thread_xy_gradients_[0];
   const Eigen::Vector2f origin(0, 0), unit_x(1, 0), unit_y(0, 1);
   for (size_t f = 0; f < faces_.size(); ++f) {
-    Eigen::Matrix<double, 3, 3> m = thread_moments_[0][f].m;
-    for (size_t t = 1; t < size_t(threads); ++t) m += thread_moments_[t][f].m;
-    if (m.isZero(0)) continue;
+    UvMoments uv_moments = thread_moments_[0][f].m;
+    for (size_t t = 1; t < size_t(threads); ++t) uv_moments += thread_moments_[t][f].m;
+    if (uv_moments.isZero(0)) continue;
     const Face& face = faces_[f];
+    // g_w for weight i is g_u·u_i + g_v·v_i, the same (u_i, v_i) at every pixel of the face.
+    Eigen::Matrix<double, 3, 3> m;
+    for (int i = 0; i < 3; ++i) {
+      m.row(i) =
+          face.uv[size_t(i)].x() * uv_moments.row(0) + face.uv[size_t(i)].y() * uv_moments.row(1);
+    }
     for (int i = 0; i < 3; ++i) {
       const Eigen::Vector3f unit = Eigen::Vector3f::Unit(i);
       std::array<Eigen::Vector2f, 3> g0, gx, gy;
@@ -376,39 +386,54 @@ const RenderGradient& Renderer::backward(const Image& image_gradient,
   return gradient_;
 }
 
-void Renderer::hard_backward_tile(int tile, const Image& image_gradient,
-                                  std::vector<FaceMoments>& moments, PlanarMap& texture_gradient,
-                                  TouchedTexels& touched) const {
-  const int w = settings_.width, h = settings_.height, channels = result_.image.channels;
+void Renderer::count_texture_splats_tile(int tile, int thread) {
+  const int w = settings_.width, h = settings_.height;
   const TileRect r = tile_rect(bins_, tile, w, h);
   for (int row = r.row0; row < r.row1; ++row) {
+    for (int col = r.col0; col < r.col1; ++col) {
+      const size_t pixel = size_t(row) * size_t(w) + size_t(col);
+      if (result_.face[pixel] >= 0) texture_splats_.count(thread, pixel_taps_[pixel]);
+    }
+  }
+}
+
+void Renderer::hard_backward_tile(int tile, int thread, const Image& image_gradient,
+                                  std::vector<FaceMoments>& moments) {
+  const int w = settings_.width, h = settings_.height, channels = result_.image.channels;
+  const TileRect r = tile_rect(bins_, tile, w, h);
+  // Moments of the run of consecutive pixels of one face, kept in registers: added to the face's
+  // moments in memory per pixel they formed a chain of dependent loads and stores.
+  int run_face = -1;
+  UvMoments run = UvMoments::Zero();
+  const auto flush = [&] {
+    if (run_face >= 0) moments[size_t(run_face)].m += run;
+    run.setZero();
+  };
+  for (int row = r.row0; row < r.row1; ++row) {
+    const double y = pixel_center_ndc(0, row, w, h).y();
     for (int col = r.col0; col < r.col1; ++col) {
       const size_t pixel = size_t(row) * size_t(w) + size_t(col);
       const int f = result_.face[pixel];
       if (f < 0) continue;
       const float* g = &image_gradient.pixels[pixel * size_t(channels)];
-      const Face& face = faces_[size_t(f)];
-      const BilinearTap& tap = pixel_taps_[pixel];
-      sample_bilinear_adjoint(texture_gradient, tap, g);
-      touched.add(tap);
+      texture_splats_.record(thread, pixel_taps_[pixel], g);
       const float* d_du = &pixel_uv_derivatives_[pixel * 2 * size_t(channels)];
       float g_u = 0, g_v = 0;
       for (int c = 0; c < channels; ++c) {
         g_u += g[c] * d_du[c];
         g_v += g[c] * d_du[channels + c];
       }
-      if (g_u == 0 && g_v == 0) continue;
-      const Eigen::Vector2f p = pixel_center_ndc(col, row, w, h);
-      Eigen::Matrix<double, 3, 3>& m = moments[size_t(f)].m;
-      for (int k = 0; k < 3; ++k) {
-        const double g_w =
-            double(g_u) * face.uv[size_t(k)].x() + double(g_v) * face.uv[size_t(k)].y();
-        m(k, 0) += g_w;
-        m(k, 1) += g_w * p.x();
-        m(k, 2) += g_w * p.y();
+      if (f != run_face) {
+        flush();
+        run_face = f;
       }
+      const double x = pixel_center_ndc(col, row, w, h).x();
+      run.col(0) += Eigen::Vector2d(g_u, g_v);
+      run.col(1) += x * Eigen::Vector2d(g_u, g_v);
+      run.col(2) += y * Eigen::Vector2d(g_u, g_v);
     }
   }
+  flush();
 }
 
 void Renderer::soft_backward_tile(int tile, const Image& soft_gradient,

@@ -22,8 +22,8 @@
 #include <vector>
 
 #include "core/render/render_settings.h"
+#include "core/render/texture_splats.h"
 #include "core/render/tile_bins.h"
-#include "core/render/touched_texels.h"
 #include "core/render/triangle_math.h"
 #include "geometry/bilinear.h"
 #include "geometry/image_io.h"
@@ -33,12 +33,11 @@
 namespace meshinv::render {
 
 struct RenderResult {
-  Image image;            // height × width × texture channels; 0 where no face
-  Image hard_mask;        // height × width × 1, 1 where a front face covers the pixel centre
-  Image soft_mask;        // height × width × 1; empty when the settings turn the soft pass off
-  std::vector<int> face;  // per pixel: the visible face, or −1
-  std::vector<float> barycentrics;  // per pixel: 3 weights of that face (0 where none)
-  int degenerate_faces = 0;         // zero-area or non-finite faces, skipped in both passes
+  Image image;               // height × width × texture channels; 0 where no face
+  Image hard_mask;           // height × width × 1, 1 where a front face covers the pixel centre
+  Image soft_mask;           // height × width × 1; empty when the settings turn the soft pass off
+  std::vector<int> face;     // per pixel: the visible face, or −1
+  int degenerate_faces = 0;  // zero-area or non-finite faces, skipped in both passes
 };
 
 struct RenderGradient {
@@ -64,6 +63,11 @@ class Renderer {
   // differ from the render, if shading was on, or if no render preceded.
   const RenderGradient& backward(const Image& image_gradient, const Image* soft_mask_gradient);
 
+  // The barycentric weights of the visible face at pixel centre (col, row) of the last render,
+  // as the hard pass interpolated with them; 0 where no face is visible. (Computed on request:
+  // a per-pixel buffer cost 1.5 MB of stores per render that the inversion never reads.)
+  Eigen::Vector3f barycentrics(int col, int row) const;
+
   const RenderSettings& settings() const { return settings_; }
   const RenderResult& result() const { return result_; }
 
@@ -84,11 +88,13 @@ class Renderer {
     int pixel, face, feature;  // feature and t: what attains the face's boundary distance
     float t, q;                // q = 1 − exp(−σ d²)
   };
-  // Per thread: what the image gradient asks of each face, Σ g_w, Σ g_w·x, Σ g_w·y over its
-  // pixels (barycentric weights are affine in the pixel position, so these moments give the
-  // exact vertex gradient once per face instead of once per pixel).
+  // Per thread: what the image gradient asks of each face's interpolated (u, v), Σ g, Σ g·x,
+  // Σ g·y over its pixels (barycentric weights are affine in the pixel position and (u, v) is
+  // linear in them, so these moments give the exact vertex gradient once per face instead of
+  // once per pixel).
+  using UvMoments = Eigen::Matrix<double, 2, 3>;  // row 0: g_u, row 1: g_v; columns: 1, x, y
   struct FaceMoments {
-    Eigen::Matrix<double, 3, 3> m;  // row i: weight i; columns: 1, x, y
+    UvMoments m;
   };
 
   void prepare_faces(const MatrixX3fR& ndc, const MeshArrays& mesh);
@@ -102,8 +108,9 @@ class Renderer {
 
   void hard_pass_tile(int tile, TileScratch& scratch);
   void soft_pass_tile(int tile, TileScratch& scratch);
-  void hard_backward_tile(int tile, const Image& image_gradient, std::vector<FaceMoments>& moments,
-                          PlanarMap& texture_gradient, TouchedTexels& touched) const;
+  void count_texture_splats_tile(int tile, int thread);
+  void hard_backward_tile(int tile, int thread, const Image& image_gradient,
+                          std::vector<FaceMoments>& moments);
   void soft_backward_tile(int tile, const Image& soft_gradient,
                           std::vector<Eigen::Vector2f>& xy) const;
   int thread_count() const;
@@ -132,10 +139,7 @@ class Renderer {
   std::vector<TileScratch> tile_scratch_;
   std::vector<std::vector<FaceMoments>> thread_moments_;
   std::vector<std::vector<Eigen::Vector2f>> thread_xy_gradients_;
-  // Texture gradients of threads 1.. (thread 0 writes gradient_.texture), and the texels each
-  // buffer touched last time, which are all that need zeroing and summing.
-  std::vector<PlanarMap> thread_texture_gradients_;
-  std::vector<TouchedTexels> thread_touched_texels_;
+  TextureSplats texture_splats_;  // the texture gradient's accumulation
 };
 
 }  // namespace meshinv::render

@@ -110,9 +110,10 @@ TEST_CASE("one triangle: coverage at pixel centres, culling, barycentric UVs, ba
   CHECK(r.face[size_t(7 * 8 + 2)] == -1);  // col 2, row 7: (−3/8, −7/8) is below y = −0.5: outside
   const int pixel = 5 * 8 + 2;             // col 2, row 5: (−3/8, −3/8)
   REQUIRE(r.face[size_t(pixel)] == 0);
-  const Eigen::Vector3f w(r.barycentrics[size_t(pixel) * 3], r.barycentrics[size_t(pixel) * 3 + 1],
-                          r.barycentrics[size_t(pixel) * 3 + 2]);
+  const Eigen::Vector3f w = renderer.barycentrics(2, 5);
   CHECK(w.sum() == doctest::Approx(1.0f));
+  CHECK(renderer.barycentrics(2, 7) == Eigen::Vector3f::Zero());
+  CHECK_THROWS_AS(renderer.barycentrics(8, 0), Error);
   const Eigen::Vector2f uv = w[0] * tri.uvs.row(0).transpose() + w[1] * tri.uvs.row(1).transpose() +
                              w[2] * tri.uvs.row(2).transpose();
   float expected[3];

@@ -1,0 +1,77 @@
+#pragma once
+// The texture half of the renderer's hard backward: every covered pixel adds its image gradient g
+// (one value per channel), bilinearly weighted, to the four texels of its forward lookup
+// (the adjoint of sample_bilinear, method-reference §1.6).
+//
+// Added in pixel order, each pixel hit six scattered cache lines of the C × H × W gradient map
+// (two texel rows × three channel planes; at 512² the 3 MB map does not stay in L2) and the touched
+// texels had been zeroed in a separate pass beforehand. Here the pixels are counting-sorted by the
+// top texel row of their tap and the adds walk the map one texel row at a time: each row is zeroed
+// right before its adds, and the rows being added to (a few KB per channel) stay in L1.
+//
+// Use, inside one OpenMP parallel region of `threads` threads (phases separated by barriers):
+//   start (one thread) → count (every thread, its pixels) → place (one thread) →
+//   record (every thread, the same pixels in the same order) → accumulate (every thread) →
+//   add_borders (one thread).
+// The sum for each texel is formed in the same order for any thread count, except at the texel
+// rows where the threads' row ranges meet (the rows above's pixels are added last there).
+// Texels outside what the last two backwards touched are never written: the map must hold zeros
+// there, which start() guarantees when it (re)allocates it.
+#include <algorithm>
+#include <vector>
+
+#include "geometry/bilinear.h"
+#include "geometry/planar_map.h"
+
+namespace meshinv::render {
+
+class TextureSplats {
+ public:
+  // Prepares a backward into `gradient` (allocated as `channels` × `height` × `width` zeros when
+  // its shape differs) for `threads` threads; forgets the previous backward's pixels.
+  void start(PlanarMap& gradient, int channels, int height, int width, int threads);
+  // Counts one covered pixel with forward tap `tap` for `thread`.
+  void count(int thread, const BilinearTap& tap) { ++counts_[size_t(thread)][size_t(tap.y0)]; }
+  // Lays out the sorted pixel list and splits the texel rows among the threads.
+  void place();
+  // Stores the pixel counted as the same tap, with its image gradient `g` (channels values).
+  // Each thread records its pixels in the order it counted them.
+  void record(int thread, const BilinearTap& tap, const float* g) {
+    const size_t slot = size_t(cursor_[size_t(thread)][size_t(tap.y0)]++);
+    taps_[slot] = tap;
+    for (int c = 0; c < channels_; ++c) gradients_[slot * size_t(channels_) + size_t(c)] = g[c];
+  }
+  // Zeroes and accumulates the texel rows of `thread` into `gradient`; the adds to the first row
+  // of the next thread's range wait in a border row.
+  void accumulate(int thread, PlanarMap& gradient);
+  // Adds the threads' border rows into `gradient`.
+  void add_borders(PlanarMap& gradient);
+
+ private:
+  struct Interval {
+    int first = 1 << 30, last = -1;  // texel columns, inclusive; empty when first > last
+    bool empty() const { return first > last; }
+    void add(const Interval& other) {
+      first = std::min(first, other.first);
+      last = std::max(last, other.last);
+    }
+  };
+  // What one thread adds to the first texel row of the next thread's range.
+  struct Border {
+    int row = -1;  // texel row the border belongs to, or −1
+    Interval columns;
+    std::vector<float> values;  // channels × width
+  };
+
+  int channels_ = 0, height_ = 0, width_ = 0, threads_ = 0;
+  std::vector<std::vector<int>> counts_;  // per thread, per texel row: its pixels' count
+  std::vector<std::vector<int>> cursor_;  // per thread, per texel row: next record slot
+  std::vector<int> bucket_begin_;         // per texel row y0 (+1): its records' first slot
+  std::vector<int> thread_rows_;          // per thread (+1): first texel row it owns
+  std::vector<BilinearTap> taps_;         // sorted records: tap and channels_ gradient values
+  std::vector<float> gradients_;
+  std::vector<Interval> written_;  // per texel row: columns the last backward wrote
+  std::vector<Border> borders_;    // per thread
+};
+
+}  // namespace meshinv::render
