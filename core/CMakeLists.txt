@@ -51,6 +51,7 @@ add_library(meshinv_core STATIC
   pseudogt/mesh_fit.cpp
   pseudogt/visibility_agreement.cpp
   render/renderer.cpp
+  render/texture_splats.cpp
   render/tile_bins.cpp
   render/turntable.cpp
   train/batch_renderer.cpp

@@ -39,6 +39,7 @@ add_executable(meshinv_tests
   core/pseudogt/mesh_fit_test.cpp
   core/render/renderer_test.cpp
   core/render/span_kernels_test.cpp
+  core/render/texture_splats_test.cpp
   core/render/turntable_test.cpp
   geometry/assets/canonical_frame_test.cpp
   geometry/assets/texture_atlas_test.cpp
