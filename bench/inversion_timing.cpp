@@ -3,6 +3,8 @@
 // parameters, 512² texture). Prints the measured phases and, from their per-evaluation cost, the
 // time the reference's defaults (500 candidates, 4 × 50 iterations) take.
 // Usage: inversion_timing (small|official) [init_samples=8] [iterations_per_stage=5]
+//        [init_finalists=10]
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -35,22 +37,40 @@ int main(int argc, char** argv) {
   InversionOptions options;
   options.init_samples = argc > 2 ? std::atoi(argv[2]) : 8;
   const int per_stage = argc > 3 ? std::atoi(argv[3]) : 5;
+  if (argc > 4) options.init_finalists = std::atoi(argv[4]);
   options.iterations = {per_stage, per_stage, per_stage, per_stage};
   Inverter inverter(std::move(generator), options);
   const InversionResult r = inverter.invert(photo.photo, photo.mask, 1, std::nullopt);
-  const double per_candidate = r.timings.initialisation / std::max(1, options.init_samples);
+  // Extrapolation: every candidate screened (or fully scored without screening), then the
+  // finalists by the full objective.
+  const int screened = r.init_finalists < options.init_samples ? options.init_samples : 0;
+  const double per_screened = r.timings.screening / std::max(1, screened);
+  const double per_finalist =
+      (r.timings.initialisation - r.timings.screening) / std::max(1, r.init_finalists);
+  const int reference_finalists =
+      screened > 0 ? std::min(options.init_finalists, kInitSamples) : kInitSamples;
   const double per_iteration = r.timings.optimisation / std::max(1, 4 * per_stage);
+  const double initialisation =
+      (screened > 0 ? kInitSamples * per_screened : 0.0) + reference_finalists * per_finalist;
   std::printf("model: %s\n", official ? "official architecture (random weights)" : "small");
   std::printf("| phase | measured | per unit | at the reference's defaults |\n|---|---|---|---|\n");
   std::printf("| pre-processing | %.3f s | | %.3f s |\n", r.timings.prepare, r.timings.prepare);
   std::printf("| camera search (mean shape, mask loss) | %.3f s | %d hypotheses | %.3f s |\n",
               r.timings.camera, r.camera_estimate->hypotheses, r.timings.camera);
+  if (screened > 0) {
+    std::printf(
+        "| z screening (%d candidates, mesh branch) | %.3f s | %.2f ms / candidate | "
+        "%.1f s (%d) |\n",
+        screened, r.timings.screening, 1e3 * per_screened, kInitSamples * per_screened,
+        kInitSamples);
+  }
   std::printf(
-      "| z initialisation (%d candidates) | %.3f s | %.1f ms / candidate | %.1f s (500) |\n",
-      options.init_samples, r.timings.initialisation, 1e3 * per_candidate, 500 * per_candidate);
+      "| z by the full objective (%d candidates) | %.3f s | %.1f ms / candidate | %.1f s (%d) |\n",
+      r.init_finalists, r.timings.initialisation - r.timings.screening, 1e3 * per_finalist,
+      reference_finalists * per_finalist, reference_finalists);
   std::printf("| optimisation (%d iterations) | %.3f s | %.1f ms / iteration | %.1f s (200) |\n",
               4 * per_stage, r.timings.optimisation, 1e3 * per_iteration, 200 * per_iteration);
   std::printf("| total | %.3f s | | %.1f s |\n", r.timings.total,
-              r.timings.prepare + r.timings.camera + 500 * per_candidate + 200 * per_iteration);
+              r.timings.prepare + r.timings.camera + initialisation + 200 * per_iteration);
   return 0;
 }

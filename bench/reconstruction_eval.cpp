@@ -2,7 +2,8 @@
 // random small generator with a shape head, a sample (known z, class, camera) rendered as the
 // photo, inversion from a perturbed camera and a random z; prints mask IoU and the 3D error
 // (mean vertex distance / bounding-box diagonal of the true mesh) per seed and their summary.
-// Usage: reconstruction_eval [seeds=20] [init_samples=32] [iterations=50,50,50,50] [--estimate]
+// Usage: reconstruction_eval [seeds=20] [init_samples=32] [iterations=50,50,50,50]
+//        [--estimate] [--finalists=K] (K = 0: every candidate by the full objective)
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdio>
@@ -48,10 +49,16 @@ int main(int argc, char** argv) {
     for (std::string item; std::getline(in, item, ',');)
       options.iterations.push_back(std::stoi(item));
   }
-  const bool estimate = argc > 4 && std::strcmp(argv[4], "--estimate") == 0;
+  bool estimate = false;
+  for (int i = 4; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--estimate") == 0) estimate = true;
+    if (std::strncmp(argv[i], "--finalists=", 12) == 0)
+      options.init_finalists = std::atoi(argv[i] + 12);
+  }
   std::printf(
-      "| seed | mask IoU | 3D error (start) | 3D error | seconds |\n|---|---|---|---|---|\n");
-  std::vector<double> ious, errors;
+      "| seed | mask IoU | 3D error (start) | 3D error | loss (start) | loss | seconds |\n"
+      "|---|---|---|---|---|---|---|\n");
+  std::vector<double> ious, errors, final_losses;
   double seconds = 0;
   for (int seed = 0; seed < seeds; ++seed) {
     auto generator = test::small_inversion_generator(uint32_t(100 + seed));
@@ -76,10 +83,16 @@ int main(int argc, char** argv) {
     const double error = error_of(r.vertices);
     ious.push_back(r.mask_iou);
     errors.push_back(error);
+    final_losses.push_back(r.final_losses.total);
     seconds += r.timings.total;
-    std::printf("| %d | %.4f | %.4f | %.4f | %.2f |\n", seed, r.mask_iou,
-                error_of(r.initial_vertices), error, r.timings.total);
+    std::printf("| %d | %.4f | %.4f | %.4f | %.4f | %.4f | %.2f |\n", seed, r.mask_iou,
+                error_of(r.initial_vertices), error, r.initial_losses.total, r.final_losses.total,
+                r.timings.total);
+    std::fflush(stdout);
   }
+  const long reached = std::count_if(ious.begin(), ious.end(), [](double v) { return v >= 0.9; });
+  double final_loss = 0;
+  for (double v : final_losses) final_loss += v;
   std::sort(ious.begin(), ious.end());
   std::sort(errors.begin(), errors.end());
   auto mean = [](const std::vector<double>& v) {
@@ -89,8 +102,9 @@ int main(int argc, char** argv) {
   };
   std::printf(
       "\nmask IoU: mean %.4f, min %.4f, median %.4f; 3D error: mean %.4f, median %.4f, "
-      "max %.4f; %.1f s per photo\n",
+      "max %.4f; %ld of %zu seeds reach IoU 0.9; mean final loss %.4f; %.1f s per photo\n",
       mean(ious), ious.front(), ious[ious.size() / 2], mean(errors), errors[errors.size() / 2],
-      errors.back(), seconds / double(ious.size()));
+      errors.back(), reached, ious.size(), final_loss / double(ious.size()),
+      seconds / double(ious.size()));
   return 0;
 }

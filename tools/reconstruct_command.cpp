@@ -45,6 +45,9 @@ const std::vector<OptionSpec> kOptions = {
      "the mask"},
     {"seed", true, "seed of the z candidates and the Chamfer subsampling (default 1234)"},
     {"init-samples", true, "random z candidates scored for the start (default 500)"},
+    {"init-finalists", true,
+     "candidates scored by the full objective after screening all by the mask and latent terms "
+     "(default 10; 0: all by the full objective, as the reference)"},
     {"iterations", true,
      "iterations per stage, comma-separated, 1 to 4 stages (default 50,50,50,50)"},
     {"smoothness", false, "add the smoothness term (weight 5e-5; off in the reference)"},
@@ -63,8 +66,8 @@ const std::vector<OptionSpec> kOptions = {
 };
 constexpr char kUsage[] =
     "usage: meshinv reconstruct PHOTO [--mask M] --model MODEL [--class K] [--camera cam.json]\n"
-    "       [--seed S] [--init-samples N] [--iterations a,b,c,d] [--quiet | --json-progress] -o "
-    "out/\n"
+    "       [--seed S] [--init-samples N] [--init-finalists K] [--iterations a,b,c,d]\n"
+    "       [--quiet | --json-progress] -o out/\n"
     "       meshinv reconstruct --batch list.csv [--shard i/N] --model MODEL [...] -o outdir/\n";
 
 std::vector<int> parse_iterations(const std::string& text) {
@@ -232,6 +235,7 @@ Json report_json(const inversion::InversionResult& r, const inversion::Inversion
       {"options",
        {{"image_size", options.image_size},
         {"init_samples", options.init_samples},
+        {"init_finalists", r.init_finalists},
         {"iterations", options.iterations},
         {"seed", options.seed},
         {"quaternion", options.quaternion_mode == QuaternionMode::raw ? "raw" : "normalized"},
@@ -422,6 +426,8 @@ int run_reconstruct_command(int argc, char** argv) {
   }
   options.init_samples = args.get_int("init-samples", inversion::kInitSamples);
   if (options.init_samples < 0) throw Error("option --init-samples must be ≥ 0");
+  options.init_finalists = args.get_int("init-finalists", inversion::kInitFinalists);
+  if (options.init_finalists < 0) throw Error("option --init-finalists must be ≥ 0");
   if (args.has("iterations")) options.iterations = parse_iterations(*args.get("iterations"));
   options.losses.smoothness.enabled = args.has("smoothness");
   if (args.has("raw-quaternion")) options.quaternion_mode = QuaternionMode::raw;

@@ -31,6 +31,9 @@ void validate(const InversionOptions& options) {
     }
   }
   if (options.init_samples < 0) throw Error("inversion option init_samples must not be negative");
+  if (options.init_finalists < 0) {
+    throw Error("inversion option init_finalists must not be negative");
+  }
   if (options.losses.iou_mask.enabled || options.losses.l1_mask.enabled ||
       options.losses.l1_texture.enabled) {
     throw Error(

@@ -17,6 +17,10 @@ inline constexpr std::array<int, 4> kStageIterations = {50, 50, 50, 50};
 inline constexpr std::array<float, 4> kLatentLearningRates = {1e-1f, 5e-2f, 1e-2f, 5e-3f};
 inline constexpr std::array<float, 4> kPoseLearningRates = {1e-2f, 5e-3f, 1e-3f, 5e-4f};
 inline constexpr float kAdamBeta1 = 0.0f, kAdamBeta2 = 0.99f;
+// Ours (the issue allows it): all candidates are screened by the terms that need no texture
+// (mask, latent) from the generator's mesh branch, and only this many best go on to the full
+// objective; docs/reconstruction.md measures what it changes.
+inline constexpr int kInitFinalists = 10;
 
 // Camera estimation from the mask (ours: the reference takes a CMR-predicted camera, §3).
 struct CameraSearchOptions {
@@ -30,6 +34,9 @@ struct CameraSearchOptions {
 struct InversionOptions {
   int image_size = kInversionImageSize;
   int init_samples = kInitSamples;
+  // Candidates scored by the full objective after the texture-free screening; 0 (or ≥
+  // init_samples): every candidate by the full objective, the reference's selection.
+  int init_finalists = kInitFinalists;
   // Iterations per stage; stage k uses the k-th learning rates (at most 4 stages).
   std::vector<int> iterations = {kStageIterations.begin(), kStageIterations.end()};
   // Adam learning rates per stage, at least one per stage.

@@ -1,7 +1,10 @@
 #include "core/inversion/inverter.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
+#include <numeric>
 
 #include "core/prior/generator_file.h"
 #include "core/prior/latent_sampling.h"
@@ -111,26 +114,8 @@ InversionResult Inverter::invert(const Image& photo, const Image& mask,
   }
   result.timings.camera = seconds_since(phase);
 
-  // z: the best of N draws by the full objective (method-reference §6), z = 0 for N = 0.
   phase = Clock::now();
-  z.set_zero();
-  result.init_samples = options_.init_samples;
-  if (options_.init_samples > 0) {
-    const nn::Tensor candidates =
-        prior::sample_latent(options_.init_samples, dim, options_.seed, std::nullopt);
-    nn::Tensor candidate(1, dim);
-    double best = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < options_.init_samples; ++k) {
-      candidate.flat() = Eigen::Map<const Eigen::VectorXf>(candidates.sample(k), dim);
-      const ObjectiveValue& value =
-          objective_.evaluate(candidate, classes, result.initial_camera, false);
-      if (value.finite && value.terms.total < best) {
-        best = value.terms.total;
-        z.flat() = candidate.flat();
-      }
-      if (progress) progress({"init", k + 1, options_.init_samples, best});
-    }
-  }
+  choose_initial_latent(classes, result.initial_camera, progress, z, result);
   result.timings.initialisation = seconds_since(phase);
 
   // Optimisation: two Adams, fresh per photo unless the reference's carry-over is asked for.
@@ -219,6 +204,52 @@ InversionResult Inverter::invert(const Image& photo, const Image& mask,
   }
   result.timings.total = seconds_since(start);
   return result;
+}
+
+void Inverter::choose_initial_latent(const std::vector<std::int64_t>& classes,
+                                     const WeakPerspectiveCamera<float>& camera,
+                                     const ProgressCallback& progress, nn::Tensor& z,
+                                     InversionResult& result) {
+  const int dim = generator_->config().latent_dim, count = options_.init_samples;
+  z.set_zero();
+  result.init_samples = count;
+  if (count == 0) return;
+  const nn::Tensor candidates = prior::sample_latent(count, dim, options_.seed, std::nullopt);
+  nn::Tensor candidate(1, dim);
+  const auto load = [&](int k) {
+    candidate.flat() = Eigen::Map<const Eigen::VectorXf>(candidates.sample(k), dim);
+  };
+  const bool screening = options_.init_finalists > 0 && options_.init_finalists < count;
+  const int finalists = screening ? options_.init_finalists : count;
+  const int steps = screening ? count + finalists : count;
+  std::vector<int> order(static_cast<size_t>(count));
+  std::iota(order.begin(), order.end(), 0);
+  if (screening) {
+    const Clock::time_point start = Clock::now();
+    // Non-finite scores sort last; ties keep the draw order (a deterministic choice).
+    std::vector<double> score(static_cast<size_t>(count));
+    for (int k = 0; k < count; ++k) {
+      load(k);
+      const double total = objective_.evaluate_shape(candidate, classes, camera).total;
+      score[size_t(k)] = std::isfinite(total) ? total : std::numeric_limits<double>::infinity();
+      if (progress) progress({"init", k + 1, steps, score[size_t(k)]});
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return score[size_t(a)] < score[size_t(b)]; });
+    order.resize(size_t(finalists));
+    result.timings.screening = seconds_since(start);
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < finalists; ++i) {
+    load(order[size_t(i)]);
+    const ObjectiveValue& value = objective_.evaluate(candidate, classes, camera, false);
+    if (value.finite && value.terms.total < best) {
+      best = value.terms.total;
+      z.flat() = candidate.flat();
+    }
+    if (progress) progress({"init", steps - finalists + i + 1, steps, best});
+  }
+  result.init_finalists = finalists;
 }
 
 InversionResult reconstruct(const std::string& model_path, const Image& photo, const Image& mask,

@@ -1,8 +1,9 @@
 #pragma once
 // GAN inversion of one photo (method-reference §6): pre-process (§9), a camera (given, or estimated
-// from the mask), z = the best of N random draws by the full objective, then stages of joint Adam
-// updates of z and the camera (betas (0, 0.99), per-stage learning rates). The result is the last
-// iterate, as in the reference.
+// from the mask), z = the best of N random draws by the full objective (by default only among the
+// best few by the texture-free terms, see InversionOptions::init_finalists), then stages of joint
+// Adam updates of z and the camera (betas (0, 0.99), per-stage learning rates). The result is the
+// last iterate, as in the reference.
 //
 // `Inverter` keeps the model, the renderer and every buffer for a batch of photos (building it
 // costs a model load); `reconstruct()` is the one-off form.
@@ -30,6 +31,7 @@ struct StageLog {
 
 struct Timings {
   double prepare = 0, camera = 0, initialisation = 0, optimisation = 0, total = 0;
+  double screening = 0;  // the part of initialisation spent screening candidates
 };
 
 struct InversionResult {
@@ -42,6 +44,7 @@ struct InversionResult {
   MatrixX3fR initial_vertices;                    // #V by 3: the shape of the chosen z
   LossTerms final_losses;                         // of the returned state
   int init_samples = 0;
+  int init_finalists = 0;  // candidates the full objective scored (all of them without screening)
   std::vector<StageLog> stages;
   MatrixX3fR vertices;          // #V by 3, object space
   PlanarMap texture, mesh_map;  // generator outputs of z
@@ -80,6 +83,11 @@ class Inverter {
  private:
   WeakPerspectiveCamera<float> pose() const;
   void set_pose(const WeakPerspectiveCamera<float>& camera);
+  // The initial z: the best of options_.init_samples draws (zero for none).
+  void choose_initial_latent(const std::vector<std::int64_t>& classes,
+                             const WeakPerspectiveCamera<float>& camera,
+                             const ProgressCallback& progress, nn::Tensor& z,
+                             InversionResult& result);
   LossTerms optimise_stage(int stage, const std::vector<std::int64_t>& classes,
                            const ProgressCallback& progress, StageLog& log);
 

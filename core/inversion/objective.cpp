@@ -70,9 +70,38 @@ void InversionObjective::run_generator(const nn::Tensor& z,
   vertices_ = decoder_.vertices(mesh_map_);
 }
 
+LossTerms InversionObjective::evaluate_shape(const nn::Tensor& z,
+                                             const std::vector<std::int64_t>& classes,
+                                             const WeakPerspectiveCamera<float>& camera) {
+  if (!mask_loss_) throw Error("inversion objective: no target photo set");
+  const loss::LossOptions& weights = options_.losses;
+  copy_map(generator_.forward_mesh(z, classes), mesh_map_);
+  vertices_ = decoder_.vertices(mesh_map_);
+  ndc_ = project(camera, vertices_, options_.quaternion_mode);
+  LossTerms terms;
+  if (!ndc_.allFinite()) {
+    terms.total = std::nan("");
+    return terms;
+  }
+  if (weights.chamfer_mask.enabled) {
+    terms.chamfer_mask = mask_loss_->evaluate(ndc_).value;
+    terms.total += weights.chamfer_mask.weight * terms.chamfer_mask;
+  }
+  if (weights.latent.enabled) {
+    terms.latent = loss::latent_loss(Eigen::Map<const Eigen::VectorXf>(z.data(), z.size())).value;
+    terms.total += weights.latent.weight * terms.latent;
+  }
+  if (smoothness_) {
+    terms.smoothness = smoothness_->evaluate(vertices_).value;
+    terms.total += weights.smoothness.weight * terms.smoothness;
+  }
+  return terms;
+}
+
 MatrixX3fR InversionObjective::shape_of(const nn::Tensor& z,
                                         const std::vector<std::int64_t>& classes) {
-  run_generator(z, classes);
+  copy_map(generator_.forward_mesh(z, classes), mesh_map_);
+  vertices_ = decoder_.vertices(mesh_map_);
   return vertices_;
 }
 

@@ -49,7 +49,13 @@ class InversionObjective {
   // Throws meshinv::Error before set_target() or for a class out of range.
   const ObjectiveValue& evaluate(const nn::Tensor& z, const std::vector<std::int64_t>& classes,
                                  const WeakPerspectiveCamera<float>& camera, bool gradient);
-  // Vertex positions of z (the first stage of the chain alone), #V by 3.
+  // The weighted terms that need no texture (mask, latent, smoothness when on) at (z, class,
+  // camera), from the generator's mesh branch alone: a small fraction of evaluate()'s cost, for
+  // screening z candidates. `total` is their weighted sum (no pixel term). Leaves vertices() and
+  // mesh_map() at z, texture() stale. Throws as evaluate().
+  LossTerms evaluate_shape(const nn::Tensor& z, const std::vector<std::int64_t>& classes,
+                           const WeakPerspectiveCamera<float>& camera);
+  // Vertex positions of z (the generator's mesh branch alone), #V by 3.
   MatrixX3fR shape_of(const nn::Tensor& z, const std::vector<std::int64_t>& classes);
   // State of the last evaluate():
   const MatrixX3fR& vertices() const { return vertices_; }

@@ -29,6 +29,9 @@ class BatchNorm {
   // The normalised input x̂ of the last forward (before the affine part).
   const Tensor& normalized() const { return normalized_; }
   int channels() const { return channels_; }
+  // Whether the last forward normalised with batch statistics, and its per-channel 1/σ.
+  bool forward_was_training() const { return forward_was_training_; }
+  const Eigen::VectorXf& inverse_std() const { return inverse_std_; }
   std::vector<Parameter*> parameters();
 
   bool training = false;

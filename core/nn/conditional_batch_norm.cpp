@@ -1,5 +1,7 @@
 #include "core/nn/conditional_batch_norm.h"
 
+#include "core/nn/activations.h"
+
 namespace meshinv::nn {
 
 ConditionalBatchNorm::ConditionalBatchNorm(const std::string& name, int channels, int code_size)
@@ -48,6 +50,45 @@ void ConditionalBatchNorm::backward(const Tensor& dy, Tensor& dx, Tensor& code_g
         g * (1.0f + gamma_.data()[p]);
   }
   norm.backward(normalized_gradient_, dx, weight_gradients);
+  code_backward(code_gradient, weight_gradients);
+}
+
+void ConditionalBatchNorm::leaky_relu_backward(const Tensor& activated, const Tensor& dy,
+                                               float slope, Tensor& dx, Tensor& code_gradient,
+                                               bool weight_gradients) {
+  if (norm.forward_was_training()) {
+    nn::leaky_relu_backward(activated, dy, slope, activation_gradient_);
+    backward(activation_gradient_, dx, code_gradient, weight_gradients);
+    return;
+  }
+  // Running statistics: x̂ = (x − μ)/σ with constants, so dx = g·(1 + γ)/σ per channel, where g
+  // is dy through the LeakyReLU.
+  const Tensor& xhat = norm.normalized();
+  check_shape(dy, xhat.shape(), norm.running_mean_name + " output gradient");
+  check_shape(activated, xhat.shape(), norm.running_mean_name + " activation");
+  const int c = dy.c();
+  const Eigen::Index plane = dy.plane_size();
+  const int planes = dy.n() * c;
+  gamma_gradient_.resize(gamma_.shape());
+  beta_gradient_.resize(beta_.shape());
+  dx.resize(dy.shape());
+  const Eigen::VectorXf& inverse_std = norm.inverse_std();
+#pragma omp parallel for schedule(static) if (dy.size() > (1 << 16))
+  for (int p = 0; p < planes; ++p) {
+    const auto a = Eigen::Map<const Eigen::ArrayXf>(activated.data() + p * plane, plane);
+    const auto upstream = Eigen::Map<const Eigen::ArrayXf>(dy.data() + p * plane, plane);
+    const auto normalized = Eigen::Map<const Eigen::ArrayXf>(xhat.data() + p * plane, plane);
+    auto out = Eigen::Map<Eigen::ArrayXf>(dx.data() + p * plane, plane);
+    // g first, then the sums and the scale while the plane is still in cache.
+    out = (a > 0.0f).select(upstream, slope * upstream);
+    gamma_gradient_.data()[p] = (out * normalized).sum();
+    beta_gradient_.data()[p] = out.sum();
+    out *= (1.0f + gamma_.data()[p]) * inverse_std[p % c];
+  }
+  code_backward(code_gradient, weight_gradients);
+}
+
+void ConditionalBatchNorm::code_backward(Tensor& code_gradient, bool weight_gradients) {
   fc_gamma.backward(gamma_gradient_, &code_gradient_, weight_gradients);
   code_gradient.flat() += code_gradient_.flat();
   fc_beta.backward(beta_gradient_, &code_gradient_, weight_gradients);

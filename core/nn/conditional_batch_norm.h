@@ -21,6 +21,11 @@ class ConditionalBatchNorm {
   // zeroes once: every CBN of a network adds to it). With `weight_gradients`, also the Linear
   // layers' parameter gradients.
   void backward(const Tensor& dy, Tensor& dx, Tensor& code_gradient, bool weight_gradients);
+  // backward() of LeakyReLU(slope) ∘ CBN: dy is the gradient of the activation, whose output
+  // (`activated`, the same sign as its input) tells where the slope applies. After an
+  // inference-mode forward, one pass over the tensors instead of five (the inversion's case).
+  void leaky_relu_backward(const Tensor& activated, const Tensor& dy, float slope, Tensor& dx,
+                           Tensor& code_gradient, bool weight_gradients);
 
   std::vector<Parameter*> parameters();
   void set_training(bool training) { norm.training = training; }
@@ -32,6 +37,10 @@ class ConditionalBatchNorm {
   Tensor gamma_, beta_;                         // N × C
   Tensor gamma_gradient_, beta_gradient_;       // N × C
   Tensor normalized_gradient_, code_gradient_;  // dL/dx̂ (N × C × H × W), one layer's dL/dw
+  Tensor activation_gradient_;                  // dL/dCBN output (training-mode path)
+
+  // The code's and the Linear layers' gradients from γ's and β's.
+  void code_backward(Tensor& code_gradient, bool weight_gradients);
 };
 
 }  // namespace meshinv::nn

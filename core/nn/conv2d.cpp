@@ -210,21 +210,212 @@ void Conv2d::forward(const Tensor& x, Tensor& y) {
   }
 }
 
-void Conv2d::backward_band(const Tensor& dy, const Band& band, Workspace& work,
-                           float* sample_gradient, bool input_gradient, bool weight_gradients) {
+Conv2d::TapLists Conv2d::tap_lists(int input_size, int output_size, int kernel, int pad,
+                                   PaddingMode mode) {
+  // Output o reads the padded position o + t through tap t; that position is input i (or zero).
+  std::vector<std::vector<int>> lists(size_t(kernel) * input_size);
+  for (int p = 0; p < output_size + kernel - 1; ++p) {
+    const int i = padded_source(p - pad, input_size, mode);
+    if (i < 0) continue;
+    for (int t = 0; t < kernel; ++t) {
+      const int o = p - t;
+      if (o >= 0 && o < output_size) lists[size_t(t) * input_size + i].push_back(o);
+    }
+  }
+  TapLists taps;
+  taps.offsets.reserve(lists.size() + 1);
+  taps.offsets.push_back(0);
+  for (const std::vector<int>& list : lists) {
+    taps.sources.insert(taps.sources.end(), list.begin(), list.end());
+    taps.offsets.push_back(int(taps.sources.size()));
+  }
+  taps.interior.assign(size_t(kernel), {0, 0});
+  for (int t = 0; t < kernel; ++t) {
+    const auto plain = [&](int i) {
+      const std::vector<int>& list = lists[size_t(t) * input_size + i];
+      return list.size() == 1 && list[0] == i + pad - t;
+    };
+    int begin = 0;
+    while (begin < input_size && !plain(begin)) ++begin;
+    int end = begin;
+    while (end < input_size && plain(end)) ++end;
+    taps.interior[size_t(t)] = {begin, end};
+  }
+  return taps;
+}
+
+void Conv2d::plan_input_gradient(const Shape& input) {
+  const Conv2dOptions& o = options_;
+  const Eigen::Index k = Eigen::Index(out_) * o.kernel_h * o.kernel_w;
+  if (input.h != planned_input_.h || input.w != planned_input_.w) {
+    row_taps_ = tap_lists(input.h, output_.h, o.kernel_h, o.pad_h, o.mode_h);
+    column_taps_ = tap_lists(input.w, output_.w, o.kernel_w, o.pad_w, o.mode_w);
+  }
+  if (input != planned_input_) {
+    const int rows = int(std::clamp<Eigen::Index>(kBandColumnFloats / (k * input.w), 1, input.h));
+    input_bands_.clear();
+    for (int b = 0; b < input.n; ++b) {
+      for (int y = 0; y < input.h; y += rows)
+        input_bands_.push_back({b, y, std::min(rows, input.h - y)});
+    }
+    planned_input_ = input;
+  }
+  // The kernel as in × (out·kh·kw), again each call: the weights may have changed.
+  const Eigen::Index taps = Eigen::Index(o.kernel_h) * o.kernel_w;
+  transposed_weight_.resize(in_, k);
+  const float* w = weight.value.data();
+  for (int co = 0; co < out_; ++co) {
+    for (int ci = 0; ci < in_; ++ci) {
+      const float* source = w + (Eigen::Index(co) * in_ + ci) * taps;
+      std::copy(source, source + taps, transposed_weight_.row(ci).data() + co * taps);
+    }
+  }
+}
+
+void Conv2d::gather_output_gradient(const Tensor& dy, const Band& band, float* columns) const {
+  const Conv2dOptions& o = options_;
+  const int width = planned_input_.w, height = planned_input_.h, wo = output_.w;
+  const Eigen::Index band_size = Eigen::Index(band.rows) * width;
+  for (int co = 0; co < out_; ++co) {
+    const float* plane = dy.plane(band.sample, co);
+    for (int ky = 0; ky < o.kernel_h; ++ky) {
+      for (int kx = 0; kx < o.kernel_w; ++kx) {
+        float* row = columns + (Eigen::Index(co * o.kernel_h + ky) * o.kernel_w + kx) * band_size;
+        const int* column_offsets = column_taps_.offsets.data() + size_t(kx) * width;
+        const auto [begin, end] = column_taps_.interior[size_t(kx)];
+        const int shift = o.pad_w - kx;  // interior column c reads output column c + shift
+        for (int r = 0; r < band.rows; ++r, row += width) {
+          const size_t entry = size_t(ky) * height + size_t(band.first_row + r);
+          const int first = row_taps_.offsets[entry], last = row_taps_.offsets[entry + 1];
+          if (first == last) {
+            std::fill(row, row + width, 0.0f);
+            continue;
+          }
+          for (int m = first; m < last; ++m) {
+            const float* in = plane + Eigen::Index(row_taps_.sources[size_t(m)]) * wo;
+            const auto border = [&](int c) {
+              float sum = 0.0f;
+              for (int q = column_offsets[c]; q < column_offsets[c + 1]; ++q)
+                sum += in[column_taps_.sources[size_t(q)]];
+              return sum;
+            };
+            if (m == first) {
+              for (int c = 0; c < begin; ++c) row[c] = border(c);
+              if (end > begin)
+                std::memcpy(row + begin, in + begin + shift, sizeof(float) * size_t(end - begin));
+              for (int c = std::max(begin, end); c < width; ++c) row[c] = border(c);
+            } else {
+              for (int c = 0; c < begin; ++c) row[c] += border(c);
+              if (end > begin) {
+                Eigen::Map<Eigen::ArrayXf>(row + begin, end - begin) +=
+                    Eigen::Map<const Eigen::ArrayXf>(in + begin + shift, end - begin);
+              }
+              for (int c = std::max(begin, end); c < width; ++c) row[c] += border(c);
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+void Conv2d::input_gradient_gather(const Tensor& dy, Tensor& dx) {
+  plan_input_gradient(input_->shape());
+  const Conv2dOptions& o = options_;
+  const Eigen::Index k = Eigen::Index(out_) * o.kernel_h * o.kernel_w;
+  const Eigen::Index plane = input_->plane_size(),
+                     output_plane = Eigen::Index(output_.h) * output_.w;
+  const bool pointwise = is_pointwise();
+  const int threads = int(workspaces_.size());
+  // Too few bands to share out: one at a time, Eigen's own threads split each product.
+#pragma omp parallel for schedule(static) if (int(input_bands_.size()) >= threads)
+  for (size_t j = 0; j < input_bands_.size(); ++j) {
+    const Band& band = input_bands_[j];
+    const Eigen::Index size = Eigen::Index(band.rows) * planned_input_.w;
+    StridedMap out(dx.plane(band.sample, 0) + Eigen::Index(band.first_row) * planned_input_.w, in_,
+                   size, Eigen::OuterStride<>(plane));
+    if (pointwise) {
+      out.noalias() =
+          transposed_weight_ *
+          ConstStridedMap(dy.plane(band.sample, 0) + Eigen::Index(band.first_row) * output_.w, out_,
+                          size, Eigen::OuterStride<>(output_plane));
+      continue;
+    }
+    Workspace& work = workspaces_[size_t(omp_get_thread_num())];
+    grow(work.column_gradient, k * size);
+    gather_output_gradient(dy, band, work.column_gradient.data());
+    out.noalias() =
+        transposed_weight_ * Eigen::Map<const MatrixXfR>(work.column_gradient.data(), k, size);
+  }
+}
+
+void Conv2d::scatter_band(const Tensor& dy, const Band& band, Workspace& work,
+                          float* sample_gradient) const {
   const Eigen::Index k = weight.value.sample_size();
   const Eigen::Index size = Eigen::Index(band.rows) * output_.w;
   const Eigen::Index plane = Eigen::Index(output_.h) * output_.w;
-  const Eigen::Index input_plane = input_->plane_size();
   const ConstStridedMap upstream(
       dy.plane(band.sample, 0) + Eigen::Index(band.first_row) * output_.w, out_, size,
       Eigen::OuterStride<>(plane));
   const Eigen::Map<const MatrixXfR> w(weight.value.data(), out_, k);
-  const Eigen::Index band_offset = Eigen::Index(band.first_row) * input_->w();
-  if (weight_gradients) {
-    if (is_pointwise()) {
+  grow(work.column_gradient, k * size);
+  Eigen::Map<MatrixXfR>(work.column_gradient.data(), k, size).noalias() = w.transpose() * upstream;
+  scatter_columns(work.column_gradient.data(), band, sample_gradient);
+}
+
+void Conv2d::input_gradient_scatter(const Tensor& dy, Tensor& dx) {
+  const int samples = input_->n();
+  const int threads = int(workspaces_.size());
+  if (samples >= threads) {
+    // Whole samples per thread: each writes only its own sample's input gradient.
+#pragma omp parallel for schedule(dynamic)
+    for (int b = 0; b < samples; ++b) {
+      Workspace& work = workspaces_[size_t(omp_get_thread_num())];
+      float* gradient = dx.sample(b);
+      std::fill(gradient, gradient + input_->sample_size(), 0.0f);
+      for (int j = 0; j < bands_per_sample_; ++j)
+        scatter_band(dy, bands_[size_t(b * bands_per_sample_ + j)], work, gradient);
+    }
+    return;
+  }
+  // Fewer samples than threads: the bands of a sample overlap in the input, so each thread
+  // accumulates into its own copy and the copies are summed. A static schedule fixes which
+  // bands each copy sums, so the result is bit-identical from run to run.
+  for (int b = 0; b < samples; ++b) {
+#pragma omp parallel
+    {
+      Workspace& work = workspaces_[size_t(omp_get_thread_num())];
+      work.input_gradient.setZero(input_->sample_size());
+#pragma omp for schedule(static)
+      for (int j = 0; j < bands_per_sample_; ++j)
+        scatter_band(dy, bands_[size_t(b * bands_per_sample_ + j)], work,
+                     work.input_gradient.data());
+    }
+    Eigen::Map<Eigen::VectorXf> gradient(dx.sample(b), input_->sample_size());
+    gradient = workspaces_[0].input_gradient;
+    for (size_t t = 1; t < workspaces_.size(); ++t) gradient += workspaces_[t].input_gradient;
+  }
+}
+
+void Conv2d::accumulate_weight_gradients(const Tensor& dy) {
+  const Eigen::Index k = weight.value.sample_size();
+  const Eigen::Index plane = Eigen::Index(output_.h) * output_.w;
+  const Eigen::Index input_plane = input_->plane_size();
+  for (Workspace& work : workspaces_) work.weight_gradient.setZero(out_, k);
+  const bool pointwise = is_pointwise();
+  // A static schedule: each thread's partial sum, and so the rounding, is the same every run.
+#pragma omp parallel for schedule(static)
+  for (size_t j = 0; j < bands_.size(); ++j) {
+    const Band& band = bands_[j];
+    Workspace& work = workspaces_[size_t(omp_get_thread_num())];
+    const Eigen::Index size = Eigen::Index(band.rows) * output_.w;
+    const ConstStridedMap upstream(
+        dy.plane(band.sample, 0) + Eigen::Index(band.first_row) * output_.w, out_, size,
+        Eigen::OuterStride<>(plane));
+    if (pointwise) {
+      const Eigen::Index offset = Eigen::Index(band.first_row) * input_->w();
       work.weight_gradient.noalias() +=
-          upstream * ConstStridedMap(input_->plane(band.sample, 0) + band_offset, k, size,
+          upstream * ConstStridedMap(input_->plane(band.sample, 0) + offset, k, size,
                                      Eigen::OuterStride<>(input_plane))
                          .transpose();
     } else {
@@ -233,68 +424,25 @@ void Conv2d::backward_band(const Tensor& dy, const Band& band, Workspace& work,
           upstream * Eigen::Map<const MatrixXfR>(work.columns.data(), k, size).transpose();
     }
   }
-  if (!input_gradient) return;
-  if (is_pointwise()) {
-    StridedMap(sample_gradient + band_offset, k, size, Eigen::OuterStride<>(input_plane))
-        .noalias() += w.transpose() * upstream;
-  } else {
-    grow(work.column_gradient, k * size);
-    Eigen::Map<MatrixXfR>(work.column_gradient.data(), k, size).noalias() =
-        w.transpose() * upstream;
-    scatter_columns(work.column_gradient.data(), band, sample_gradient);
+  Eigen::Map<MatrixXfR> dw(weight.gradient.data(), out_, k);
+  for (const Workspace& work : workspaces_) dw += work.weight_gradient;
+  if (options_.bias) {
+    for (int b = 0; b < input_->n(); ++b) {
+      bias.gradient.flat() +=
+          Eigen::Map<const MatrixXfR>(dy.sample(b), out_, output_.h * output_.w).rowwise().sum();
+    }
   }
 }
 
 void Conv2d::backward(const Tensor& dy, Tensor* dx, bool weight_gradients) {
   check_shape(dy, output_, weight.name + " output gradient");
-  const Eigen::Index k = weight.value.sample_size();
-  const int samples = input_->n();
-  if (weight_gradients) {
-    for (Workspace& work : workspaces_) work.weight_gradient.setZero(out_, k);
-  }
-  if (dx) dx->resize(input_->shape());
-  const int threads = int(workspaces_.size());
-  if (samples >= threads || !dx) {
-    // Whole samples per thread: each writes only its own sample's input gradient.
-#pragma omp parallel for schedule(dynamic)
-    for (int b = 0; b < samples; ++b) {
-      Workspace& work = workspaces_[size_t(omp_get_thread_num())];
-      float* gradient = dx ? dx->sample(b) : nullptr;
-      if (dx) std::fill(gradient, gradient + input_->sample_size(), 0.0f);
-      for (int j = 0; j < bands_per_sample_; ++j) {
-        backward_band(dy, bands_[size_t(b * bands_per_sample_ + j)], work, gradient, dx,
-                      weight_gradients);
-      }
-    }
+  if (weight_gradients) accumulate_weight_gradients(dy);
+  if (!dx) return;
+  dx->resize(input_->shape());
+  if (options_.stride_h == 1 && options_.stride_w == 1) {
+    input_gradient_gather(dy, *dx);
   } else {
-    // Fewer samples than threads: the bands of a sample overlap in the input, so each thread
-    // accumulates into its own copy and the copies are summed. A static schedule fixes which
-    // bands each copy sums, so the result is bit-identical from run to run (the inversion's
-    // reproducibility depends on it).
-    for (int b = 0; b < samples; ++b) {
-#pragma omp parallel
-      {
-        Workspace& work = workspaces_[size_t(omp_get_thread_num())];
-        work.input_gradient.setZero(input_->sample_size());
-#pragma omp for schedule(static)
-        for (int j = 0; j < bands_per_sample_; ++j) {
-          backward_band(dy, bands_[size_t(b * bands_per_sample_ + j)], work,
-                        work.input_gradient.data(), true, weight_gradients);
-        }
-      }
-      Eigen::Map<Eigen::VectorXf> gradient(dx->sample(b), input_->sample_size());
-      gradient = workspaces_[0].input_gradient;
-      for (size_t t = 1; t < workspaces_.size(); ++t) gradient += workspaces_[t].input_gradient;
-    }
-  }
-  if (!weight_gradients) return;
-  Eigen::Map<MatrixXfR> dw(weight.gradient.data(), out_, k);
-  for (const Workspace& work : workspaces_) dw += work.weight_gradient;
-  if (options_.bias) {
-    for (int b = 0; b < samples; ++b) {
-      bias.gradient.flat() +=
-          Eigen::Map<const MatrixXfR>(dy.sample(b), out_, output_.h * output_.w).rowwise().sum();
-    }
+    input_gradient_scatter(dy, *dx);
   }
 }
 

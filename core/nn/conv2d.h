@@ -4,8 +4,12 @@
 // `F.pad(replicate in x)` + `Conv2d(padding=(p, 0))` is one layer here.
 //
 // Computed as im2col + Eigen GEMM over bands of output rows (a band's column matrix stays around
-// a megabyte), the bands of all samples in parallel (OpenMP). The object keeps its per-thread
-// buffers between calls.
+// a megabyte), the bands of all samples in parallel (OpenMP). The input gradient of a stride-1
+// convolution is the same kind of product in gather form, over bands of input rows: each input
+// position collects the output-gradient taps that read it (the padding's adjoint folded into the
+// gather), so bands write disjoint rows and no thread needs a private copy of the gradient.
+// Strided convolutions, whose gather would mostly multiply zeros, scatter the column gradient
+// instead. The object keeps its per-thread buffers between calls.
 #include <utility>
 #include <vector>
 
@@ -52,6 +56,13 @@ class Conv2d {
   struct Band {
     int sample, first_row, rows;
   };
+  // Per kernel tap and input row (or column): the output rows (columns) whose tap reads it,
+  // padding included (a replicated or wrapped border position reads several), as CSR lists.
+  struct TapLists {
+    std::vector<int> offsets, sources;  // entries of (tap, i): sources[offsets[t·n + i] …]
+    // Per tap: the contiguous [begin, end) of positions that read exactly output i + pad − tap.
+    std::vector<std::pair<int, int>> interior;
+  };
 
   void check_input(const Shape& input) const;
   void plan_bands(const Shape& input);
@@ -61,8 +72,17 @@ class Conv2d {
   // Adjoint of gather_columns: adds the columns' gradient into one sample's input gradient.
   void scatter_columns(const float* column_gradient, const Band& band,
                        float* sample_gradient) const;
-  void backward_band(const Tensor& dy, const Band& band, Workspace& work, float* sample_gradient,
-                     bool input_gradient, bool weight_gradients);
+  void accumulate_weight_gradients(const Tensor& dy);
+  // dx for stride 1 (gather form) and for any stride (scatter form, per-thread copies at small
+  // batches).
+  void input_gradient_gather(const Tensor& dy, Tensor& dx);
+  void input_gradient_scatter(const Tensor& dy, Tensor& dx);
+  void plan_input_gradient(const Shape& input);
+  static TapLists tap_lists(int input_size, int output_size, int kernel, int pad, PaddingMode mode);
+  void scatter_band(const Tensor& dy, const Band& band, Workspace& work,
+                    float* sample_gradient) const;
+  // The output-gradient column matrix (out·kh·kw × rows·W) of one band of input rows.
+  void gather_output_gradient(const Tensor& dy, const Band& band, float* columns) const;
 
   int in_, out_;
   Conv2dOptions options_;
@@ -74,6 +94,12 @@ class Conv2d {
   std::vector<int> column_source_;
   std::vector<std::pair<int, int>> interior_;  // per kernel column: contiguous [begin, end)
   std::vector<Workspace> workspaces_;
+  // Gather-form input gradient: bands of input rows, tap lists, the kernel as
+  // in × (out·kh·kw) (entry (ci, (co, ky, kx)) = weight(co, ci, ky, kx)).
+  std::vector<Band> input_bands_;
+  TapLists row_taps_, column_taps_;
+  Shape planned_input_;
+  MatrixXfR transposed_weight_;
 };
 
 }  // namespace meshinv::nn

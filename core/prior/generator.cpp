@@ -74,8 +74,7 @@ Generator::Generator(const GeneratorConfig& config)
 
 std::vector<ResBlockUp*> Generator::texture_blocks() { return {&blk3a_, &blk3b_, &blk4_, &blk5_}; }
 
-const GeneratorOutput& Generator::forward(const nn::Tensor& z,
-                                          const std::vector<int64_t>& classes) {
+void Generator::forward_trunk(const nn::Tensor& z, const std::vector<int64_t>& classes) {
   const int n = z.n();
   if (n < 1 || z.sample_size() != config_.latent_dim) {
     throw Error("generator: z must be N × " + std::to_string(config_.latent_dim) + ", got " +
@@ -98,6 +97,18 @@ const GeneratorOutput& Generator::forward(const nn::Tensor& z,
   nn::upsample_nearest2x(block_out_[0], block_up_[0]);
   blk2_.forward(block_up_[0], code_, block_out_[1]);
   nn::upsample_nearest2x(block_out_[1], block_up_[1]);
+}
+
+void Generator::forward_mesh_head() {
+  blk3_mesh_.forward(block_up_[1], code_, mesh_trunk_);
+  nn::leaky_relu(mesh_trunk_, nn::kLeakyReluSlope, mesh_trunk_);
+  conv_mesh_.forward(mesh_trunk_, mesh_half_);
+  symmetrize(mesh_half_, true, output_.mesh_map);
+}
+
+const GeneratorOutput& Generator::forward(const nn::Tensor& z,
+                                          const std::vector<int64_t>& classes) {
+  forward_trunk(z, classes);
   const std::vector<ResBlockUp*> blocks = texture_blocks();
   for (size_t i = 0; i < blocks.size(); ++i) {
     blocks[i]->forward(block_up_[i + 1], code_, block_out_[i + 2]);
@@ -108,16 +119,24 @@ const GeneratorOutput& Generator::forward(const nn::Tensor& z,
   conv_final_.forward(blk6_out_, texture_half_);
   nn::tanh(texture_half_, texture_half_);
   symmetrize(texture_half_, false, output_.texture);
-
-  blk3_mesh_.forward(block_up_[1], code_, mesh_trunk_);
-  nn::leaky_relu(mesh_trunk_, nn::kLeakyReluSlope, mesh_trunk_);
-  conv_mesh_.forward(mesh_trunk_, mesh_half_);
-  symmetrize(mesh_half_, true, output_.mesh_map);
+  forward_mesh_head();
+  texture_current_ = true;
   return output_;
+}
+
+const nn::Tensor& Generator::forward_mesh(const nn::Tensor& z,
+                                          const std::vector<int64_t>& classes) {
+  forward_trunk(z, classes);
+  forward_mesh_head();
+  texture_current_ = false;
+  return output_.mesh_map;
 }
 
 void Generator::backward(const nn::Tensor& texture_gradient, const nn::Tensor& mesh_gradient,
                          nn::Tensor* z_gradient, bool weight_gradients) {
+  if (!texture_current_) {
+    throw Error("generator: backward needs a full forward (the last one was forward_mesh)");
+  }
   const int n = code_.n();
   code_gradient_.resize(code_.shape());
   code_gradient_.set_zero();

@@ -37,6 +37,10 @@ class Generator {
   // an unconditional model). Throws meshinv::Error for a wrong z size or class out of range.
   // The returned maps live in this object until the next forward.
   const GeneratorOutput& forward(const nn::Tensor& z, const std::vector<int64_t>& classes);
+  // The mesh map alone (N × 3 × M × M, as forward's): the shared trunk and the mesh head, not
+  // the texture branch, which holds nearly all of the work (a cheap shape for candidate
+  // screening). backward() needs a forward() afterwards: this leaves the texture stale.
+  const nn::Tensor& forward_mesh(const nn::Tensor& z, const std::vector<int64_t>& classes);
 
   // Vector–Jacobian product for the last forward: given dL/dtexture and dL/dmesh_map (either
   // may be an empty tensor, meaning zero), writes dL/dz into *z_gradient (skipped when null)
@@ -61,6 +65,9 @@ class Generator {
 
  private:
   std::vector<ResBlockUp*> texture_blocks();
+  // code, fc, blk1 ↑ blk2 ↑: the input of both branches, in block_up_[1].
+  void forward_trunk(const nn::Tensor& z, const std::vector<int64_t>& classes);
+  void forward_mesh_head();
 
   GeneratorConfig config_;
   std::optional<nn::Embedding> emb_class_;
@@ -73,6 +80,7 @@ class Generator {
   std::vector<nn::Tensor> block_out_, block_up_;  // index: blk1, blk2, blk3a, blk3b, blk4, blk5
   nn::Tensor blk6_out_, texture_half_, mesh_trunk_, mesh_half_;
   GeneratorOutput output_;
+  bool texture_current_ = false;  // output_.texture belongs to the last forward's z
   // Gradients.
   nn::Tensor code_gradient_, gradient_a_, gradient_b_, trunk_gradient_;
 };

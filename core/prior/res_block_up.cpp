@@ -49,11 +49,11 @@ void ResBlockUp::forward(const nn::Tensor& x, const nn::Tensor& code, nn::Tensor
 
 void ResBlockUp::backward(const nn::Tensor& dy, nn::Tensor& dx, nn::Tensor& code_gradient,
                           bool weight_gradients) {
-  nn::leaky_relu_backward(activated2_, dy, nn::kLeakyReluSlope, gradient_a_);
-  norm2.backward(gradient_a_, gradient_b_, code_gradient, weight_gradients);
+  norm2.leaky_relu_backward(activated2_, dy, nn::kLeakyReluSlope, gradient_b_, code_gradient,
+                            weight_gradients);
   conv2.backward(gradient_b_, &gradient_a_, weight_gradients);
-  nn::leaky_relu_backward(activated1_, gradient_a_, nn::kLeakyReluSlope, gradient_a_);
-  norm1.backward(gradient_a_, gradient_b_, code_gradient, weight_gradients);
+  norm1.leaky_relu_backward(activated1_, gradient_a_, nn::kLeakyReluSlope, gradient_b_,
+                            code_gradient, weight_gradients);
   conv1.backward(gradient_b_, &dx, weight_gradients);
   if (shortcut) {
     shortcut->backward(dy, &gradient_a_, weight_gradients);

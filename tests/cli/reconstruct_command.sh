@@ -29,7 +29,7 @@ render --camera inputs/far.json -o inputs/empty.png --mask-out inputs/empty_mask
 render --camera inputs/huge.json -o inputs/full.png --mask-out inputs/full_mask.png
 render --camera inputs/camera.json --size 128 -o inputs/small.png --mask-out inputs/small_mask.png
 
-fast=(--model "$model" --class 2 --init-samples 4 --iterations 3,2 --seed 5)
+fast=(--model "$model" --class 2 --init-samples 4 --init-finalists 2 --iterations 3,2 --seed 5)
 "$meshinv" reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" \
   --camera inputs/camera.json -o a > out.txt 2> err.txt || fail "reconstruct exited $?: $(cat err.txt)"
 for f in mesh.obj mesh.mtl mesh.png mesh.ply report.json turntable.png overlay.png loss.svg \
@@ -51,7 +51,8 @@ for k in ('chamfer_mask', 'chamfer_texture_pixel', 'latent', 'total'):
     assert k in r['stages'][0]['losses'][0]
 assert r['options']['chamfer_texture_feature']['enabled'] is False
 assert len(r['model']['fnv1a64']) == 16 and r['timings_seconds']['total'] > 0
-assert r['options']['init_samples'] == 4 and r['options']['seed'] == 5
+assert r['options']['init_samples'] == 4 and r['options']['init_finalists'] == 2
+assert r['options']['seed'] == 5
 assert 'closed' in json.dumps(r['mesh_checks']), r['mesh_checks']
 PY
 

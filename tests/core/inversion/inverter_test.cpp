@@ -3,13 +3,16 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <memory>
+#include <numeric>
 #include <random>
 
 #include "core/inversion/synthetic_photo.h"
 #include "core/prior/latent_sampling.h"
 #include "core/render/turntable.h"
 #include "geometry/error.h"
+#include "geometry/template_sphere.h"
 #include "tests/core/inversion/small_generator.h"
 
 using namespace meshinv;
@@ -111,6 +114,51 @@ TEST_CASE("inversion is bit-identical for the same seed and differs for another"
   Inverter other(test::small_inversion_generator(6), options);
   const InversionResult d = other.invert(sample.photo, sample.mask, kClass, sample.camera);
   CHECK(a.vertices != d.vertices);
+}
+
+TEST_CASE(
+    "z screening keeps the best candidates by the mask and latent terms for the full objective") {
+  const nn::Tensor true_z = prior::sample_latent(1, 8, 80, std::nullopt);
+  auto reference = test::small_inversion_generator(9);
+  const Sample sample = render_sample(*reference, true_z);
+  InversionOptions options = fast_options();
+  options.init_samples = 12;
+  options.iterations = {0};
+  // The candidates' scores, as the inverter draws them.
+  const Mesh sphere = make_template_sphere(16);
+  InversionObjective objective(*reference, sphere, options);
+  const PreparedPhoto prepared = prepare_photo(sample.photo, sample.mask, options.image_size);
+  objective.set_target(prepared);
+  const WeakPerspectiveCamera<float> camera = camera_in_crop(sample.camera, prepared);
+  const nn::Tensor candidates = prior::sample_latent(12, 8, options.seed, std::nullopt);
+  std::vector<double> shape_score, full_score;
+  nn::Tensor z(1, 8);
+  for (int k = 0; k < 12; ++k) {
+    z.flat() = Eigen::Map<const Eigen::VectorXf>(candidates.sample(k), 8);
+    shape_score.push_back(objective.evaluate_shape(z, {kClass}, camera).total);
+    full_score.push_back(objective.evaluate(z, {kClass}, camera, false).terms.total);
+  }
+  std::vector<int> order(12);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return shape_score[size_t(a)] < shape_score[size_t(b)]; });
+  const auto best_of = [&](int count) {
+    int best = order[0];
+    for (int i = 1; i < count; ++i) {
+      if (full_score[size_t(order[size_t(i)])] < full_score[size_t(best)]) best = order[size_t(i)];
+    }
+    return Eigen::Map<const Eigen::VectorXf>(candidates.sample(best), 8).eval();
+  };
+  for (const int finalists : {2, 0}) {
+    CAPTURE(finalists);
+    options.init_finalists = finalists;
+    Inverter inverter(test::small_inversion_generator(9), options);
+    const InversionResult r = inverter.invert(sample.photo, sample.mask, kClass, camera);
+    CHECK(r.init_finalists == (finalists == 0 ? 12 : 2));
+    CHECK(r.z.flat() == best_of(r.init_finalists));
+  }
+  // Screening needs to change the choice somewhere for this check to mean anything.
+  CHECK(best_of(2) != best_of(12));
 }
 
 TEST_CASE("camera estimated from the mask alone fits the silhouette") {

@@ -112,3 +112,32 @@ TEST_CASE("objective needs a target and reports non-finite vertices") {
   camera.scale = std::numeric_limits<float>::infinity();
   CHECK_FALSE(objective.evaluate(z, {1}, camera, true).finite);
 }
+
+TEST_CASE("objective evaluate_shape gives evaluate's texture-free terms from the mesh branch") {
+  auto generator = test::small_inversion_generator(8);
+  const Mesh sphere = make_template_sphere(16);
+  InversionOptions options;
+  options.image_size = 64;
+  options.losses.smoothness.enabled = true;
+  InversionObjective objective(*generator, sphere, options);
+  WeakPerspectiveCamera<float> camera = render::turntable_views(12)[3].camera;
+  camera.scale = 0.5f;
+  const SyntheticPhoto photo = render_generator_sample(
+      *generator, prior::sample_latent(1, 8, 6, std::nullopt), {2}, camera, 64);
+  objective.set_target(prepare_photo(photo.photo, photo.mask, 64));
+  const nn::Tensor z = prior::sample_latent(1, 8, 7, std::nullopt);
+  const LossTerms full = objective.evaluate(z, {2}, camera, false).terms;
+  const MatrixX3fR full_vertices = objective.vertices();
+  const LossTerms shape = objective.evaluate_shape(z, {2}, camera);
+  CHECK(objective.vertices() == full_vertices);
+  CHECK(shape.chamfer_mask == full.chamfer_mask);
+  CHECK(shape.latent == full.latent);
+  CHECK(shape.smoothness == full.smoothness);
+  CHECK(shape.chamfer_texture_pixel == 0);
+  CHECK(full.chamfer_texture_pixel > 0);
+  const loss::LossOptions& w = options.losses;
+  CHECK(shape.total ==
+        doctest::Approx(w.chamfer_mask.weight * full.chamfer_mask + w.latent.weight * full.latent +
+                        w.smoothness.weight * full.smoothness));
+  CHECK(full.total == doctest::Approx(shape.total + full.chamfer_texture_pixel));
+}

@@ -124,6 +124,21 @@ TEST_CASE("generator_backward matches central differences for z and weights") {
   }
 }
 
+TEST_CASE("generator forward_mesh gives forward's mesh map without the texture branch") {
+  Generator generator(small_config());
+  randomize(generator, 7);
+  std::mt19937 rng(8);
+  const nn::Tensor z = latent(2, 6, rng);
+  const nn::Tensor mesh_map = generator.forward(z, {1, 3}).mesh_map;
+  const nn::Tensor& mesh_only = generator.forward_mesh(z, {1, 3});
+  REQUIRE(mesh_only.shape() == mesh_map.shape());
+  CHECK(mesh_only.flat() == mesh_map.flat());
+  CHECK_THROWS_WITH_AS(generator.backward(nn::Tensor(), mesh_map, nullptr, false),
+                       doctest::Contains("needs a full forward"), Error);
+  generator.forward(z, {1, 3});
+  generator.backward(nn::Tensor(), mesh_map, nullptr, false);
+}
+
 TEST_CASE("generator files round-trip and bad ones are rejected by file and tensor") {
   const test::ScratchFolder folder;
   Generator generator(small_config());
