@@ -4,6 +4,7 @@
 // (mean vertex distance / bounding-box diagonal of the true mesh) per seed and their summary.
 // Usage: reconstruction_eval [seeds=20] [init_samples=32] [iterations=50,50,50,50]
 //        [--estimate] [--finalists=K] (K = 0: every candidate by the full objective)
+//        [--first=S] (seeds S … S + seeds − 1, to split a run across processes)
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdio>
@@ -50,17 +51,19 @@ int main(int argc, char** argv) {
       options.iterations.push_back(std::stoi(item));
   }
   bool estimate = false;
+  int first = 0;
   for (int i = 4; i < argc; ++i) {
     if (std::strcmp(argv[i], "--estimate") == 0) estimate = true;
     if (std::strncmp(argv[i], "--finalists=", 12) == 0)
       options.init_finalists = std::atoi(argv[i] + 12);
+    if (std::strncmp(argv[i], "--first=", 8) == 0) first = std::atoi(argv[i] + 8);
   }
   std::printf(
       "| seed | mask IoU | 3D error (start) | 3D error | loss (start) | loss | seconds |\n"
       "|---|---|---|---|---|---|---|\n");
   std::vector<double> ious, errors, final_losses;
   double seconds = 0;
-  for (int seed = 0; seed < seeds; ++seed) {
+  for (int seed = first; seed < first + seeds; ++seed) {
     auto generator = test::small_inversion_generator(uint32_t(100 + seed));
     std::mt19937 rng{uint32_t(seed)};
     const std::int64_t class_index = seed % 5;
