@@ -18,6 +18,7 @@
 #include "core/inversion/synthetic_photo.h"
 #include "core/prior/latent_sampling.h"
 #include "core/render/turntable.h"
+#include "geometry/template_sphere.h"
 #include "tests/core/inversion/small_generator.h"
 
 using namespace meshinv;
@@ -59,8 +60,9 @@ int main(int argc, char** argv) {
     if (std::strncmp(argv[i], "--first=", 8) == 0) first = std::atoi(argv[i] + 8);
   }
   std::printf(
-      "| seed | mask IoU | 3D error (start) | 3D error | loss (start) | loss | seconds |\n"
-      "|---|---|---|---|---|---|---|\n");
+      "| seed | mask IoU | 3D error (start) | 3D error | loss (start) | loss | loss (truth) | "
+      "IoU (truth) | seconds |\n|---|---|---|---|---|---|---|---|---|\n");
+  const Mesh sphere = make_template_sphere(16);
   std::vector<double> ious, errors, final_losses;
   double seconds = 0;
   for (int seed = first; seed < first + seeds; ++seed) {
@@ -75,6 +77,13 @@ int main(int argc, char** argv) {
     const PreparedPhoto prepared = prepare_photo(sample.photo, sample.mask);
     const WeakPerspectiveCamera<float> start = perturbed(camera_in_crop(camera, prepared), rng);
     options.seed = uint64_t(seed);
+    // The objective at the true z and camera: where the optimiser would stop if the loss had
+    // its minimum at the truth.
+    InversionObjective truth(*generator, sphere, options);
+    truth.set_target(prepared);
+    const double truth_loss =
+        truth.evaluate(z, {class_index}, camera_in_crop(camera, prepared), false).terms.total;
+    const double truth_iou = mask_iou(prepared.mask, truth.render_result().hard_mask);
     Inverter inverter(std::move(generator), options);
     const InversionResult r = inverter.invert(sample.photo, sample.mask, class_index,
                                               estimate ? std::nullopt : std::optional(start));
@@ -88,9 +97,9 @@ int main(int argc, char** argv) {
     errors.push_back(error);
     final_losses.push_back(r.final_losses.total);
     seconds += r.timings.total;
-    std::printf("| %d | %.4f | %.4f | %.4f | %.4f | %.4f | %.2f |\n", seed, r.mask_iou,
-                error_of(r.initial_vertices), error, r.initial_losses.total, r.final_losses.total,
-                r.timings.total);
+    std::printf("| %d | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.2f |\n", seed,
+                r.mask_iou, error_of(r.initial_vertices), error, r.initial_losses.total,
+                r.final_losses.total, truth_loss, truth_iou, r.timings.total);
     std::fflush(stdout);
   }
   const long reached = std::count_if(ious.begin(), ious.end(), [](double v) { return v >= 0.9; });
