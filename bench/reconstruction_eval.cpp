@@ -2,7 +2,9 @@
 // random small generator with a shape head, a sample (known z, class, camera) rendered as the
 // photo, inversion from a perturbed camera and a random z; prints mask IoU and the 3D error
 // (mean vertex distance / bounding-box diagonal of the true mesh) per seed and their summary.
-// Usage: reconstruction_eval [seeds=20] [init_samples=32] [iterations=50,50,50,50] [--estimate]
+// Usage: reconstruction_eval [seeds=20] [init_samples=32] [iterations=50,50,50,50]
+//        [--estimate] [--finalists=K] (K = 0: every candidate by the full objective)
+//        [--first=S] (seeds S … S + seeds − 1, to split a run across processes)
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdio>
@@ -16,6 +18,7 @@
 #include "core/inversion/synthetic_photo.h"
 #include "core/prior/latent_sampling.h"
 #include "core/render/turntable.h"
+#include "geometry/template_sphere.h"
 #include "tests/core/inversion/small_generator.h"
 
 using namespace meshinv;
@@ -48,12 +51,21 @@ int main(int argc, char** argv) {
     for (std::string item; std::getline(in, item, ',');)
       options.iterations.push_back(std::stoi(item));
   }
-  const bool estimate = argc > 4 && std::strcmp(argv[4], "--estimate") == 0;
+  bool estimate = false;
+  int first = 0;
+  for (int i = 4; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--estimate") == 0) estimate = true;
+    if (std::strncmp(argv[i], "--finalists=", 12) == 0)
+      options.init_finalists = std::atoi(argv[i] + 12);
+    if (std::strncmp(argv[i], "--first=", 8) == 0) first = std::atoi(argv[i] + 8);
+  }
   std::printf(
-      "| seed | mask IoU | 3D error (start) | 3D error | seconds |\n|---|---|---|---|---|\n");
-  std::vector<double> ious, errors;
+      "| seed | mask IoU | 3D error (start) | 3D error | loss (start) | loss | loss (truth) | "
+      "IoU (truth) | seconds |\n|---|---|---|---|---|---|---|---|---|\n");
+  const Mesh sphere = make_template_sphere(16);
+  std::vector<double> ious, errors, final_losses;
   double seconds = 0;
-  for (int seed = 0; seed < seeds; ++seed) {
+  for (int seed = first; seed < first + seeds; ++seed) {
     auto generator = test::small_inversion_generator(uint32_t(100 + seed));
     std::mt19937 rng{uint32_t(seed)};
     const std::int64_t class_index = seed % 5;
@@ -65,6 +77,13 @@ int main(int argc, char** argv) {
     const PreparedPhoto prepared = prepare_photo(sample.photo, sample.mask);
     const WeakPerspectiveCamera<float> start = perturbed(camera_in_crop(camera, prepared), rng);
     options.seed = uint64_t(seed);
+    // The objective at the true z and camera: where the optimiser would stop if the loss had
+    // its minimum at the truth.
+    InversionObjective truth(*generator, sphere, options);
+    truth.set_target(prepared);
+    const double truth_loss =
+        truth.evaluate(z, {class_index}, camera_in_crop(camera, prepared), false).terms.total;
+    const double truth_iou = mask_iou(prepared.mask, truth.render_result().hard_mask);
     Inverter inverter(std::move(generator), options);
     const InversionResult r = inverter.invert(sample.photo, sample.mask, class_index,
                                               estimate ? std::nullopt : std::optional(start));
@@ -76,10 +95,16 @@ int main(int argc, char** argv) {
     const double error = error_of(r.vertices);
     ious.push_back(r.mask_iou);
     errors.push_back(error);
+    final_losses.push_back(r.final_losses.total);
     seconds += r.timings.total;
-    std::printf("| %d | %.4f | %.4f | %.4f | %.2f |\n", seed, r.mask_iou,
-                error_of(r.initial_vertices), error, r.timings.total);
+    std::printf("| %d | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.2f |\n", seed,
+                r.mask_iou, error_of(r.initial_vertices), error, r.initial_losses.total,
+                r.final_losses.total, truth_loss, truth_iou, r.timings.total);
+    std::fflush(stdout);
   }
+  const long reached = std::count_if(ious.begin(), ious.end(), [](double v) { return v >= 0.9; });
+  double final_loss = 0;
+  for (double v : final_losses) final_loss += v;
   std::sort(ious.begin(), ious.end());
   std::sort(errors.begin(), errors.end());
   auto mean = [](const std::vector<double>& v) {
@@ -89,8 +114,9 @@ int main(int argc, char** argv) {
   };
   std::printf(
       "\nmask IoU: mean %.4f, min %.4f, median %.4f; 3D error: mean %.4f, median %.4f, "
-      "max %.4f; %.1f s per photo\n",
+      "max %.4f; %ld of %zu seeds reach IoU 0.9; mean final loss %.4f; %.1f s per photo\n",
       mean(ious), ious.front(), ious[ious.size() / 2], mean(errors), errors[errors.size() / 2],
-      errors.back(), seconds / double(ious.size()));
+      errors.back(), reached, ious.size(), final_loss / double(ious.size()),
+      seconds / double(ious.size()));
   return 0;
 }

@@ -70,8 +70,9 @@ Photo render_photo(const TexturedMesh& t, const WeakPerspectiveCamera<float>& ca
   for (size_t i = 0; i < r.face.size(); ++i) {
     for (int c = 0; c < 3; ++c) p.photo.pixels[3 * i + c] = image_value(r.image.pixels[3 * i + c]);
     if (r.face[i] < 0) continue;
+    const Eigen::Vector3f weights = renderer.barycentrics(int(i % kPhotoSize), int(i / kPhotoSize));
     float z = 0;
-    for (int k = 0; k < 3; ++k) z += r.barycentrics[3 * i + k] * ndc(arrays.faces(r.face[i], k), 2);
+    for (int k = 0; k < 3; ++k) z += weights[k] * ndc(arrays.faces(r.face[i], k), 2);
     p.depth[i] = z;
   }
   return p;
