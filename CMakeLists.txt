@@ -42,6 +42,7 @@ endif()
 add_subdirectory(geometry)
 add_subdirectory(core)
 add_subdirectory(tools)
+add_subdirectory(plugin)
 
 if(MESHINV_BUILD_TESTS)
   enable_testing()

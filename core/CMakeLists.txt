@@ -65,3 +65,6 @@ file(GLOB inversion_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/invers
 install(FILES ${inversion_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/inversion)
 file(GLOB prior_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/prior/*.h)
 install(FILES ${prior_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/prior)
+
+# Reconstruction output files, shared by the CLI and the MeshLab plugin (links CGAL through postprocess).
+add_subdirectory(reconstruction)

@@ -19,7 +19,8 @@ packages=(
   # converters and parity tests only (never used by the product at run time)
   python3 python3-numpy python3-torch
   # MeshLab: the tests load our files in the real meshlabserver; the plugin builds against it
-  meshlab xvfb xauth
+  # (its headers come from scripts/fetch-meshlab-sdk.sh; xz-utils unpacks them)
+  meshlab xvfb xauth qtbase5-dev libqt5opengl5-dev libglew-dev xz-utils
 )
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
@@ -35,6 +36,9 @@ if [ ${#missing[@]} -gt 0 ]; then
 else
   echo "setup: all ${#packages[@]} Debian packages already installed"
 fi
+
+# MeshLab 2020.09's headers for plugin/ (Debian's source package, into third_party/meshlab-sdk).
+"$repo/scripts/fetch-meshlab-sdk.sh"
 
 cmake -S "$repo" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build_dir" -j2

@@ -52,11 +52,12 @@ add_executable(meshinv_tests
   geometry/postprocess/weld_seams_test.cpp
   geometry/symmetry_test.cpp
   geometry/template_sphere_test.cpp
+  plugin/meshinv_facade_test.cpp
 )
 meshinv_target_warnings(meshinv_tests)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::postprocess doctest::doctest
-  nlohmann_json::nlohmann_json)
+target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::postprocess
+  meshinv::reconstruction meshinv_plugin_facade doctest::doctest nlohmann_json::nlohmann_json)
 target_compile_definitions(meshinv_tests PRIVATE
   MESHINV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MESHINV_TEST_SCRATCH_DIR="${MESHINV_TEST_SCRATCH_DIR}")
@@ -191,3 +192,16 @@ add_test(NAME "cli: reconstruct command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors)
 set_tests_properties("cli: reconstruct command" PROPERTIES FIXTURES_REQUIRED generator_model
   ENVIRONMENT OMP_WAIT_POLICY=passive)
+
+# The MeshLab plugin through the real meshlabserver under Xvfb (tests/plugin/meshlab_plugin.sh);
+# skipped, saying why, where the plugin is not built.
+if(TARGET meshinv_meshlab_plugin)
+  add_test(NAME "plugin: meshlabserver replays reconstruct.mlx" COMMAND bash
+    ${CMAKE_CURRENT_SOURCE_DIR}/plugin/meshlab_plugin.sh $<TARGET_FILE:meshinv>
+    $<TARGET_FILE:meshinv_meshlab_plugin> ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors)
+else()
+  add_test(NAME "plugin: meshlabserver replays reconstruct.mlx" COMMAND bash
+    ${CMAKE_CURRENT_SOURCE_DIR}/plugin/meshlab_plugin.sh --absent "${MESHINV_PLUGIN_SKIP_REASON}")
+endif()
+set_tests_properties("plugin: meshlabserver replays reconstruct.mlx" PROPERTIES
+  FIXTURES_REQUIRED generator_model SKIP_RETURN_CODE 77 ENVIRONMENT OMP_WAIT_POLICY=passive)

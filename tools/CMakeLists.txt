@@ -1,8 +1,6 @@
 # The `meshinv` command line.
 add_executable(meshinv
   arguments.cpp
-  file_hash.cpp
-  loss_curves_svg.cpp
   generate_command.cpp
   meshinv.cpp
   postprocess_command.cpp
@@ -13,5 +11,6 @@ add_executable(meshinv
 )
 meshinv_target_warnings(meshinv)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(meshinv PRIVATE meshinv::core meshinv::postprocess nlohmann_json::nlohmann_json)
+target_link_libraries(meshinv PRIVATE meshinv::core meshinv::postprocess meshinv::reconstruction
+  nlohmann_json::nlohmann_json)
 install(TARGETS meshinv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

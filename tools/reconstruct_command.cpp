@@ -16,19 +16,14 @@
 
 #include "core/inversion/inverter.h"
 #include "core/prior/generator_file.h"
-#include "core/render/turntable.h"
+#include "core/reconstruction/default_model.h"
+#include "core/reconstruction/file_hash.h"
+#include "core/reconstruction/reconstruction_files.h"
 #include "geometry/camera_json.h"
-#include "geometry/contact_sheet.h"
 #include "geometry/error.h"
-#include "geometry/mesh_arrays.h"
-#include "geometry/mesh_io.h"
-#include "geometry/npy.h"
 #include "geometry/postprocess/postprocess.h"
-#include "geometry/texture_image.h"
 #include "tools/arguments.h"
 #include "tools/commands.h"
-#include "tools/file_hash.h"
-#include "tools/loss_curves_svg.h"
 
 namespace meshinv::cli {
 namespace {
@@ -38,7 +33,9 @@ using Json = nlohmann::ordered_json;
 
 const std::vector<OptionSpec> kOptions = {
     {"mask", true, "silhouette image (default: the photo's alpha channel)"},
-    {"model", true, "generator model (.safetensors, from tools/convert_checkpoint.py)"},
+    {"model", true,
+     "generator model (.safetensors, from tools/convert_checkpoint.py); default: the bundled "
+     "prior ($MESHINV_MODEL, else share/meshinv/models/cars_small.safetensors)"},
     {"class", true, "class index (required for a class-conditional model)"},
     {"camera", true,
      "camera JSON of the pre-processed 256² crop (method-reference §3); default: estimated from "
@@ -52,6 +49,7 @@ const std::vector<OptionSpec> kOptions = {
     {"threads", true, "threads for rendering and losses (default: all)"},
     {"subdivide", true, "subdivision levels of the output mesh, wedge UVs kept (default 0)"},
     {"scheme", true, "subdivision scheme: loop (default, x4 faces per level) or sqrt3 (x3)"},
+    {"texture-size", true, "side of the written texture mesh.png in pixels (default: the model's)"},
     {"quiet", false, "no progress output"},
     {"json-progress", false, "progress as one JSON object per line on stdout"},
     {"batch", true,
@@ -62,75 +60,10 @@ const std::vector<OptionSpec> kOptions = {
     {"help", false, "show this help"},
 };
 constexpr char kUsage[] =
-    "usage: meshinv reconstruct PHOTO [--mask M] --model MODEL [--class K] [--camera cam.json]\n"
+    "usage: meshinv reconstruct PHOTO [--mask M] [--model MODEL] [--class K] [--camera cam.json]\n"
     "       [--seed S] [--init-samples N] [--iterations a,b,c,d] [--quiet | --json-progress] -o "
     "out/\n"
-    "       meshinv reconstruct --batch list.csv [--shard i/N] --model MODEL [...] -o outdir/\n";
-
-std::vector<int> parse_iterations(const std::string& text) {
-  std::vector<int> stages;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    size_t used = 0;
-    int n = -1;
-    try {
-      n = std::stoi(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size() || item.empty() || n < 0) {
-      throw Error("option --iterations expects 1 to 4 comma-separated counts ≥ 0, got '" + text +
-                  "'");
-    }
-    stages.push_back(n);
-  }
-  if (stages.empty() || stages.size() > 4) {
-    throw Error("option --iterations expects 1 to 4 comma-separated counts ≥ 0, got '" + text +
-                "'");
-  }
-  return stages;
-}
-
-// A staging folder inside the output folder; its files are renamed into place by commit(), and it
-// is removed (with anything left in it) otherwise.
-class StagingFolder {
- public:
-  explicit StagingFolder(const fs::path& output) : output_(output) {
-    std::error_code error;
-    created_ = !fs::exists(output, error);
-    fs::create_directories(output, error);
-    if (error || !fs::is_directory(output)) {
-      throw file_error(output.string(), "cannot create the output folder" +
-                                            (error ? ": " + error.message() : std::string()));
-    }
-    path_ = output / (".reconstruct-partial-" + std::to_string(::getpid()));
-    fs::create_directory(path_, error);
-    if (error) throw file_error(output.string(), "cannot write here: " + error.message());
-  }
-  ~StagingFolder() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-    if (created_ && !committed_) fs::remove(output_, ignored);  // only if still empty
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  // Moves every file into the output folder.
-  void commit() {
-    for (const auto& entry : fs::directory_iterator(path_)) {
-      std::error_code error;
-      fs::rename(entry.path(), output_ / entry.path().filename(), error);
-      if (error) {
-        throw file_error((output_ / entry.path().filename()).string(),
-                         "cannot write: " + error.message());
-      }
-    }
-    committed_ = true;
-  }
-
- private:
-  fs::path output_, path_;
-  bool created_ = false, committed_ = false;
-};
+    "       meshinv reconstruct --batch list.csv [--shard i/N] [--model MODEL] [...] -o outdir/\n";
 
 class ProgressDisplay {
  public:
@@ -163,106 +96,6 @@ class ProgressDisplay {
   std::chrono::steady_clock::time_point last_{};
 };
 
-Json terms_json(const inversion::LossTerms& t) {
-  return {{"total", t.total},
-          {"chamfer_mask", t.chamfer_mask},
-          {"chamfer_texture_pixel", t.chamfer_texture_pixel},
-          {"latent", t.latent},
-          {"smoothness", t.smoothness}};
-}
-
-Json camera_json(const WeakPerspectiveCamera<float>& c) {
-  return {{"scale", c.scale},
-          {"translation", {c.tx, c.ty}},
-          {"rotation", {c.quaternion[0], c.quaternion[1], c.quaternion[2], c.quaternion[3]}}};
-}
-
-Json term_option(const loss::LossTerm& term) {
-  return {{"enabled", term.enabled}, {"weight", term.weight}};
-}
-
-Json report_json(const inversion::InversionResult& r, const inversion::InversionOptions& options,
-                 const std::string& photo, const std::string& model, const std::string& hash,
-                 const prior::GeneratorConfig& config) {
-  Json stages = Json::array();
-  for (const inversion::StageLog& stage : r.stages) {
-    Json iterations = Json::array();
-    for (const inversion::LossTerms& t : stage.losses) iterations.push_back(terms_json(t));
-    stages.push_back({{"latent_learning_rate", stage.latent_learning_rate},
-                      {"pose_learning_rate", stage.pose_learning_rate},
-                      {"iterations", iterations.size()},
-                      {"final", stage.losses.empty() ? Json() : terms_json(stage.losses.back())},
-                      {"losses", iterations},
-                      {"seconds", stage.seconds},
-                      {"warning", stage.warning}});
-  }
-  Json camera_estimate;
-  if (r.camera_estimate) {
-    camera_estimate = {{"hypotheses", r.camera_estimate->hypotheses},
-                       {"search_mask_loss", r.camera_estimate->search_loss},
-                       {"refined_mask_loss", r.camera_estimate->refined_loss}};
-  }
-  const loss::LossOptions& l = options.losses;
-  return {
-      {"photo", photo},
-      {"model",
-       {{"path", model},
-        {"fnv1a64", hash},
-        {"latent_dim", config.latent_dim},
-        {"class_count", config.class_count},
-        {"mesh_resolution", config.mesh_resolution},
-        {"texture_resolution", config.texture_resolution}}},
-      {"class", r.class_index},
-      {"mask_iou", r.mask_iou},
-      {"initial_camera", camera_json(r.initial_camera)},
-      {"camera", camera_json(r.camera)},
-      {"camera_source", r.camera_estimate ? "estimated from the mask" : "given"},
-      {"camera_estimate", camera_estimate},
-      {"z", std::vector<float>(r.z.data(), r.z.data() + r.z.size())},
-      {"crop", {{"x0", r.input.crop.x0}, {"y0", r.input.crop.y0}, {"side", r.input.crop.side}}},
-      {"initial_losses", terms_json(r.initial_losses)},
-      {"final_losses", terms_json(r.final_losses)},
-      {"stages", stages},
-      {"timings_seconds",
-       {{"prepare", r.timings.prepare},
-        {"camera", r.timings.camera},
-        {"initialisation", r.timings.initialisation},
-        {"optimisation", r.timings.optimisation},
-        {"total", r.timings.total}}},
-      {"options",
-       {{"image_size", options.image_size},
-        {"init_samples", options.init_samples},
-        {"iterations", options.iterations},
-        {"seed", options.seed},
-        {"quaternion", options.quaternion_mode == QuaternionMode::raw ? "raw" : "normalized"},
-        {"chamfer_mask", term_option(l.chamfer_mask)},
-        {"chamfer_texture_pixel", term_option(l.chamfer_texture_pixel)},
-        {"chamfer_texture_feature",
-         {{"enabled", false},
-          {"weight", l.chamfer_texture_feature.weight},
-          {"note", "needs VGG-19 weights; not loaded"}}},
-        {"latent", term_option(l.latent)},
-        {"smoothness", term_option(l.smoothness)}}},
-      {"warnings", r.warnings},
-  };
-}
-
-// The render (colours x/2 + 1/2) over the pre-processed photo where the mesh covers it.
-Image overlay_picture(const inversion::InversionResult& r) {
-  constexpr float kRenderOpacity = 0.7f;
-  Image picture = r.input.image;
-  for (int y = 0; y < picture.height; ++y) {
-    for (int x = 0; x < picture.width; ++x) {
-      const float a = kRenderOpacity * r.rendered_mask.at(x, y, 0);
-      for (int c = 0; c < 3; ++c) {
-        picture.at(x, y, c) =
-            (1 - a) * picture.at(x, y, c) + a * image_value(r.rendered_image.at(x, y, c));
-      }
-    }
-  }
-  return picture;
-}
-
 // One photo to reconstruct into `output`.
 struct Job {
   std::string photo;
@@ -271,16 +104,10 @@ struct Job {
   fs::path output;
 };
 
-struct Model {
-  std::string path, hash;
-  prior::GeneratorConfig config;
-};
-
 // Reads and checks the job's input (before the long inversion), inverts, writes every output.
-inversion::InversionResult reconstruct_one(inversion::Inverter& inverter, const Job& job,
-                                           const Model& model,
-                                           const postprocess::PostprocessOptions& mesh_options,
-                                           ProgressDisplay& display) {
+inversion::InversionResult reconstruct_one(
+    inversion::Inverter& inverter, const Job& job, const reconstruction::ModelIdentity& model,
+    const reconstruction::ReconstructionOutputOptions& output, ProgressDisplay& display) {
   const inversion::InversionOptions& options = inverter.options();
   const PhotoAndMask input = read_photo_and_mask(job.photo, job.mask);
   std::optional<WeakPerspectiveCamera<float>> camera;
@@ -294,46 +121,15 @@ inversion::InversionResult reconstruct_one(inversion::Inverter& inverter, const 
     throw Error("the model is class-conditional: give --class in [0, " +
                 std::to_string(model.config.class_count) + ")");
   }
-  StagingFolder staging(job.output);
+  reconstruction::StagingFolder staging(job.output);
   const inversion::InversionResult result =
       inverter.invert(input.photo, input.mask, job.class_index, camera, std::ref(display));
-
-  // The output mesh: the template with the inverted vertices, welded, checked (closed, manifold,
-  // outward, self-intersections) and optionally subdivided, wedge UVs kept.
-  Mesh mesh = inverter.template_mesh();
-  set_mesh_vertices(mesh, result.vertices);
-  const postprocess::PostprocessReport mesh_checks = postprocess::postprocess(mesh, mesh_options);
-  const Image texture = image_from_texture(result.texture);
-  write_textured_mesh(staging.file("mesh.obj"), mesh, texture);
-  write_textured_mesh(staging.file("mesh.ply"), mesh, texture);
-
-  MeshArrays arrays = extract_mesh_arrays(mesh);
-  render::RenderSettings settings;
-  settings.width = settings.height = options.image_size;
-  settings.threads = options.threads;
-  const std::vector<Image> views = render::render_turntable(arrays, result.texture, settings);
-  write_image(staging.file("turntable.png"), contact_sheet(views, 4));
-  write_image(staging.file("overlay.png"), overlay_picture(result));
-  write_camera_json(staging.file("camera.json"), result.camera);
-  write_npy(staging.file("z.npy"),
-            {{1, size_t(result.z.size())},
-             std::vector<float>(result.z.data(), result.z.data() + result.z.size())});
-  {
-    std::ofstream svg(staging.file("loss.svg"));
-    svg << loss_curves_svg(result.stages, options.losses);
-    // report.json last: its presence marks a finished item for --batch.
-    std::ofstream report(staging.file("report.json"));
-    Json json = report_json(result, options, job.photo, model.path, model.hash, model.config);
-    json["mesh_checks"] =
-        Json::parse(postprocess::postprocess_report_json(mesh_checks, mesh_options));
-    report << json.dump(2) << "\n";
-    if (!svg || !report) throw file_error(job.output.string(), "cannot write the report");
-  }
-  staging.commit();
+  const reconstruction::ReconstructionOutput written = reconstruction::write_reconstruction(
+      staging, inverter.template_mesh(), result, options, job.photo, model, output);
   for (const std::string& warning : result.warnings) {
     std::cerr << "meshinv reconstruct: warning: " << warning << "\n";
   }
-  for (const std::string& warning : mesh_checks.warnings) {
+  for (const std::string& warning : written.mesh_checks.warnings) {
     std::cerr << "meshinv reconstruct: warning: output mesh: " << warning << "\n";
   }
   return result;
@@ -409,7 +205,8 @@ int run_reconstruct_command(int argc, char** argv) {
     throw Error(std::string("give one PHOTO or --batch LIST\n") + kUsage);
   }
   if (!batch && args.has("shard")) throw Error("--shard goes with --batch");
-  Model model{args.require("model"), "", {}};
+  reconstruction::ModelIdentity model;
+  model.path = args.has("model") ? *args.get("model") : reconstruction::default_model_path();
   const fs::path output(args.require("output"));
   if (args.has("quiet") && args.has("json-progress")) {
     throw Error("give at most one of --quiet and --json-progress");
@@ -422,20 +219,32 @@ int run_reconstruct_command(int argc, char** argv) {
   }
   options.init_samples = args.get_int("init-samples", inversion::kInitSamples);
   if (options.init_samples < 0) throw Error("option --init-samples must be ≥ 0");
-  if (args.has("iterations")) options.iterations = parse_iterations(*args.get("iterations"));
+  if (args.has("iterations")) {
+    try {
+      options.iterations = inversion::parse_stage_iterations(*args.get("iterations"));
+    } catch (const Error& error) {
+      throw Error(std::string("option --iterations: ") + error.what());
+    }
+  }
   options.losses.smoothness.enabled = args.has("smoothness");
   if (args.has("raw-quaternion")) options.quaternion_mode = QuaternionMode::raw;
   options.threads = args.get_int("threads", 0);
   if (options.threads < 0) throw Error("option --threads must be ≥ 0");
-  postprocess::PostprocessOptions mesh_options;
-  mesh_options.subdivision_levels = args.get_int("subdivide", 0);
-  if (mesh_options.subdivision_levels < 0 ||
-      mesh_options.subdivision_levels > postprocess::kMaxSubdivisionLevels) {
+  reconstruction::ReconstructionOutputOptions output_options;
+  output_options.mesh.subdivision_levels = args.get_int("subdivide", 0);
+  if (output_options.mesh.subdivision_levels < 0 ||
+      output_options.mesh.subdivision_levels > postprocess::kMaxSubdivisionLevels) {
     throw Error("option --subdivide must be in [0, " +
                 std::to_string(postprocess::kMaxSubdivisionLevels) + "]");
   }
   if (args.has("scheme")) {
-    mesh_options.scheme = postprocess::parse_subdivision_scheme(*args.get("scheme"));
+    output_options.mesh.scheme = postprocess::parse_subdivision_scheme(*args.get("scheme"));
+  }
+  output_options.texture_size = args.get_int("texture-size", 0);
+  if (output_options.texture_size < 0 ||
+      output_options.texture_size > reconstruction::kMaxTextureSize) {
+    throw Error("option --texture-size must be in [0, " +
+                std::to_string(reconstruction::kMaxTextureSize) + "]");
   }
 
   std::vector<Job> jobs;
@@ -452,14 +261,14 @@ int run_reconstruct_command(int argc, char** argv) {
     jobs.push_back(job);
   }
 
-  model.hash = file_hash(model.path);
+  model.hash = reconstruction::file_hash(model.path);
   auto generator = prior::load_generator(model.path);
   model.config = generator->config();
   inversion::Inverter inverter(std::move(generator), options);
   ProgressDisplay display(args.has("quiet"), args.has("json-progress"));
   if (!batch) {
     const inversion::InversionResult result =
-        reconstruct_one(inverter, jobs[0], model, mesh_options, display);
+        reconstruct_one(inverter, jobs[0], model, output_options, display);
     if (args.has("json-progress")) {
       std::cout
           << Json{{"done", true}, {"output", output.string()}, {"mask_iou", result.mask_iou}}.dump()
@@ -480,7 +289,7 @@ int run_reconstruct_command(int argc, char** argv) {
     }
     try {
       const inversion::InversionResult result =
-          reconstruct_one(inverter, job, model, mesh_options, display);
+          reconstruct_one(inverter, job, model, output_options, display);
       ++done;
       if (!args.has("quiet")) {
         std::cout << "item " << k << ": wrote " << job.output.string() << " (mask IoU "

@@ -1,6 +1,7 @@
 #include "core/inversion/inversion_options.h"
 
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "geometry/error.h"
@@ -43,6 +44,27 @@ void validate(const InversionOptions& options) {
     throw Error("camera search needs at least one azimuth, elevation and scale factor");
   }
   loss::validate(options.losses);
+}
+
+std::vector<int> parse_stage_iterations(const std::string& text) {
+  const Error invalid("expected 1 to " + std::to_string(kStageIterations.size()) +
+                      " comma-separated iteration counts ≥ 0, got '" + text + "'");
+  std::vector<int> stages;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    size_t used = 0;
+    int n = -1;
+    try {
+      n = std::stoi(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() || item.empty() || n < 0) throw invalid;
+    stages.push_back(n);
+  }
+  if (stages.empty() || stages.size() > kStageIterations.size()) throw invalid;
+  return stages;
 }
 
 }  // namespace meshinv::inversion

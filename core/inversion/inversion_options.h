@@ -2,6 +2,7 @@
 // Settings of the inversion loop, with the reference code's defaults (method-reference §6).
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/inversion/prepare_photo.h"
@@ -53,5 +54,9 @@ struct InversionOptions {
 // positive and finite, an enabled ablation baseline (not supported here),
 // or invalid loss options.
 void validate(const InversionOptions& options);
+
+// Iterations per stage from text such as "50,50,50,50": 1 to 4 comma-separated counts ≥ 0. Throws
+// meshinv::Error quoting `text` otherwise.
+std::vector<int> parse_stage_iterations(const std::string& text);
 
 }  // namespace meshinv::inversion

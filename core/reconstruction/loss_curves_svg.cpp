@@ -1,4 +1,4 @@
-#include "tools/loss_curves_svg.h"
+#include "core/reconstruction/loss_curves_svg.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <limits>
 #include <sstream>
 
-namespace meshinv::cli {
+namespace meshinv::reconstruction {
 namespace {
 
 constexpr double kWidth = 720, kHeight = 400;
@@ -102,4 +102,4 @@ std::string loss_curves_svg(const std::vector<inversion::StageLog>& stages,
   return svg.str();
 }
 
-}  // namespace meshinv::cli
+}  // namespace meshinv::reconstruction

@@ -1,4 +1,4 @@
-#include "tools/file_hash.h"
+#include "core/reconstruction/file_hash.h"
 
 #include <cstdint>
 #include <cstdio>
@@ -7,7 +7,7 @@
 
 #include "geometry/error.h"
 
-namespace meshinv::cli {
+namespace meshinv::reconstruction {
 
 std::string file_hash(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -25,4 +25,4 @@ std::string file_hash(const std::string& path) {
   return text;
 }
 
-}  // namespace meshinv::cli
+}  // namespace meshinv::reconstruction

@@ -7,9 +7,9 @@
 #include "core/inversion/inverter.h"
 #include "core/loss/loss_options.h"
 
-namespace meshinv::cli {
+namespace meshinv::reconstruction {
 
 std::string loss_curves_svg(const std::vector<inversion::StageLog>& stages,
                             const loss::LossOptions& weights);
 
-}  // namespace meshinv::cli
+}  // namespace meshinv::reconstruction

@@ -1,0 +1,42 @@
+#pragma once
+// The files of one reconstruction (docs/reconstruction.md), shared by `meshinv reconstruct` and
+// the MeshLab plugin: the output mesh (the template with the inverted vertices, welded, checked,
+// optionally subdivided, wedge UVs kept) as mesh.obj + mesh.mtl + mesh.png and mesh.ply, then
+// report.json, turntable.png, overlay.png, loss.svg, camera.json and z.npy.
+#include <string>
+
+#include "core/inversion/inverter.h"
+#include "core/reconstruction/reconstruction_report.h"
+#include "core/reconstruction/staging_folder.h"
+#include "geometry/mesh.h"
+#include "geometry/postprocess/postprocess.h"
+
+namespace meshinv::reconstruction {
+
+inline constexpr int kMaxTextureSize = 8192;  // pixels per side of a written texture
+
+struct ReconstructionOutputOptions {
+  postprocess::PostprocessOptions mesh;  // weld (on), subdivision levels and scheme
+  int texture_size = 0;                  // side of mesh.png in pixels; 0: the generator's
+};
+
+struct ReconstructionOutput {
+  Mesh mesh;  // as written, with wedge UVs
+  postprocess::PostprocessReport mesh_checks;
+  std::string mesh_path, texture_path, report_path;  // in the output folder, once committed
+};
+
+// Throws meshinv::Error naming the option: texture size outside [0, kMaxTextureSize],
+// subdivision levels outside [0, postprocess::kMaxSubdivisionLevels].
+void validate(const ReconstructionOutputOptions& options);
+
+// Builds the output mesh of `result` on `template_mesh` (the inverter's), writes every file into
+// `staging` and commits it (report.json is written last). Throws meshinv::Error naming the file
+// that could not be written, or from post-processing; nothing is committed then.
+ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& template_mesh,
+                                          const inversion::InversionResult& result,
+                                          const inversion::InversionOptions& options,
+                                          const std::string& photo, const ModelIdentity& model,
+                                          const ReconstructionOutputOptions& output_options);
+
+}  // namespace meshinv::reconstruction

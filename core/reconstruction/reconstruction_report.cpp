@@ -1,0 +1,108 @@
+#include "core/reconstruction/reconstruction_report.h"
+
+#include <nlohmann/json.hpp>
+#include <vector>
+
+namespace meshinv::reconstruction {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json terms_json(const inversion::LossTerms& t) {
+  return {{"total", t.total},
+          {"chamfer_mask", t.chamfer_mask},
+          {"chamfer_texture_pixel", t.chamfer_texture_pixel},
+          {"latent", t.latent},
+          {"smoothness", t.smoothness}};
+}
+
+Json camera_json(const WeakPerspectiveCamera<float>& c) {
+  return {{"scale", c.scale},
+          {"translation", {c.tx, c.ty}},
+          {"rotation", {c.quaternion[0], c.quaternion[1], c.quaternion[2], c.quaternion[3]}}};
+}
+
+Json term_option(const loss::LossTerm& term) {
+  return {{"enabled", term.enabled}, {"weight", term.weight}};
+}
+
+Json report_json(const inversion::InversionResult& r, const inversion::InversionOptions& options,
+                 const std::string& photo, const std::string& model, const std::string& hash,
+                 const prior::GeneratorConfig& config) {
+  Json stages = Json::array();
+  for (const inversion::StageLog& stage : r.stages) {
+    Json iterations = Json::array();
+    for (const inversion::LossTerms& t : stage.losses) iterations.push_back(terms_json(t));
+    stages.push_back({{"latent_learning_rate", stage.latent_learning_rate},
+                      {"pose_learning_rate", stage.pose_learning_rate},
+                      {"iterations", iterations.size()},
+                      {"final", stage.losses.empty() ? Json() : terms_json(stage.losses.back())},
+                      {"losses", iterations},
+                      {"seconds", stage.seconds},
+                      {"warning", stage.warning}});
+  }
+  Json camera_estimate;
+  if (r.camera_estimate) {
+    camera_estimate = {{"hypotheses", r.camera_estimate->hypotheses},
+                       {"search_mask_loss", r.camera_estimate->search_loss},
+                       {"refined_mask_loss", r.camera_estimate->refined_loss}};
+  }
+  const loss::LossOptions& l = options.losses;
+  return {
+      {"photo", photo},
+      {"model",
+       {{"path", model},
+        {"fnv1a64", hash},
+        {"latent_dim", config.latent_dim},
+        {"class_count", config.class_count},
+        {"mesh_resolution", config.mesh_resolution},
+        {"texture_resolution", config.texture_resolution}}},
+      {"class", r.class_index},
+      {"mask_iou", r.mask_iou},
+      {"initial_camera", camera_json(r.initial_camera)},
+      {"camera", camera_json(r.camera)},
+      {"camera_source", r.camera_estimate ? "estimated from the mask" : "given"},
+      {"camera_estimate", camera_estimate},
+      {"z", std::vector<float>(r.z.data(), r.z.data() + r.z.size())},
+      {"crop", {{"x0", r.input.crop.x0}, {"y0", r.input.crop.y0}, {"side", r.input.crop.side}}},
+      {"initial_losses", terms_json(r.initial_losses)},
+      {"final_losses", terms_json(r.final_losses)},
+      {"stages", stages},
+      {"timings_seconds",
+       {{"prepare", r.timings.prepare},
+        {"camera", r.timings.camera},
+        {"initialisation", r.timings.initialisation},
+        {"optimisation", r.timings.optimisation},
+        {"total", r.timings.total}}},
+      {"options",
+       {{"image_size", options.image_size},
+        {"init_samples", options.init_samples},
+        {"iterations", options.iterations},
+        {"seed", options.seed},
+        {"quaternion", options.quaternion_mode == QuaternionMode::raw ? "raw" : "normalized"},
+        {"chamfer_mask", term_option(l.chamfer_mask)},
+        {"chamfer_texture_pixel", term_option(l.chamfer_texture_pixel)},
+        {"chamfer_texture_feature",
+         {{"enabled", false},
+          {"weight", l.chamfer_texture_feature.weight},
+          {"note", "needs VGG-19 weights; not loaded"}}},
+        {"latent", term_option(l.latent)},
+        {"smoothness", term_option(l.smoothness)}}},
+      {"warnings", r.warnings},
+  };
+}
+
+}  // namespace
+
+std::string reconstruction_report_json(const inversion::InversionResult& result,
+                                       const inversion::InversionOptions& options,
+                                       const std::string& photo, const ModelIdentity& model,
+                                       const postprocess::PostprocessReport& mesh_checks,
+                                       const postprocess::PostprocessOptions& mesh_options) {
+  Json json = report_json(result, options, photo, model.path, model.hash, model.config);
+  json["mesh_checks"] =
+      Json::parse(postprocess::postprocess_report_json(mesh_checks, mesh_options));
+  return json.dump(2) + "\n";
+}
+
+}  // namespace meshinv::reconstruction

@@ -1,0 +1,27 @@
+#pragma once
+// report.json of a reconstruction: every loss term per iteration and stage, mask IoU, the initial
+// and final camera, z, the crop, timings, the options, the model's identity and the output mesh's
+// checks (docs/reconstruction.md).
+#include <string>
+
+#include "core/inversion/inverter.h"
+#include "core/prior/generator_config.h"
+#include "geometry/postprocess/postprocess.h"
+
+namespace meshinv::reconstruction {
+
+// A model file as the report names it.
+struct ModelIdentity {
+  std::string path;
+  std::string hash;  // file_hash() of the file
+  prior::GeneratorConfig config;
+};
+
+// The report as JSON text (2-space indented, keys in a fixed order).
+std::string reconstruction_report_json(const inversion::InversionResult& result,
+                                       const inversion::InversionOptions& options,
+                                       const std::string& photo, const ModelIdentity& model,
+                                       const postprocess::PostprocessReport& mesh_checks,
+                                       const postprocess::PostprocessOptions& mesh_options);
+
+}  // namespace meshinv::reconstruction

@@ -1,0 +1,224 @@
+#include "plugin/filter_meshinv.h"
+
+#include <vcg/complex/algorithms/update/bounding.h>
+#include <vcg/complex/algorithms/update/normal.h>
+
+#include <QFileInfo>
+#include <QStringList>
+#include <string>
+
+#include "plugin/meshinv_facade.h"
+
+namespace {
+
+// Parameter names: the keys of saved .mlx scripts, so they never change.
+constexpr char kPhoto[] = "photo";
+constexpr char kMask[] = "mask";
+constexpr char kModel[] = "model";
+constexpr char kClass[] = "class_index";
+constexpr char kCamera[] = "camera";
+constexpr char kIterations[] = "iterations";
+constexpr char kZCandidates[] = "z_candidates";
+constexpr char kSeed[] = "seed";
+constexpr char kSubdivisionLevels[] = "subdivision_levels";
+constexpr char kSubdivisionScheme[] = "subdivision_scheme";
+constexpr char kTextureSize[] = "texture_size";
+constexpr char kOutputFolder[] = "output_folder";
+
+const QStringList kImageFiles = {"*.png", "*.jpg", "*.jpeg", "*.tif", "*.tiff", "*.exr", "*.bmp"};
+
+std::string text(const QString& value) { return value.toStdString(); }
+
+// The facade's progress through MeshLab's callback (which never cancels in MeshLab 2020.09).
+meshinv::facade::ProgressFunction progress_function(vcg::CallBackPos* progress) {
+  return [progress](int percent, const std::string& what) {
+    return progress == nullptr || progress(percent, ("meshinv: " + what).c_str());
+  };
+}
+
+// A new layer holding `mesh` with its wedge UVs and texture; it becomes the current one.
+void add_layer(MeshDocument& document, const QString& label,
+               const meshinv::facade::TexturedMesh& mesh) {
+  MeshModel* layer = document.addNewMesh("", label, true);
+  CMeshO& m = layer->cm;
+  const size_t vertex_count = mesh.vertices.size() / 3, face_count = mesh.faces.size() / 3;
+  vcg::tri::Allocator<CMeshO>::AddVertices(m, vertex_count);
+  for (size_t v = 0; v < vertex_count; ++v) {
+    m.vert[v].P() =
+        CMeshO::CoordType(mesh.vertices[3 * v], mesh.vertices[3 * v + 1], mesh.vertices[3 * v + 2]);
+  }
+  layer->updateDataMask(MeshModel::MM_WEDGTEXCOORD);
+  vcg::tri::Allocator<CMeshO>::AddFaces(m, face_count);
+  for (size_t f = 0; f < face_count; ++f) {
+    CFaceO& face = m.face[f];
+    for (int k = 0; k < 3; ++k) {
+      face.V(k) = &m.vert[size_t(mesh.faces[3 * f + k])];
+      face.WT(k).U() = mesh.wedge_uvs[6 * f + 2 * k];
+      face.WT(k).V() = mesh.wedge_uvs[6 * f + 2 * k + 1];
+      face.WT(k).N() = 0;  // the first (only) texture
+    }
+  }
+  m.textures.push_back(mesh.texture_path);
+  vcg::tri::UpdateBounding<CMeshO>::Box(m);
+  vcg::tri::UpdateNormal<CMeshO>::PerVertexNormalizedPerFaceNormalized(m);
+}
+
+}  // namespace
+
+FilterMeshinvPlugin::FilterMeshinvPlugin() {
+  typeList = {kReconstruct};
+  for (FilterIDType filter : typeList) actionList.push_back(new QAction(filterName(filter), this));
+}
+
+QString FilterMeshinvPlugin::pluginName() const { return "FilterMeshinv"; }
+
+QString FilterMeshinvPlugin::filterName(FilterIDType filter) const {
+  switch (filter) {
+    case kReconstruct:
+      return "MeshInversion: reconstruct textured mesh from photo";
+  }
+  return QString();
+}
+
+QString FilterMeshinvPlugin::filterInfo(FilterIDType filter) const {
+  switch (filter) {
+    case kReconstruct:
+      return "Fits a pre-trained textured-mesh GAN (ConvMesh) to one photo and its silhouette "
+             "by GAN inversion, on the CPU, and adds the result as a new layer with per-wedge "
+             "UVs and its texture. Every output of <code>meshinv reconstruct</code> (report.json, "
+             "turntable, overlay, loss curves, mesh.obj/.ply) is written to the output folder; "
+             "the report's key figures go to the log.<br><br>"
+             "See: <i>Junzhe Zhang, Daxuan Ren, Zhongang Cai, Chai Kiat Yeo, Bo Dai, Chen Change "
+             "Loy</i><br><b>\"Monocular 3D Object Reconstruction with GAN Inversion\"</b><br>"
+             "ECCV 2022.";
+  }
+  return QString();
+}
+
+MeshFilterInterface::FilterClass FilterMeshinvPlugin::getClass(QAction* action) {
+  switch (ID(action)) {
+    case kReconstruct:
+      return FilterClass(MeshCreation | Texture);
+  }
+  return Texture;  // never Generic: MeshLab's plugin manager refuses it
+}
+
+MeshFilterInterface::FILTER_ARITY FilterMeshinvPlugin::filterArity(QAction* action) const {
+  switch (ID(action)) {
+    case kReconstruct:
+      return NONE;
+  }
+  return NONE;
+}
+
+int FilterMeshinvPlugin::getPreConditions(QAction*) const { return MeshModel::MM_NONE; }
+
+int FilterMeshinvPlugin::getRequirements(QAction*) { return MeshModel::MM_NONE; }
+
+int FilterMeshinvPlugin::postCondition(QAction* action) const {
+  switch (ID(action)) {
+    case kReconstruct:
+      return MeshModel::MM_NONE;  // a new layer; the current one is untouched
+  }
+  return MeshModel::MM_NONE;
+}
+
+void FilterMeshinvPlugin::initParameterSet(QAction* action, MeshDocument&,
+                                           RichParameterList& parameters) {
+  switch (ID(action)) {
+    case kReconstruct: {
+      const meshinv::facade::ReconstructRequest defaults;
+      std::string model_error;
+      const std::string bundled = meshinv::facade::default_model_path(model_error);
+      parameters.addParam(RichOpenFile(kPhoto, "", kImageFiles, "Photo",
+                                       "The photo of the object (RGB, or RGBA with the "
+                                       "silhouette in alpha)."));
+      parameters.addParam(RichOpenFile(kMask, "", kImageFiles, "Mask",
+                                       "The object's silhouette (white = object), the photo's "
+                                       "size. Empty: the photo's alpha channel."));
+      parameters.addParam(RichOpenFile(
+          kModel, "", QStringList{"*.safetensors"}, "Model",
+          QString::fromStdString(
+              "The generator model (.safetensors). Empty: the bundled prior ($MESHINV_MODEL, "
+              "then <prefix>/share/meshinv/models/, then the source tree's samples/models/); " +
+              (bundled.empty() ? "none found here." : "here: " + bundled))));
+      parameters.addParam(RichInt(kClass, defaults.class_index, "Class",
+                                  "Class index for a class-conditional model; -1: none (an "
+                                  "unconditional model, or class 0 of a single-class one)."));
+      parameters.addParam(RichOpenFile(kCamera, "", QStringList{"*.json"}, "Camera",
+                                       "Camera JSON of the 256² pre-processed crop (the "
+                                       "7-vector convention). Empty: estimated from the mask."));
+      parameters.addParam(RichString(kIterations, QString::fromStdString(defaults.iterations),
+                                     "Iterations per stage",
+                                     "Optimisation iterations of each stage, 1 to 4 "
+                                     "comma-separated counts (the reference: 50,50,50,50)."));
+      parameters.addParam(RichInt(kZCandidates, defaults.init_samples, "z candidates",
+                                  "Random latent codes scored to start from (the reference: "
+                                  "500)."));
+      parameters.addParam(RichInt(kSeed, int(defaults.seed), "Seed",
+                                  "Seed of the z candidates and the Chamfer subsampling."));
+      parameters.addParam(RichInt(kSubdivisionLevels, defaults.subdivision_levels,
+                                  "Subdivision levels",
+                                  "Subdivisions of the output mesh, UVs kept (0 to 3)."));
+      parameters.addParam(RichEnum(kSubdivisionScheme, 0, QStringList{"Loop", "sqrt3"},
+                                   "Subdivision scheme",
+                                   "Loop: x4 faces per level; sqrt3: x3 faces per level."));
+      parameters.addParam(RichInt(kTextureSize, defaults.texture_size, "Texture size",
+                                  "Side of the written texture in pixels; 0: the model's."));
+      parameters.addParam(RichString(kOutputFolder, "", "Output folder",
+                                     "Where mesh, texture and report are written. Empty: "
+                                     "<photo folder>/<photo name>_meshinv."));
+      break;
+    }
+  }
+}
+
+bool FilterMeshinvPlugin::applyFilter(QAction* action, MeshDocument& document,
+                                      const RichParameterList& parameters,
+                                      vcg::CallBackPos* progress) {
+  errorMessage.clear();
+  try {
+    switch (ID(action)) {
+      case kReconstruct:
+        if (reconstruct(document, parameters, progress)) return true;
+        break;
+    }
+  } catch (const std::exception& error) {
+    errorMessage = QString("MeshInversion: ") + error.what();
+  } catch (...) {
+    errorMessage = "MeshInversion: unexpected error";
+  }
+  if (errorMessage.isEmpty()) errorMessage = "MeshInversion: unknown filter";
+  // meshlabserver prints the log, not errorMessage: the message goes to both.
+  Log(GLLogStream::WARNING, errorMessage.toStdString());
+  return false;
+}
+
+bool FilterMeshinvPlugin::reconstruct(MeshDocument& document, const RichParameterList& parameters,
+                                      vcg::CallBackPos* progress) {
+  meshinv::facade::ReconstructRequest request;
+  request.photo = text(parameters.getOpenFileName(kPhoto));
+  request.mask = text(parameters.getOpenFileName(kMask));
+  request.model = text(parameters.getOpenFileName(kModel));
+  request.class_index = parameters.getInt(kClass);
+  request.camera = text(parameters.getOpenFileName(kCamera));
+  request.iterations = text(parameters.getString(kIterations));
+  request.init_samples = parameters.getInt(kZCandidates);
+  request.seed = parameters.getInt(kSeed);
+  request.subdivision_levels = parameters.getInt(kSubdivisionLevels);
+  request.sqrt3_subdivision = parameters.getEnum(kSubdivisionScheme) == 1;
+  request.texture_size = parameters.getInt(kTextureSize);
+  request.output_folder = text(parameters.getString(kOutputFolder));
+
+  const meshinv::facade::ReconstructResult result =
+      meshinv::facade::reconstruct_textured_mesh(request, progress_function(progress));
+  if (!result.ok()) {
+    errorMessage = QString::fromStdString("MeshInversion: " + result.error);
+    return false;
+  }
+  add_layer(document,
+            QFileInfo(parameters.getOpenFileName(kPhoto)).completeBaseName() + " (meshinv)",
+            result.mesh);
+  for (const std::string& line : result.summary) Log(line);
+  return true;
+}

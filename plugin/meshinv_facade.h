@@ -1,0 +1,63 @@
+#pragma once
+// What the MeshLab plugin sees of meshinv: plain data in and out, C++14 (MeshLab 2020.09 builds
+// its plugins as gnu++14 and this header is all the plugin's translation unit includes of ours),
+// and no exception ever escapes: each call reports failure as a message a user can act on.
+// Implemented in meshinv_facade.cpp (C++17, library meshinv_plugin_facade).
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace meshinv {
+namespace facade {
+
+// Called with the work done in percent (0 to 100, never decreasing) and what is being done.
+// Returning false cancels the work: the call then fails with "cancelled".
+using ProgressFunction = std::function<bool(int percent, const std::string& what)>;
+
+// A triangle mesh with per-corner (wedge) texture coordinates.
+struct TexturedMesh {
+  std::vector<float> vertices;   // #V·3: x, y, z of each vertex
+  std::vector<int> faces;        // #F·3: vertex indices of each face, counter-clockwise
+  std::vector<float> wedge_uvs;  // #F·3·2: u, v of each face corner (v = 0 at the image's bottom)
+  std::string texture_path;      // absolute path of the texture image; empty if none
+};
+
+struct ReconstructRequest {
+  std::string photo;     // RGB(A) image file
+  std::string mask;      // silhouette image; empty: the photo's alpha channel
+  std::string model;     // generator model (.safetensors); empty: default_model_path()
+  int class_index = -1;  // −1: none (an unconditional model, or a single-class one: 0)
+  std::string camera;    // camera JSON of the pre-processed crop; empty: estimated
+  std::string iterations = "50,50,50,50";  // per stage, 1 to 4 comma-separated counts
+  int init_samples = 500;                  // random z candidates scored for the start
+  std::int64_t seed = 1234;                // of the z candidates and the Chamfer subsampling, ≥ 0
+  int subdivision_levels = 0;
+  bool sqrt3_subdivision = false;  // √3 instead of Loop subdivision
+  int texture_size = 0;            // side of the written texture in pixels; 0: the model's
+  std::string output_folder;       // every output file; empty: default_output_folder(photo)
+};
+
+struct ReconstructResult {
+  std::string error;  // empty on success
+  TexturedMesh mesh;  // the reconstruction, texture_path = <output_folder>/mesh.png
+  std::string output_folder;
+  // The report's key figures, one line each (mask IoU, losses, camera, timings, mesh checks),
+  // then the warnings.
+  std::vector<std::string> summary;
+  bool ok() const { return error.empty(); }
+};
+
+// Inverts the photo into a textured mesh and writes every output of `meshinv reconstruct` into
+// the output folder (mesh.obj/.mtl/.png, mesh.ply, report.json, turntable.png, overlay.png, …).
+ReconstructResult reconstruct_textured_mesh(
+    const ReconstructRequest& request,
+    const ProgressFunction& progress = ProgressFunction()) noexcept;
+
+// The bundled model's path, or an empty string with `error` set when there is none.
+std::string default_model_path(std::string& error) noexcept;
+// Where a photo's reconstruction goes by default: "<photo folder>/<photo stem>_meshinv".
+std::string default_output_folder(const std::string& photo) noexcept;
+
+}  // namespace facade
+}  // namespace meshinv

@@ -1,0 +1,168 @@
+#include "plugin/meshinv_facade.h"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "core/inversion/synthetic_photo.h"
+#include "core/prior/generator_file.h"
+#include "core/prior/latent_sampling.h"
+#include "core/reconstruction/default_model.h"
+#include "core/render/turntable.h"
+#include "geometry/camera_json.h"
+#include "geometry/image_io.h"
+#include "tests/core/inversion/small_generator.h"
+#include "tests/test_support.h"
+
+using namespace meshinv;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kClass = 2;
+
+// A model file, a photo of one of its samples with its mask, and the camera, in `folder`.
+struct Inputs {
+  std::string model, photo, mask, empty_mask, camera;
+};
+
+Inputs write_inputs(const test::ScratchFolder& folder) {
+  Inputs inputs{folder.file("model.safetensors"), folder.file("photo.png"), folder.file("mask.png"),
+                folder.file("empty_mask.png"), folder.file("camera.json")};
+  auto generator = test::small_inversion_generator(7);
+  prior::save_generator(inputs.model, *generator);
+  WeakPerspectiveCamera<float> camera = render::turntable_views(12)[1].camera;
+  camera.scale = 0.55f;
+  const nn::Tensor z = prior::sample_latent(1, generator->config().latent_dim, 3, std::nullopt);
+  const inversion::SyntheticPhoto sample =
+      inversion::render_generator_sample(*generator, z, {kClass}, camera, 128);
+  write_image(inputs.photo, sample.photo);
+  write_image(inputs.mask, sample.mask);
+  write_image(inputs.empty_mask, Image(128, 128, 1));
+  write_camera_json(inputs.camera, camera);
+  return inputs;
+}
+
+facade::ReconstructRequest fast_request(const Inputs& inputs, const std::string& output) {
+  facade::ReconstructRequest request;
+  request.photo = inputs.photo;
+  request.mask = inputs.mask;
+  request.model = inputs.model;
+  request.class_index = kClass;
+  request.camera = inputs.camera;
+  request.iterations = "2,1";
+  request.init_samples = 2;
+  request.output_folder = output;
+  return request;
+}
+
+}  // namespace
+
+TEST_CASE("facade reconstructs a textured mesh with wedge UVs and reports progress") {
+  const test::ScratchFolder folder;
+  const Inputs inputs = write_inputs(folder);
+  facade::ReconstructRequest request = fast_request(inputs, folder.file("out"));
+  request.texture_size = 32;
+  std::vector<int> percents;
+  const facade::ReconstructResult result =
+      facade::reconstruct_textured_mesh(request, [&](int percent, const std::string& what) {
+        CHECK(!what.empty());
+        percents.push_back(percent);
+        return true;
+      });
+  REQUIRE_MESSAGE(result.ok(), result.error);
+  const size_t faces = result.mesh.faces.size() / 3;
+  CHECK(result.mesh.vertices.size() == 482 * 3);
+  CHECK(faces == 960);
+  CHECK(result.mesh.wedge_uvs.size() == faces * 3 * 2);
+  const auto& faces_of = result.mesh.faces;
+  CHECK(std::all_of(faces_of.begin(), faces_of.end(), [](int v) { return v >= 0 && v < 482; }));
+  const auto& uvs = result.mesh.wedge_uvs;
+  CHECK(std::all_of(uvs.begin(), uvs.end(), [](float uv) { return uv >= 0 && uv <= 1; }));
+  CHECK(fs::path(result.mesh.texture_path).is_absolute());
+  const Image texture = read_image(result.mesh.texture_path);
+  CHECK(texture.width == 32);
+  CHECK(texture.height == 32);
+  CHECK(fs::exists(folder.file("out/report.json")));
+  CHECK(result.summary.front().rfind("mask IoU", 0) == 0);
+  REQUIRE(!percents.empty());
+  CHECK(percents.front() == 0);
+  CHECK(percents.back() == 100);
+  CHECK(std::is_sorted(percents.begin(), percents.end()));
+}
+
+TEST_CASE("facade reports bad input as a message and writes nothing") {
+  const test::ScratchFolder folder;
+  const Inputs inputs = write_inputs(folder);
+  const std::string output = folder.file("out");
+  auto error_of = [&](facade::ReconstructRequest request) {
+    const facade::ReconstructResult result = facade::reconstruct_textured_mesh(request);
+    CHECK(!fs::exists(output));
+    CHECK(result.mesh.vertices.empty());
+    return result.error;
+  };
+  facade::ReconstructRequest request = fast_request(inputs, output);
+  request.photo = folder.file("missing.png");
+  CHECK(error_of(request).find("missing.png") != std::string::npos);
+  request = fast_request(inputs, output);
+  request.mask = inputs.empty_mask;
+  CHECK(error_of(request).find("empty_mask.png: mask is empty") != std::string::npos);
+  {
+    std::ofstream truncated(folder.file("truncated.safetensors"), std::ios::binary);
+    std::ifstream model(inputs.model, std::ios::binary);
+    std::vector<char> head(1000);
+    model.read(head.data(), std::streamsize(head.size()));
+    truncated.write(head.data(), model.gcount());
+  }
+  request = fast_request(inputs, output);
+  request.model = folder.file("truncated.safetensors");
+  CHECK(error_of(request).find("truncated.safetensors") != std::string::npos);
+  request = fast_request(inputs, output);
+  request.class_index = -1;
+  CHECK(error_of(request).find("class-conditional") != std::string::npos);
+  request = fast_request(inputs, output);
+  request.iterations = "1,2,3,4,5";
+  CHECK(error_of(request).find("iterations per stage") != std::string::npos);
+  request = fast_request(inputs, output);
+  request.texture_size = -1;
+  CHECK(error_of(request).find("texture size") != std::string::npos);
+}
+
+TEST_CASE("facade stops when the progress function says so") {
+  const test::ScratchFolder folder;
+  const Inputs inputs = write_inputs(folder);
+  int calls = 0;
+  const facade::ReconstructResult result = facade::reconstruct_textured_mesh(
+      fast_request(inputs, folder.file("out")), [&](int percent, const std::string&) {
+        ++calls;
+        return percent < 50;
+      });
+  CHECK(result.error == "cancelled");
+  CHECK(calls > 1);
+  CHECK(!fs::exists(folder.file("out")));
+}
+
+TEST_CASE("default model comes from MESHINV_MODEL when it names a file") {
+  const test::ScratchFolder folder;
+  const Inputs inputs = write_inputs(folder);
+  const char* saved = std::getenv(reconstruction::kModelEnvironmentVariable);
+  const std::string previous = saved != nullptr ? saved : "";
+  std::string error;
+  ::setenv(reconstruction::kModelEnvironmentVariable, inputs.model.c_str(), 1);
+  CHECK(facade::default_model_path(error) == inputs.model);
+  CHECK(error.empty());
+  facade::ReconstructRequest request = fast_request(inputs, folder.file("out"));
+  request.model.clear();
+  CHECK(facade::reconstruct_textured_mesh(request).ok());
+  ::setenv(reconstruction::kModelEnvironmentVariable, folder.file("nowhere").c_str(), 1);
+  CHECK(facade::default_model_path(error).empty());
+  CHECK(error.find("nowhere: no such model file") != std::string::npos);
+  if (saved != nullptr) {
+    ::setenv(reconstruction::kModelEnvironmentVariable, previous.c_str(), 1);
+  } else {
+    ::unsetenv(reconstruction::kModelEnvironmentVariable);
+  }
+}

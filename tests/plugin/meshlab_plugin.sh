@@ -1,0 +1,114 @@
+#!/usr/bin/env bash
+# The MeshLab plugin in the real meshlabserver (Debian's MeshLab 2020.09, under Xvfb): the
+# committed reconstruct.mlx replays and writes a mesh with wedge UVs and its texture; bad input
+# ends the filter with MeshLab's error message and exit code 255, never an abort or a crash.
+# The plugin is loaded from a private copy of MeshLab's layout (scripts/meshlab-private-root.sh),
+# so nothing is installed into the system.
+# Usage: meshlab_plugin.sh MESHINV PLUGIN.so SCRATCH MODEL
+#   MODEL: the small class-conditional generator of the parity fixture (latent 8, 5 classes).
+#   meshlab_plugin.sh --absent "why": skips (exit 77) saying why the plugin was not built.
+set -u
+if [ "${1:-}" = "--absent" ]; then
+  echo "SKIP: the MeshLab plugin was not built: $2"
+  exit 77
+fi
+for tool in meshlabserver xvfb-run; do
+  command -v "$tool" > /dev/null || { echo "SKIP: $tool is not installed (apt-get install meshlab xvfb)"; exit 77; }
+done
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+# One X server (Xvfb) for every meshlabserver run below: MeshLab needs a display, even headless.
+if [ -z "${MESHINV_UNDER_XVFB:-}" ]; then
+  MESHINV_UNDER_XVFB=1 exec xvfb-run -a bash "${BASH_SOURCE[0]}" "$@"
+fi
+source "$here/../cli/cli_checks.sh"
+meshinv=$1
+plugin=$2
+scratch=$3/meshlab_plugin
+model=$4
+rm -rf "$scratch" && mkdir -p "$scratch" && cd "$scratch" || exit 1
+py=/usr/bin/python3
+
+MESHLAB_STOCK_PLUGINS=libio_base.so "$here/../../scripts/meshlab-private-root.sh" mlroot "$plugin" || { echo "FAIL: private MeshLab root"; exit 1; }
+# meshlab_server MLX [args]: runs the private meshlabserver on a script; output in server.txt.
+meshlab_server() {
+  local script=$1; shift
+  mlroot/bin/meshlabserver -s "$script" "$@" > server.txt 2>&1
+}
+
+# The photo: a generator sample rendered from a known camera, as in the CLI test.
+mkdir inputs
+"$meshinv" generate --model "$model" --seed 3 --class 2 -o inputs/sample > /dev/null || fail "generate"
+cat > inputs/camera.json <<'JSON'
+{"scale": 0.6, "translation": [0.05, -0.03], "rotation": [0.6124, 0.3536, -0.6124, 0.3536]}
+JSON
+cat > inputs/far.json <<'JSON'
+{"scale": 0.6, "translation": [5, 5], "rotation": [1, 0, 0, 0]}
+JSON
+render() { "$meshinv" render inputs/sample/sample.obj "$@" > /dev/null || fail "render $*"; }
+render --camera inputs/camera.json -o inputs/photo.png --mask-out inputs/mask.png
+render --camera inputs/far.json -o inputs/empty.png --mask-out inputs/empty_mask.png
+# An input layer (PLY: Debian's OBJ import is broken) with another vertex count than the
+# reconstruction's 482, to tell which layer was saved.
+"$meshinv" postprocess inputs/sample/sample.obj --subdivide 1 -o inputs/input.ply > /dev/null \
+  || fail "input.ply"
+
+# The committed script, with the model from MESHINV_MODEL (its "model" parameter is empty).
+export MESHINV_MODEL=$model OMP_WAIT_POLICY=passive
+meshlab_server "$here/reconstruct.mlx" -i inputs/input.ply -o out.obj -m wt
+rc=$?
+[ "$rc" = 0 ] || fail "meshlabserver exited $rc: $(tail -20 server.txt)"
+grep -q "mask IoU" server.txt || fail "the log lacks the report's mask IoU: $(tail -20 server.txt)"
+[ "$(grep -c '^v ' out.obj)" = 482 ] || fail "out.obj: $(grep -c '^v ' out.obj) vertices, not the reconstruction's 482"
+[ "$(grep -c '^f ' out.obj)" = 960 ] || fail "out.obj face count"
+[ "$(grep -c '^vt ' out.obj)" -gt 0 ] || fail "out.obj has no texture coordinates"
+grep -q '^f [0-9]*/[0-9]* [0-9]*/[0-9]* [0-9]*/[0-9]*' out.obj || fail "faces without wedge UVs"
+for f in mesh.obj mesh.mtl mesh.png mesh.ply report.json turntable.png overlay.png loss.svg camera.json z.npy; do
+  [ -s "reconstruction/$f" ] || fail "reconstruction/$f missing"
+done
+texture=$(sed -n 's/^map_Kd //p' out.obj.mtl)
+[ "$texture" = "$PWD/reconstruction/mesh.png" ] || fail "out.obj.mtl names texture '$texture'"
+"$py" - "$texture" <<'PY' || fail "texture or UVs"
+import json, struct, sys
+png = open(sys.argv[1], 'rb').read()
+assert png[:8] == b'\x89PNG\r\n\x1a\n'
+width, height = struct.unpack('>II', png[16:24])
+assert (width, height) == (64, 64), (width, height)  # texture_size 64 in the script
+uvs = [tuple(map(float, l.split()[1:3])) for l in open('out.obj') if l.startswith('vt ')]
+assert all(0 <= u <= 1 and 0 <= v <= 1 for u, v in uvs), 'UV outside [0, 1]'
+assert len(set(uvs)) > 100, len(set(uvs))
+# The same UVs as the reconstruction's own mesh.obj (MeshLab only re-indexes them).
+ours = [tuple(map(float, l.split()[1:3])) for l in open('reconstruction/mesh.obj') if l.startswith('vt ')]
+assert sorted(set((round(u, 5), round(v, 5)) for u, v in uvs)) == \
+    sorted(set((round(u, 5), round(v, 5)) for u, v in ours)), 'UVs differ from mesh.obj'
+r = json.load(open('reconstruction/report.json'))
+assert [s['iterations'] for s in r['stages']] == [3, 2] and r['class'] == 2, r['stages']
+assert r['options']['init_samples'] == 4 and r['options']['seed'] == 5
+PY
+# PLY output carries the texture file and per-wedge UVs too.
+meshlab_server "$here/reconstruct.mlx" -o out.ply -m wt sa
+grep -q "^comment TextureFile $PWD/reconstruction/mesh.png" out.ply || fail "out.ply names no texture"
+grep -q "property list uchar float texcoord" out.ply || fail "out.ply has no wedge UVs"
+
+# bad_input PATTERN PARAM VALUE: the script with one parameter changed fails with exit 255 and
+# MeshLab's error message holding PATTERN, and writes no output.
+bad_input() {
+  local pattern=$1 name=$2 value=$3
+  sed "s|name=\"$name\" value=\"[^\"]*\"|name=\"$name\" value=\"$value\"|" "$here/reconstruct.mlx" > bad.mlx
+  grep -q "name=\"$name\" value=\"$value\"" bad.mlx || { fail "no parameter $name"; return; }
+  rm -rf bad_out.obj reconstruction
+  meshlab_server bad.mlx -o bad_out.obj -m wt
+  local rc=$?
+  [ "$rc" = 255 ] || fail "$name=$value: meshlabserver exited $rc, not 255: $(tail -5 server.txt)"
+  grep -q -- "$pattern" server.txt || fail "$name=$value: no '$pattern' in: $(tail -5 server.txt)"
+  [ ! -e bad_out.obj ] && [ ! -e reconstruction ] || fail "$name=$value: output written"
+}
+echo "not a model" > wrong.safetensors
+head -c 2000 "$model" > truncated.safetensors
+bad_input "inputs/missing.png" photo inputs/missing.png
+bad_input "empty_mask.png: mask is empty" mask inputs/empty_mask.png
+bad_input "wrong.safetensors" model wrong.safetensors
+bad_input "truncated.safetensors" model truncated.safetensors
+MESHINV_MODEL=$PWD/nowhere.safetensors bad_input "nowhere.safetensors: no such model file" photo inputs/photo.png
+
+[ "$failures" = 0 ] && echo "meshlab plugin: all checks passed"
+exit "$failures"
