@@ -36,10 +36,12 @@ meshinv::facade::ProgressFunction progress_function(vcg::CallBackPos* progress) 
   };
 }
 
-// A new layer holding `mesh` with its wedge UVs and texture; it becomes the current one.
-void add_layer(MeshDocument& document, const QString& label,
+// A new layer holding `mesh` with its wedge UVs and texture; it becomes the current one. Its
+// file is `file`, the same mesh as written: MeshLab 2020.09's GUI loads the textures of a
+// creation filter's layer only when the layer is (re)loaded from a file (File > Reload).
+void add_layer(MeshDocument& document, const QString& label, const QString& file,
                const meshinv::facade::TexturedMesh& mesh) {
-  MeshModel* layer = document.addNewMesh("", label, true);
+  MeshModel* layer = document.addNewMesh(file, label, true);
   CMeshO& m = layer->cm;
   const size_t vertex_count = mesh.vertices.size() / 3, face_count = mesh.faces.size() / 3;
   vcg::tri::Allocator<CMeshO>::AddVertices(m, vertex_count);
@@ -98,7 +100,9 @@ QString FilterMeshinvPlugin::filterInfo(FilterIDType filter) const {
 MeshFilterInterface::FilterClass FilterMeshinvPlugin::getClass(QAction* action) {
   switch (ID(action)) {
     case kReconstruct:
-      return FilterClass(MeshCreation | Texture);
+      // Exactly MeshCreation: the GUI compares the class for equality to enable a filter with no
+      // mesh open (an or-ed class stays greyed out).
+      return MeshCreation;
   }
   return Texture;  // never Generic: MeshLab's plugin manager refuses it
 }
@@ -218,7 +222,7 @@ bool FilterMeshinvPlugin::reconstruct(MeshDocument& document, const RichParamete
   }
   add_layer(document,
             QFileInfo(parameters.getOpenFileName(kPhoto)).completeBaseName() + " (meshinv)",
-            result.mesh);
+            QString::fromStdString(result.mesh_file), result.mesh);
   for (const std::string& line : result.summary) Log(line);
   return true;
 }

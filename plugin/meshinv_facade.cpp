@@ -208,6 +208,8 @@ void reconstruct(const ReconstructRequest& request, const ProgressFunction& prog
   const reconstruction::ReconstructionOutput written = reconstruction::write_reconstruction(
       staging, inverter.template_mesh(), result, options, request.photo, model, output_options);
   out.mesh = textured_mesh(written.mesh, written.texture_path);
+  out.mesh_file =
+      fs::absolute(fs::path(out.output_folder) / "mesh.ply").lexically_normal().string();
   out.summary = summary_lines(result, written, out.output_folder);
   meter.report(100, "done");
 }
@@ -230,6 +232,7 @@ ReconstructResult reconstruct_textured_mesh(const ReconstructRequest& request,
     result.error = "unexpected error";
   }
   result.mesh = TexturedMesh();
+  result.mesh_file.clear();
   result.summary.clear();
   return result;
 }

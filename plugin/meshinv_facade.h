@@ -42,6 +42,7 @@ struct ReconstructResult {
   std::string error;  // empty on success
   TexturedMesh mesh;  // the reconstruction, texture_path = <output_folder>/mesh.png
   std::string output_folder;
+  std::string mesh_file;  // absolute path of the same mesh as written, <output_folder>/mesh.ply
   // The report's key figures, one line each (mask IoU, losses, camera, timings, mesh checks),
   // then the warnings.
   std::vector<std::string> summary;
