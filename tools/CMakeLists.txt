@@ -1,9 +1,11 @@
 # The `meshinv` command line.
 add_executable(meshinv
   arguments.cpp
+  csv_table.cpp
   generate_command.cpp
   meshinv.cpp
   postprocess_command.cpp
+  pseudogt_command.cpp
   reconstruct_command.cpp
   render_command.cpp
   template_command.cpp
@@ -11,6 +13,7 @@ add_executable(meshinv
 )
 meshinv_target_warnings(meshinv)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenMP REQUIRED)
 target_link_libraries(meshinv PRIVATE meshinv::core meshinv::postprocess meshinv::reconstruction
-  nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 install(TARGETS meshinv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
