@@ -24,6 +24,7 @@ constexpr char kSubdivisionLevels[] = "subdivision_levels";
 constexpr char kSubdivisionScheme[] = "subdivision_scheme";
 constexpr char kTextureSize[] = "texture_size";
 constexpr char kOutputFolder[] = "output_folder";
+constexpr char kOutputTexture[] = "output_texture";
 
 const QStringList kImageFiles = {"*.png", "*.jpg", "*.jpeg", "*.tif", "*.tiff", "*.exr", "*.bmp"};
 
@@ -68,7 +69,7 @@ void add_layer(MeshDocument& document, const QString& label, const QString& file
 }  // namespace
 
 FilterMeshinvPlugin::FilterMeshinvPlugin() {
-  typeList = {kReconstruct};
+  typeList = {kReconstruct, kProject};
   for (FilterIDType filter : typeList) actionList.push_back(new QAction(filterName(filter), this));
 }
 
@@ -78,6 +79,8 @@ QString FilterMeshinvPlugin::filterName(FilterIDType filter) const {
   switch (filter) {
     case kReconstruct:
       return "MeshInversion: reconstruct textured mesh from photo";
+    case kProject:
+      return "MeshInversion: project photo onto mesh (pseudo-GT texture)";
   }
   return QString();
 }
@@ -93,6 +96,13 @@ QString FilterMeshinvPlugin::filterInfo(FilterIDType filter) const {
              "See: <i>Junzhe Zhang, Daxuan Ren, Zhongang Cai, Chai Kiat Yeo, Bo Dai, Chen Change "
              "Loy</i><br><b>\"Monocular 3D Object Reconstruction with GAN Inversion\"</b><br>"
              "ECCV 2022.";
+    case kProject:
+      return "Projects a photo through its camera onto the current mesh's texture atlas (the "
+             "mesh needs per-wedge UVs): each texel whose surface point faces the camera, is "
+             "not occluded (Embree ray casts) and falls inside the mask takes the photo's colour "
+             "(alpha 255); all others get alpha 0. This is the partial pseudo-ground-truth "
+             "texture of <code>meshinv pseudogt</code> for one image. The RGBA texture is "
+             "written as a PNG and becomes the mesh's texture.";
   }
   return QString();
 }
@@ -103,6 +113,8 @@ MeshFilterInterface::FilterClass FilterMeshinvPlugin::getClass(QAction* action) 
       // Exactly MeshCreation: the GUI compares the class for equality to enable a filter with no
       // mesh open (an or-ed class stays greyed out).
       return MeshCreation;
+    case kProject:
+      return Texture;
   }
   return Texture;  // never Generic: MeshLab's plugin manager refuses it
 }
@@ -111,11 +123,16 @@ MeshFilterInterface::FILTER_ARITY FilterMeshinvPlugin::filterArity(QAction* acti
   switch (ID(action)) {
     case kReconstruct:
       return NONE;
+    case kProject:
+      return SINGLE_MESH;
   }
   return NONE;
 }
 
-int FilterMeshinvPlugin::getPreConditions(QAction*) const { return MeshModel::MM_NONE; }
+int FilterMeshinvPlugin::getPreConditions(QAction* action) const {
+  // Wedge UVs are checked by the filter itself, for a message that says what to do.
+  return ID(action) == kProject ? int(MeshModel::MM_FACENUMBER) : int(MeshModel::MM_NONE);
+}
 
 int FilterMeshinvPlugin::getRequirements(QAction*) { return MeshModel::MM_NONE; }
 
@@ -123,6 +140,8 @@ int FilterMeshinvPlugin::postCondition(QAction* action) const {
   switch (ID(action)) {
     case kReconstruct:
       return MeshModel::MM_NONE;  // a new layer; the current one is untouched
+    case kProject:
+      return MeshModel::MM_WEDGTEXCOORD;  // every wedge now points to the new texture
   }
   return MeshModel::MM_NONE;
 }
@@ -174,6 +193,24 @@ void FilterMeshinvPlugin::initParameterSet(QAction* action, MeshDocument&,
                                      "<photo folder>/<photo name>_meshinv."));
       break;
     }
+    case kProject: {
+      const meshinv::facade::ProjectRequest defaults;
+      parameters.addParam(RichOpenFile(kPhoto, "", kImageFiles, "Photo",
+                                       "The photo to project (RGB, or RGBA with the "
+                                       "silhouette in alpha)."));
+      parameters.addParam(RichOpenFile(kMask, "", kImageFiles, "Mask",
+                                       "The object's silhouette (white = object), the photo's "
+                                       "size. Empty: the photo's alpha channel."));
+      parameters.addParam(RichOpenFile(kCamera, "", QStringList{"*.json"}, "Camera",
+                                       "Camera JSON (the 7-vector convention) that maps this "
+                                       "mesh onto the photo's NDC."));
+      parameters.addParam(RichInt(kTextureSize, defaults.texture_size, "Texture size",
+                                  "Side of the projected texture in pixels."));
+      parameters.addParam(RichString(kOutputTexture, "", "Output texture",
+                                     "PNG file to write. Empty: <photo folder>/<photo "
+                                     "name>_projected.png."));
+      break;
+    }
   }
 }
 
@@ -185,6 +222,9 @@ bool FilterMeshinvPlugin::applyFilter(QAction* action, MeshDocument& document,
     switch (ID(action)) {
       case kReconstruct:
         if (reconstruct(document, parameters, progress)) return true;
+        break;
+      case kProject:
+        if (project(document, parameters, progress)) return true;
         break;
     }
   } catch (const std::exception& error) {
@@ -223,6 +263,58 @@ bool FilterMeshinvPlugin::reconstruct(MeshDocument& document, const RichParamete
   add_layer(document,
             QFileInfo(parameters.getOpenFileName(kPhoto)).completeBaseName() + " (meshinv)",
             QString::fromStdString(result.mesh_file), result.mesh);
+  for (const std::string& line : result.summary) Log(line);
+  return true;
+}
+
+bool FilterMeshinvPlugin::project(MeshDocument& document, const RichParameterList& parameters,
+                                  vcg::CallBackPos* progress) {
+  MeshModel* layer = document.mm();
+  if (layer == nullptr || layer->cm.fn == 0) {
+    errorMessage = "MeshInversion: the current layer has no faces to project onto";
+    return false;
+  }
+  if (!layer->hasDataMask(MeshModel::MM_WEDGTEXCOORD)) {
+    errorMessage =
+        "MeshInversion: the current mesh has no per-wedge texture coordinates (wedge UVs): "
+        "parametrize it first (e.g. Filters > Texture > Parametrization: Trivial Per-Triangle) "
+        "or load a mesh that has them";
+    return false;
+  }
+  CMeshO& m = layer->cm;
+  meshinv::facade::ProjectRequest request;
+  // Deleted elements stay in vcg's vectors until compacted: number the live vertices only.
+  std::vector<int> index(m.vert.size(), -1);
+  for (size_t v = 0; v < m.vert.size(); ++v) {
+    if (m.vert[v].IsD()) continue;
+    index[v] = int(request.mesh.vertices.size() / 3);
+    for (int c = 0; c < 3; ++c) request.mesh.vertices.push_back(float(m.vert[v].P()[c]));
+  }
+  for (const CFaceO& face : m.face) {
+    if (face.IsD()) continue;
+    for (int k = 0; k < 3; ++k) {
+      request.mesh.faces.push_back(index[size_t(vcg::tri::Index(m, face.cV(k)))]);
+      request.mesh.wedge_uvs.push_back(face.cWT(k).U());
+      request.mesh.wedge_uvs.push_back(face.cWT(k).V());
+    }
+  }
+  request.photo = text(parameters.getOpenFileName(kPhoto));
+  request.mask = text(parameters.getOpenFileName(kMask));
+  request.camera = text(parameters.getOpenFileName(kCamera));
+  request.texture_size = parameters.getInt(kTextureSize);
+  request.output_texture = text(parameters.getString(kOutputTexture));
+
+  const meshinv::facade::ProjectResult result =
+      meshinv::facade::project_photo_onto_mesh(request, progress_function(progress));
+  if (!result.ok()) {
+    errorMessage = QString::fromStdString("MeshInversion: " + result.error);
+    return false;
+  }
+  m.textures = {result.texture_path};
+  for (CFaceO& face : m.face) {
+    if (face.IsD()) continue;
+    for (int k = 0; k < 3; ++k) face.WT(k).N() = 0;
+  }
   for (const std::string& line : result.summary) Log(line);
   return true;
 }

@@ -10,7 +10,7 @@ class FilterMeshinvPlugin : public QObject, public MeshFilterInterface {
   Q_INTERFACES(MeshFilterInterface)
 
  public:
-  enum FilterId { kReconstruct };
+  enum FilterId { kReconstruct, kProject };
 
   FilterMeshinvPlugin();
 
@@ -30,4 +30,6 @@ class FilterMeshinvPlugin : public QObject, public MeshFilterInterface {
  private:
   bool reconstruct(MeshDocument& document, const RichParameterList& parameters,
                    vcg::CallBackPos* progress);
+  bool project(MeshDocument& document, const RichParameterList& parameters,
+               vcg::CallBackPos* progress);
 };

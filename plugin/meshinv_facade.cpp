@@ -3,6 +3,7 @@
 #include "plugin/meshinv_facade.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdarg>
 #include <cstdio>
 #include <filesystem>
@@ -18,6 +19,7 @@
 #include "geometry/error.h"
 #include "geometry/image_io.h"
 #include "geometry/mesh_arrays.h"
+#include "geometry/texture_projection.h"
 
 namespace meshinv::facade {
 namespace {
@@ -214,7 +216,109 @@ void reconstruct(const ReconstructRequest& request, const ProgressFunction& prog
   meter.report(100, "done");
 }
 
+// An OpenMesh mesh of plain arrays, each corner's UV on the halfedge pointing to its vertex.
+Mesh mesh_from_arrays(const TexturedMesh& in) {
+  if (in.vertices.size() % 3 != 0 || in.faces.size() % 3 != 0 ||
+      in.wedge_uvs.size() != in.faces.size() * 2) {
+    throw Error("the mesh arrays disagree in size (3 per vertex, 3 per face, 6 UVs per face)");
+  }
+  if (in.faces.empty()) throw Error("the mesh has no faces");
+  Mesh mesh;
+  std::vector<Mesh::VertexHandle> handles;
+  handles.reserve(in.vertices.size() / 3);
+  for (size_t v = 0; v < in.vertices.size(); v += 3) {
+    handles.push_back(mesh.add_vertex({in.vertices[v], in.vertices[v + 1], in.vertices[v + 2]}));
+  }
+  for (size_t f = 0; f < in.faces.size() / 3; ++f) {
+    std::array<Mesh::VertexHandle, 3> corners;
+    for (int k = 0; k < 3; ++k) {
+      const int index = in.faces[3 * f + size_t(k)];
+      if (index < 0 || size_t(index) >= handles.size()) {
+        throw Error("face " + std::to_string(f) + " names vertex " + std::to_string(index) +
+                    " of " + std::to_string(handles.size()));
+      }
+      corners[size_t(k)] = handles[size_t(index)];
+    }
+    const Mesh::FaceHandle face = mesh.add_face(corners[0], corners[1], corners[2]);
+    if (!face.is_valid()) {
+      throw Error("face " + std::to_string(f) +
+                  " makes the mesh non-manifold (clean it first, e.g. Filters > Cleaning and "
+                  "Repairing)");
+    }
+    for (Mesh::FaceHalfedgeIter h = mesh.fh_iter(face); h.is_valid(); ++h) {
+      const Mesh::VertexHandle to = mesh.to_vertex_handle(*h);
+      for (int k = 0; k < 3; ++k) {
+        if (corners[size_t(k)] != to) continue;
+        mesh.set_texcoord2D(
+            *h, {in.wedge_uvs[6 * f + 2 * size_t(k)], in.wedge_uvs[6 * f + 2 * size_t(k) + 1]});
+      }
+    }
+  }
+  mesh.update_normals();
+  return mesh;
+}
+
+void project(const ProjectRequest& request, const ProgressFunction& progress, ProjectResult& out) {
+  auto report = [&](int percent, const std::string& what) {
+    if (progress && !progress(percent, what)) throw Cancelled{};
+  };
+  if (request.photo.empty()) throw Error("no photo given");
+  if (request.camera.empty())
+    throw Error("no camera given: the projection needs the photo's camera");
+  if (request.texture_size < 2 || request.texture_size > reconstruction::kMaxTextureSize) {
+    throw Error("texture size must be in [2, " + std::to_string(reconstruction::kMaxTextureSize) +
+                "], got " + std::to_string(request.texture_size));
+  }
+  report(0, "reading the photo, the mask and the camera");
+  const std::optional<std::string> mask_path =
+      request.mask.empty() ? std::nullopt : std::optional<std::string>(request.mask);
+  const PhotoAndMask input = read_photo_and_mask(request.photo, mask_path);
+  const WeakPerspectiveCamera<float> camera = read_camera_json(request.camera);
+  const Mesh mesh = mesh_from_arrays(request.mesh);
+  report(10, "projecting the photo onto the texture (Embree visibility)");
+  TextureProjectionOptions options;
+  options.width = options.height = request.texture_size;
+  const ProjectedTexture projected =
+      project_photo_to_texture(mesh, camera, input.photo, input.mask, options);
+  report(90, "writing the texture");
+  const std::string path = request.output_texture.empty() ? default_projection_path(request.photo)
+                                                          : request.output_texture;
+  write_image(path, projected.texture);
+  out.texture_path = fs::absolute(path).lexically_normal().string();
+  out.visible_fraction = projected.visible_fraction();
+  out.summary = {
+      format("visible fraction %.4f: %d of the %d texels inside the UV atlas take the photo's "
+             "colour (%d seen, the rest outside the mask)",
+             out.visible_fraction, projected.filled_texels, projected.covered_texels,
+             projected.visible_texels),
+      format("texture %dx%d RGBA (alpha 255 = seen): ", request.texture_size,
+             request.texture_size) +
+          out.texture_path,
+  };
+  report(100, "done");
+}
+
 }  // namespace
+
+ProjectResult project_photo_onto_mesh(const ProjectRequest& request,
+                                      const ProgressFunction& progress) noexcept {
+  ProjectResult result;
+  try {
+    project(request, progress, result);
+    return result;
+  } catch (const Cancelled&) {
+    result.error = "cancelled";
+  } catch (const std::bad_alloc&) {
+    result.error = "out of memory";
+  } catch (const std::exception& error) {
+    result.error = error.what();
+  } catch (...) {
+    result.error = "unexpected error";
+  }
+  result.texture_path.clear();
+  result.summary.clear();
+  return result;
+}
 
 ReconstructResult reconstruct_textured_mesh(const ReconstructRequest& request,
                                             const ProgressFunction& progress) noexcept {
@@ -247,6 +351,15 @@ std::string default_model_path(std::string& error) noexcept {
     error = "unexpected error";
   }
   return std::string();
+}
+
+std::string default_projection_path(const std::string& photo) noexcept {
+  try {
+    const fs::path path(photo);
+    return (path.parent_path() / (path.stem().string() + "_projected.png")).string();
+  } catch (...) {
+    return std::string();  // only out of memory; writing to "" then reports it
+  }
 }
 
 std::string default_output_folder(const std::string& photo) noexcept {

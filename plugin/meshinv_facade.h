@@ -55,10 +55,35 @@ ReconstructResult reconstruct_textured_mesh(
     const ReconstructRequest& request,
     const ProgressFunction& progress = ProgressFunction()) noexcept;
 
+struct ProjectRequest {
+  TexturedMesh mesh;   // positions, faces and wedge UVs of the mesh to texture (no texture needed)
+  std::string photo;   // RGB(A) image file
+  std::string mask;    // silhouette image; empty: the photo's alpha channel
+  std::string camera;  // camera JSON that maps the mesh onto the photo's NDC (required)
+  int texture_size = 512;      // side of the projected texture in pixels
+  std::string output_texture;  // PNG to write; empty: default_projection_path(photo)
+};
+
+struct ProjectResult {
+  std::string error;            // empty on success
+  std::string texture_path;     // absolute path of the RGBA texture (alpha 255 = seen, 0 = not)
+  double visible_fraction = 0;  // filled texels / texels inside the UV atlas
+  std::vector<std::string> summary;
+  bool ok() const { return error.empty(); }
+};
+
+// Projects the photo through the camera onto the mesh's texture atlas, with Embree visibility
+// (front-facing, unoccluded, inside the mask): the partial texture of `meshinv pseudogt` for one
+// image, written as an RGBA PNG.
+ProjectResult project_photo_onto_mesh(
+    const ProjectRequest& request, const ProgressFunction& progress = ProgressFunction()) noexcept;
+
 // The bundled model's path, or an empty string with `error` set when there is none.
 std::string default_model_path(std::string& error) noexcept;
 // Where a photo's reconstruction goes by default: "<photo folder>/<photo stem>_meshinv".
 std::string default_output_folder(const std::string& photo) noexcept;
+// Where a photo's projected texture goes by default: "<photo folder>/<photo stem>_projected.png".
+std::string default_projection_path(const std::string& photo) noexcept;
 
 }  // namespace facade
 }  // namespace meshinv

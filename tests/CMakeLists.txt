@@ -204,12 +204,12 @@ set_tests_properties("cli: pseudogt command" PROPERTIES ENVIRONMENT OMP_WAIT_POL
 # The MeshLab plugin through the real meshlabserver under Xvfb (tests/plugin/meshlab_plugin.sh);
 # skipped, saying why, where the plugin is not built.
 if(TARGET meshinv_meshlab_plugin)
-  add_test(NAME "plugin: meshlabserver replays reconstruct.mlx" COMMAND bash
+  add_test(NAME "plugin: meshlabserver replays reconstruct.mlx and project.mlx" COMMAND bash
     ${CMAKE_CURRENT_SOURCE_DIR}/plugin/meshlab_plugin.sh $<TARGET_FILE:meshinv>
     $<TARGET_FILE:meshinv_meshlab_plugin> ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors)
 else()
-  add_test(NAME "plugin: meshlabserver replays reconstruct.mlx" COMMAND bash
+  add_test(NAME "plugin: meshlabserver replays reconstruct.mlx and project.mlx" COMMAND bash
     ${CMAKE_CURRENT_SOURCE_DIR}/plugin/meshlab_plugin.sh --absent "${MESHINV_PLUGIN_SKIP_REASON}")
 endif()
-set_tests_properties("plugin: meshlabserver replays reconstruct.mlx" PROPERTIES
+set_tests_properties("plugin: meshlabserver replays reconstruct.mlx and project.mlx" PROPERTIES
   FIXTURES_REQUIRED generator_model SKIP_RETURN_CODE 77 ENVIRONMENT OMP_WAIT_POLICY=passive)

@@ -166,3 +166,37 @@ TEST_CASE("default model comes from MESHINV_MODEL when it names a file") {
     ::unsetenv(reconstruction::kModelEnvironmentVariable);
   }
 }
+
+TEST_CASE("facade projects a photo onto a mesh's texture atlas") {
+  const test::ScratchFolder folder;
+  const Inputs inputs = write_inputs(folder);
+  facade::ReconstructRequest reconstruct = fast_request(inputs, folder.file("out"));
+  const facade::ReconstructResult mesh = facade::reconstruct_textured_mesh(reconstruct);
+  REQUIRE_MESSAGE(mesh.ok(), mesh.error);
+  facade::ProjectRequest request;
+  request.mesh = mesh.mesh;
+  request.photo = inputs.photo;
+  request.mask = inputs.mask;
+  request.camera = inputs.camera;
+  request.texture_size = 48;
+  request.output_texture = folder.file("projected.png");
+  const facade::ProjectResult result = facade::project_photo_onto_mesh(request);
+  REQUIRE_MESSAGE(result.ok(), result.error);
+  CHECK(result.visible_fraction > 0.05);
+  CHECK(result.visible_fraction < 0.95);
+  const Image texture = read_image(result.texture_path);
+  CHECK(texture.width == 48);
+  CHECK(texture.channels == 4);
+
+  facade::ProjectRequest bad = request;
+  bad.mesh.wedge_uvs.clear();
+  CHECK(facade::project_photo_onto_mesh(bad).error.find("mesh arrays disagree") !=
+        std::string::npos);
+  bad = request;
+  bad.camera.clear();
+  CHECK(facade::project_photo_onto_mesh(bad).error.find("no camera given") != std::string::npos);
+  bad = request;
+  bad.mesh.faces[4] = 100000;
+  CHECK(facade::project_photo_onto_mesh(bad).error.find("names vertex 100000") !=
+        std::string::npos);
+}

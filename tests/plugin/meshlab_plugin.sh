@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The MeshLab plugin in the real meshlabserver (Debian's MeshLab 2020.09, under Xvfb): the
 # committed reconstruct.mlx replays and writes a mesh with wedge UVs and its texture; bad input
-# ends the filter with MeshLab's error message and exit code 255, never an abort or a crash.
+# ends the filter with MeshLab's error message and exit code 255, never an abort or a crash; the
+# committed project.mlx projects a photo onto a PLY mesh's texture (and refuses one without UVs).
 # The plugin is loaded from a private copy of MeshLab's layout (scripts/meshlab-private-root.sh),
 # so nothing is installed into the system.
 # Usage: meshlab_plugin.sh MESHINV PLUGIN.so SCRATCH MODEL
@@ -109,6 +110,48 @@ bad_input "empty_mask.png: mask is empty" mask inputs/empty_mask.png
 bad_input "wrong.safetensors" model wrong.safetensors
 bad_input "truncated.safetensors" model truncated.safetensors
 MESHINV_MODEL=$PWD/nowhere.safetensors bad_input "nowhere.safetensors: no such model file" photo inputs/photo.png
+
+# The projection filter on a PLY with wedge UVs (the photo's own mesh, seen through its camera).
+"$meshinv" postprocess inputs/sample/sample.obj -o inputs/sample.ply > /dev/null || fail "sample.ply"
+meshlab_server "$here/project.mlx" -i inputs/sample.ply -o projected.obj -m wt
+rc=$?
+[ "$rc" = 0 ] || fail "projection: meshlabserver exited $rc: $(tail -20 server.txt)"
+grep -q "visible fraction" server.txt || fail "the log lacks the visible fraction: $(tail -20 server.txt)"
+[ "$(sed -n 's/^map_Kd //p' projected.obj.mtl)" = "$PWD/projected.png" ] \
+  || fail "projected.obj.mtl names $(sed -n 's/^map_Kd //p' projected.obj.mtl)"
+"$py" - <<'PY' || fail "projected texture"
+import struct, zlib
+png = open('projected.png', 'rb').read()
+width, height, depth, colour = struct.unpack('>IIBB', png[16:26])
+assert (width, height, depth, colour) == (64, 64, 8, 6), (width, height, depth, colour)  # RGBA
+chunks, i = b'', 8
+while i < len(png):
+    n, kind = struct.unpack('>I4s', png[i:i + 8])
+    if kind == b'IDAT':
+        chunks += png[i + 8:i + 8 + n]
+    i += 12 + n
+raw, stride, rows, previous = zlib.decompress(chunks), 4 * width, [], bytearray(4 * width)
+for r in range(height):  # undo PNG's per-row filters (RFC 2083, 6)
+    kind, line = raw[r * (stride + 1)], bytearray(raw[r * (stride + 1) + 1:(r + 1) * (stride + 1)])
+    for x in range(stride):
+        a = line[x - 4] if x >= 4 else 0
+        b, c = previous[x], previous[x - 4] if x >= 4 else 0
+        p = a + b - c
+        paeth = min((abs(p - a), 0, a), (abs(p - b), 1, b), (abs(p - c), 2, c))[2]
+        line[x] = (line[x] + (0, a, b, (a + b) // 2, paeth)[kind]) & 255
+    rows.append(line)
+    previous = line
+alpha = [row[4 * x + 3] for row in rows for x in range(width)]
+seen = sum(a == 255 for a in alpha)
+assert set(alpha) <= {0, 255} and 0.05 * len(alpha) < seen < 0.95 * len(alpha), seen
+PY
+printf 'ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' > no_uvs.ply
+rm -f projected.png
+meshlab_server "$here/project.mlx" -i no_uvs.ply -o bad_out.obj -m wt
+rc=$?
+[ "$rc" = 255 ] || fail "projection without wedge UVs: meshlabserver exited $rc, not 255"
+grep -q "no per-wedge texture coordinates" server.txt || fail "no wedge-UV message: $(tail -5 server.txt)"
+[ ! -e projected.png ] && [ ! -e bad_out.obj ] || fail "projection without wedge UVs wrote output"
 
 [ "$failures" = 0 ] && echo "meshlab plugin: all checks passed"
 exit "$failures"
