@@ -27,7 +27,8 @@ apt-get "${apt_options[@]}" -qq update
 # The source of the installed binary package when there is one, so headers and library agree.
 version=$(dpkg-query -W -f='${Version}' meshlab 2> /dev/null || true)
 package=meshlab${version:+=$version}
-(cd "$sdk" && apt-get "${apt_options[@]}" -qq source --download-only "$package")
+(cd "$sdk" && { apt-get "${apt_options[@]}" -qq source --download-only "$package" \
+  || apt-get "${apt_options[@]}" -qq source --download-only meshlab; })
 tarball=$(ls "$sdk"/meshlab_*.orig.tar.xz | head -n 1)
 
 # Headers only (8 MB of the 45 MB tree): the plugin builds and runs against these. Unpacked next to

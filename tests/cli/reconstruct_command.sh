@@ -60,6 +60,15 @@ PY
   --camera inputs/camera.json --subdivide 1 -o subdivided --quiet > /dev/null 2>&1 || fail "--subdivide 1"
 [ "$(grep -c '^v ' subdivided/mesh.obj)" = 1922 ] || fail "subdivided mesh.obj vertex count"
 
+# The default model from MESHINV_MODEL (no --model), the texture resampled to 32².
+MESHINV_MODEL=$model "$meshinv" reconstruct inputs/photo.png --mask inputs/mask.png --class 2 \
+  --init-samples 2 --iterations 1 --camera inputs/camera.json --texture-size 32 -o resized \
+  --quiet > /dev/null 2>&1 || fail "reconstruct with MESHINV_MODEL and --texture-size"
+"$py" -c "import struct; print(*struct.unpack('>II', open('resized/mesh.png', 'rb').read()[16:24]))" \
+  | grep -qx "32 32" || fail "--texture-size 32 did not give a 32x32 mesh.png"
+MESHINV_MODEL=$PWD/nowhere.safetensors expect_error "nowhere.safetensors: no such model file" \
+  reconstruct inputs/photo.png --mask inputs/mask.png --class 2 -o x
+
 # Same seed: the same mesh, bit for bit.
 "$meshinv" reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" \
   --camera inputs/camera.json -o b --quiet > /dev/null 2>&1 || fail "second reconstruct"
