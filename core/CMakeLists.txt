@@ -92,3 +92,6 @@ file(GLOB train_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/train/*.h)
 install(FILES ${train_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/train)
 file(GLOB prior_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/prior/*.h)
 install(FILES ${prior_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/prior)
+
+# Reconstruction output files, shared by the CLI and the MeshLab plugin (links CGAL through postprocess).
+add_subdirectory(reconstruction)

@@ -68,11 +68,12 @@ add_executable(meshinv_tests
   geometry/template_sphere_test.cpp
   geometry/texture_projection_test.cpp
   geometry/embree_scene_test.cpp
+  plugin/meshinv_facade_test.cpp
 )
 meshinv_target_warnings(meshinv_tests)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::assets meshinv::postprocess doctest::doctest
-  nlohmann_json::nlohmann_json)
+target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::assets meshinv::postprocess
+  meshinv::reconstruction meshinv_plugin_facade doctest::doctest nlohmann_json::nlohmann_json)
 target_compile_definitions(meshinv_tests PRIVATE
   MESHINV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MESHINV_TEST_SCRATCH_DIR="${MESHINV_TEST_SCRATCH_DIR}")
@@ -252,3 +253,16 @@ set_tests_properties("assets: real assets and dataset render" PROPERTIES SKIP_RE
 add_test(NAME "cli: pseudogt command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/pseudogt_command.sh
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties("cli: pseudogt command" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
+
+# The MeshLab plugin through the real meshlabserver under Xvfb (tests/plugin/meshlab_plugin.sh);
+# skipped, saying why, where the plugin is not built.
+if(TARGET meshinv_meshlab_plugin)
+  add_test(NAME "plugin: meshlabserver replays reconstruct.mlx and project.mlx" COMMAND bash
+    ${CMAKE_CURRENT_SOURCE_DIR}/plugin/meshlab_plugin.sh $<TARGET_FILE:meshinv>
+    $<TARGET_FILE:meshinv_meshlab_plugin> ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors)
+else()
+  add_test(NAME "plugin: meshlabserver replays reconstruct.mlx and project.mlx" COMMAND bash
+    ${CMAKE_CURRENT_SOURCE_DIR}/plugin/meshlab_plugin.sh --absent "${MESHINV_PLUGIN_SKIP_REASON}")
+endif()
+set_tests_properties("plugin: meshlabserver replays reconstruct.mlx and project.mlx" PROPERTIES
+  FIXTURES_REQUIRED generator_model SKIP_RETURN_CODE 77 ENVIRONMENT OMP_WAIT_POLICY=passive)

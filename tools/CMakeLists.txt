@@ -3,8 +3,6 @@ add_executable(meshinv
   arguments.cpp
   dataset_command.cpp
   csv_table.cpp
-  file_hash.cpp
-  loss_curves_svg.cpp
   generate_command.cpp
   meshinv.cpp
   postprocess_command.cpp
@@ -21,6 +19,6 @@ find_package(nlohmann_json 3 REQUIRED)
 # The committed asset tables (samples/datasets/), the default of `meshinv dataset render --table`.
 target_compile_definitions(meshinv PRIVATE MESHINV_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 find_package(OpenMP REQUIRED)
-target_link_libraries(meshinv PRIVATE meshinv::core meshinv::assets meshinv::postprocess
+target_link_libraries(meshinv PRIVATE meshinv::core meshinv::assets meshinv::postprocess meshinv::reconstruction
   nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 install(TARGETS meshinv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

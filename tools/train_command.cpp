@@ -17,13 +17,15 @@
 #include "geometry/template_sphere.h"
 #include "tools/arguments.h"
 #include "tools/commands.h"
-#include "tools/loss_curves_svg.h"
+#include "core/reconstruction/loss_curves_svg.h"
 
 namespace meshinv::cli {
 namespace {
 
 using Json = nlohmann::ordered_json;
 namespace fs = std::filesystem;
+using reconstruction::CurveSeries;
+using reconstruction::curves_svg;
 
 constexpr int kDefaultIterations = 30000;
 constexpr int kDefaultCheckpointEvery = 500;

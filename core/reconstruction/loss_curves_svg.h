@@ -9,7 +9,7 @@
 #include "core/inversion/inverter.h"
 #include "core/loss/loss_options.h"
 
-namespace meshinv::cli {
+namespace meshinv::reconstruction {
 
 struct CurveSeries {
   std::string name, colour;
@@ -25,4 +25,4 @@ std::string curves_svg(const std::vector<CurveSeries>& series,
 std::string loss_curves_svg(const std::vector<inversion::StageLog>& stages,
                             const loss::LossOptions& weights);
 
-}  // namespace meshinv::cli
+}  // namespace meshinv::reconstruction
