@@ -2,7 +2,6 @@
 add_executable(meshinv
   arguments.cpp
   dataset_command.cpp
-  csv_table.cpp
   generate_command.cpp
   meshinv.cpp
   postprocess_command.cpp

@@ -143,12 +143,7 @@ PreparedAsset prepare(const AssetEntry& entry, const std::string& assets, const 
 // Pictures of every usable asset at fixed views, four each: side (the canonical pose without
 // its roll), front, three-quarter from above, and the evaluation turntable's canonical pose R0.
 Image canonical_sheet(const std::vector<PreparedAsset>& assets, int size) {
-  render::RenderSettings settings;
-  settings.width = settings.height = size;
-  settings.shading = true;
-  settings.soft_silhouette = false;
-  settings.threads = 1;
-  render::Renderer renderer(settings);
+  render::Renderer renderer(dataset::dataset_render_settings(size));
   Image white(size, size, 3);
   std::fill(white.pixels.begin(), white.pixels.end(), 1.0f);
   std::vector<Image> pictures;
@@ -271,12 +266,7 @@ int run_dataset_command(int argc, char** argv) {
   std::vector<std::string> background_of(items.size());
   ProgressBar bar("render", int(pending.size()), args.has("quiet"));
   auto worker = [&] {
-    render::RenderSettings settings;
-    settings.width = settings.height = size;
-    settings.shading = true;
-    settings.soft_silhouette = false;
-    settings.threads = 1;
-    render::Renderer renderer(settings);
+    render::Renderer renderer(dataset::dataset_render_settings(size));
     for (size_t n = next++; n < pending.size(); n = next++) {
       Item& item = items[pending[n]];
       const PreparedAsset& asset = prepared[item.asset];

@@ -30,7 +30,7 @@
 #include "geometry/texture_projection.h"
 #include "tools/arguments.h"
 #include "tools/commands.h"
-#include "tools/csv_table.h"
+#include "geometry/csv.h"
 
 namespace meshinv::cli {
 namespace {
@@ -66,7 +66,7 @@ const std::vector<std::string> kManifestHeader = {
 constexpr int kSheetCell = 160;  // pixels per contact-sheet picture
 
 struct Item {
-  int line = 0;
+  int row = 0;  // in the manifest, 1 = the first after the header
   std::string id, asset, class_text, photo, mask, camera;  // dataset paths resolved
   std::string dataset_status, dataset_reason;
 };
@@ -90,11 +90,8 @@ std::vector<Item> read_dataset(const std::string& path, const std::string& split
   const CsvTable table = read_csv(path);
   const std::vector<std::string> needed = {"id",   "split",  "asset",  "class", "photo",
                                            "mask", "camera", "status", "reason"};
-  std::vector<int> column;
-  for (const std::string& name : needed) {
-    column.push_back(table.column(name));
-    if (column.back() < 0) throw file_error(path, "the manifest has no column '" + name + "'");
-  }
+  std::vector<size_t> column;
+  for (const std::string& name : needed) column.push_back(table.column(name, path));
   const fs::path folder = fs::path(path).parent_path();
   auto resolve = [&](const std::string& p) {
     return p.empty() || fs::path(p).is_absolute() ? p : (folder / p).string();
@@ -102,17 +99,17 @@ std::vector<Item> read_dataset(const std::string& path, const std::string& split
   std::vector<Item> items;
   for (size_t r = 0; r < table.rows.size(); ++r) {
     const std::vector<std::string>& row = table.rows[r];
-    if (split != "all" && row[size_t(column[1])] != split) continue;
+    if (split != "all" && row[column[1]] != split) continue;
     Item item;
-    item.line = table.line_numbers[r];
-    item.id = row[size_t(column[0])];
-    item.asset = row[size_t(column[2])];
-    item.class_text = row[size_t(column[3])];
-    item.photo = resolve(row[size_t(column[4])]);
-    item.mask = resolve(row[size_t(column[5])]);
-    item.camera = resolve(row[size_t(column[6])]);
-    item.dataset_status = row[size_t(column[7])];
-    item.dataset_reason = row[size_t(column[8])];
+    item.row = int(r) + 1;
+    item.id = row[column[0]];
+    item.asset = row[column[2]];
+    item.class_text = row[column[3]];
+    item.photo = resolve(row[column[4]]);
+    item.mask = resolve(row[column[5]]);
+    item.camera = resolve(row[column[6]]);
+    item.dataset_status = row[column[7]];
+    item.dataset_reason = row[column[8]];
     items.push_back(item);
   }
   return items;
@@ -398,7 +395,7 @@ int run_pseudogt_command(int argc, char** argv) {
     ++done;
     (o.ok ? ok : skipped) += 1;
     if (!o.ok)
-      std::cerr << "\rskipped " << item.id << " (line " << item.line << "): " << o.reason << "\n";
+      std::cerr << "\rskipped " << item.id << " (row " << item.row << "): " << o.reason << "\n";
     progress.update(done, ok, skipped);
   }
   const double wall = seconds_since(start);
@@ -407,7 +404,7 @@ int run_pseudogt_command(int argc, char** argv) {
   StagedOutput staged;
   {
     std::ofstream out(staged.stage((s.output / "manifest.csv").string()));
-    out << csv_line(kManifestHeader) << "\n";
+    out << csv_line(kManifestHeader);
     for (size_t i = 0; i < items.size(); ++i) {
       const Item& item = items[i];
       const Outcome& o = outcomes[i];
@@ -415,12 +412,10 @@ int run_pseudogt_command(int argc, char** argv) {
       if (o.ok) {
         out << csv_line({item.id, item.asset, item.class_text, f + "texture.png",
                          f + "mesh_map.npy", f + "camera.json", f + "photo.png", f + "mask.png",
-                         format_number(o.fit_iou), format_number(o.visible_fraction), "ok", ""})
-            << "\n";
+                         format_number(o.fit_iou), format_number(o.visible_fraction), "ok", ""});
       } else {
         out << csv_line({item.id, item.asset, item.class_text, "", "", "", "", "", "", "",
-                         "skipped", o.reason})
-            << "\n";
+                         "skipped", o.reason});
       }
     }
     if (!out) throw file_error((s.output / "manifest.csv").string(), "cannot write");

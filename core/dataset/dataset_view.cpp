@@ -20,6 +20,16 @@ MeshArrays two_sided(const MeshArrays& mesh) {
   return both;
 }
 
+render::RenderSettings dataset_render_settings(int size) {
+  render::RenderSettings settings;
+  settings.width = settings.height = size;
+  settings.shading = true;
+  settings.lambert.black = 0.0f;
+  settings.soft_silhouette = false;
+  settings.threads = 1;
+  return settings;
+}
+
 ViewImages render_dataset_view(render::Renderer& renderer, const MeshArrays& mesh,
                                const PlanarMap& texture, const WeakPerspectiveCamera<float>& camera,
                                const Image& background) {

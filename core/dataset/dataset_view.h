@@ -17,9 +17,12 @@ struct ViewImages {
   int covered_pixels = 0;
 };
 
-// `renderer` must have shading on; `texture` holds colours in [0, 1] (Lambert shading scales
-// the sampled colour, which darkens only non-negative values); `background` is RGB of the
-// renderer's size.
+// Settings of a renderer for dataset pictures: `size`² pixels, Lambert shading towards the [0, 1]
+// textures' black, no soft silhouette, one thread (the pictures run in parallel instead).
+render::RenderSettings dataset_render_settings(int size);
+
+// `renderer` has the settings above; `texture` holds colours in [0, 1]; `background` is RGB of
+// the renderer's size.
 ViewImages render_dataset_view(render::Renderer& renderer, const MeshArrays& mesh,
                                const PlanarMap& texture, const WeakPerspectiveCamera<float>& camera,
                                const Image& background);

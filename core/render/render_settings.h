@@ -14,7 +14,10 @@ inline constexpr float kInitialDepth = -1000.0f;   // depth buffer start; larger
 // renders raw texture colour, as the reference does). Directions are in NDC (z towards viewer).
 struct LambertShading {
   Eigen::Vector3f light_direction = Eigen::Vector3f(0.3f, 0.5f, 1.0f).normalized();
-  float ambient = 0.35f;  // colour = texture · (ambient + (1 − ambient) · max(0, n·l))
+  float ambient = 0.35f;  // shade = ambient + (1 − ambient) · max(0, n·l)
+  // The texture value of black: shading scales the colour towards it, colour = black + (texture −
+  // black) · shade. −1 for the network's [−1, 1] textures (geometry/texture_image.h), 0 for [0, 1].
+  float black = -1.0f;
 };
 
 struct RenderSettings {

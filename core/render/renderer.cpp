@@ -231,7 +231,8 @@ void Renderer::hard_pass_tile(int tile, TileScratch& scratch) {
                                        d_du + channels);
       const float shade = faces_[size_t(f)].shade;
       if (shade != 1.0f) {
-        for (int c = 0; c < channels; ++c) colour[c] *= shade;
+        const float black = settings_.lambert.black;
+        for (int c = 0; c < channels; ++c) colour[c] = black + (colour[c] - black) * shade;
       }
     }
   }

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <numeric>
 #include <random>
 
 #include "core/train/seeding.h"
 #include "geometry/camera_json.h"
+#include "geometry/csv.h"
 #include "geometry/error.h"
 #include "geometry/image_io.h"
 #include "geometry/npy.h"
@@ -18,33 +18,6 @@ namespace {
 
 constexpr int kMeshChannels = 3;
 constexpr float kAlphaTolerance = 1e-3f;  // 8-bit alpha: exactly 0 or 1 after scaling
-
-// The fields of one CSV line (RFC 4180 quoting, as the manifests write `reason`).
-std::vector<std::string> split_csv(const std::string& line, const std::string& path, int number) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        fields.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.emplace_back();
-    } else if (c != '\r') {
-      fields.back() += c;
-    }
-  }
-  if (quoted) throw file_error(path, "line " + std::to_string(number) + ": unterminated quote");
-  return fields;
-}
 
 std::vector<int> epoch_permutation(int item_count, uint64_t seed, int64_t epoch) {
   std::vector<int> order(static_cast<size_t>(item_count));
@@ -62,14 +35,12 @@ std::vector<int> epoch_permutation(int item_count, uint64_t seed, int64_t epoch)
 
 PseudoGtDataset::PseudoGtDataset(const std::string& folder) : folder_(folder) {
   const std::string path = (std::filesystem::path(folder) / "manifest.csv").string();
-  std::ifstream in(path);
-  if (!in) throw file_error(path, "cannot open the pseudo-GT manifest");
-  std::string line;
-  if (!std::getline(in, line)) throw file_error(path, "empty manifest");
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != kPseudoGtHeader) {
+  const CsvTable table = read_csv(path);
+  std::string header;
+  for (const std::string& name : table.header) header += (header.empty() ? "" : ",") + name;
+  if (header != kPseudoGtHeader) {
     throw file_error(
-        path, std::string("header must be \"") + kPseudoGtHeader + "\", got \"" + line + "\"");
+        path, std::string("header must be \"") + kPseudoGtHeader + "\", got \"" + header + "\"");
   }
   const auto resolve = [&](const std::string& relative, const std::string& column, int number) {
     if (relative.empty()) {
@@ -82,15 +53,9 @@ PseudoGtDataset::PseudoGtDataset(const std::string& folder) : folder_(folder) {
     }
     return full;
   };
-  int number = 1;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty() || line == "\r") continue;
-    const std::vector<std::string> f = split_csv(line, path, number);
-    if (f.size() != 12) {
-      throw file_error(path, "line " + std::to_string(number) + ": expected 12 fields, got " +
-                                 std::to_string(f.size()));
-    }
+  for (size_t r = 0; r < table.rows.size(); ++r) {
+    const int number = int(r) + 2;  // its line in the file when no field spans lines
+    const std::vector<std::string>& f = table.rows[r];
     const std::string& status = f[10];
     if (status == "skipped") continue;
     if (status != "ok") {

@@ -108,8 +108,8 @@ assert s['resumed'] == 1 and s['computed'] == 1, s" || fail "redo of one item"
 
 # Whole-run errors: clean failures, nothing written.
 mkdir bad && cd bad
-expect_error "the manifest has no column" pseudogt <(printf 'id,split\nx,train\n') -o out
-expect_error "cannot read" pseudogt nothere.csv -o out
+expect_error "has no column 'asset'" pseudogt <(printf 'id,split\nx,train\n') -o out
+expect_error "nothere.csv: cannot open" pseudogt nothere.csv -o out
 expect_error "resolution" pseudogt ../cars/manifest.csv -o out --resolution 2
 cd ..
 

@@ -38,7 +38,7 @@ grep -q "<polyline" full.work/loss_curves.svg || fail "loss_curves.svg has no cu
   || fail "generate with the trained model exited $?"
 [ "$(grep -c '^v ' sample/sample.obj)" = 962 ] || fail "sample.obj should have the 31-ring template's 962 vertices"
 
-expect_error "manifest.csv: cannot open the pseudo-GT manifest" train --pseudogt nowhere -o x.safetensors
+expect_error "nowhere/manifest.csv: cannot open" train --pseudogt nowhere -o x.safetensors
 expect_error "unknown training configuration \"huge\" (valid: small, official)" train --pseudogt pgt --config huge -o x.safetensors
 expect_error "pseudo-GT textures are 128², the official configuration trains 512²" train --pseudogt pgt --config official -o x.safetensors
 expect_error "a checkpoint exists: give --resume" train "${common[@]}" --iterations 4 -o y.safetensors --work full.work

@@ -77,6 +77,7 @@ TEST_CASE("dataset picture: the photo shows the shaded object where the mask is 
   render::RenderSettings settings;
   settings.width = settings.height = 48;
   settings.shading = true;
+  settings.lambert.black = 0.0f;  // the assets' textures are in [0, 1]
   settings.soft_silhouette = false;
   render::Renderer renderer(settings);
   Image flat(2, 2, 3);

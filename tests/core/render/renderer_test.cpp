@@ -85,19 +85,32 @@ Image random_image(int w, int h, int c, unsigned seed) {
   return image;
 }
 
+// One front-facing triangle (CCW in NDC, normal +z towards the viewer) with UVs inside the map.
+struct OneTriangle {
+  MeshArrays mesh;
+  MatrixX3fR ndc;
+};
+
+OneTriangle one_triangle() {
+  OneTriangle t;
+  t.mesh.vertices.resize(3, 3);
+  t.mesh.faces.resize(1, 3);
+  t.mesh.faces << 0, 1, 2;
+  t.mesh.face_uvs.resize(1, 3);
+  t.mesh.face_uvs << 0, 1, 2;
+  t.mesh.uvs.resize(3, 2);
+  t.mesh.uvs << 0.1f, 0.2f, 0.4f, 0.2f, 0.1f, 0.9f;
+  t.ndc.resize(3, 3);
+  t.ndc << -0.5f, -0.5f, 0.0f, 0.5f, -0.5f, 0.0f, -0.5f, 0.5f, 0.0f;
+  return t;
+}
+
 }  // namespace
 
 TEST_CASE("one triangle: coverage at pixel centres, culling, barycentric UVs, background 0") {
-  MeshArrays tri;
-  tri.vertices.resize(3, 3);
-  tri.faces.resize(1, 3);
-  tri.faces << 0, 1, 2;
-  tri.face_uvs.resize(1, 3);
-  tri.face_uvs << 0, 1, 2;
-  tri.uvs.resize(3, 2);
-  tri.uvs << 0.1f, 0.2f, 0.4f, 0.2f, 0.1f, 0.9f;
-  MatrixX3fR ndc(3, 3);
-  ndc << -0.5f, -0.5f, 0.0f, 0.5f, -0.5f, 0.0f, -0.5f, 0.5f, 0.0f;  // CCW: front-facing
+  const OneTriangle t = one_triangle();
+  const MeshArrays& tri = t.mesh;
+  const MatrixX3fR& ndc = t.ndc;
   const PlanarMap texture = smooth_texture(32);
   RenderSettings settings;
   settings.width = settings.height = 8;
@@ -427,4 +440,35 @@ TEST_CASE("non-square images match the reference and 1024x1024 covers the analyt
   // A unit sphere at scale 0.7 covers the disc of radius 0.7 NDC, less the polygon's shortfall.
   const double disc = std::acos(-1.0) * 0.35 * 0.35 * 1024 * 1024;
   CHECK(covered / disc == doctest::Approx(0.99).epsilon(0.01));
+}
+
+TEST_CASE("Lambert shading scales the colour towards the texture's black") {
+  const OneTriangle t = one_triangle();
+  const MeshArrays& tri = t.mesh;
+  const MatrixX3fR& ndc = t.ndc;
+  RenderSettings settings;
+  settings.width = settings.height = 8;
+  settings.soft_silhouette = false;
+  settings.shading = true;
+  settings.lambert.light_direction = Eigen::Vector3f(1, 0, 0);  // grazing: shade = ambient
+  const float ambient = settings.lambert.ambient;
+  PlanarMap texture(3, 4, 4);
+  // Channels: black, white and mid grey in the network's [−1, 1] range.
+  texture.values.segment(0, 16).setConstant(-1.0f);
+  texture.values.segment(16, 16).setConstant(1.0f);
+  texture.values.segment(32, 16).setConstant(0.0f);
+  const int col = 2, row = 5;
+  {
+    Renderer renderer(settings);
+    const RenderResult& r = renderer.render(ndc, tri, texture);
+    REQUIRE(r.face[size_t(row * 8 + col)] == 0);
+    CHECK(r.image.at(col, row, 0) == doctest::Approx(-1.0f));  // black stays black
+    CHECK(r.image.at(col, row, 1) == doctest::Approx(-1.0f + 2.0f * ambient));
+    CHECK(r.image.at(col, row, 2) == doctest::Approx(-1.0f + ambient));
+  }
+  settings.lambert.black = 0.0f;  // [0, 1] textures (dataset rendering of assets)
+  Renderer renderer(settings);
+  const RenderResult& r = renderer.render(ndc, tri, texture);
+  CHECK(r.image.at(col, row, 1) == doctest::Approx(ambient));
+  CHECK(r.image.at(col, row, 2) == doctest::Approx(0.0f));
 }
