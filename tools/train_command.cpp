@@ -9,15 +9,16 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "core/train/gan_trainer.h"
 #include "core/train/sample_grid.h"
 #include "geometry/atomic_output.h"
 #include "geometry/error.h"
 #include "geometry/template_sphere.h"
+#include "core/reconstruction/loss_curves_svg.h"
 #include "tools/arguments.h"
 #include "tools/commands.h"
-#include "core/reconstruction/loss_curves_svg.h"
 
 namespace meshinv::cli {
 namespace {
@@ -42,7 +43,9 @@ const std::vector<OptionSpec> kOptions = {
     {"resume", false, "continue from the work folder's checkpoint"},
     {"checkpoint-every", true, "iterations between checkpoints, curves and samples (default 500)"},
     {"work", true, "folder for checkpoint, log, curves, samples, report (default OUTPUT.training)"},
-    {"rings", true, "template rings: 31 (cars, default) or 16 (CUB)"},
+    {"rings", true,
+     "template rings: 31 (cars) or 16 (CUB); default: the pseudo-GT set's (its report.json), else "
+     "31"},
     {"quiet", false, "no progress output"},
     {"help", false, "show this help"},
 };
@@ -74,6 +77,25 @@ CurveSeries averaged(const std::vector<train::IterationLog>& log, const std::str
     }
   }
   return series;
+}
+
+// The template the set's meshes were fitted on, as `meshinv pseudogt` records it in the set's
+// report.json; none for a set without one. Training on another template would read every mesh map
+// as a different shape.
+std::optional<int> pseudogt_template_rings(const std::string& folder) {
+  const std::string path = (fs::path(folder) / "report.json").string();
+  if (!fs::exists(path)) return std::nullopt;
+  std::ifstream in(path);
+  Json report;
+  try {
+    in >> report;
+  } catch (const Json::exception&) {
+    throw file_error(path, "is not valid JSON");
+  }
+  if (!report.contains("template_rings")) return std::nullopt;
+  if (!report["template_rings"].is_number_integer())
+    throw file_error(path, "template_rings is not an integer");
+  return report["template_rings"].get<int>();
 }
 
 std::string training_curves_svg(const std::vector<train::IterationLog>& log) {
@@ -168,7 +190,14 @@ int run_train_command(int argc, char** argv) {
       train::training_config(args.get("config").value_or("small"), dataset.class_count());
   config.batch_size = args.get_int("batch", config.batch_size);
   if (config.batch_size < 1) throw Error("option --batch must be at least 1");
-  config.template_rings = args.get_int("rings", config.template_rings);
+  const std::optional<int> fitted_rings = pseudogt_template_rings(pseudogt);
+  config.template_rings = args.get_int("rings", fitted_rings.value_or(config.template_rings));
+  if (fitted_rings && *fitted_rings != config.template_rings) {
+    throw file_error((fs::path(pseudogt) / "report.json").string(),
+                     "the pseudo-GT meshes were fitted on the " + std::to_string(*fitted_rings) +
+                         "-ring template; --rings " + std::to_string(config.template_rings) +
+                         " would train on another");
+  }
   const Mesh template_mesh = make_template_sphere(config.template_rings);
 
   train::GanTrainer trainer(config, dataset, template_mesh, uint64_t(seed));

@@ -38,6 +38,8 @@ grep -q "<polyline" full.work/loss_curves.svg || fail "loss_curves.svg has no cu
   || fail "generate with the trained model exited $?"
 [ "$(grep -c '^v ' sample/sample.obj)" = 962 ] || fail "sample.obj should have the 31-ring template's 962 vertices"
 
+cp -r pgt pgt16 && echo '{"template_rings": 16}' > pgt16/report.json
+expect_error "fitted on the 16-ring template; --rings 31 would train on another" train --pseudogt pgt16 --rings 31 -o x.safetensors
 expect_error "nowhere/manifest.csv: cannot open" train --pseudogt nowhere -o x.safetensors
 expect_error "unknown training configuration \"huge\" (valid: small, official)" train --pseudogt pgt --config huge -o x.safetensors
 expect_error "pseudo-GT textures are 128², the official configuration trains 512²" train --pseudogt pgt --config official -o x.safetensors
