@@ -23,6 +23,7 @@
 #include "geometry/atomic_output.h"
 #include "geometry/camera_json.h"
 #include "geometry/contact_sheet.h"
+#include "geometry/csv.h"
 #include "geometry/error.h"
 #include "geometry/image_io.h"
 #include "geometry/npy.h"
@@ -30,7 +31,6 @@
 #include "geometry/texture_projection.h"
 #include "tools/arguments.h"
 #include "tools/commands.h"
-#include "geometry/csv.h"
 
 namespace meshinv::cli {
 namespace {

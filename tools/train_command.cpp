@@ -11,12 +11,12 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "core/reconstruction/loss_curves_svg.h"
 #include "core/train/gan_trainer.h"
 #include "core/train/sample_grid.h"
 #include "geometry/atomic_output.h"
 #include "geometry/error.h"
 #include "geometry/template_sphere.h"
-#include "core/reconstruction/loss_curves_svg.h"
 #include "tools/arguments.h"
 #include "tools/commands.h"
 
@@ -25,8 +25,8 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 namespace fs = std::filesystem;
-using reconstruction::CurveSeries;
 using reconstruction::curves_svg;
+using reconstruction::CurveSeries;
 
 constexpr int kDefaultIterations = 30000;
 constexpr int kDefaultCheckpointEvery = 500;
