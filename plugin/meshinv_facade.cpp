@@ -298,46 +298,46 @@ void project(const ProjectRequest& request, const ProgressFunction& progress, Pr
   report(100, "done");
 }
 
+// Runs `work`; whatever it throws becomes the error message (empty: it succeeded), so no exception
+// reaches MeshLab.
+template <class Work>
+std::string error_of(Work&& work) noexcept {
+  try {
+    work();
+    return std::string();
+  } catch (const Cancelled&) {
+    return "cancelled";
+  } catch (const std::bad_alloc&) {
+    return "out of memory";
+  } catch (const std::exception& error) {
+    return error.what();
+  } catch (...) {
+    return "unexpected error";
+  }
+}
+
 }  // namespace
 
 ProjectResult project_photo_onto_mesh(const ProjectRequest& request,
                                       const ProgressFunction& progress) noexcept {
   ProjectResult result;
-  try {
-    project(request, progress, result);
-    return result;
-  } catch (const Cancelled&) {
-    result.error = "cancelled";
-  } catch (const std::bad_alloc&) {
-    result.error = "out of memory";
-  } catch (const std::exception& error) {
-    result.error = error.what();
-  } catch (...) {
-    result.error = "unexpected error";
+  result.error = error_of([&] { project(request, progress, result); });
+  if (!result.error.empty()) {
+    result.texture_path.clear();
+    result.summary.clear();
   }
-  result.texture_path.clear();
-  result.summary.clear();
   return result;
 }
 
 ReconstructResult reconstruct_textured_mesh(const ReconstructRequest& request,
                                             const ProgressFunction& progress) noexcept {
   ReconstructResult result;
-  try {
-    reconstruct(request, progress, result);
-    return result;
-  } catch (const Cancelled&) {
-    result.error = "cancelled";
-  } catch (const std::bad_alloc&) {
-    result.error = "out of memory";
-  } catch (const std::exception& error) {
-    result.error = error.what();
-  } catch (...) {
-    result.error = "unexpected error";
+  result.error = error_of([&] { reconstruct(request, progress, result); });
+  if (!result.error.empty()) {
+    result.mesh = TexturedMesh();
+    result.mesh_file.clear();
+    result.summary.clear();
   }
-  result.mesh = TexturedMesh();
-  result.mesh_file.clear();
-  result.summary.clear();
   return result;
 }
 
