@@ -12,20 +12,10 @@ rm -rf "$scratch" && mkdir -p "$scratch" && cd "$scratch" || exit 1
 py=/usr/bin/python3
 
 # The photo: a generator sample rendered from a known camera (RGBA; alpha = silhouette).
-mkdir inputs
-"$meshinv" generate --model "$model" --seed 3 --class 2 -o inputs/sample > /dev/null || fail "generate"
-cat > inputs/camera.json <<'JSON'
-{"scale": 0.6, "translation": [0.05, -0.03], "rotation": [0.6124, 0.3536, -0.6124, 0.3536]}
-JSON
-cat > inputs/far.json <<'JSON'
-{"scale": 0.6, "translation": [5, 5], "rotation": [1, 0, 0, 0]}
-JSON
+make_sample_photo "$model"
 cat > inputs/huge.json <<'JSON'
 {"scale": 20, "translation": [0, 0], "rotation": [1, 0, 0, 0]}
 JSON
-render() { "$meshinv" render inputs/sample/sample.obj "$@" > /dev/null || fail "render $*"; }
-render --camera inputs/camera.json -o inputs/photo.png --mask-out inputs/mask.png
-render --camera inputs/far.json -o inputs/empty.png --mask-out inputs/empty_mask.png
 render --camera inputs/huge.json -o inputs/full.png --mask-out inputs/full_mask.png
 render --camera inputs/camera.json --size 128 -o inputs/small.png --mask-out inputs/small_mask.png
 

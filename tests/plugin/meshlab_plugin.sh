@@ -37,17 +37,7 @@ meshlab_server() {
 }
 
 # The photo: a generator sample rendered from a known camera, as in the CLI test.
-mkdir inputs
-"$meshinv" generate --model "$model" --seed 3 --class 2 -o inputs/sample > /dev/null || fail "generate"
-cat > inputs/camera.json <<'JSON'
-{"scale": 0.6, "translation": [0.05, -0.03], "rotation": [0.6124, 0.3536, -0.6124, 0.3536]}
-JSON
-cat > inputs/far.json <<'JSON'
-{"scale": 0.6, "translation": [5, 5], "rotation": [1, 0, 0, 0]}
-JSON
-render() { "$meshinv" render inputs/sample/sample.obj "$@" > /dev/null || fail "render $*"; }
-render --camera inputs/camera.json -o inputs/photo.png --mask-out inputs/mask.png
-render --camera inputs/far.json -o inputs/empty.png --mask-out inputs/empty_mask.png
+make_sample_photo "$model"
 # An input layer (PLY: Debian's OBJ import is broken) with another vertex count than the
 # reconstruction's 482, to tell which layer was saved.
 "$meshinv" postprocess inputs/sample/sample.obj --subdivide 1 -o inputs/input.ply > /dev/null \
