@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "core/dataset/dataset_manifest.h"
 #include "core/pseudogt/gradient_visibility.h"
 #include "core/pseudogt/mesh_fit.h"
 #include "core/pseudogt/visibility_agreement.h"
@@ -85,31 +86,27 @@ std::string format_number(double x) {
   return text;
 }
 
-// Dataset manifest rows of `split` (format in docs/pseudogt.md).
+// Dataset manifest rows of `split` (core/dataset/dataset_manifest.h), paths resolved.
 std::vector<Item> read_dataset(const std::string& path, const std::string& split) {
-  const CsvTable table = read_csv(path);
-  const std::vector<std::string> needed = {"id",   "split",  "asset",  "class", "photo",
-                                           "mask", "camera", "status", "reason"};
-  std::vector<size_t> column;
-  for (const std::string& name : needed) column.push_back(table.column(name, path));
   const fs::path folder = fs::path(path).parent_path();
   auto resolve = [&](const std::string& p) {
     return p.empty() || fs::path(p).is_absolute() ? p : (folder / p).string();
   };
+  const std::vector<dataset::DatasetRow> rows = dataset::read_dataset_manifest(path);
   std::vector<Item> items;
-  for (size_t r = 0; r < table.rows.size(); ++r) {
-    const std::vector<std::string>& row = table.rows[r];
-    if (split != "all" && row[column[1]] != split) continue;
+  for (size_t r = 0; r < rows.size(); ++r) {
+    const dataset::DatasetRow& row = rows[r];
+    if (split != "all" && row.split != split) continue;
     Item item;
     item.row = int(r) + 1;
-    item.id = row[column[0]];
-    item.asset = row[column[2]];
-    item.class_text = row[column[3]];
-    item.photo = resolve(row[column[4]]);
-    item.mask = resolve(row[column[5]]);
-    item.camera = resolve(row[column[6]]);
-    item.dataset_status = row[column[7]];
-    item.dataset_reason = row[column[8]];
+    item.id = row.id;
+    item.asset = row.asset;
+    item.class_text = std::to_string(row.class_index);
+    item.photo = resolve(row.photo);
+    item.mask = resolve(row.mask);
+    item.camera = resolve(row.camera);
+    item.dataset_status = row.status;
+    item.dataset_reason = row.reason;
     items.push_back(item);
   }
   return items;
