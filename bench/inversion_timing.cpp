@@ -13,20 +13,15 @@
 #include "core/inversion/synthetic_photo.h"
 #include "core/prior/latent_sampling.h"
 #include "core/render/turntable.h"
+#include "tests/core/inversion/small_generator.h"
 
 using namespace meshinv;
 using namespace meshinv::inversion;
 
 int main(int argc, char** argv) {
   const bool official = argc > 1 && std::strcmp(argv[1], "official") == 0;
-  prior::GeneratorConfig config;
-  if (!official) {
-    config.latent_dim = 8;
-    config.class_count = 5;
-    config.mesh_resolution = 8;
-    config.texture_resolution = 128;
-    config.widths = {16, 16, 12, 8, 8, 8, 8, 8, 8};
-  }
+  const prior::GeneratorConfig config =
+      official ? prior::GeneratorConfig() : test::small_inversion_config();
   auto generator = std::make_unique<prior::Generator>(config);
   generator->initialize_weights(1);
   WeakPerspectiveCamera<float> camera = render::turntable_views(12)[1].camera;

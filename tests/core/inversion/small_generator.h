@@ -12,14 +12,19 @@
 
 namespace meshinv::test {
 
-inline std::unique_ptr<prior::Generator> small_inversion_generator(uint32_t seed) {
+// Its architecture (bench/inversion_timing times the inversion on it).
+inline prior::GeneratorConfig small_inversion_config() {
   prior::GeneratorConfig config;
   config.latent_dim = 8;
   config.class_count = 5;
   config.mesh_resolution = 8;
   config.texture_resolution = 128;
   config.widths = {16, 16, 12, 8, 8, 8, 8, 8, 8};
-  auto generator = std::make_unique<prior::Generator>(config);
+  return config;
+}
+
+inline std::unique_ptr<prior::Generator> small_inversion_generator(uint32_t seed) {
+  auto generator = std::make_unique<prior::Generator>(small_inversion_config());
   generator->initialize_weights(seed);
   std::mt19937 rng(seed);
   for (const nn::StateEntry& entry : generator->state()) {
