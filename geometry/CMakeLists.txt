@@ -7,6 +7,7 @@ add_library(meshinv_geometry STATIC
   csv.cpp
   embree_scene.cpp
   half_map.cpp
+  half_mesh_map_decoder.cpp
   image_io.cpp
   local_frames.cpp
   map_sampling.cpp

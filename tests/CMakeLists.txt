@@ -10,6 +10,7 @@ add_executable(meshinv_tests
   support/naive_rasterizer.cpp
   core/dataset/dataset_test.cpp
   support/tiny_pseudogt.cpp
+  core/inversion/direct_fit_test.cpp
   core/inversion/inverter_test.cpp
   core/inversion/objective_test.cpp
   core/inversion/prepare_photo_test.cpp
@@ -56,6 +57,7 @@ add_executable(meshinv_tests
   geometry/local_frames_test.cpp
   geometry/map_sampling_test.cpp
   geometry/mesh_io_test.cpp
+  geometry/half_mesh_map_decoder_test.cpp
   geometry/mesh_map_decoder_test.cpp
   geometry/npy_test.cpp
   geometry/postprocess/mesh_checks_test.cpp

@@ -1,5 +1,7 @@
 // meshinv reconstruct: GAN inversion of one photo into a textured mesh (method-reference §5, §6,
-// §9), with a report, pictures and loss curves. Every output appears together or not at all.
+// §9), or with --no-prior the baseline that fits the mesh and texture maps directly under the
+// same losses (core/inversion/direct_fit.h), with a report, pictures and loss curves. Every
+// output appears together or not at all.
 #include <unistd.h>
 
 #include <chrono>
@@ -14,6 +16,7 @@
 #include <tuple>
 #include <utility>
 
+#include "core/inversion/direct_fit.h"
 #include "core/inversion/inverter.h"
 #include "core/prior/generator_file.h"
 #include "core/reconstruction/default_model.h"
@@ -40,6 +43,21 @@ const std::vector<OptionSpec> kOptions = {
     {"camera", true,
      "camera JSON of the pre-processed 256² crop (method-reference §3); default: estimated from "
      "the mask"},
+    {"photo-camera", true,
+     "camera JSON of the whole (square) photo, as `meshinv dataset render` writes it; converted "
+     "to the crop's"},
+    {"no-prior", false,
+     "the no-prior baseline: fit the mesh map and texture directly (no model; "
+     "docs/reconstruction.md)"},
+    {"rings", true, "with --no-prior: template rings, 31 (cars, default) or 16 (CUB)"},
+    {"shape-rate", true,
+     "with --no-prior: stage-1 Adam learning rate of the mesh map (later stages keep the "
+     "inversion's ratios 1, 1/2, 1/10, 1/20; default 0.01)"},
+    {"texture-rate", true,
+     "with --no-prior: stage-1 Adam learning rate of the texture logits (default 0.1)"},
+    {"texture-start", true,
+     "with --no-prior: the start texture, photo-mean (default: the masked photo's mean colour) "
+     "or grey"},
     {"seed", true, "seed of the z candidates and the Chamfer subsampling (default 1234)"},
     {"init-samples", true, "random z candidates scored for the start (default 500)"},
     {"init-finalists", true,
@@ -48,11 +66,16 @@ const std::vector<OptionSpec> kOptions = {
     {"iterations", true,
      "iterations per stage, comma-separated, 1 to 4 stages (default 50,50,50,50)"},
     {"smoothness", false, "add the smoothness term (weight 5e-5; off in the reference)"},
+    {"smoothness-weight", true,
+     "weight of the smoothness term, 0: off (default: 5e-5 with --smoothness; with --no-prior "
+     "on at 1e-3)"},
     {"raw-quaternion", false, "reference quirk: optimise the quaternion unnormalised"},
     {"threads", true, "threads for rendering and losses (default: all)"},
     {"subdivide", true, "subdivision levels of the output mesh, wedge UVs kept (default 0)"},
     {"scheme", true, "subdivision scheme: loop (default, x4 faces per level) or sqrt3 (x3)"},
-    {"texture-size", true, "side of the written texture mesh.png in pixels (default: the model's)"},
+    {"texture-size", true,
+     "side of the written texture mesh.png in pixels (default: the model's); with --no-prior "
+     "the side of the fitted texture, a multiple of 4 (default 128)"},
     {"quiet", false, "no progress output"},
     {"json-progress", false, "progress as one JSON object per line on stdout"},
     {"batch", true,
@@ -66,6 +89,8 @@ constexpr char kUsage[] =
     "usage: meshinv reconstruct PHOTO [--mask M] [--model MODEL] [--class K] [--camera cam.json]\n"
     "       [--seed S] [--init-samples N] [--init-finalists K] [--iterations a,b,c,d]\n"
     "       [--quiet | --json-progress] -o out/\n"
+    "       meshinv reconstruct PHOTO --no-prior [--rings 31|16] [--texture-size 128] [...] -o "
+    "out/\n"
     "       meshinv reconstruct --batch list.csv [--shard i/N] [--model MODEL] [...] -o outdir/\n";
 
 class ProgressDisplay {
@@ -102,33 +127,62 @@ class ProgressDisplay {
 // One photo to reconstruct into `output`.
 struct Job {
   std::string photo;
-  std::optional<std::string> mask, camera;
+  std::optional<std::string> mask, camera, photo_camera;
   std::optional<std::int64_t> class_index;
   fs::path output;
 };
 
+// The method that turns a photo into an InversionResult: the GAN inversion or the no-prior
+// baseline, each built once for all jobs.
+struct Method {
+  std::optional<inversion::Inverter> inverter;
+  std::optional<inversion::DirectFitter> direct;
+
+  const inversion::InversionOptions& options() const {
+    return inverter ? inverter->options() : direct->options();
+  }
+  const Mesh& template_mesh() const {
+    return inverter ? inverter->template_mesh() : direct->template_mesh();
+  }
+  inversion::InversionResult run(const PhotoAndMask& input, std::optional<std::int64_t> class_index,
+                                 const std::optional<WeakPerspectiveCamera<float>>& camera,
+                                 const inversion::ProgressCallback& progress) {
+    if (inverter) return inverter->invert(input.photo, input.mask, class_index, camera, progress);
+    return direct->fit(input.photo, input.mask, camera, progress);
+  }
+};
+
 // Reads and checks the job's input (before the long inversion), inverts, writes every output.
 inversion::InversionResult reconstruct_one(
-    inversion::Inverter& inverter, const Job& job, const reconstruction::ModelIdentity& model,
+    Method& method, const Job& job, const reconstruction::ModelIdentity& model,
     const reconstruction::ReconstructionOutputOptions& output, ProgressDisplay& display) {
-  const inversion::InversionOptions& options = inverter.options();
+  const inversion::InversionOptions& options = method.options();
   const PhotoAndMask input = read_photo_and_mask(job.photo, job.mask);
   std::optional<WeakPerspectiveCamera<float>> camera;
   if (job.camera) camera = read_camera_json(*job.camera);
+  inversion::PreparedPhoto prepared;
   try {
-    inversion::prepare_photo(input.photo, input.mask, options.image_size);
+    prepared = inversion::prepare_photo(input.photo, input.mask, options.image_size);
   } catch (const Error& error) {
     throw file_error(job.mask.value_or(job.photo), error.what());
   }
-  if (model.config.class_count > 0 && !job.class_index) {
+  if (job.photo_camera) {
+    try {
+      camera = inversion::camera_in_crop(read_camera_json(*job.photo_camera), prepared);
+    } catch (const Error& error) {
+      throw file_error(*job.photo_camera, error.what());
+    }
+  }
+  if (method.inverter && model.config.class_count > 0 && !job.class_index) {
     throw Error("the model is class-conditional: give --class in [0, " +
                 std::to_string(model.config.class_count) + ")");
   }
   reconstruction::StagingFolder staging(job.output);
   const inversion::InversionResult result =
-      inverter.invert(input.photo, input.mask, job.class_index, camera, std::ref(display));
+      method.run(input, job.class_index, camera, std::ref(display));
   const reconstruction::ReconstructionOutput written = reconstruction::write_reconstruction(
-      staging, inverter.template_mesh(), result, options, job.photo, model, output);
+      staging, method.template_mesh(), result, options, job.photo, model, output,
+      method.direct ? &method.direct->direct_options() : nullptr);
   for (const std::string& warning : result.warnings) {
     std::cerr << "meshinv reconstruct: warning: " << warning << "\n";
   }
@@ -208,22 +262,42 @@ int run_reconstruct_command(int argc, char** argv) {
     throw Error(std::string("give one PHOTO or --batch LIST\n") + kUsage);
   }
   if (!batch && args.has("shard")) throw Error("--shard goes with --batch");
+  const bool no_prior = args.has("no-prior");
+  for (const char* option :
+       {"model", "class", "init-samples", "init-finalists", "raw-quaternion"}) {
+    if (no_prior && args.has(option)) {
+      throw Error(std::string("--") + option + " does not apply to --no-prior (there is no model)");
+    }
+  }
+  for (const char* option : {"rings", "texture-start", "shape-rate", "texture-rate"}) {
+    if (!no_prior && args.has(option)) {
+      throw Error(std::string("--") + option + " goes with --no-prior");
+    }
+  }
+  if (args.has("camera") && args.has("photo-camera")) {
+    throw Error("give at most one of --camera and --photo-camera");
+  }
   reconstruction::ModelIdentity model;
-  model.path = args.has("model") ? *args.get("model") : reconstruction::default_model_path();
+  if (!no_prior) {
+    model.path = args.has("model") ? *args.get("model") : reconstruction::default_model_path();
+  }
   const fs::path output(args.require("output"));
   if (args.has("quiet") && args.has("json-progress")) {
     throw Error("give at most one of --quiet and --json-progress");
   }
-  inversion::InversionOptions options;
+  inversion::InversionOptions options =
+      no_prior ? inversion::direct_fit_inversion_options() : inversion::InversionOptions();
   if (args.has("seed")) {
     const double seed = *args.get_number("seed");
     if (seed < 0 || seed != std::floor(seed)) throw Error("option --seed must be an integer ≥ 0");
     options.seed = std::uint64_t(seed);
   }
-  options.init_samples = args.get_int("init-samples", inversion::kInitSamples);
-  if (options.init_samples < 0) throw Error("option --init-samples must be ≥ 0");
-  options.init_finalists = args.get_int("init-finalists", inversion::kInitFinalists);
-  if (options.init_finalists < 0) throw Error("option --init-finalists must be ≥ 0");
+  if (!no_prior) {
+    options.init_samples = args.get_int("init-samples", inversion::kInitSamples);
+    if (options.init_samples < 0) throw Error("option --init-samples must be ≥ 0");
+    options.init_finalists = args.get_int("init-finalists", inversion::kInitFinalists);
+    if (options.init_finalists < 0) throw Error("option --init-finalists must be ≥ 0");
+  }
   if (args.has("iterations")) {
     try {
       options.iterations = inversion::parse_stage_iterations(*args.get("iterations"));
@@ -231,7 +305,13 @@ int run_reconstruct_command(int argc, char** argv) {
       throw Error(std::string("option --iterations: ") + error.what());
     }
   }
-  options.losses.smoothness.enabled = args.has("smoothness");
+  if (args.has("smoothness")) options.losses.smoothness.enabled = true;
+  if (args.has("smoothness-weight")) {
+    const double weight = *args.get_number("smoothness-weight");
+    if (weight < 0) throw Error("option --smoothness-weight must be ≥ 0");
+    options.losses.smoothness.enabled = weight > 0;
+    options.losses.smoothness.weight = weight;
+  }
   if (args.has("raw-quaternion")) options.quaternion_mode = QuaternionMode::raw;
   options.threads = args.get_int("threads", 0);
   if (options.threads < 0) throw Error("option --threads must be ≥ 0");
@@ -245,7 +325,26 @@ int run_reconstruct_command(int argc, char** argv) {
   if (args.has("scheme")) {
     output_options.mesh.scheme = postprocess::parse_subdivision_scheme(*args.get("scheme"));
   }
-  output_options.texture_size = args.get_int("texture-size", 0);
+  inversion::DirectFitOptions direct;
+  if (no_prior) {
+    direct.template_rings = args.get_int("rings", inversion::kDirectTemplateRings);
+    direct.texture_resolution = args.get_int("texture-size", inversion::kDirectTextureResolution);
+    if (args.has("texture-start")) {
+      direct.texture_start = inversion::parse_texture_start(*args.get("texture-start"));
+    }
+    const auto scale_rates = [&](const char* option, std::vector<float>& rates) {
+      if (!args.has(option)) return;
+      const double first = *args.get_number(option);
+      if (!(first > 0)) throw Error(std::string("option --") + option + " must be > 0");
+      const float factor = float(first / rates[0]);
+      for (float& rate : rates) rate *= factor;
+    };
+    scale_rates("shape-rate", direct.shape_learning_rates);
+    scale_rates("texture-rate", direct.texture_learning_rates);
+    inversion::validate(direct, options.iterations.size());
+  } else {
+    output_options.texture_size = args.get_int("texture-size", 0);
+  }
   if (output_options.texture_size < 0 ||
       output_options.texture_size > reconstruction::kMaxTextureSize) {
     throw Error("option --texture-size must be in [0, " +
@@ -255,25 +354,31 @@ int run_reconstruct_command(int argc, char** argv) {
   std::vector<Job> jobs;
   int shard = 0, shards = 1;
   if (batch) {
-    if (args.has("class") || args.has("mask") || args.has("camera")) {
+    if (args.has("class") || args.has("mask") || args.has("camera") || args.has("photo-camera")) {
       throw Error("with --batch, the mask, class and camera come from the list's columns");
     }
     if (args.has("shard")) std::tie(shard, shards) = parse_shard(*args.get("shard"));
     jobs = read_batch(*args.get("batch"), output);
   } else {
-    Job job{args.positionals()[0], args.get("mask"), args.get("camera"), std::nullopt, output};
+    Job job{args.positionals()[0],    args.get("mask"), args.get("camera"),
+            args.get("photo-camera"), std::nullopt,     output};
     if (args.has("class")) job.class_index = args.get_int("class", 0);
     jobs.push_back(job);
   }
 
-  model.hash = reconstruction::file_hash(model.path);
-  auto generator = prior::load_generator(model.path);
-  model.config = generator->config();
-  inversion::Inverter inverter(std::move(generator), options);
+  Method method;
+  if (no_prior) {
+    method.direct.emplace(options, direct);
+  } else {
+    model.hash = reconstruction::file_hash(model.path);
+    auto generator = prior::load_generator(model.path);
+    model.config = generator->config();
+    method.inverter.emplace(std::move(generator), options);
+  }
   ProgressDisplay display(args.has("quiet"), args.has("json-progress"));
   if (!batch) {
     const inversion::InversionResult result =
-        reconstruct_one(inverter, jobs[0], model, output_options, display);
+        reconstruct_one(method, jobs[0], model, output_options, display);
     if (args.has("json-progress")) {
       std::cout
           << Json{{"done", true}, {"output", output.string()}, {"mask_iou", result.mask_iou}}.dump()
@@ -294,7 +399,7 @@ int run_reconstruct_command(int argc, char** argv) {
     }
     try {
       const inversion::InversionResult result =
-          reconstruct_one(inverter, job, model, output_options, display);
+          reconstruct_one(method, job, model, output_options, display);
       ++done;
       if (!args.has("quiet")) {
         std::cout << "item " << k << ": wrote " << job.output.string() << " (mask IoU "

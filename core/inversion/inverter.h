@@ -34,9 +34,17 @@ struct Timings {
   double screening = 0;  // the part of initialisation spent screening candidates
 };
 
+// What produced a result: GAN inversion (Inverter) or the no-prior baseline (DirectFitter,
+// direct_fit.h).
+enum class InversionMethod { gan_inversion, no_prior };
+inline const char* inversion_method_name(InversionMethod method) {
+  return method == InversionMethod::no_prior ? "no_prior" : "gan_inversion";
+}
+
 struct InversionResult {
+  InversionMethod method = InversionMethod::gan_inversion;
   PreparedPhoto input;
-  nn::Tensor z;                   // 1 × latent_dim
+  nn::Tensor z;                   // 1 × latent_dim; empty for the no-prior baseline
   std::int64_t class_index = -1;  // −1: unconditional
   WeakPerspectiveCamera<float> initial_camera, camera;
   std::optional<CameraEstimate> camera_estimate;  // set when the camera was estimated

@@ -11,7 +11,6 @@
 #include "core/loss/smoothness.h"
 #include "core/nn/adam.h"
 #include "geometry/error.h"
-#include "geometry/half_map.h"
 
 namespace meshinv::pseudogt {
 namespace {
@@ -66,19 +65,14 @@ MeshFitter::MeshFitter(const Mesh& template_mesh, const MeshFitOptions& options)
     : options_(options),
       template_(template_mesh),
       mesh_(extract_mesh_arrays(template_mesh)),
-      decoder_(template_mesh, kMeshMapSize, kMeshMapSize) {
+      decoder_(template_mesh, kMeshMapSize) {
   if (options_.iterations < 0 || options_.fit_size < 16) {
     throw Error("mesh fit: needs iterations ≥ 0 and a fit size ≥ 16");
   }
 }
 
 MatrixX3fR MeshFitter::vertices_of_half_map(const PlanarMap& half_map, PlanarMap* full_map) const {
-  PlanarMap adjusted = half_map;
-  adjust_poles(adjusted);
-  PlanarMap full = symmetrize_half_map(adjusted);
-  MatrixX3fR vertices = decoder_.vertices(full);
-  if (full_map) *full_map = std::move(full);
-  return vertices;
+  return decoder_.vertices(half_map, full_map);
 }
 
 MeshFit MeshFitter::fit(const Image& mask, const WeakPerspectiveCamera<float>& camera) {
@@ -133,8 +127,7 @@ MeshFit MeshFitter::fit(const Image& mask, const WeakPerspectiveCamera<float>& c
     ProjectionGradient<float> pg =
         project_backward(crop_camera, vertices, ndc_gradient, options_.quaternion_mode);
     pg.vertices += float(options_.smoothness_weight) * flat.gradient;
-    PlanarMap map_gradient = symmetrize_half_map_adjoint(decoder_.vertices_adjoint(pg.vertices));
-    adjust_poles_adjoint(map_gradient);
+    const PlanarMap map_gradient = decoder_.vertices_adjoint(pg.vertices);
     std::copy_n(map_gradient.values.data(), map_gradient.values.size(), half.gradient.data());
 
     adam.options.learning_rate =

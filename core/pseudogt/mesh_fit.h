@@ -11,10 +11,10 @@
 
 #include "core/render/renderer.h"
 #include "geometry/camera.h"
+#include "geometry/half_mesh_map_decoder.h"
 #include "geometry/image_io.h"
 #include "geometry/mesh.h"
 #include "geometry/mesh_arrays.h"
-#include "geometry/mesh_map_decoder.h"
 #include "geometry/planar_map.h"
 
 namespace meshinv::pseudogt {
@@ -70,7 +70,7 @@ class MeshFitter {
   MeshFitOptions options_;
   Mesh template_;
   MeshArrays mesh_;
-  MeshMapDecoder decoder_;
+  HalfMeshMapDecoder decoder_;
 };
 
 }  // namespace meshinv::pseudogt

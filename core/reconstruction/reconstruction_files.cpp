@@ -54,7 +54,8 @@ ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& te
                                           const inversion::InversionResult& result,
                                           const inversion::InversionOptions& options,
                                           const std::string& photo, const ModelIdentity& model,
-                                          const ReconstructionOutputOptions& output_options) {
+                                          const ReconstructionOutputOptions& output_options,
+                                          const inversion::DirectFitOptions* no_prior) {
   validate(output_options);
   ReconstructionOutput output;
   output.mesh = template_mesh;
@@ -75,16 +76,18 @@ ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& te
   write_image(staging.file("turntable.png"), contact_sheet(views, kTurntableColumns));
   write_image(staging.file("overlay.png"), overlay_picture(result));
   write_camera_json(staging.file("camera.json"), result.camera);
-  write_npy(staging.file("z.npy"),
-            {{1, size_t(result.z.size())},
-             std::vector<float>(result.z.data(), result.z.data() + result.z.size())});
+  if (result.z.size() > 0) {
+    write_npy(staging.file("z.npy"),
+              {{1, size_t(result.z.size())},
+               std::vector<float>(result.z.data(), result.z.data() + result.z.size())});
+  }
   {
     std::ofstream svg(staging.file("loss.svg"));
     svg << loss_curves_svg(result.stages, options.losses);
     // report.json last: its presence marks a finished item for `reconstruct --batch`.
     std::ofstream report(staging.file("report.json"));
     report << reconstruction_report_json(result, options, photo, model, output.mesh_checks,
-                                         output_options.mesh);
+                                         output_options.mesh, no_prior);
     if (!svg || !report) throw file_error(staging.output().string(), "cannot write the report");
   }
   staging.commit();

@@ -5,6 +5,7 @@
 // report.json, turntable.png, overlay.png, loss.svg, camera.json and z.npy.
 #include <string>
 
+#include "core/inversion/direct_fit.h"
 #include "core/inversion/inverter.h"
 #include "core/reconstruction/reconstruction_report.h"
 #include "core/reconstruction/staging_folder.h"
@@ -30,13 +31,16 @@ struct ReconstructionOutput {
 // subdivision levels outside [0, postprocess::kMaxSubdivisionLevels].
 void validate(const ReconstructionOutputOptions& options);
 
-// Builds the output mesh of `result` on `template_mesh` (the inverter's), writes every file into
-// `staging` and commits it (report.json is written last). Throws meshinv::Error naming the file
-// that could not be written, or from post-processing; nothing is committed then.
+// Builds the output mesh of `result` on `template_mesh` (the inverter's or the direct fitter's),
+// writes every file into `staging` and commits it (report.json is written last; z.npy only for a
+// result with a z). `no_prior`: the baseline's options for a no-prior result (the report has no
+// model then). Throws meshinv::Error naming the file that could not be written, or from
+// post-processing; nothing is committed then.
 ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& template_mesh,
                                           const inversion::InversionResult& result,
                                           const inversion::InversionOptions& options,
                                           const std::string& photo, const ModelIdentity& model,
-                                          const ReconstructionOutputOptions& output_options);
+                                          const ReconstructionOutputOptions& output_options,
+                                          const inversion::DirectFitOptions* no_prior = nullptr);
 
 }  // namespace meshinv::reconstruction

@@ -49,6 +49,7 @@ Json report_json(const inversion::InversionResult& r, const inversion::Inversion
   }
   const loss::LossOptions& l = options.losses;
   return {
+      {"method", inversion::inversion_method_name(r.method)},
       {"photo", photo},
       {"model",
        {{"path", model},
@@ -99,8 +100,20 @@ std::string reconstruction_report_json(const inversion::InversionResult& result,
                                        const inversion::InversionOptions& options,
                                        const std::string& photo, const ModelIdentity& model,
                                        const postprocess::PostprocessReport& mesh_checks,
-                                       const postprocess::PostprocessOptions& mesh_options) {
+                                       const postprocess::PostprocessOptions& mesh_options,
+                                       const inversion::DirectFitOptions* no_prior) {
   Json json = report_json(result, options, photo, model.path, model.hash, model.config);
+  if (no_prior) {
+    json["model"] = nullptr;
+    json["z"] = nullptr;
+    json["no_prior"] = {
+        {"texture_resolution", no_prior->texture_resolution},
+        {"template_rings", no_prior->template_rings},
+        {"texture_start", inversion::texture_start_name(no_prior->texture_start)},
+        {"shape_learning_rates", no_prior->shape_learning_rates},
+        {"texture_learning_rates", no_prior->texture_learning_rates},
+        {"map_adam_betas", {inversion::kDirectMapAdamBeta1, inversion::kDirectMapAdamBeta2}}};
+  }
   json["mesh_checks"] =
       Json::parse(postprocess::postprocess_report_json(mesh_checks, mesh_options));
   return json.dump(2) + "\n";

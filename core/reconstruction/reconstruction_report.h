@@ -4,6 +4,7 @@
 // checks (docs/reconstruction.md).
 #include <string>
 
+#include "core/inversion/direct_fit.h"
 #include "core/inversion/inverter.h"
 #include "core/prior/generator_config.h"
 #include "geometry/postprocess/postprocess.h"
@@ -17,11 +18,13 @@ struct ModelIdentity {
   prior::GeneratorConfig config;
 };
 
-// The report as JSON text (2-space indented, keys in a fixed order).
+// The report as JSON text (2-space indented, keys in a fixed order). `no_prior`: the baseline's
+// options, for a result of the no-prior baseline (whose report has no model).
 std::string reconstruction_report_json(const inversion::InversionResult& result,
                                        const inversion::InversionOptions& options,
                                        const std::string& photo, const ModelIdentity& model,
                                        const postprocess::PostprocessReport& mesh_checks,
-                                       const postprocess::PostprocessOptions& mesh_options);
+                                       const postprocess::PostprocessOptions& mesh_options,
+                                       const inversion::DirectFitOptions* no_prior = nullptr);
 
 }  // namespace meshinv::reconstruction

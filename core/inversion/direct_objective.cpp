@@ -1,0 +1,144 @@
+#include "core/inversion/direct_objective.h"
+
+#include <cmath>
+#include <string>
+
+#include "geometry/error.h"
+#include "geometry/half_map.h"
+
+namespace meshinv::inversion {
+namespace {
+
+render::RenderSettings direct_render_settings(const InversionOptions& options) {
+  render::RenderSettings settings;
+  settings.width = settings.height = options.image_size;
+  // No term uses the soft silhouette (the mask term compares vertices), as in the inversion.
+  settings.soft_silhouette = false;
+  settings.threads = options.threads;
+  return settings;
+}
+
+void check_map(const PlanarMap& map, int height, int width, const char* what) {
+  if (map.channels != 3 || map.height != height || map.width != width) {
+    throw Error(std::string("no-prior objective: the ") + what + " must be 3 x " +
+                std::to_string(height) + " x " + std::to_string(width) + ", got " +
+                std::to_string(map.channels) + " x " + std::to_string(map.height) + " x " +
+                std::to_string(map.width));
+  }
+}
+
+}  // namespace
+
+PlanarMap texture_of_logits(const PlanarMap& logits) {
+  PlanarMap squashed = logits;
+  squashed.values = logits.values.array().tanh().matrix();
+  return symmetrize_half_map(squashed);
+}
+
+DirectObjective::DirectObjective(const Mesh& template_mesh, int texture_resolution,
+                                 const InversionOptions& options)
+    : options_(options),
+      texture_resolution_(texture_resolution),
+      mesh_(extract_mesh_arrays(template_mesh)),
+      decoder_(template_mesh, kDirectMeshMapSize),
+      renderer_(direct_render_settings(options)) {
+  validate(options_);
+  if (texture_resolution < 4 || texture_resolution % 4 != 0) {
+    throw Error("no-prior texture size must be a positive multiple of 4, got " +
+                std::to_string(texture_resolution));
+  }
+  if (options_.losses.smoothness.enabled) smoothness_.emplace(template_mesh);
+}
+
+void DirectObjective::set_target(const PreparedPhoto& photo) {
+  if (photo.image.width != options_.image_size || photo.image.height != options_.image_size) {
+    throw Error("the prepared photo is " + std::to_string(photo.image.width) + "x" +
+                std::to_string(photo.image.height) + ", the fit renders at " +
+                std::to_string(options_.image_size));
+  }
+  Image signed_image = photo.image;  // I_t = 2·img − 1 (method-reference §5)
+  for (float& v : signed_image.pixels) v = 2 * v - 1;
+  mask_loss_.emplace(photo.mask, options_.threads);
+  loss::ChamferTextureSettings settings = options_.losses.chamfer_texture;
+  settings.threads = options_.threads;
+  pixel_loss_.emplace(signed_image, photo.mask, settings, options_.losses.seed);
+}
+
+loss::ChamferMask& DirectObjective::mask_loss() {
+  if (!mask_loss_) throw Error("no-prior objective: no target photo set");
+  return *mask_loss_;
+}
+
+const render::RenderResult& DirectObjective::render(const MatrixX3fR& vertices,
+                                                    const PlanarMap& texture,
+                                                    const WeakPerspectiveCamera<float>& camera) {
+  ndc_ = project(camera, vertices, options_.quaternion_mode);
+  return renderer_.render(ndc_, mesh_, texture);
+}
+
+const DirectObjectiveValue& DirectObjective::evaluate(const PlanarMap& half_mesh_map,
+                                                      const PlanarMap& texture_logits,
+                                                      const WeakPerspectiveCamera<float>& camera,
+                                                      bool gradient) {
+  if (!mask_loss_) throw Error("no-prior objective: no target photo set");
+  check_map(half_mesh_map, kDirectMeshMapSize, kDirectMeshMapSize / 2, "half mesh map");
+  check_map(texture_logits, texture_resolution_, texture_resolution_ / 2, "texture logits");
+  const loss::LossOptions& weights = options_.losses;
+  value_ = DirectObjectiveValue();
+  vertices_ = decoder_.vertices(half_mesh_map, &mesh_map_);
+  texture_ = texture_of_logits(texture_logits);
+  ndc_ = project(camera, vertices_, options_.quaternion_mode);
+  if (!ndc_.allFinite()) {
+    value_.finite = false;
+    value_.terms.total = std::nan("");
+    return value_;
+  }
+  LossTerms& terms = value_.terms;
+  ndc_gradient_ = MatrixX3fR::Zero(ndc_.rows(), 3);
+  if (weights.chamfer_mask.enabled) {
+    const loss::ChamferMaskValue& mask = mask_loss_->evaluate(ndc_);
+    terms.chamfer_mask = mask.value;
+    terms.total += weights.chamfer_mask.weight * mask.value;
+    if (gradient) ndc_gradient_ += float(weights.chamfer_mask.weight) * mask.gradient;
+  }
+  const bool pixel_term = weights.chamfer_texture_pixel.enabled;
+  if (pixel_term) {
+    const render::RenderResult& r = renderer_.render(ndc_, mesh_, texture_);
+    const loss::ChamferTextureValue& pixel =
+        pixel_loss_->evaluate(r.image, r.hard_mask, gradient ? &image_gradient_ : nullptr);
+    terms.chamfer_texture_pixel = pixel.value;
+    terms.total += weights.chamfer_texture_pixel.weight * pixel.value;
+  }
+  loss::SmoothnessValue flat;
+  if (smoothness_) {
+    flat = smoothness_->evaluate(vertices_);
+    terms.smoothness = flat.value;
+    terms.total += weights.smoothness.weight * flat.value;
+  }
+  value_.finite = std::isfinite(terms.total);
+  if (!gradient || !value_.finite) return value_;
+
+  // Backward: image → (NDC, texture), NDC → (vertices, camera), vertices → half mesh map,
+  // texture → half texture → logits.
+  value_.texture_gradient = PlanarMap(3, texture_resolution_, texture_resolution_ / 2);
+  if (pixel_term) {
+    const float w = float(weights.chamfer_texture_pixel.weight);
+    for (float& g : image_gradient_.pixels) g *= w;
+    const render::RenderGradient& rg = renderer_.backward(image_gradient_, nullptr);
+    ndc_gradient_ += rg.ndc;
+    value_.texture_gradient = symmetrize_half_map_adjoint(rg.texture);
+    // d tanh(x)/dx = 1 − tanh²(x)
+    value_.texture_gradient.values.array() *= 1 - texture_logits.values.array().tanh().square();
+  }
+  ndc_gradient_.col(2).setZero();  // depth gets no gradient (method-reference §4)
+  ProjectionGradient<float> pg =
+      project_backward(camera, vertices_, ndc_gradient_, options_.quaternion_mode);
+  if (smoothness_) pg.vertices += float(weights.smoothness.weight) * flat.gradient;
+  value_.shape_gradient = decoder_.vertices_adjoint(pg.vertices);
+  value_.camera_gradient = pg.camera;
+  value_.finite = value_.shape_gradient.values.allFinite() &&
+                  value_.texture_gradient.values.allFinite() && value_.camera_gradient.allFinite();
+  return value_;
+}
+
+}  // namespace meshinv::inversion

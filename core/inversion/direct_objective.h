@@ -1,0 +1,83 @@
+#pragma once
+// The inversion objective without a prior (the paper's no-prior baseline): the same losses as
+// InversionObjective (method-reference §5: 10·L_mask + 1·L_pix, + w·L_flat when smoothness is
+// on; no latent term, there is no z) as a function of the parameters a generator would output:
+//   half mesh map 3 × 32 × 16 → adjust_poles → symmetrize → MeshMapDecoder → vertices (§1.5, §1.7)
+//   texture logits 3 × T × T/2 → tanh → symmetrize → texture 3 × T × T in [−1, 1] (§1.7, §2.1:
+//     the generator's texture head ends in tanh; the same squashing keeps colours in range)
+//   vertices → weak-perspective camera → NDC → renderer → losses,
+// with the gradient w.r.t. both maps and the camera through each piece's vector–Jacobian product.
+// Build once per template and texture size (it keeps the renderer's buffers); set_target() once
+// per photo.
+#include <Eigen/Core>
+#include <optional>
+
+#include "core/inversion/inversion_options.h"
+#include "core/inversion/objective.h"
+#include "core/inversion/prepare_photo.h"
+#include "core/loss/chamfer_mask.h"
+#include "core/loss/chamfer_texture_pixel.h"
+#include "core/loss/smoothness.h"
+#include "core/render/renderer.h"
+#include "geometry/camera.h"
+#include "geometry/half_mesh_map_decoder.h"
+
+namespace meshinv::inversion {
+
+// The generator's mesh map side (method-reference §2.1: mesh_resolution 32).
+inline constexpr int kDirectMeshMapSize = 32;
+
+struct DirectObjectiveValue {
+  LossTerms terms;                             // latent stays 0
+  bool finite = true;                          // false: vertices, loss or gradient not finite
+  PlanarMap shape_gradient;                    // 3 × 32 × 16: dL / d half mesh map
+  PlanarMap texture_gradient;                  // 3 × T × T/2: dL / d texture logits
+  Eigen::Matrix<float, 7, 1> camera_gradient;  // dL/d[s, tx, ty, qw, qx, qy, qz]
+};
+
+// The full texture (3 × T × T, in [−1, 1]) of half-texture logits (3 × T × T/2):
+// symmetrize(tanh(logits)).
+PlanarMap texture_of_logits(const PlanarMap& logits);
+
+class DirectObjective {
+ public:
+  // `template_mesh`: the ConvMesh sphere (16 or 31 rings); `texture_resolution` T: the full
+  // texture's side, a multiple of 4. Throws meshinv::Error for invalid options or sizes.
+  DirectObjective(const Mesh& template_mesh, int texture_resolution,
+                  const InversionOptions& options);
+  // The photo (pre-processed, at the options' image size) the losses compare against.
+  void set_target(const PreparedPhoto& photo);
+  // L at (half mesh map, texture logits, camera); with `gradient`, also its gradients. Throws
+  // meshinv::Error before set_target() or for maps of the wrong shape.
+  const DirectObjectiveValue& evaluate(const PlanarMap& half_mesh_map,
+                                       const PlanarMap& texture_logits,
+                                       const WeakPerspectiveCamera<float>& camera, bool gradient);
+  // State of the last evaluate():
+  const MatrixX3fR& vertices() const { return vertices_; }
+  const PlanarMap& texture() const { return texture_; }    // full, 3 × T × T
+  const PlanarMap& mesh_map() const { return mesh_map_; }  // full, 3 × 32 × 32
+  const render::RenderResult& render_result() const { return renderer_.result(); }
+  const MeshArrays& mesh() const { return mesh_; }
+  const HalfMeshMapDecoder& decoder() const { return decoder_; }
+  int texture_resolution() const { return texture_resolution_; }
+  loss::ChamferMask& mask_loss();
+  // Renders `vertices` with `texture` under `camera` (for pictures, not for the losses).
+  const render::RenderResult& render(const MatrixX3fR& vertices, const PlanarMap& texture,
+                                     const WeakPerspectiveCamera<float>& camera);
+
+ private:
+  InversionOptions options_;
+  int texture_resolution_;
+  MeshArrays mesh_;
+  HalfMeshMapDecoder decoder_;
+  render::Renderer renderer_;
+  std::optional<loss::Smoothness> smoothness_;
+  std::optional<loss::ChamferMask> mask_loss_;
+  std::optional<loss::ChamferTexturePixel> pixel_loss_;
+  PlanarMap texture_, mesh_map_;
+  MatrixX3fR vertices_, ndc_, ndc_gradient_;
+  Image image_gradient_;
+  DirectObjectiveValue value_;
+};
+
+}  // namespace meshinv::inversion
