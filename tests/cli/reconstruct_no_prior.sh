@@ -42,16 +42,12 @@ assert r['mask_iou'] > 0.7, r['mask_iou']
 PY
 
 # A real car of a held-out asset, its camera given in the whole photo's frame (as the dataset
-# writes it), on the cars template (31 rings, the default); twice: the same mesh bit for bit.
+# writes it), on the cars template (31 rings, the default).
 car=torcs-car4-trb1_0006
-for out in car car2; do
-  "$meshinv" reconstruct "$samples/$car.png" --mask "$samples/${car}_mask.png" \
-    --photo-camera "$samples/${car}_camera.json" --no-prior --iterations 30,20 --quiet -o $out \
-    2> err.txt || fail "reconstruct --no-prior on $car exited $?: $(cat err.txt)"
-done
+"$meshinv" reconstruct "$samples/$car.png" --mask "$samples/${car}_mask.png" \
+  --photo-camera "$samples/${car}_camera.json" --no-prior --iterations 30,20 --quiet -o car \
+  2> err.txt || fail "reconstruct --no-prior on $car exited $?: $(cat err.txt)"
 [ "$(grep -c '^v ' car/mesh.obj)" = 962 ] || fail "mesh.obj vertex count (31 rings)"
-cmp -s car/mesh.obj car2/mesh.obj || fail "same seed, different mesh.obj"
-cmp -s car/mesh.png car2/mesh.png || fail "same seed, different texture"
 "$py" - <<'PY' || fail "report.json content (real car)"
 import json
 r = json.load(open('car/report.json'))
@@ -60,10 +56,15 @@ print('real car: mask IoU', r['mask_iou'])
 assert r['mask_iou'] > 0.5, r['mask_iou']  # 50 iterations; 0.75 after the default 200
 PY
 
-# Camera estimated from the mask as the inversion does (on the undeformed template).
-"$meshinv" reconstruct inputs/photo.png --mask inputs/mask.png --no-prior --rings 16 \
-  --texture-size 16 --iterations 2 --json-progress -o c > progress.txt 2> /dev/null \
-  || fail "reconstruct --no-prior without a camera"
+# Camera estimated from the mask as the inversion does (on the undeformed template); twice:
+# the same mesh bit for bit.
+for out in c c2; do
+  "$meshinv" reconstruct inputs/photo.png --mask inputs/mask.png --no-prior --rings 16 \
+    --texture-size 16 --iterations 4 --json-progress -o $out > progress.txt 2> /dev/null \
+    || fail "reconstruct --no-prior without a camera"
+done
+cmp -s c/mesh.obj c2/mesh.obj || fail "same seed, different mesh.obj"
+cmp -s c/mesh.png c2/mesh.png || fail "same seed, different texture"
 "$py" - <<'PY' || fail "estimated camera"
 import json
 lines = [json.loads(l) for l in open('progress.txt')]
