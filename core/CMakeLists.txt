@@ -95,3 +95,6 @@ install(FILES ${prior_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/c
 
 # Reconstruction output files, shared by the CLI and the MeshLab plugin (links CGAL through postprocess).
 add_subdirectory(reconstruction)
+
+# Evaluation metrics, report and the sensitivity study (links CGAL through geometry/metrics).
+add_subdirectory(metrics)

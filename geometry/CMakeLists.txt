@@ -52,3 +52,4 @@ install(FILES ${geometry_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshin
 
 add_subdirectory(assets)
 add_subdirectory(postprocess)
+add_subdirectory(metrics)

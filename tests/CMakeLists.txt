@@ -11,6 +11,10 @@ add_executable(meshinv_tests
   core/dataset/dataset_test.cpp
   support/tiny_pseudogt.cpp
   core/inversion/inverter_test.cpp
+  core/metrics/camera_alignment_test.cpp
+  core/metrics/evaluation_report_test.cpp
+  core/metrics/latent_sensitivity_test.cpp
+  core/metrics/novel_views_test.cpp
   core/inversion/objective_test.cpp
   core/inversion/prepare_photo_test.cpp
   core/loss/chamfer_mask_test.cpp
@@ -57,6 +61,10 @@ add_executable(meshinv_tests
   geometry/map_sampling_test.cpp
   geometry/mesh_io_test.cpp
   geometry/mesh_map_decoder_test.cpp
+  geometry/metrics/image_metrics_test.cpp
+  geometry/metrics/metric_meshes.cpp
+  geometry/metrics/surface_chamfer_test.cpp
+  geometry/metrics/voxel_iou_test.cpp
   geometry/npy_test.cpp
   geometry/postprocess/mesh_checks_test.cpp
   geometry/postprocess/postprocess_test.cpp
@@ -73,7 +81,7 @@ add_executable(meshinv_tests
 meshinv_target_warnings(meshinv_tests)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::assets meshinv::postprocess
-  meshinv::reconstruction meshinv_plugin_facade doctest::doctest nlohmann_json::nlohmann_json)
+  meshinv::reconstruction meshinv::evaluation meshinv_plugin_facade doctest::doctest nlohmann_json::nlohmann_json)
 target_compile_definitions(meshinv_tests PRIVATE
   MESHINV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MESHINV_TEST_SCRATCH_DIR="${MESHINV_TEST_SCRATCH_DIR}")
@@ -266,3 +274,23 @@ else()
 endif()
 set_tests_properties("plugin: meshlabserver replays reconstruct.mlx and project.mlx" PROPERTIES
   FIXTURES_REQUIRED generator_model SKIP_RETURN_CODE 77 ENVIRONMENT OMP_WAIT_POLICY=passive)
+
+# The evaluation metrics against a NumPy re-implementation of their definitions.
+add_executable(metrics_parity_dump parity/metrics_parity_dump.cpp)
+meshinv_target_warnings(metrics_parity_dump)
+target_link_libraries(metrics_parity_dump PRIVATE meshinv::evaluation)
+set(metrics_parity_dir ${MESHINV_TEST_SCRATCH_DIR}/metrics_parity)
+add_test(NAME "parity: metrics folder" COMMAND ${CMAKE_COMMAND} -E make_directory ${metrics_parity_dir})
+add_test(NAME "parity: dump metrics" COMMAND metrics_parity_dump ${metrics_parity_dir})
+add_test(NAME "parity: metrics vs NumPy" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/parity/metrics_parity.py ${metrics_parity_dir})
+set_tests_properties("parity: metrics folder" PROPERTIES FIXTURES_SETUP metrics_parity_folder)
+set_tests_properties("parity: dump metrics" PROPERTIES
+  FIXTURES_REQUIRED metrics_parity_folder FIXTURES_SETUP metrics_parity_data)
+set_tests_properties("parity: metrics vs NumPy" PROPERTIES FIXTURES_REQUIRED metrics_parity_data)
+
+add_test(NAME "cli: evaluate command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/evaluate_command.sh
+  $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors
+  ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties("cli: evaluate command" PROPERTIES FIXTURES_REQUIRED generator_model
+  ENVIRONMENT OMP_WAIT_POLICY=passive)

@@ -2,12 +2,14 @@
 add_executable(meshinv
   arguments.cpp
   dataset_command.cpp
+  evaluate_command.cpp
   generate_command.cpp
   meshinv.cpp
   postprocess_command.cpp
   progress_bar.cpp
   pseudogt_command.cpp
   reconstruct_command.cpp
+  shard.cpp
   render_command.cpp
   template_command.cpp
   train_command.cpp
@@ -18,6 +20,6 @@ find_package(nlohmann_json 3 REQUIRED)
 # The committed asset tables (samples/datasets/), the default of `meshinv dataset render --table`.
 target_compile_definitions(meshinv PRIVATE MESHINV_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 find_package(OpenMP REQUIRED)
-target_link_libraries(meshinv PRIVATE meshinv::core meshinv::assets meshinv::postprocess meshinv::reconstruction
+target_link_libraries(meshinv PRIVATE meshinv::core meshinv::assets meshinv::postprocess meshinv::reconstruction meshinv::evaluation
   nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 install(TARGETS meshinv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -10,5 +10,6 @@ int run_reconstruct_command(int argc, char** argv);
 int run_dataset_command(int argc, char** argv);
 int run_pseudogt_command(int argc, char** argv);
 int run_train_command(int argc, char** argv);
+int run_evaluate_command(int argc, char** argv);
 
 }  // namespace meshinv::cli

@@ -19,7 +19,9 @@ constexpr char kUsage[] =
     "  dataset     dataset render: photos, masks and cameras of real 3D assets, with a manifest\n"
     "  pseudogt    pseudo-ground-truth set of a rendered dataset: fitted mesh maps and partial "
     "textures\n"
-    "  train       GAN pre-training of a generator on a pseudo-GT set (checkpoints, resume)\n";
+    "  train       GAN pre-training of a generator on a pseudo-GT set (checkpoints, resume)\n"
+    "  evaluate    score reconstructions of a dataset split against its 3D ground truth; "
+    "sensitivity study\n";
 
 }  // namespace
 
@@ -38,6 +40,7 @@ int main(int argc, char** argv) {
     if (command == "dataset") return meshinv::cli::run_dataset_command(argc, argv);
     if (command == "pseudogt") return meshinv::cli::run_pseudogt_command(argc, argv);
     if (command == "train") return meshinv::cli::run_train_command(argc, argv);
+    if (command == "evaluate") return meshinv::cli::run_evaluate_command(argc, argv);
     std::cerr << "meshinv: unknown command '" << command << "'\n" << kUsage;
     return 2;
   } catch (const meshinv::Error& error) {

@@ -24,6 +24,7 @@
 #include "geometry/postprocess/postprocess.h"
 #include "tools/arguments.h"
 #include "tools/commands.h"
+#include "tools/shard.h"
 
 namespace meshinv::cli {
 namespace {
@@ -178,21 +179,6 @@ std::vector<Job> read_batch(const std::string& path, const fs::path& output) {
     jobs.push_back(job);
   }
   return jobs;
-}
-
-// "i/N" with 0 ≤ i < N.
-std::pair<int, int> parse_shard(const std::string& text) {
-  const size_t slash = text.find('/');
-  try {
-    if (slash != std::string::npos) {
-      size_t a = 0, b = 0;
-      const int i = std::stoi(text.substr(0, slash), &a);
-      const int n = std::stoi(text.substr(slash + 1), &b);
-      if (a == slash && b == text.size() - slash - 1 && n >= 1 && i >= 0 && i < n) return {i, n};
-    }
-  } catch (const std::exception&) {
-  }
-  throw Error("option --shard expects i/N with 0 <= i < N, got '" + text + "'");
 }
 
 }  // namespace

@@ -1,0 +1,138 @@
+#include "core/metrics/evaluation_report.h"
+
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
+
+namespace meshinv::metrics {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+const Json* find(const Json& record, const std::string& pointer) {
+  const Json::json_pointer p(pointer);
+  if (!record.contains(p)) return nullptr;
+  const Json& value = record.at(p);
+  return value.is_number() ? &value : nullptr;
+}
+
+Json statistics(std::vector<double> values) {
+  if (values.empty()) return {{"count", 0}};
+  std::sort(values.begin(), values.end());
+  double sum = 0;
+  for (const double v : values) sum += v;
+  const size_t n = values.size();
+  const double median = n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  return {{"count", n}, {"mean", sum / double(n)}, {"median", median}};
+}
+
+std::string number(const Json& value) {
+  if (!value.is_number()) return "–";
+  std::ostringstream out;
+  out << std::setprecision(4) << value.get<double>();
+  return out.str();
+}
+
+}  // namespace
+
+const std::vector<SummaryEntry>& summary_entries() {
+  static const std::vector<SummaryEntry> entries = {
+      {"mask_iou_input", "/metrics/mask_iou_input"},
+      {"mask_iou_ground_truth", "/metrics/mask_iou_ground_truth"},
+      {"chamfer_l2", "/metrics/chamfer_l2"},
+      {"fscore@0.01", "/metrics/fscores/0/fscore"},
+      {"fscore@0.02", "/metrics/fscores/1/fscore"},
+      {"fscore@0.05", "/metrics/fscores/2/fscore"},
+      {"voxel_iou", "/metrics/voxel_iou/iou"},
+      {"novel_view_psnr", "/metrics/novel_views/psnr"},
+      {"novel_view_ssim", "/metrics/novel_views/ssim"},
+      {"novel_view_mask_iou", "/metrics/novel_views/mask_iou"},
+  };
+  return entries;
+}
+
+Json evaluation_report_json(const Json& header, const std::vector<Json>& items,
+                            const std::vector<SkippedItem>& skipped) {
+  Json report = header;
+  Json summary = Json::object();
+  for (const SummaryEntry& entry : summary_entries()) {
+    std::vector<double> values;
+    for (const Json& item : items) {
+      if (const Json* v = find(item, entry.pointer)) values.push_back(v->get<double>());
+    }
+    // The F-score thresholds are options: name the entry by the threshold the items used.
+    std::string name = entry.name;
+    if (entry.pointer.rfind("/metrics/fscores/", 0) == 0 && !items.empty()) {
+      const std::string threshold_pointer =
+          entry.pointer.substr(0, entry.pointer.size() - 6) + "threshold";
+      if (const Json* t = find(items.front(), threshold_pointer)) name = "fscore@" + number(*t);
+    }
+    if (!values.empty()) summary[name] = statistics(values);
+  }
+  report["summary"] = summary;
+  Json timings = Json::object();
+  if (!items.empty() && items.front().contains("seconds")) {
+    for (const auto& [stage, unused] : items.front()["seconds"].items()) {
+      std::vector<double> values;
+      for (const Json& item : items) {
+        if (const Json* v = find(item, "/seconds/" + stage)) values.push_back(v->get<double>());
+      }
+      timings[stage] = statistics(values);
+    }
+  }
+  report["seconds_per_item"] = timings;
+  report["evaluated"] = items.size();
+  Json skipped_json = Json::array();
+  for (const SkippedItem& s : skipped) skipped_json.push_back({{"id", s.id}, {"reason", s.reason}});
+  report["skipped"] = skipped_json;
+  report["items"] = items;
+  return report;
+}
+
+std::string evaluation_report_markdown(const Json& report) {
+  std::ostringstream md;
+  md << "# Evaluation report\n\n";
+  if (report.contains("manifest"))
+    md << "- manifest: `" << report["manifest"].get<std::string>() << "`\n";
+  if (report.contains("model"))
+    md << "- model: `" << report["/model/path"_json_pointer].get<std::string>() << "`\n";
+  md << "- items evaluated: " << report.value("evaluated", 0)
+     << ", skipped: " << report["skipped"].size() << "\n";
+  if (report.contains("fid")) md << "- FID: " << report["fid"].get<std::string>() << "\n";
+  md << "\n## Summary\n\n| metric | mean | median | items |\n|---|---|---|---|\n";
+  for (const auto& [name, s] : report["summary"].items()) {
+    md << "| " << name << " | " << number(s.value("mean", Json())) << " | "
+       << number(s.value("median", Json())) << " | " << s.value("count", 0) << " |\n";
+  }
+  md << "\n## Items\n\n| id | asset | mask IoU (input) | mask IoU (GT) | Chamfer-L2 | F@τ₂ | "
+        "3D IoU | PSNR | SSIM | view IoU |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const Json& item : report["items"]) {
+    auto at = [&](const std::string& pointer) {
+      const Json* v = find(item, pointer);
+      return v ? number(*v) : std::string("–");
+    };
+    md << "| " << item.value("id", "") << " | " << item.value("asset", "") << " | "
+       << at("/metrics/mask_iou_input") << " | " << at("/metrics/mask_iou_ground_truth") << " | "
+       << at("/metrics/chamfer_l2") << " | " << at("/metrics/fscores/1/fscore") << " | "
+       << at("/metrics/voxel_iou/iou") << " | " << at("/metrics/novel_views/psnr") << " | "
+       << at("/metrics/novel_views/ssim") << " | " << at("/metrics/novel_views/mask_iou") << " |\n";
+  }
+  md << "\nF@τ₂: the F-score at the second threshold. 3D IoU “–”: not computed, the item's "
+        "`metrics.voxel_iou.reason` says why.\n";
+  md << "\n## Seconds per item\n\n| stage | mean | median |\n|---|---|---|\n";
+  for (const auto& [stage, s] : report["seconds_per_item"].items()) {
+    md << "| " << stage << " | " << number(s.value("mean", Json())) << " | "
+       << number(s.value("median", Json())) << " |\n";
+  }
+  if (!report["skipped"].empty()) {
+    md << "\n## Skipped rows\n\n| id | reason |\n|---|---|\n";
+    for (const Json& s : report["skipped"]) {
+      std::string reason = s.value("reason", "");
+      std::replace(reason.begin(), reason.end(), '|', '/');
+      md << "| " << s.value("id", "") << " | " << reason << " |\n";
+    }
+  }
+  return md.str();
+}
+
+}  // namespace meshinv::metrics

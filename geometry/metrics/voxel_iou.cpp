@@ -1,0 +1,120 @@
+#include "geometry/metrics/voxel_iou.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <optional>
+#include <vector>
+
+#include "geometry/error.h"
+
+namespace meshinv::metrics {
+namespace {
+
+// Exact predicates: the parity of a ray through a vertex or an edge must be decided exactly.
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+
+// The surface as a CGAL halfedge mesh, or the reason it cannot be a closed solid.
+std::optional<SurfaceMesh> closed_surface(const MatrixX3fR& vertices, const MatrixX3iR& faces,
+                                          std::string& problem) {
+  SurfaceMesh surface;
+  if (faces.rows() == 0) {
+    problem = "has no face";
+    return std::nullopt;
+  }
+  for (Eigen::Index v = 0; v < vertices.rows(); ++v) {
+    surface.add_vertex(Kernel::Point_3(vertices(v, 0), vertices(v, 1), vertices(v, 2)));
+  }
+  int refused = 0;
+  for (Eigen::Index f = 0; f < faces.rows(); ++f) {
+    const SurfaceMesh::Face_index added =
+        surface.add_face(SurfaceMesh::Vertex_index(std::uint32_t(faces(f, 0))),
+                         SurfaceMesh::Vertex_index(std::uint32_t(faces(f, 1))),
+                         SurfaceMesh::Vertex_index(std::uint32_t(faces(f, 2))));
+    if (added == SurfaceMesh::null_face()) ++refused;
+  }
+  if (refused > 0) {
+    problem = "not a manifold surface: " + std::to_string(refused) +
+              " faces on non-manifold or inconsistently oriented edges";
+    return std::nullopt;
+  }
+  int boundary = 0;
+  for (const SurfaceMesh::Edge_index e : surface.edges()) {
+    if (surface.is_border(e)) ++boundary;
+  }
+  if (boundary > 0) {
+    problem = "not closed: " + std::to_string(boundary) + " boundary edges";
+    return std::nullopt;
+  }
+  int pinched = 0;
+  for (const SurfaceMesh::Vertex_index v : surface.vertices()) {
+    if (!surface.is_isolated(v) &&
+        CGAL::Polygon_mesh_processing::is_non_manifold_vertex(v, surface)) {
+      ++pinched;
+    }
+  }
+  if (pinched > 0) {
+    problem = "not a manifold surface: " + std::to_string(pinched) + " non-manifold vertices";
+    return std::nullopt;
+  }
+  problem.clear();
+  return surface;
+}
+
+}  // namespace
+
+std::string closed_surface_problem(const MatrixX3fR& vertices, const MatrixX3iR& faces) {
+  std::string problem;
+  closed_surface(vertices, faces, problem);
+  return problem;
+}
+
+VoxelIou voxel_iou(const MatrixX3fR& a_vertices, const MatrixX3iR& a_faces,
+                   const std::string& a_name, const MatrixX3fR& b_vertices,
+                   const MatrixX3iR& b_faces, const std::string& b_name, int resolution) {
+  if (resolution < 2 || resolution > 1024) {
+    throw Error("the voxel resolution must be in [2, 1024], got " + std::to_string(resolution));
+  }
+  VoxelIou result;
+  result.resolution = resolution;
+  std::string problem;
+  const std::optional<SurfaceMesh> a = closed_surface(a_vertices, a_faces, problem);
+  if (!a) {
+    result.reason = a_name + " " + problem;
+    return result;
+  }
+  const std::optional<SurfaceMesh> b = closed_surface(b_vertices, b_faces, problem);
+  if (!b) {
+    result.reason = b_name + " " + problem;
+    return result;
+  }
+  const Eigen::RowVector3f low =
+      a_vertices.colwise().minCoeff().cwiseMin(b_vertices.colwise().minCoeff());
+  const Eigen::RowVector3f high =
+      a_vertices.colwise().maxCoeff().cwiseMax(b_vertices.colwise().maxCoeff());
+  const Eigen::RowVector3d step = (high - low).cast<double>() / double(resolution);
+  const CGAL::Side_of_triangle_mesh<SurfaceMesh, Kernel> inside_a(*a), inside_b(*b);
+  for (int i = 0; i < resolution; ++i) {
+    for (int j = 0; j < resolution; ++j) {
+      for (int k = 0; k < resolution; ++k) {
+        const Kernel::Point_3 centre(double(low[0]) + (i + 0.5) * step[0],
+                                     double(low[1]) + (j + 0.5) * step[1],
+                                     double(low[2]) + (k + 0.5) * step[2]);
+        const bool in_a = inside_a(centre) != CGAL::ON_UNBOUNDED_SIDE;
+        const bool in_b = inside_b(centre) != CGAL::ON_UNBOUNDED_SIDE;
+        result.inside_a += in_a;
+        result.inside_b += in_b;
+        result.intersection += in_a && in_b;
+        result.united += in_a || in_b;
+      }
+    }
+  }
+  result.computed = true;
+  result.iou = result.united > 0 ? double(result.intersection) / double(result.united) : 0;
+  return result;
+}
+
+}  // namespace meshinv::metrics

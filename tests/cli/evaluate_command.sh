@@ -1,0 +1,138 @@
+#!/usr/bin/env bash
+# meshinv evaluate end to end on a tiny dataset manifest: a generator sample (a closed mesh,
+# written to OBJ and read back through OpenMesh) and the real CC0 chicken OBJ (an open surface)
+# as ground-truth assets, photographed by `meshinv render` from known cameras, plus bad rows;
+# checks every output, the skip reasons, resume, sharding and the sensitivity study.
+# Usage: evaluate_command.sh MESHINV SCRATCH MODEL DATA
+set -u
+source "$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/cli_checks.sh"
+meshinv=$1
+scratch=$2/evaluate_command
+model=$3
+data=$4
+rm -rf "$scratch" && mkdir -p "$scratch/ds/assets" && cd "$scratch" || exit 1
+py=/usr/bin/python3
+
+"$meshinv" generate --model "$model" --seed 3 --class 2 -o ds/assets/sample > /dev/null || fail "generate"
+# The chicken in a canonical frame as the dataset's assets are (bounding-box centre at the origin,
+# largest half-extent 1): its vertex lines rewritten, everything else of the OBJ kept.
+mkdir -p ds/assets/chicken && cp "$data"/real/chicken/chicken.{mtl,jpg} ds/assets/chicken/
+awk '$1 == "v" { n++; for (i = 2; i <= 4; i++) { x[n, i] = $i; if (n == 1 || $i < lo[i]) lo[i] = $i;
+                 if (n == 1 || $i > hi[i]) hi[i] = $i } }
+     { line[NR] = $0 }
+     END { half = 0; for (i = 2; i <= 4; i++) if ((hi[i] - lo[i]) / 2 > half) half = (hi[i] - lo[i]) / 2
+           n = 0; for (r = 1; r <= NR; r++) { split(line[r], f, " ")
+             if (f[1] == "v") { n++; printf "v %.6f %.6f %.6f\n", (x[n, 2] - (lo[2] + hi[2]) / 2) / half,
+               (x[n, 3] - (lo[3] + hi[3]) / 2) / half, (x[n, 4] - (lo[4] + hi[4]) / 2) / half }
+             else print line[r] } }' "$data"/real/chicken/chicken.obj > ds/assets/chicken/chicken.obj
+cat > ds/cam_a.json <<'JSON'
+{"scale": 0.6, "translation": [0.05, -0.03], "rotation": [0.6124, 0.3536, -0.6124, 0.3536]}
+JSON
+cat > ds/cam_b.json <<'JSON'
+{"scale": 0.55, "translation": [-0.04, 0.02], "rotation": [0.9239, 0.0, 0.3827, 0.0]}
+JSON
+cat > ds/cam_chicken.json <<'JSON'
+{"scale": 0.7, "translation": [0.02, 0.0], "rotation": [0.9659, 0.0, 0.2588, 0.0]}
+JSON
+render() { "$meshinv" render "$@" --size 128 > /dev/null || fail "render $*"; }
+render ds/assets/sample/sample.obj --camera ds/cam_a.json -o ds/a.png --mask-out ds/a_mask.png
+render ds/assets/sample/sample.obj --camera ds/cam_b.json -o ds/b.png --mask-out ds/b_mask.png
+render ds/assets/chicken/chicken.obj --camera ds/cam_chicken.json -o ds/c.png --mask-out ds/c_mask.png
+cat > ds/manifest.csv <<'CSV'
+id,split,asset,class,photo,mask,camera,gt_mesh,status,reason
+a,val,sample,2,a.png,a_mask.png,cam_a.json,assets/sample/sample.obj,ok,
+t,train,sample,2,b.png,b_mask.png,cam_b.json,assets/sample/sample.obj,ok,
+missing,val,sample,2,nothere.png,a_mask.png,cam_a.json,assets/sample/sample.obj,ok,
+b,val,sample,2,b.png,b_mask.png,cam_b.json,assets/sample/sample.obj,ok,
+failed,val,jeep,0,,,,,skipped,"assimp: cannot read ""jeep.x"", unknown format"
+nomesh,val,sample,2,a.png,a_mask.png,cam_a.json,assets/none.obj,ok,
+chicken,val,chicken,1,c.png,c_mask.png,cam_chicken.json,assets/chicken/chicken.obj,ok,
+CSV
+
+fast=(--model "$model" --init-samples 4 --init-finalists 2 --iterations 3,2 --surface-samples 800
+      --voxels 20 --threads 2 --seed 5)
+"$meshinv" evaluate ds/manifest.csv "${fast[@]}" -o eval > out.txt 2> err.txt ||
+  fail "evaluate exited $?: $(cat err.txt)"
+for f in report.json report.md grid.png; do [ -s "eval/$f" ] || fail "eval/$f missing"; done
+for id in a b chicken; do
+  for f in mesh.obj mesh.png report.json overlay.png novel_views.png grid_row.png item.json; do
+    [ -s "eval/items/$id/$f" ] || fail "eval/items/$id/$f missing"
+  done
+done
+[ ! -e eval/items/t ] || fail "a train row was evaluated with the default --split val"
+grep -q "skipped missing: .*nothere.png" err.txt || fail "no log line for the missing photo: $(cat err.txt)"
+grep -q "FID skipped: no --inception weights" out.txt || fail "no FID note: $(cat out.txt)"
+oiiotool --info eval/grid.png | grep -q "2092 x *808" ||
+  fail "grid.png is not 8 tiles x 3 items: $(oiiotool --info eval/grid.png)"
+"$py" - <<'PY' || fail "report content"
+import json, math
+r = json.load(open('eval/report.json'))
+assert r['evaluated'] == 3 and r['rows'] == 6 and r['pending'] == 0, (r['evaluated'], r['rows'])
+assert r['fid'].startswith('FID skipped'), r['fid']
+reasons = {s['id']: s['reason'] for s in r['skipped']}
+assert set(reasons) == {'missing', 'failed', 'nomesh'}, reasons
+assert 'nothere.png' in reasons['missing'] and 'jeep.x' in reasons['failed'], reasons
+assert 'none.obj' in reasons['nomesh'], reasons
+items = {i['id']: i for i in r['items']}
+for i in ('a', 'b', 'chicken'):
+    m = items[i]['metrics']
+    assert 0 <= m['mask_iou_input'] <= 1 and 0 < m['mask_iou_ground_truth'] <= 1, m
+    assert math.isfinite(m['chamfer_l2']) and m['chamfer_l2'] > 0, m
+    assert [f['threshold'] for f in m['fscores']] == [0.01, 0.02, 0.05], m['fscores']
+    assert len(m['novel_views']['per_view']) == 12, m['novel_views']
+    assert 0 < m['novel_views']['mask_iou'] <= 1 and m['novel_views']['psnr'] > 0, m['novel_views']
+    s = items[i]['seconds']
+    for k in ('read', 'initialisation', 'optimisation', 'surface_metrics', 'voxel_iou', 'novel_views', 'total'):
+        assert s[k] >= 0, s
+    assert items[i]['camera_source'] == 'dataset'
+for i in ('a', 'b'):  # the sample is closed: a 3D IoU
+    v = items[i]['metrics']['voxel_iou']
+    assert v['computed'] and 0 < v['iou'] <= 1 and v['resolution'] == 20, v
+v = items['chicken']['metrics']['voxel_iou']  # the chicken is an open surface: the reason
+assert not v['computed'] and v['reason'].startswith('asset not '), v
+assert r['summary']['mask_iou_input']['count'] == 3 and r['summary']['voxel_iou']['count'] == 2
+assert r['seconds_per_item']['total']['mean'] > 0
+PY
+grep -q "| chicken | chicken |" eval/report.md || fail "report.md lacks the chicken row"
+grep -q "| missing | .*nothere.png" eval/report.md || fail "report.md lacks the skipped row"
+
+# Resume: nothing is redone, the report is rewritten with the same items.
+stamp=$(stat -c %Y eval/items/a/item.json)
+sleep 1
+"$meshinv" evaluate ds/manifest.csv "${fast[@]}" -o eval > out2.txt 2> err2.txt ||
+  fail "resumed evaluate exited $?: $(cat err2.txt)"
+grep -q "evaluated 0 items (3 done in all" out2.txt || fail "resume redid items: $(cat out2.txt)"
+[ "$(stat -c %Y eval/items/a/item.json)" = "$stamp" ] || fail "resume rewrote an item"
+
+# Shards: 0/2 takes rows 0, 2, 4 of the split (a, b, nomesh); missing and chicken stay pending.
+"$meshinv" evaluate ds/manifest.csv "${fast[@]}" --shard 0/2 --quiet -o sharded 2> /dev/null ||
+  fail "sharded evaluate exited $?"
+[ -e sharded/items/a/item.json ] && [ -e sharded/items/b/item.json ] && [ ! -e sharded/items/chicken ] ||
+  fail "shard 0/2 ran the wrong rows: $(ls sharded/items)"
+"$py" -c "import json; r = json.load(open('sharded/report.json')); assert r['pending'] == 2, r['pending']" ||
+  fail "sharded report pending count"
+
+# The Appendix C sensitivity study.
+"$meshinv" evaluate sensitivity --model "$model" --samples 3 --etas 1e-4,1e-3,1e-2,1e-1 --size 64 \
+  --surface-samples 400 --threads 2 --quiet -o sens 2> err.txt || fail "sensitivity exited $?: $(cat err.txt)"
+for f in sensitivity.json sensitivity.md sensitivity.png sensitivity.svg; do
+  [ -s "sens/$f" ] || fail "sens/$f missing"
+done
+"$py" - <<'PY' || fail "sensitivity content"
+import json
+s = json.load(open('sens/sensitivity.json'))
+assert len(s['points']) == 12 and s['points_columns'][2] == 'chamfer_3d', len(s['points'])
+fits = {f['loss']: f for f in s['fits']}
+assert set(fits) == {'chamfer_mask', 'soft_iou', 'soft_l1', 'hard_iou', 'hard_l1'}, fits
+assert fits['chamfer_mask']['points'] >= 6 and fits['chamfer_mask']['slope'] > 0, fits
+PY
+
+# Bad input: a clean error, nothing written.
+expect_error "nothere.csv" evaluate nothere.csv --model "$model" -o bad
+expect_error "option --split" evaluate ds/manifest.csv --model "$model" --split test -o bad
+expect_error "option --shard" evaluate ds/manifest.csv --model "$model" --shard 2/2 -o bad
+expect_error "option --thresholds" evaluate ds/manifest.csv --model "$model" --thresholds 0.1,x -o bad
+expect_error "option --samples" evaluate sensitivity --model "$model" --samples 0 -o bad
+
+[ "$failures" = 0 ] || exit 1
+echo "evaluate command: all checks passed"

@@ -1,0 +1,489 @@
+// meshinv evaluate: reconstructions of a dataset split scored against the dataset's ground truth
+// (mask IoUs, surface Chamfer / F-score, voxel 3D IoU, novel views; docs/evaluation.md), resumable
+// item by item; `meshinv evaluate sensitivity`: the Appendix C study of the mask losses against
+// the 3D error.
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <tuple>
+
+#include "core/dataset/dataset_manifest.h"
+#include "core/inversion/inverter.h"
+#include "core/metrics/evaluation_report.h"
+#include "core/metrics/latent_sensitivity.h"
+#include "core/metrics/log_log_plot.h"
+#include "core/metrics/reconstruction_metrics.h"
+#include "core/prior/generator_file.h"
+#include "core/reconstruction/default_model.h"
+#include "core/reconstruction/file_hash.h"
+#include "core/reconstruction/reconstruction_files.h"
+#include "geometry/atomic_output.h"
+#include "geometry/camera_json.h"
+#include "geometry/contact_sheet.h"
+#include "geometry/error.h"
+#include "geometry/mesh_io.h"
+#include "geometry/texture_image.h"
+#include "tools/arguments.h"
+#include "tools/commands.h"
+#include "tools/progress_bar.h"
+#include "tools/shard.h"
+
+namespace meshinv::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+using Clock = std::chrono::steady_clock;
+
+const std::vector<OptionSpec> kOptions = {
+    {"model", true, "generator model (default: the bundled prior, as reconstruct)"},
+    {"output", true, "output folder (items/<id>/, report.json, report.md, grid.png)"},
+    {"split", true, "manifest rows to evaluate: val (default), train or all"},
+    {"limit", true, "only the first N rows of the split (before sharding)"},
+    {"shard", true, "run only rows k with k mod N = i (i/N); the report covers all done rows"},
+    {"camera", true,
+     "given (default: the dataset camera starts the inversion) or estimate (from the mask)"},
+    {"seed", true, "seed of the inversion and of the surface samples (default 1234)"},
+    {"init-samples", true, "random z candidates of the inversion (default 500)"},
+    {"init-finalists", true, "candidates scored by the full objective (default 10)"},
+    {"iterations", true, "iterations per stage, comma-separated (default 50,50,50,50)"},
+    {"surface-samples", true, "points per surface for Chamfer / F-score (default 10000)"},
+    {"thresholds", true, "F-score thresholds, comma-separated (default 0.01,0.02,0.05)"},
+    {"voxels", true, "N of the N³ grid of the 3D IoU (default 64)"},
+    {"grid", true, "items in grid.png (default 8)"},
+    {"threads", true, "threads for rendering and losses (default: all)"},
+    {"quiet", false, "no progress output"},
+    {"help", false, "show this help"},
+};
+constexpr char kUsage[] =
+    "usage: meshinv evaluate MANIFEST --model M -o eval/ [--split val] [--limit N] [--shard i/N]\n"
+    "       [--camera given|estimate] [--threads T] [...]\n"
+    "       meshinv evaluate sensitivity --model M -o dir/ [--samples 100] [...]\n";
+
+const std::vector<OptionSpec> kSensitivityOptions = {
+    {"model", true, "generator model (default: the bundled prior)"},
+    {"output", true, "output folder (sensitivity.json, .md, .png, .svg)"},
+    {"samples", true, "latent codes (default 100, as Appendix C)"},
+    {"etas", true, "jitter sizes, comma-separated (default 11 log-spaced in [1e-6, 1e-1])"},
+    {"seed", true, "seed of the codes, directions and surface samples (default 0)"},
+    {"truncation", true, "truncate the codes at σ (default: none)"},
+    {"size", true, "render side in pixels (default 256)"},
+    {"surface-samples", true, "points per mesh for the 3D Chamfer (default 4000)"},
+    {"threads", true, "threads (default: all)"},
+    {"quiet", false, "no progress output"},
+    {"help", false, "show this help"},
+};
+
+// The turntable views (of 12: 0°, 120°, 240°) shown in grid.png, and the number of its items.
+constexpr int kGridViews[] = {0, 4, 8};
+constexpr int kDefaultGridItems = 8;
+constexpr char kFidNote[] =
+    "FID skipped: no --inception weights (meshinv has no Inception network yet)";
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::vector<double> parse_numbers(const std::string& option, const std::string& text) {
+  std::vector<double> values;
+  std::stringstream cells(text);
+  for (std::string cell; std::getline(cells, cell, ',');) {
+    size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(cell, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != cell.size() || !std::isfinite(v) || v <= 0) {
+      throw Error("option --" + option + " expects positive numbers separated by commas, got '" +
+                  text + "'");
+    }
+    values.push_back(v);
+  }
+  if (values.empty()) throw Error("option --" + option + " is empty");
+  return values;
+}
+
+struct Settings {
+  inversion::InversionOptions inversion;
+  bool dataset_camera = true;
+  metrics::ReconstructionMetricsOptions metrics;
+  reconstruction::ReconstructionOutputOptions output;
+};
+
+// One manifest row's inputs, read and checked before the long inversion.
+struct ItemInput {
+  PhotoAndMask photo;
+  metrics::GroundTruth truth;
+};
+
+ItemInput read_item(const fs::path& root, const dataset::DatasetRow& row) {
+  if (row.gt_mesh.empty()) throw Error("the row has no gt_mesh");
+  ItemInput input;
+  input.photo = read_photo_and_mask((root / row.photo).string(), (root / row.mask).string());
+  input.truth.camera = read_camera_json((root / row.camera).string());
+  const std::string mesh_path = (root / row.gt_mesh).string();
+  MeshFile file = read_mesh(mesh_path);
+  if (!file.has_wedge_uvs) throw file_error(mesh_path, "has no texture coordinates");
+  if (file.texture_file.empty()) throw file_error(mesh_path, "names no texture");
+  const Image texture =
+      read_image((fs::path(mesh_path).parent_path() / file.texture_file).string());
+  input.truth.mesh = extract_mesh_arrays(file.mesh);
+  input.truth.texture = texture_from_image(texture);
+  input.truth.mask = input.photo.mask;
+  return input;
+}
+
+// Inverts the row's photo, writes the reconstruction and the metric files into `folder`
+// (item.json last: it marks the item done) and returns the item's record.
+Json evaluate_item(inversion::Inverter& inverter, const MeshArrays& template_arrays,
+                   const dataset::DatasetRow& row, const fs::path& root, const fs::path& folder,
+                   const Settings& settings, const reconstruction::ModelIdentity& model) {
+  const auto start = Clock::now();
+  const ItemInput input = read_item(root, row);
+  const inversion::InversionOptions& options = inverter.options();
+  std::optional<std::int64_t> class_index;
+  if (model.config.class_count > 0) {
+    if (row.class_index < 0 || row.class_index >= model.config.class_count) {
+      throw Error("class " + std::to_string(row.class_index) + " is outside the model's [0, " +
+                  std::to_string(model.config.class_count) + ")");
+    }
+    class_index = row.class_index;
+  }
+  std::optional<WeakPerspectiveCamera<float>> camera;
+  try {
+    const inversion::PreparedPhoto prepared =
+        inversion::prepare_photo(input.photo.photo, input.photo.mask, options.image_size);
+    if (settings.dataset_camera) camera = inversion::camera_in_crop(input.truth.camera, prepared);
+  } catch (const Error& error) {
+    throw file_error((root / row.mask).string(), error.what());
+  }
+  const double read_seconds = seconds_since(start);
+
+  reconstruction::StagingFolder staging(folder);
+  const inversion::InversionResult result =
+      inverter.invert(input.photo.photo, input.photo.mask, class_index, camera);
+  auto stage_start = Clock::now();
+  reconstruction::write_reconstruction(staging, inverter.template_mesh(), result, options,
+                                       (root / row.photo).string(), model, settings.output);
+  const double write_seconds = seconds_since(stage_start);
+
+  const metrics::ReconstructionMetrics scores = metrics::evaluate_reconstruction(
+      result, template_arrays, options.quaternion_mode, input.truth, settings.metrics);
+  std::vector<Image> views = scores.views.reconstruction_pictures;
+  views.insert(views.end(), scores.views.reference_pictures.begin(),
+               scores.views.reference_pictures.end());
+  std::vector<Image> grid_row = {result.input.image, read_image((folder / "overlay.png").string())};
+  for (const int v : kGridViews)
+    grid_row.push_back(scores.views.reconstruction_pictures[size_t(v)]);
+  for (const int v : kGridViews) grid_row.push_back(scores.views.reference_pictures[size_t(v)]);
+  StagedOutput pictures;
+  write_image(pictures.stage((folder / "novel_views.png").string()),
+              contact_sheet(views, int(scores.views.reconstruction_pictures.size())));
+  write_image(pictures.stage((folder / "grid_row.png").string()), contact_sheet(grid_row, 8));
+  pictures.commit();
+
+  Json record;
+  record["id"] = row.id;
+  record["asset"] = row.asset;
+  record["split"] = row.split;
+  record["class"] = row.class_index;
+  record["photo"] = row.photo;
+  record["camera_source"] = settings.dataset_camera ? "dataset" : "estimated";
+  record["metrics"] = metrics::metrics_json(scores);
+  record["warnings"] = result.warnings;
+  const metrics::MetricTimings& t = scores.seconds;
+  record["seconds"] = {{"read", read_seconds},
+                       {"prepare", result.timings.prepare},
+                       {"camera", result.timings.camera},
+                       {"initialisation", result.timings.initialisation},
+                       {"optimisation", result.timings.optimisation},
+                       {"write", write_seconds},
+                       {"mask_metrics", t.mask},
+                       {"surface_metrics", t.surface},
+                       {"voxel_iou", t.voxels},
+                       {"novel_views", t.views},
+                       {"total", seconds_since(start)}};
+  StagedOutput done;
+  std::ofstream((done.stage((folder / "item.json").string()))) << record.dump(2) << "\n";
+  done.commit();
+  return record;
+}
+
+Json read_record(const fs::path& path) {
+  std::ifstream in(path);
+  Json record = Json::parse(in, nullptr, false);
+  if (record.is_discarded()) throw file_error(path.string(), "is not valid JSON");
+  return record;
+}
+
+int run_evaluation(const Arguments& args) {
+  if (args.positionals().size() != 1) throw Error(std::string("give one MANIFEST\n") + kUsage);
+  const std::string manifest_path = args.positionals()[0];
+  const fs::path root = fs::path(manifest_path).parent_path();
+  const fs::path output(args.require("output"));
+  const std::string split = args.get("split").value_or("val");
+  if (split != "val" && split != "train" && split != "all") {
+    throw Error("option --split must be val, train or all, got '" + split + "'");
+  }
+  const int limit = args.get_int("limit", 0);
+  if (limit < 0) throw Error("option --limit must be ≥ 0");
+  int shard = 0, shards = 1;
+  if (args.has("shard")) std::tie(shard, shards) = parse_shard(*args.get("shard"));
+
+  Settings settings;
+  const std::string camera_mode = args.get("camera").value_or("given");
+  if (camera_mode != "given" && camera_mode != "estimate") {
+    throw Error("option --camera must be given or estimate, got '" + camera_mode + "'");
+  }
+  settings.dataset_camera = camera_mode == "given";
+  inversion::InversionOptions& options = settings.inversion;
+  if (args.has("seed")) {
+    const double seed = *args.get_number("seed");
+    if (seed < 0 || seed != std::floor(seed)) throw Error("option --seed must be an integer ≥ 0");
+    options.seed = std::uint64_t(seed);
+  }
+  options.init_samples = args.get_int("init-samples", inversion::kInitSamples);
+  options.init_finalists = args.get_int("init-finalists", inversion::kInitFinalists);
+  if (options.init_samples < 0 || options.init_finalists < 0) {
+    throw Error("options --init-samples and --init-finalists must be ≥ 0");
+  }
+  if (args.has("iterations")) {
+    try {
+      options.iterations = inversion::parse_stage_iterations(*args.get("iterations"));
+    } catch (const Error& error) {
+      throw Error(std::string("option --iterations: ") + error.what());
+    }
+  }
+  options.threads = args.get_int("threads", 0);
+  if (options.threads < 0) throw Error("option --threads must be ≥ 0");
+  settings.metrics.surface.samples =
+      args.get_int("surface-samples", metrics::kDefaultSurfaceSamples);
+  if (settings.metrics.surface.samples < 1) throw Error("option --surface-samples must be ≥ 1");
+  settings.metrics.surface.seed = options.seed;
+  if (args.has("thresholds")) {
+    settings.metrics.surface.thresholds = parse_numbers("thresholds", *args.get("thresholds"));
+  }
+  settings.metrics.voxel_resolution = args.get_int("voxels", metrics::kDefaultVoxelResolution);
+  if (settings.metrics.voxel_resolution < 2 || settings.metrics.voxel_resolution > 1024) {
+    throw Error("option --voxels must be in [2, 1024]");
+  }
+  settings.metrics.views.threads = options.threads;
+  const int grid_items = args.get_int("grid", kDefaultGridItems);
+  if (grid_items < 0) throw Error("option --grid must be ≥ 0");
+
+  // Rows of the split (and the limit) in manifest order; this shard's share of them.
+  const std::vector<dataset::DatasetRow> all_rows = dataset::read_dataset_manifest(manifest_path);
+  std::vector<dataset::DatasetRow> rows;
+  for (const dataset::DatasetRow& row : all_rows) {
+    if (split == "all" || row.split == split) rows.push_back(row);
+    if (limit > 0 && int(rows.size()) == limit) break;
+  }
+  reconstruction::ModelIdentity model;
+  model.path = args.has("model") ? *args.get("model") : reconstruction::default_model_path();
+  model.hash = reconstruction::file_hash(model.path);
+  auto generator = prior::load_generator(model.path);
+  model.config = generator->config();
+  inversion::Inverter inverter(std::move(generator), options);
+  const MeshArrays template_arrays = extract_mesh_arrays(inverter.template_mesh());
+  const fs::path items_folder = output / "items";
+  fs::create_directories(items_folder);
+
+  std::map<std::string, std::string> failures;
+  std::vector<size_t> todo;
+  for (size_t k = size_t(shard); k < rows.size(); k += size_t(shards)) {
+    if (rows[k].status == "ok" && !fs::exists(items_folder / rows[k].id / "item.json")) {
+      todo.push_back(k);
+    }
+  }
+  const bool quiet = args.has("quiet");
+  ProgressBar bar("evaluate", int(todo.size()), quiet);
+  const auto start = Clock::now();
+  int evaluated = 0;
+  for (const size_t k : todo) {
+    const dataset::DatasetRow& row = rows[k];
+    try {
+      const Json record = evaluate_item(inverter, template_arrays, row, root, items_folder / row.id,
+                                        settings, model);
+      ++evaluated;
+      std::ostringstream note;
+      note << row.id << ": IoU " << record["metrics"]["mask_iou_input"].get<double>()
+           << ", Chamfer " << record["metrics"]["chamfer_l2"].get<double>();
+      bar.update(evaluated + int(failures.size()), note.str());
+    } catch (const Error& error) {
+      failures[row.id] = error.what();
+      std::cerr << "meshinv evaluate: skipped " << row.id << ": " << error.what() << "\n";
+      bar.update(evaluated + int(failures.size()));
+    }
+  }
+
+  // The report covers every done row of the selection, from this run, earlier runs or shards.
+  std::vector<Json> records;
+  std::vector<metrics::SkippedItem> skipped;
+  std::vector<Image> grid;
+  int pending = 0;
+  for (const dataset::DatasetRow& row : rows) {
+    const fs::path folder = items_folder / row.id;
+    if (row.status != "ok") {
+      skipped.push_back({row.id, row.reason.empty() ? "skipped in the manifest" : row.reason});
+    } else if (fs::exists(folder / "item.json")) {
+      records.push_back(read_record(folder / "item.json"));
+      if (int(grid.size()) < grid_items && fs::exists(folder / "grid_row.png")) {
+        grid.push_back(read_image((folder / "grid_row.png").string()));
+      }
+    } else if (failures.count(row.id) > 0) {
+      skipped.push_back({row.id, failures[row.id]});
+    } else {
+      ++pending;
+    }
+  }
+  Json header;
+  header["manifest"] = manifest_path;
+  header["model"] = {{"path", model.path}, {"hash", model.hash}};
+  header["fid"] = kFidNote;
+  header["options"] = {{"split", split},
+                       {"limit", limit},
+                       {"camera", camera_mode},
+                       {"seed", options.seed},
+                       {"init_samples", options.init_samples},
+                       {"init_finalists", options.init_finalists},
+                       {"iterations", options.iterations},
+                       {"surface_samples", settings.metrics.surface.samples},
+                       {"thresholds", settings.metrics.surface.thresholds},
+                       {"voxels", settings.metrics.voxel_resolution}};
+  header["rows"] = rows.size();
+  header["pending"] = pending;
+  header["this_run"] = {{"shard", std::to_string(shard) + "/" + std::to_string(shards)},
+                        {"evaluated", evaluated},
+                        {"failed", failures.size()},
+                        {"seconds", seconds_since(start)}};
+  const Json report = metrics::evaluation_report_json(header, records, skipped);
+  StagedOutput files;
+  std::ofstream(files.stage((output / "report.json").string())) << report.dump(2) << "\n";
+  std::ofstream(files.stage((output / "report.md").string()))
+      << metrics::evaluation_report_markdown(report);
+  if (!grid.empty())
+    write_image(files.stage((output / "grid.png").string()), contact_sheet(grid, 1));
+  files.commit();
+  if (!quiet) {
+    std::cout << "evaluated " << evaluated << " items (" << records.size() << " done in all, "
+              << skipped.size() << " skipped, " << pending << " pending); " << kFidNote << "\n"
+              << "wrote " << (output / "report.md").string() << "\n";
+  }
+  return records.empty() && !rows.empty() ? 1 : 0;
+}
+
+int run_sensitivity(const Arguments& args) {
+  const fs::path output(args.require("output"));
+  metrics::SensitivityOptions options;
+  options.samples = args.get_int("samples", options.samples);
+  if (options.samples < 1) throw Error("option --samples must be ≥ 1");
+  if (args.has("etas")) options.etas = parse_numbers("etas", *args.get("etas"));
+  if (args.has("seed")) options.seed = std::uint64_t(args.get_int("seed", 0));
+  if (const auto sigma = args.get_number("truncation")) options.truncation = float(*sigma);
+  options.size = args.get_int("size", options.size);
+  if (options.size < 16) throw Error("option --size must be ≥ 16");
+  options.surface_samples = args.get_int("surface-samples", options.surface_samples);
+  if (options.surface_samples < 1) throw Error("option --surface-samples must be ≥ 1");
+  options.threads = args.get_int("threads", 0);
+  const std::string model_path =
+      args.has("model") ? *args.get("model") : reconstruction::default_model_path();
+  auto generator = prior::load_generator(model_path);
+  ProgressBar bar("sensitivity", options.samples, args.has("quiet"));
+  const metrics::SensitivityStudy study =
+      metrics::run_sensitivity_study(*generator, options, [&](int done, int) { bar.update(done); });
+
+  Json json;
+  json["model"] = {{"path", model_path}, {"hash", reconstruction::file_hash(model_path)}};
+  json["options"] = {{"samples", options.samples},
+                     {"etas", study.etas},
+                     {"seed", options.seed},
+                     {"size", options.size},
+                     {"surface_samples", options.surface_samples}};
+  Json fits = Json::array();
+  for (const metrics::LossFit& f : study.fits) {
+    fits.push_back({{"loss", f.loss},
+                    {"slope", f.slope},
+                    {"intercept", f.intercept},
+                    {"r_squared", f.r_squared},
+                    {"points", f.points},
+                    {"dropped", f.dropped}});
+  }
+  json["fits"] = fits;
+  json["seconds"] = study.seconds;
+  Json points = Json::array();
+  for (const metrics::SensitivityPoint& p : study.points) {
+    points.push_back({p.sample, p.eta, p.chamfer_3d, p.chamfer_mask, p.soft_iou, p.soft_l1,
+                      p.hard_iou, p.hard_l1});
+  }
+  json["points_columns"] = {"sample",   "eta",     "chamfer_3d", "chamfer_mask",
+                            "soft_iou", "soft_l1", "hard_iou",   "hard_l1"};
+  json["points"] = points;
+
+  // Titles and colours in kSensitivityLosses order.
+  const std::vector<std::pair<std::string, std::string>> names = {{"Chamfer mask", "#1f77b4"},
+                                                                  {"1 - soft IoU", "#d62728"},
+                                                                  {"soft L1", "#2ca02c"},
+                                                                  {"1 - hard IoU", "#9467bd"},
+                                                                  {"hard L1", "#ff7f0e"}};
+  std::vector<metrics::ScatterSeries> series;
+  for (size_t l = 0; l < names.size(); ++l) {
+    metrics::ScatterSeries s{names[l].first, names[l].second, {}, std::nullopt};
+    for (const metrics::SensitivityPoint& p : study.points) {
+      s.points.emplace_back(p.chamfer_3d, metrics::sensitivity_loss(p, l));
+    }
+    if (study.fits[l].points >= 2) s.line = {study.fits[l].slope, study.fits[l].intercept};
+    series.push_back(s);
+  }
+  std::ostringstream md;
+  md << "# Sensitivity of the mask losses to the 3D error (Appendix C)\n\n"
+     << "Model `" << model_path << "`, " << options.samples << " codes, " << study.etas.size()
+     << " jitter sizes η in [" << study.etas.front() << ", " << study.etas.back() << "], "
+     << study.seconds << " s.\n\n"
+     << "| loss | slope of log abs(ΔL) vs log Chamfer-3D | R² | points | dropped (ΔL = 0) |\n"
+     << "|---|---|---|---|---|\n";
+  for (size_t l = 0; l < names.size(); ++l) {
+    const metrics::LossFit& f = study.fits[l];
+    md << "| " << names[l].first << " | " << f.slope << " | " << f.r_squared << " | " << f.points
+       << " | " << f.dropped << " |\n";
+  }
+  fs::create_directories(output);
+  StagedOutput files;
+  std::ofstream(files.stage((output / "sensitivity.json").string())) << json.dump(1) << "\n";
+  std::ofstream(files.stage((output / "sensitivity.md").string())) << md.str();
+  std::ofstream(files.stage((output / "sensitivity.svg").string()))
+      << metrics::log_log_panels_svg(series, "3D Chamfer-L2 (jittered vs original)");
+  write_image(files.stage((output / "sensitivity.png").string()),
+              metrics::log_log_panels_image(series));
+  files.commit();
+  if (!args.has("quiet")) std::cout << md.str();
+  return 0;
+}
+
+}  // namespace
+
+int run_evaluate_command(int argc, char** argv) {
+  if (argc >= 3 && std::string(argv[2]) == "sensitivity") {
+    const Arguments args(argc, argv, 3, kSensitivityOptions);
+    if (args.has("help")) {
+      std::cout << kUsage << usage_lines(kSensitivityOptions);
+      return 0;
+    }
+    if (!args.positionals().empty()) throw Error(std::string("unexpected arguments\n") + kUsage);
+    return run_sensitivity(args);
+  }
+  const Arguments args(argc, argv, 2, kOptions);
+  if (args.has("help")) {
+    std::cout << kUsage << usage_lines(kOptions);
+    return 0;
+  }
+  return run_evaluation(args);
+}
+
+}  // namespace meshinv::cli
