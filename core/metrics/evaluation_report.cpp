@@ -44,6 +44,7 @@ const std::vector<SummaryEntry>& summary_entries() {
       {"fscore@0.02", "/metrics/fscores/1/fscore"},
       {"fscore@0.05", "/metrics/fscores/2/fscore"},
       {"voxel_iou", "/metrics/voxel_iou/iou"},
+      {"voxel_iou_exact", "/metrics/voxel_iou/iou_exact"},
       {"novel_view_psnr", "/metrics/novel_views/psnr"},
       {"novel_view_ssim", "/metrics/novel_views/ssim"},
       {"novel_view_mask_iou", "/metrics/novel_views/mask_iou"},
@@ -114,11 +115,18 @@ std::string evaluation_report_markdown(const Json& report) {
     md << "| " << item.value("id", "") << " | " << item.value("asset", "") << " | "
        << at("/metrics/mask_iou_input") << " | " << at("/metrics/mask_iou_ground_truth") << " | "
        << at("/metrics/chamfer_l2") << " | " << at("/metrics/fscores/1/fscore") << " | "
-       << at("/metrics/voxel_iou/iou") << " | " << at("/metrics/novel_views/psnr") << " | "
-       << at("/metrics/novel_views/ssim") << " | " << at("/metrics/novel_views/mask_iou") << " |\n";
+       << at("/metrics/voxel_iou/iou")
+       << (item.contains("/metrics/voxel_iou/approximate"_json_pointer) &&
+                   item["/metrics/voxel_iou/approximate"_json_pointer] == true
+               ? "*"
+               : "")
+       << " | " << at("/metrics/novel_views/psnr") << " | " << at("/metrics/novel_views/ssim")
+       << " | " << at("/metrics/novel_views/mask_iou") << " |\n";
   }
-  md << "\nF@τ₂: the F-score at the second threshold. 3D IoU “–”: not computed, the item's "
-        "`metrics.voxel_iou.reason` says why.\n";
+  md << "\nF@τ₂: the F-score at the second threshold. 3D IoU *: approximate, a surface was not "
+        "closed and its inside is a 3-axis ray-parity vote (the item's `metrics.voxel_iou.note` "
+        "says which and why; `voxel_iou_exact` summarises the exact ones only); “–”: not "
+        "computed.\n";
   md << "\n## Seconds per item\n\n| stage | mean | median |\n|---|---|---|\n";
   for (const auto& [stage, s] : report["seconds_per_item"].items()) {
     md << "| " << stage << " | " << number(s.value("mean", Json())) << " | "

@@ -89,6 +89,12 @@ nlohmann::ordered_json metrics_json(const ReconstructionMetrics& metrics) {
   voxels["resolution"] = metrics.voxels.resolution;
   if (metrics.voxels.computed) {
     voxels["iou"] = metrics.voxels.iou;
+    // Only when both insides are exact (closed surfaces), so that a summary can keep them apart.
+    if (!metrics.voxels.approximate) voxels["iou_exact"] = metrics.voxels.iou;
+    voxels["approximate"] = metrics.voxels.approximate;
+    voxels["method_reconstruction"] = metrics.voxels.a_method;
+    voxels["method_asset"] = metrics.voxels.b_method;
+    if (!metrics.voxels.note.empty()) voxels["note"] = metrics.voxels.note;
     voxels["inside_reconstruction"] = metrics.voxels.inside_a;
     voxels["inside_asset"] = metrics.voxels.inside_b;
     voxels["intersection"] = metrics.voxels.intersection;

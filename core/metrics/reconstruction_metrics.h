@@ -6,7 +6,7 @@
 // - mask IoU against the ground-truth mask: the reconstruction rendered with its final camera
 //   into the whole photo at the photo's size, hard mask vs the dataset mask (> 0.5);
 // - after the known-camera alignment (camera_alignment.h): Chamfer-L2 and F-score@τ of the
-//   surfaces, 3D IoU by voxelisation (when both surfaces are closed; else the reason);
+//   surfaces, 3D IoU by voxelisation (exact for closed surfaces, a parity vote otherwise, marked);
 // - novel views (novel_views.h): PSNR, SSIM and mask IoU over the 12 turntable views, about the
 //   canonical origin (the asset's bounding-box centre).
 #include <nlohmann/json.hpp>

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "geometry/error.h"
+#include "geometry/metrics/parity_occupancy.h"
 
 namespace meshinv::metrics {
 namespace {
@@ -64,6 +65,36 @@ std::optional<SurfaceMesh> closed_surface(const MatrixX3fR& vertices, const Matr
   return surface;
 }
 
+// Occupancy of the grid (parity_occupancy.h's layout) by one surface: exact for a closed one, by
+// the parity vote otherwise (recorded in `method` and `result`'s note).
+std::vector<std::uint8_t> occupancy(const MatrixX3fR& vertices, const MatrixX3iR& faces,
+                                    const std::string& name, const Eigen::Vector3d& low,
+                                    const Eigen::Vector3d& step, int n, std::string& method,
+                                    VoxelIou& result) {
+  std::string problem;
+  const std::optional<SurfaceMesh> surface = closed_surface(vertices, faces, problem);
+  if (!surface) {
+    method = kParityVoteInside;
+    result.approximate = true;
+    result.note += (result.note.empty() ? "" : "; ") + name + " " + problem;
+    return parity_vote_occupancy(vertices, faces, low, step, n);
+  }
+  method = kExactInside;
+  const CGAL::Side_of_triangle_mesh<SurfaceMesh, Kernel> inside(*surface);
+  std::vector<std::uint8_t> cells(size_t(n) * size_t(n) * size_t(n));
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      for (int k = 0; k < n; ++k) {
+        const Kernel::Point_3 centre(low[0] + (i + 0.5) * step[0], low[1] + (j + 0.5) * step[1],
+                                     low[2] + (k + 0.5) * step[2]);
+        cells[(size_t(i) * size_t(n) + size_t(j)) * size_t(n) + size_t(k)] =
+            inside(centre) != CGAL::ON_UNBOUNDED_SIDE ? 1 : 0;
+      }
+    }
+  }
+  return cells;
+}
+
 }  // namespace
 
 std::string closed_surface_problem(const MatrixX3fR& vertices, const MatrixX3iR& faces) {
@@ -80,37 +111,25 @@ VoxelIou voxel_iou(const MatrixX3fR& a_vertices, const MatrixX3iR& a_faces,
   }
   VoxelIou result;
   result.resolution = resolution;
-  std::string problem;
-  const std::optional<SurfaceMesh> a = closed_surface(a_vertices, a_faces, problem);
-  if (!a) {
-    result.reason = a_name + " " + problem;
-    return result;
-  }
-  const std::optional<SurfaceMesh> b = closed_surface(b_vertices, b_faces, problem);
-  if (!b) {
-    result.reason = b_name + " " + problem;
+  if (a_faces.rows() == 0 || b_faces.rows() == 0) {
+    result.reason = (a_faces.rows() == 0 ? a_name : b_name) + " has no face";
     return result;
   }
   const Eigen::RowVector3f low =
       a_vertices.colwise().minCoeff().cwiseMin(b_vertices.colwise().minCoeff());
   const Eigen::RowVector3f high =
       a_vertices.colwise().maxCoeff().cwiseMax(b_vertices.colwise().maxCoeff());
-  const Eigen::RowVector3d step = (high - low).cast<double>() / double(resolution);
-  const CGAL::Side_of_triangle_mesh<SurfaceMesh, Kernel> inside_a(*a), inside_b(*b);
-  for (int i = 0; i < resolution; ++i) {
-    for (int j = 0; j < resolution; ++j) {
-      for (int k = 0; k < resolution; ++k) {
-        const Kernel::Point_3 centre(double(low[0]) + (i + 0.5) * step[0],
-                                     double(low[1]) + (j + 0.5) * step[1],
-                                     double(low[2]) + (k + 0.5) * step[2]);
-        const bool in_a = inside_a(centre) != CGAL::ON_UNBOUNDED_SIDE;
-        const bool in_b = inside_b(centre) != CGAL::ON_UNBOUNDED_SIDE;
-        result.inside_a += in_a;
-        result.inside_b += in_b;
-        result.intersection += in_a && in_b;
-        result.united += in_a || in_b;
-      }
-    }
+  const Eigen::Vector3d origin = low.cast<double>().transpose();
+  const Eigen::Vector3d step = (high - low).cast<double>().transpose() / double(resolution);
+  const std::vector<std::uint8_t> a =
+      occupancy(a_vertices, a_faces, a_name, origin, step, resolution, result.a_method, result);
+  const std::vector<std::uint8_t> b =
+      occupancy(b_vertices, b_faces, b_name, origin, step, resolution, result.b_method, result);
+  for (size_t c = 0; c < a.size(); ++c) {
+    result.inside_a += a[c];
+    result.inside_b += b[c];
+    result.intersection += a[c] && b[c];
+    result.united += a[c] || b[c];
   }
   result.computed = true;
   result.iou = result.united > 0 ? double(result.intersection) / double(result.united) : 0;

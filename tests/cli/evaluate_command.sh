@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # meshinv evaluate end to end on a tiny dataset manifest: a generator sample (a closed mesh,
 # written to OBJ and read back through OpenMesh) and the real CC0 chicken OBJ (an open surface)
-# as ground-truth assets, photographed by `meshinv render` from known cameras, plus bad rows;
+# as ground-truth assets (exact and approximate 3D IoU), photographed by `meshinv render` from known cameras, plus bad rows;
 # checks every output, the skip reasons, resume, sharding and the sensitivity study.
 # Usage: evaluate_command.sh MESHINV SCRATCH MODEL DATA
 set -u
@@ -85,12 +85,16 @@ for i in ('a', 'b', 'chicken'):
     for k in ('read', 'initialisation', 'optimisation', 'surface_metrics', 'voxel_iou', 'novel_views', 'total'):
         assert s[k] >= 0, s
     assert items[i]['camera_source'] == 'dataset'
-for i in ('a', 'b'):  # the sample is closed: a 3D IoU
+for i in ('a', 'b'):  # the sample is closed: an exact 3D IoU
     v = items[i]['metrics']['voxel_iou']
-    assert v['computed'] and 0 < v['iou'] <= 1 and v['resolution'] == 20, v
-v = items['chicken']['metrics']['voxel_iou']  # the chicken is an open surface: the reason
-assert not v['computed'] and v['reason'].startswith('asset not '), v
-assert r['summary']['mask_iou_input']['count'] == 3 and r['summary']['voxel_iou']['count'] == 2
+    assert v['computed'] and not v['approximate'] and v['resolution'] == 20, v
+    assert 0 < v['iou'] == v['iou_exact'] <= 1 and v['method_asset'] == 'side_of_triangle_mesh', v
+v = items['chicken']['metrics']['voxel_iou']  # the chicken is an open surface: a marked vote
+assert v['computed'] and v['approximate'] and 'iou_exact' not in v, v
+assert v['method_asset'] == 'parity_vote' and v['note'].startswith('asset not '), v
+assert v['method_reconstruction'] == 'side_of_triangle_mesh', v
+assert r['summary']['mask_iou_input']['count'] == 3 and r['summary']['voxel_iou']['count'] == 3
+assert r['summary']['voxel_iou_exact']['count'] == 2
 assert r['seconds_per_item']['total']['mean'] > 0
 PY
 grep -q "| chicken | chicken |" eval/report.md || fail "report.md lacks the chicken row"
@@ -111,6 +115,17 @@ grep -q "evaluated 0 items (3 done in all" out2.txt || fail "resume redid items:
   fail "shard 0/2 ran the wrong rows: $(ls sharded/items)"
 "$py" -c "import json; r = json.load(open('sharded/report.json')); assert r['pending'] == 2, r['pending']" ||
   fail "sharded report pending count"
+
+# The camera estimated from the mask instead of the dataset's: aligned through the estimate.
+"$meshinv" evaluate ds/manifest.csv "${fast[@]}" --camera estimate --limit 1 --quiet -o estimated \
+  2> err.txt || fail "evaluate --camera estimate exited $?: $(cat err.txt)"
+"$py" - <<'PY' || fail "estimated-camera report"
+import json
+r = json.load(open('estimated/report.json'))
+assert r['evaluated'] == 1 and r['rows'] == 1, r['evaluated']
+item = r['items'][0]
+assert item['camera_source'] == 'estimated' and item['metrics']['chamfer_l2'] > 0, item
+PY
 
 # The Appendix C sensitivity study.
 "$meshinv" evaluate sensitivity --model "$model" --samples 3 --etas 1e-4,1e-3,1e-2,1e-1 --size 64 \
