@@ -132,9 +132,12 @@ std::string log_log_panels_svg(const std::vector<ScatterSeries>& series,
     }
     if (s.line) {
       const auto [slope, intercept] = *s.line;
-      svg << "<line x1=\"" << sx(a.x.low) << "\" y1=\"" << sy(slope * a.x.low + intercept)
-          << "\" x2=\"" << sx(a.x.high) << "\" y2=\"" << sy(slope * a.x.high + intercept)
-          << "\" stroke=\"black\"/>\n";
+      // Clipped to the plot area: the line may leave the y range before the x range ends.
+      svg << "<clipPath id=\"plot" << p << "\"><rect x=\"" << left << "\" y=\"" << kTop
+          << "\" width=\"" << plot_w << "\" height=\"" << plot_h << "\"/></clipPath>\n"
+          << "<line clip-path=\"url(#plot" << p << ")\" x1=\"" << sx(a.x.low) << "\" y1=\""
+          << sy(slope * a.x.low + intercept) << "\" x2=\"" << sx(a.x.high) << "\" y2=\""
+          << sy(slope * a.x.high + intercept) << "\" stroke=\"black\"/>\n";
     }
     svg << "<rect x=\"" << left << "\" y=\"" << kTop << "\" width=\"" << plot_w << "\" height=\""
         << plot_h << "\" fill=\"none\" stroke=\"#444\"/>\n";
