@@ -5,6 +5,8 @@
 // Usage: reconstruction_eval [seeds=20] [init_samples=32] [iterations=50,50,50,50]
 //        [--estimate] [--finalists=K] (K = 0: every candidate by the full objective)
 //        [--first=S] (seeds S … S + seeds − 1, to split a run across processes)
+//        [--silhouette=W] (the additional soft-IoU term at weight W) [--mask-loss=chamfer|iou|l1]
+//        [--texture-loss=chamfer|l1] [--fixed-camera] [--spatial-threshold=T] (the ablations)
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cstdio>
@@ -58,7 +60,26 @@ int main(int argc, char** argv) {
     if (std::strncmp(argv[i], "--finalists=", 12) == 0)
       options.init_finalists = std::atoi(argv[i] + 12);
     if (std::strncmp(argv[i], "--first=", 8) == 0) first = std::atoi(argv[i] + 8);
+    if (std::strncmp(argv[i], "--mask-loss=", 12) == 0) {
+      loss::select_mask_loss(options.losses, loss::parse_mask_loss(argv[i] + 12),
+                             loss::kChamferMaskWeight);
+    }
+    if (std::strncmp(argv[i], "--texture-loss=", 15) == 0) {
+      loss::select_texture_loss(options.losses, loss::parse_texture_loss(argv[i] + 15),
+                                loss::kChamferTexturePixelWeight);
+    }
+    if (std::strcmp(argv[i], "--fixed-camera") == 0) options.fine_tune_camera = false;
+    if (std::strncmp(argv[i], "--spatial-threshold=", 20) == 0) {
+      options.losses.chamfer_texture.spatial_threshold = std::atof(argv[i] + 20);
+    }
   }
+  // After --mask-loss, which resets the mask terms.
+  for (int i = 4; i < argc; ++i) {
+    if (std::strncmp(argv[i], "--silhouette=", 13) == 0) {
+      options.losses.iou_mask = {true, std::atof(argv[i] + 13)};
+    }
+  }
+  validate(options);
   std::printf(
       "| seed | mask IoU | 3D error (start) | 3D error | loss (start) | loss | loss (truth) | "
       "IoU (truth) | seconds |\n|---|---|---|---|---|---|---|---|---|\n");

@@ -3,6 +3,7 @@ add_executable(meshinv
   arguments.cpp
   dataset_command.cpp
   generate_command.cpp
+  inversion_arguments.cpp
   meshinv.cpp
   postprocess_command.cpp
   progress_bar.cpp

@@ -24,6 +24,7 @@
 #include "geometry/postprocess/postprocess.h"
 #include "tools/arguments.h"
 #include "tools/commands.h"
+#include "tools/inversion_arguments.h"
 
 namespace meshinv::cli {
 namespace {
@@ -31,7 +32,8 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-const std::vector<OptionSpec> kOptions = {
+// The inversion's options (tools/inversion_arguments.h) come after these.
+const std::vector<OptionSpec> kCommandOptions = {
     {"mask", true, "silhouette image (default: the photo's alpha channel)"},
     {"model", true,
      "generator model (.safetensors, from tools/convert_checkpoint.py); default: the bundled "
@@ -40,16 +42,6 @@ const std::vector<OptionSpec> kOptions = {
     {"camera", true,
      "camera JSON of the pre-processed 256² crop (method-reference §3); default: estimated from "
      "the mask"},
-    {"seed", true, "seed of the z candidates and the Chamfer subsampling (default 1234)"},
-    {"init-samples", true, "random z candidates scored for the start (default 500)"},
-    {"init-finalists", true,
-     "candidates scored by the full objective after screening all by the mask and latent terms "
-     "(default 10; 0: all by the full objective, as the reference)"},
-    {"iterations", true,
-     "iterations per stage, comma-separated, 1 to 4 stages (default 50,50,50,50)"},
-    {"smoothness", false, "add the smoothness term (weight 5e-5; off in the reference)"},
-    {"raw-quaternion", false, "reference quirk: optimise the quaternion unnormalised"},
-    {"threads", true, "threads for rendering and losses (default: all)"},
     {"subdivide", true, "subdivision levels of the output mesh, wedge UVs kept (default 0)"},
     {"scheme", true, "subdivision scheme: loop (default, x4 faces per level) or sqrt3 (x3)"},
     {"texture-size", true, "side of the written texture mesh.png in pixels (default: the model's)"},
@@ -62,9 +54,18 @@ const std::vector<OptionSpec> kOptions = {
     {"output", true, "output folder"},
     {"help", false, "show this help"},
 };
+
+std::vector<OptionSpec> all_options() {
+  std::vector<OptionSpec> options = kCommandOptions;
+  const std::vector<OptionSpec>& inversion = inversion_option_specs();
+  options.insert(options.end() - 1, inversion.begin(), inversion.end());  // help stays last
+  return options;
+}
 constexpr char kUsage[] =
     "usage: meshinv reconstruct PHOTO [--mask M] [--model MODEL] [--class K] [--camera cam.json]\n"
     "       [--seed S] [--init-samples N] [--init-finalists K] [--iterations a,b,c,d]\n"
+    "       [--mask-loss chamfer|iou|l1] [--texture-loss chamfer|l1] [--silhouette-weight W]\n"
+    "       [--spatial-threshold T] [--fixed-camera]\n"
     "       [--quiet | --json-progress] -o out/\n"
     "       meshinv reconstruct --batch list.csv [--shard i/N] [--model MODEL] [...] -o outdir/\n";
 
@@ -198,9 +199,10 @@ std::pair<int, int> parse_shard(const std::string& text) {
 }  // namespace
 
 int run_reconstruct_command(int argc, char** argv) {
-  const Arguments args(argc, argv, 2, kOptions);
+  const std::vector<OptionSpec> options_table = all_options();
+  const Arguments args(argc, argv, 2, options_table);
   if (args.has("help")) {
-    std::cout << kUsage << usage_lines(kOptions);
+    std::cout << kUsage << usage_lines(options_table);
     return 0;
   }
   const bool batch = args.has("batch");
@@ -214,27 +216,7 @@ int run_reconstruct_command(int argc, char** argv) {
   if (args.has("quiet") && args.has("json-progress")) {
     throw Error("give at most one of --quiet and --json-progress");
   }
-  inversion::InversionOptions options;
-  if (args.has("seed")) {
-    const double seed = *args.get_number("seed");
-    if (seed < 0 || seed != std::floor(seed)) throw Error("option --seed must be an integer ≥ 0");
-    options.seed = std::uint64_t(seed);
-  }
-  options.init_samples = args.get_int("init-samples", inversion::kInitSamples);
-  if (options.init_samples < 0) throw Error("option --init-samples must be ≥ 0");
-  options.init_finalists = args.get_int("init-finalists", inversion::kInitFinalists);
-  if (options.init_finalists < 0) throw Error("option --init-finalists must be ≥ 0");
-  if (args.has("iterations")) {
-    try {
-      options.iterations = inversion::parse_stage_iterations(*args.get("iterations"));
-    } catch (const Error& error) {
-      throw Error(std::string("option --iterations: ") + error.what());
-    }
-  }
-  options.losses.smoothness.enabled = args.has("smoothness");
-  if (args.has("raw-quaternion")) options.quaternion_mode = QuaternionMode::raw;
-  options.threads = args.get_int("threads", 0);
-  if (options.threads < 0) throw Error("option --threads must be ≥ 0");
+  const inversion::InversionOptions options = read_inversion_options(args);
   reconstruction::ReconstructionOutputOptions output_options;
   output_options.mesh.subdivision_levels = args.get_int("subdivide", 0);
   if (output_options.mesh.subdivision_levels < 0 ||

@@ -35,12 +35,6 @@ void validate(const InversionOptions& options) {
   if (options.init_finalists < 0) {
     throw Error("inversion option init_finalists must not be negative");
   }
-  if (options.losses.iou_mask.enabled || options.losses.l1_mask.enabled ||
-      options.losses.l1_texture.enabled) {
-    throw Error(
-        "the ablation baselines (IoU / L1 mask, L1 texture) are not supported by the "
-        "inversion loop");
-  }
   const CameraSearchOptions& search = options.camera_search;
   if (search.azimuths < 1 || search.elevations_degrees.empty() || search.scale_factors.empty() ||
       search.refine_iterations < 0) {

@@ -53,13 +53,15 @@ struct InversionOptions {
   bool carry_optimizer_state = false;
   QuaternionMode quaternion_mode = QuaternionMode::normalized;
   CameraSearchOptions camera_search;
+  // false: the pose optimiser is off and the initial camera (given or estimated) is kept through
+  // the stages (the paper's fixed-camera ablation, Table 4); the reference fine-tunes it (§6).
+  bool fine_tune_camera = true;
   int threads = 0;  // renderer and losses; 0: OpenMP's default
 };
 
 // Throws meshinv::Error naming the option for: an image size below 8, no stage or more than 4,
 // a negative iteration or init-sample count, fewer learning rates than stages or one that is not
-// positive and finite, an enabled ablation baseline (not supported here),
-// or invalid loss options.
+// positive and finite, or invalid loss options.
 void validate(const InversionOptions& options);
 
 // Iterations per stage from text such as "50,50,50,50": 1 to 4 comma-separated counts ≥ 0. Throws

@@ -165,7 +165,7 @@ InversionResult Inverter::invert(const Image& photo, const Image& mask,
       translation_.gradient.data()[2] = 0;  // the translation's z has no effect (§3)
       quaternion_.gradient.flat() = value.camera_gradient.tail<4>();
       latent_adam_->step();
-      pose_adam_->step();
+      if (options_.fine_tune_camera) pose_adam_->step();
       if (progress) progress({name, i + 1, iterations, value.terms.total});
     }
     log.seconds = seconds_since(stage_start);

@@ -2,8 +2,9 @@
 // GAN inversion of one photo (method-reference §6): pre-process (§9), a camera (given, or estimated
 // from the mask), z = the best of N random draws by the full objective (by default only among the
 // best few by the texture-free terms, see InversionOptions::init_finalists), then stages of joint
-// Adam updates of z and the camera (betas (0, 0.99), per-stage learning rates). The result is the
-// last iterate, as in the reference.
+// Adam updates of z and the camera (betas (0, 0.99), per-stage learning rates; the camera stays
+// fixed when InversionOptions::fine_tune_camera is off). The result is the last iterate, as in
+// the reference.
 //
 // `Inverter` keeps the model, the renderer and every buffer for a batch of photos (building it
 // costs a model load); `reconstruct()` is the one-off form.

@@ -3,18 +3,30 @@
 #include <cmath>
 
 #include "core/loss/latent.h"
+#include "core/loss/silhouette_baselines.h"
+#include "core/loss/texture_l1.h"
 #include "geometry/error.h"
 
 namespace meshinv::inversion {
 namespace {
 
+bool uses_soft_silhouette(const loss::LossOptions& losses) {
+  return losses.iou_mask.enabled || losses.l1_mask.enabled;
+}
+
 render::RenderSettings inversion_render_settings(const InversionOptions& options) {
   render::RenderSettings settings;
   settings.width = settings.height = options.image_size;
-  // No term of the objective uses the soft silhouette (the mask term compares vertices).
-  settings.soft_silhouette = false;
+  // The reference's terms do not use the soft silhouette (the mask term compares vertices); its
+  // pass costs more than the hard one, so it runs only for a silhouette term.
+  settings.soft_silhouette = uses_soft_silhouette(options.losses);
   settings.threads = options.threads;
   return settings;
+}
+
+// to += weight · from, for image gradients of the same size.
+void add_scaled(Image& to, double weight, const Image& from) {
+  for (size_t i = 0; i < to.pixels.size(); ++i) to.pixels[i] += float(weight) * from.pixels[i];
 }
 
 void copy_map(const nn::Tensor& tensor, PlanarMap& map) {
@@ -38,7 +50,9 @@ InversionObjective::InversionObjective(prior::Generator& generator, const Mesh& 
       mesh_(extract_mesh_arrays(template_mesh)),
       decoder_(template_mesh, generator.config().mesh_resolution,
                generator.config().mesh_resolution),
-      renderer_(inversion_render_settings(options)) {
+      renderer_(inversion_render_settings(options)),
+      silhouette_terms_(uses_soft_silhouette(options.losses)),
+      placeholder_texture_(3, 2, 2) {
   validate(options_);
   if (options_.losses.smoothness.enabled) smoothness_.emplace(template_mesh);
 }
@@ -49,12 +63,31 @@ void InversionObjective::set_target(const PreparedPhoto& photo) {
                 std::to_string(photo.image.height) + ", the inversion renders at " +
                 std::to_string(options_.image_size));
   }
-  Image signed_image = photo.image;  // I_t = 2·img − 1 (method-reference §5)
-  for (float& v : signed_image.pixels) v = 2 * v - 1;
+  signed_target_ = photo.image;  // I_t = 2·img − 1 (method-reference §5)
+  for (float& v : signed_target_.pixels) v = 2 * v - 1;
+  target_mask_ = photo.mask;
   mask_loss_.emplace(photo.mask, options_.threads);
   loss::ChamferTextureSettings settings = options_.losses.chamfer_texture;
   settings.threads = options_.threads;
-  pixel_loss_.emplace(signed_image, photo.mask, settings, options_.losses.seed);
+  pixel_loss_.emplace(signed_target_, photo.mask, settings, options_.losses.seed);
+}
+
+void InversionObjective::add_silhouette_terms(LossTerms& terms, bool gradient) {
+  const loss::LossOptions& weights = options_.losses;
+  const Image& soft = renderer_.result().soft_mask;
+  if (gradient) soft_gradient_ = Image(soft.width, soft.height, 1);
+  const auto add = [&](const loss::LossTerm& term, const loss::ImageLossValue& value,
+                       double& slot) {
+    slot = value.value;
+    terms.total += term.weight * value.value;
+    if (gradient) add_scaled(soft_gradient_, term.weight, value.gradient);
+  };
+  if (weights.iou_mask.enabled) {
+    add(weights.iou_mask, loss::iou_mask_loss(soft, target_mask_), terms.iou_mask);
+  }
+  if (weights.l1_mask.enabled) {
+    add(weights.l1_mask, loss::l1_mask_loss(soft, target_mask_), terms.l1_mask);
+  }
 }
 
 loss::ChamferMask& InversionObjective::mask_loss() {
@@ -86,6 +119,10 @@ LossTerms InversionObjective::evaluate_shape(const nn::Tensor& z,
   if (weights.chamfer_mask.enabled) {
     terms.chamfer_mask = mask_loss_->evaluate(ndc_).value;
     terms.total += weights.chamfer_mask.weight * terms.chamfer_mask;
+  }
+  if (silhouette_terms_) {
+    renderer_.render(ndc_, mesh_, placeholder_texture_);
+    add_silhouette_terms(terms, false);
   }
   if (weights.latent.enabled) {
     terms.latent = loss::latent_loss(Eigen::Map<const Eigen::VectorXf>(z.data(), z.size())).value;
@@ -135,12 +172,27 @@ const ObjectiveValue& InversionObjective::evaluate(const nn::Tensor& z,
     if (gradient) ndc_gradient_ += float(weights.chamfer_mask.weight) * mask.gradient;
   }
   const bool pixel_term = weights.chamfer_texture_pixel.enabled;
-  if (pixel_term) {
+  const bool image_terms = pixel_term || weights.l1_texture.enabled;
+  const bool rendered = image_terms || silhouette_terms_;
+  if (rendered) {
     const render::RenderResult& r = renderer_.render(ndc_, mesh_, texture_);
-    const loss::ChamferTextureValue& pixel =
-        pixel_loss_->evaluate(r.image, r.hard_mask, gradient ? &image_gradient_ : nullptr);
-    terms.chamfer_texture_pixel = pixel.value;
-    terms.total += weights.chamfer_texture_pixel.weight * pixel.value;
+    if (gradient) image_gradient_ = Image(r.image.width, r.image.height, r.image.channels);
+    if (pixel_term) {
+      const loss::ChamferTextureValue& pixel =
+          pixel_loss_->evaluate(r.image, r.hard_mask, gradient ? &image_gradient_ : nullptr);
+      terms.chamfer_texture_pixel = pixel.value;
+      terms.total += weights.chamfer_texture_pixel.weight * pixel.value;
+      if (gradient) {
+        for (float& g : image_gradient_.pixels) g *= float(weights.chamfer_texture_pixel.weight);
+      }
+    }
+    if (weights.l1_texture.enabled) {
+      const loss::ImageLossValue l1 = loss::l1_texture_loss(r.image, signed_target_, target_mask_);
+      terms.l1_texture = l1.value;
+      terms.total += weights.l1_texture.weight * l1.value;
+      if (gradient) add_scaled(image_gradient_, weights.l1_texture.weight, l1.gradient);
+    }
+    if (silhouette_terms_) add_silhouette_terms(terms, gradient);
   }
   const Eigen::Map<const Eigen::VectorXf> code(z.data(), z.size());
   const loss::LatentValue latent = loss::latent_loss(code);
@@ -159,12 +211,12 @@ const ObjectiveValue& InversionObjective::evaluate(const nn::Tensor& z,
 
   // Backward: image → (NDC, texture), NDC → (vertices, camera), vertices → mesh map → z.
   texture_gradient_.resize(0, 0, 0, 0);
-  if (pixel_term) {
-    const float w = float(weights.chamfer_texture_pixel.weight);
-    for (float& g : image_gradient_.pixels) g *= w;
-    const render::RenderGradient& rg = renderer_.backward(image_gradient_, nullptr);
+  if (rendered) {
+    const render::RenderGradient& rg =
+        renderer_.backward(image_gradient_, silhouette_terms_ ? &soft_gradient_ : nullptr);
     ndc_gradient_ += rg.ndc;
-    copy_map(rg.texture, texture_gradient_);
+    // Without an image term the texture gradient is zero: the generator skips its texture branch.
+    if (image_terms) copy_map(rg.texture, texture_gradient_);
   }
   ndc_gradient_.col(2).setZero();  // depth gets no gradient (method-reference §4)
   ProjectionGradient<float> pg =

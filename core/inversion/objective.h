@@ -3,7 +3,9 @@
 // with its gradient:
 //   z → generator → mesh map → MeshMapDecoder → vertices → camera → NDC → renderer → losses
 //   L = 10·L_mask + 1·L_pix + 0.05·L_z (+ 5e-5·L_flat when on); the feature term is not available
-// here (no VGG weights) and is left out.
+// here (no VGG weights) and is left out. The ablation baselines of LossOptions (soft IoU and L1
+// of the soft silhouette, L1 of the render) are added when enabled, in place of or next to the
+// Chamfer terms; the soft silhouette is rendered only when a silhouette term is on.
 // The backward pass runs the chain the other way through each piece's vector–Jacobian product.
 // Build once per model (it keeps the renderer's and the generator's buffers); set_target() once
 // per photo.
@@ -28,6 +30,7 @@ namespace meshinv::inversion {
 struct LossTerms {
   double total = 0;
   double chamfer_mask = 0, chamfer_texture_pixel = 0, latent = 0, smoothness = 0;
+  double iou_mask = 0, l1_mask = 0, l1_texture = 0;  // the baselines, 0 when off
 };
 
 struct ObjectiveValue {
@@ -49,10 +52,11 @@ class InversionObjective {
   // Throws meshinv::Error before set_target() or for a class out of range.
   const ObjectiveValue& evaluate(const nn::Tensor& z, const std::vector<std::int64_t>& classes,
                                  const WeakPerspectiveCamera<float>& camera, bool gradient);
-  // The weighted terms that need no texture (mask, latent, smoothness when on) at (z, class,
-  // camera), from the generator's mesh branch alone: a small fraction of evaluate()'s cost, for
-  // screening z candidates. `total` is their weighted sum (no pixel term). Leaves vertices() and
-  // mesh_map() at z, texture() stale. Throws as evaluate().
+  // The weighted terms that need no texture (the mask terms, latent, smoothness when on) at (z,
+  // class, camera), from the generator's mesh branch alone: a small fraction of evaluate()'s
+  // cost, for screening z candidates (a silhouette term renders, with a placeholder texture: the
+  // silhouette does not depend on it). `total` is their weighted sum (no texture term). Leaves
+  // vertices() and mesh_map() at z, texture() stale. Throws as evaluate().
   LossTerms evaluate_shape(const nn::Tensor& z, const std::vector<std::int64_t>& classes,
                            const WeakPerspectiveCamera<float>& camera);
   // Vertex positions of z (the generator's mesh branch alone), #V by 3.
@@ -70,6 +74,9 @@ class InversionObjective {
 
  private:
   void run_generator(const nn::Tensor& z, const std::vector<std::int64_t>& classes);
+  // Adds the weighted soft-silhouette terms of the last render to `terms`; with `gradient`, their
+  // d/d soft mask into soft_gradient_.
+  void add_silhouette_terms(LossTerms& terms, bool gradient);
 
   prior::Generator& generator_;
   InversionOptions options_;
@@ -79,9 +86,12 @@ class InversionObjective {
   std::optional<loss::Smoothness> smoothness_;
   std::optional<loss::ChamferMask> mask_loss_;
   std::optional<loss::ChamferTexturePixel> pixel_loss_;
+  bool silhouette_terms_ = false;      // a term of the soft silhouette is on
+  Image target_mask_, signed_target_;  // of set_target(); the image as I_t = 2·img − 1
   PlanarMap texture_, mesh_map_;
+  PlanarMap placeholder_texture_;  // what evaluate_shape() renders silhouettes with
   MatrixX3fR vertices_, ndc_, ndc_gradient_;
-  Image image_gradient_;
+  Image image_gradient_, soft_gradient_;
   nn::Tensor texture_gradient_, mesh_gradient_, z_gradient_;
   ObjectiveValue value_;
 };

@@ -18,6 +18,44 @@ void check_weight(const LossTerm& term, const char* name) {
 
 }  // namespace
 
+void select_mask_loss(LossOptions& options, MaskLoss loss, double weight) {
+  options.chamfer_mask = {loss == MaskLoss::chamfer, weight};
+  options.iou_mask = {loss == MaskLoss::iou, weight};
+  options.l1_mask = {loss == MaskLoss::l1, weight};
+}
+
+void select_texture_loss(LossOptions& options, TextureLoss loss, double weight) {
+  options.chamfer_texture_pixel = {loss == TextureLoss::chamfer, weight};
+  options.l1_texture = {loss == TextureLoss::l1, weight};
+}
+
+MaskLoss parse_mask_loss(const std::string& text) {
+  if (text == "chamfer") return MaskLoss::chamfer;
+  if (text == "iou") return MaskLoss::iou;
+  if (text == "l1") return MaskLoss::l1;
+  throw Error("mask loss must be chamfer, iou or l1, not '" + text + "'");
+}
+
+TextureLoss parse_texture_loss(const std::string& text) {
+  if (text == "chamfer") return TextureLoss::chamfer;
+  if (text == "l1") return TextureLoss::l1;
+  throw Error("texture loss must be chamfer or l1, not '" + text + "'");
+}
+
+const char* to_string(MaskLoss loss) {
+  switch (loss) {
+    case MaskLoss::chamfer:
+      return "chamfer";
+    case MaskLoss::iou:
+      return "iou";
+    case MaskLoss::l1:
+      return "l1";
+  }
+  return "";
+}
+
+const char* to_string(TextureLoss loss) { return loss == TextureLoss::chamfer ? "chamfer" : "l1"; }
+
 void validate(const LossOptions& options) {
   check_weight(options.chamfer_mask, "chamfer_mask");
   check_weight(options.chamfer_texture_pixel, "chamfer_texture_pixel");

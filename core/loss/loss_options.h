@@ -2,6 +2,7 @@
 // Which inversion loss terms are on, their weights, and the Chamfer texture parameters, with the
 // reference code's defaults (method-reference §5; the paper's text differs, see §5 and §11.9).
 #include <cstdint>
+#include <string>
 
 namespace meshinv::loss {
 
@@ -53,19 +54,42 @@ struct ChamferTextureSettings {
 
 // The terms of the inversion objective. The defaults are the reference code's: the three Chamfer
 // terms and the latent term on, smoothness off; the ablation baselines (paper Table 4) are off.
+// Every enabled term is added: a baseline *replaces* a Chamfer term when that one is switched
+// off (the paper's ablation, see select_mask_loss / select_texture_loss), and the soft IoU next
+// to the Chamfer mask term is the optional silhouette term (ours, issue 6).
 struct LossOptions {
   LossTerm chamfer_mask{true, kChamferMaskWeight};
   LossTerm chamfer_texture_pixel{true, kChamferTexturePixelWeight};
   LossTerm chamfer_texture_feature{true, kChamferTextureFeatureWeight};
   LossTerm latent{true, kLatentWeight};
   LossTerm smoothness{false, kSmoothnessWeight};
-  // Baselines of the paper's ablation, replacing the Chamfer terms when switched on.
-  LossTerm iou_mask{false, 1.0};    // 1 − soft IoU of the soft silhouette
-  LossTerm l1_mask{false, 1.0};     // mean |soft silhouette − target mask|
-  LossTerm l1_texture{false, 1.0};  // mean |rendered − target| over the target mask
+  // The paper gives no weights for its baselines: by default each has the weight of the term it
+  // replaces.
+  LossTerm iou_mask{false, kChamferMaskWeight};            // 1 − soft IoU of the soft silhouette
+  LossTerm l1_mask{false, kChamferMaskWeight};             // mean |soft silhouette − target mask|
+  LossTerm l1_texture{false, kChamferTexturePixelWeight};  // mean |rendered − target| in the mask
   ChamferTextureSettings chamfer_texture;
   std::uint64_t seed = 1234;  // of the Chamfer texture subsampling (torch.manual_seed(1234), §6)
 };
+
+// The mask loss of the paper's Table 4 ablation: the reference's Chamfer mask loss (§5.1), or one
+// of its baselines on the soft silhouette.
+enum class MaskLoss { chamfer, iou, l1 };
+// The texture loss of the ablation: the reference's pixel-level Chamfer texture loss (§5.2), or
+// the pixel-aligned L1 baseline.
+enum class TextureLoss { chamfer, l1 };
+
+// Switches on `loss` with `weight` and the other mask terms off (the soft IoU too: as the
+// additional silhouette term it goes with the Chamfer or L1 mask loss and is set afterwards).
+void select_mask_loss(LossOptions& options, MaskLoss loss, double weight);
+void select_texture_loss(LossOptions& options, TextureLoss loss, double weight);
+
+// "chamfer" | "iou" | "l1" (mask), "chamfer" | "l1" (texture); throws meshinv::Error quoting the
+// text otherwise.
+MaskLoss parse_mask_loss(const std::string& text);
+TextureLoss parse_texture_loss(const std::string& text);
+const char* to_string(MaskLoss loss);
+const char* to_string(TextureLoss loss);
 
 // Throws meshinv::Error naming the option when a weight is negative or not finite, the resolution
 // is below 1, or the spatial parameters are negative.

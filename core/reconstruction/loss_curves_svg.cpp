@@ -119,6 +119,15 @@ std::string loss_curves_svg(const std::vector<inversion::StageLog>& stages,
     const double w = weights.smoothness.weight;
     terms.push_back({"smoothness", "#9467bd", [w](const auto& t) { return w * t.smoothness; }});
   }
+  const auto add_baseline = [&](const loss::LossTerm& term, const std::string& name,
+                                const std::string& colour, double inversion::LossTerms::*value) {
+    if (!term.enabled) return;
+    const double w = term.weight;
+    terms.push_back({name, colour, [w, value](const auto& t) { return w * (t.*value); }});
+  };
+  add_baseline(weights.iou_mask, "soft IoU", "#ff7f0e", &inversion::LossTerms::iou_mask);
+  add_baseline(weights.l1_mask, "L1 mask", "#8c564b", &inversion::LossTerms::l1_mask);
+  add_baseline(weights.l1_texture, "L1 texture", "#17becf", &inversion::LossTerms::l1_texture);
   std::vector<CurveSeries> series;
   for (const Term& term : terms) series.push_back({term.name, term.colour, {}});
   std::vector<double> separators;

@@ -13,7 +13,10 @@ Json terms_json(const inversion::LossTerms& t) {
           {"chamfer_mask", t.chamfer_mask},
           {"chamfer_texture_pixel", t.chamfer_texture_pixel},
           {"latent", t.latent},
-          {"smoothness", t.smoothness}};
+          {"smoothness", t.smoothness},
+          {"iou_mask", t.iou_mask},
+          {"l1_mask", t.l1_mask},
+          {"l1_texture", t.l1_texture}};
 }
 
 Json camera_json(const WeakPerspectiveCamera<float>& c) {
@@ -88,7 +91,13 @@ Json report_json(const inversion::InversionResult& r, const inversion::Inversion
           {"weight", l.chamfer_texture_feature.weight},
           {"note", "needs VGG-19 weights; not loaded"}}},
         {"latent", term_option(l.latent)},
-        {"smoothness", term_option(l.smoothness)}}},
+        {"smoothness", term_option(l.smoothness)},
+        {"iou_mask", term_option(l.iou_mask)},
+        {"l1_mask", term_option(l.l1_mask)},
+        {"l1_texture", term_option(l.l1_texture)},
+        {"chamfer_texture_spatial_threshold", l.chamfer_texture.spatial_threshold},
+        {"chamfer_texture_spatial_offset", l.chamfer_texture.spatial_offset()},
+        {"fine_tune_camera", options.fine_tune_camera}}},
       {"warnings", r.warnings},
   };
 }

@@ -46,6 +46,52 @@ assert r['options']['seed'] == 5
 assert 'closed' in json.dumps(r['mesh_checks']), r['mesh_checks']
 PY
 
+# The ablation switches of the paper's Table 4 / Table 6 and the silhouette term, in report.json.
+"$meshinv" reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" --camera inputs/camera.json \
+  --mask-loss l1 --mask-weight 4 --silhouette-weight 2.5 --spatial-threshold 0.2 --fixed-camera \
+  -o ablation --quiet > /dev/null 2> err.txt || fail "reconstruct with ablation options: $(cat err.txt)"
+"$meshinv" reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" --camera inputs/camera.json \
+  --mask-loss iou --texture-loss l1 -o ablation_iou --quiet > /dev/null 2> err.txt \
+  || fail "reconstruct with --mask-loss iou --texture-loss l1: $(cat err.txt)"
+"$py" - <<'PY' || fail "report.json of the ablation options"
+import json
+r = json.load(open('ablation/report.json'))
+def camera(c): return [c['scale'], *c['translation'], *c['rotation']]
+o = r['options']
+assert o['chamfer_mask']['enabled'] is False and o['l1_mask'] == {'enabled': True, 'weight': 4.0}, o
+assert o['iou_mask'] == {'enabled': True, 'weight': 2.5}, o
+assert o['fine_tune_camera'] is False and o['chamfer_texture_spatial_threshold'] == 0.2, o
+assert abs(o['chamfer_texture_spatial_offset'] - (1 - 0.4 ** 2)) < 1e-9, o
+# The camera as given, its quaternion normalised (the rotation the projection used).
+start = camera(r['initial_camera'])
+norm = sum(v * v for v in start[3:]) ** 0.5
+start = start[:3] + [v / norm for v in start[3:]]
+assert max(abs(a - b) for a, b in zip(camera(r['camera']), start)) < 1e-6, r['camera']
+loss = r['stages'][0]['losses'][0]
+assert loss['l1_mask'] > 0 and loss['iou_mask'] > 0 and loss['chamfer_mask'] == 0, loss
+r = json.load(open('ablation_iou/report.json'))
+o = r['options']
+assert o['iou_mask'] == {'enabled': True, 'weight': 10.0} and not o['chamfer_mask']['enabled'], o
+assert o['l1_texture'] == {'enabled': True, 'weight': 1.0}, o
+assert not o['chamfer_texture_pixel']['enabled'] and o['fine_tune_camera'] is True, o
+loss = r['stages'][0]['losses'][0]
+assert loss['l1_texture'] > 0 and loss['chamfer_texture_pixel'] == 0, loss
+assert max(abs(a - b) for a, b in zip(camera(r['camera']), camera(r['initial_camera']))) > 1e-4
+PY
+grep -q 'soft IoU' ablation/loss.svg || fail "loss.svg has no soft IoU curve"
+expect_error "option --mask-loss: mask loss must be chamfer, iou or l1, not 'dice'" \
+  reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" --mask-loss dice -o x
+expect_error "option --texture-loss: texture loss must be chamfer or l1" \
+  reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" --texture-loss iou -o x
+expect_error "already the mask loss" reconstruct inputs/photo.png --mask inputs/mask.png \
+  "${fast[@]}" --mask-loss iou --silhouette-weight 1 -o x
+expect_error "option --silhouette-weight must be ≥ 0" reconstruct inputs/photo.png \
+  --mask inputs/mask.png "${fast[@]}" --silhouette-weight -1 -o x
+expect_error "option --spatial-threshold applies to the Chamfer texture loss only" \
+  reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" --texture-loss l1 \
+  --spatial-threshold 0.1 -o x
+[ ! -e x ] || fail "a rejected option left output behind"
+
 # Subdivided output: one Loop level adds a vertex per edge (482 + 1440), texture kept.
 "$meshinv" reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" \
   --camera inputs/camera.json --subdivide 1 -o subdivided --quiet > /dev/null 2>&1 || fail "--subdivide 1"

@@ -210,9 +210,9 @@ TEST_CASE("inversion rejects a missing or out-of-range class and bad options") {
   CHECK_THROWS_WITH_AS(Inverter(test::small_inversion_generator(9), options),
                        doctest::Contains("1 to 4 stages"), Error);
   options = InversionOptions();
-  options.losses.l1_mask.enabled = true;
+  options.losses.iou_mask = {true, -1.0};
   CHECK_THROWS_WITH_AS(Inverter(test::small_inversion_generator(9), options),
-                       doctest::Contains("ablation"), Error);
+                       doctest::Contains("iou_mask"), Error);
 }
 
 TEST_CASE("mask IoU is intersection over union of the two masks") {
@@ -222,4 +222,26 @@ TEST_CASE("mask IoU is intersection over union of the two masks") {
   CHECK(mask_iou(a, b) == doctest::Approx(1.0 / 3));
   CHECK(mask_iou(a, a) == 1.0);
   CHECK_THROWS_AS(mask_iou(a, Image(3, 1, 1)), Error);
+}
+
+TEST_CASE("inversion with the camera fixed keeps the given camera and still moves z") {
+  auto generator = test::small_inversion_generator(6);
+  const Sample sample = render_sample(*generator, prior::sample_latent(1, 8, 78, std::nullopt));
+  const PreparedPhoto prepared = prepare_photo(sample.photo, sample.mask);
+  const WeakPerspectiveCamera<float> start = perturbed(camera_in_crop(sample.camera, prepared));
+  InversionOptions options = fast_options();
+  options.init_samples = 2;
+  options.iterations = {3, 2};
+  options.fine_tune_camera = false;
+  options.losses.iou_mask = {true, 5.0};  // the silhouette term goes through the loop too
+  Inverter inverter(std::move(generator), options);
+  const InversionResult result = inverter.invert(sample.photo, sample.mask, kClass, start);
+  Eigen::Vector4f rotation = start.quaternion;
+  rotation.normalize();
+  CHECK(result.camera.scale == start.scale);
+  CHECK(result.camera.tx == start.tx);
+  CHECK(result.camera.ty == start.ty);
+  CHECK((result.camera.quaternion - rotation).norm() < 1e-6f);
+  CHECK(result.final_losses.iou_mask > 0);
+  CHECK(result.stages[0].losses.front().total != result.final_losses.total);
 }

@@ -3,9 +3,13 @@
 #include <doctest/doctest.h>
 
 #include <limits>
+#include <memory>
+#include <optional>
 #include <random>
 
 #include "core/inversion/synthetic_photo.h"
+#include "core/loss/silhouette_baselines.h"
+#include "core/loss/texture_l1.h"
 #include "core/prior/latent_sampling.h"
 #include "core/render/turntable.h"
 #include "geometry/error.h"
@@ -140,4 +144,134 @@ TEST_CASE("objective evaluate_shape gives evaluate's texture-free terms from the
         doctest::Approx(w.chamfer_mask.weight * full.chamfer_mask + w.latent.weight * full.latent +
                         w.smoothness.weight * full.smoothness));
   CHECK(full.total == doctest::Approx(shape.total + full.chamfer_texture_pixel));
+}
+
+namespace {
+
+// The objective of `options` on a 64² sample of a small generator, for the gradient checks.
+struct ObjectiveFixture {
+  std::unique_ptr<prior::Generator> generator;
+  Mesh sphere = make_template_sphere(16);
+  WeakPerspectiveCamera<float> camera;
+  std::optional<InversionObjective> objective;
+
+  ObjectiveFixture(uint32_t seed, const InversionOptions& options)
+      : generator(test::small_inversion_generator(seed)) {
+    camera = render::turntable_views(12)[size_t(seed % 12)].camera;
+    camera.scale = 0.5f;
+    objective.emplace(*generator, sphere, options);
+    const SyntheticPhoto photo = render_generator_sample(
+        *generator, prior::sample_latent(1, 8, seed + 1, std::nullopt), {1}, camera, 64);
+    objective->set_target(prepare_photo(photo.photo, photo.mask, 64));
+  }
+};
+
+InversionOptions small_options() {
+  InversionOptions options;
+  options.image_size = 64;
+  return options;
+}
+
+}  // namespace
+
+TEST_CASE("objective gradient with a soft-silhouette mask term matches central differences") {
+  // For the IoU and L1 baselines replacing the Chamfer mask loss, and for the soft IoU as the
+  // additional silhouette term next to it. The soft silhouette is smooth in the vertices except
+  // where a face's grown bounding box (the soft pass's kSoftBoxExpansion, kaolin's too) starts or
+  // stops holding a pixel: its factor exp(−σ·0.02²) ≈ 0.06 appears or vanishes there, which the
+  // gradient does not see (nor does the reference's autograd). Where few box edges sweep pixels
+  // the derivatives agree within 3 %; the sign always.
+  struct Variant {
+    const char* name;
+    loss::MaskLoss mask;
+    double silhouette_weight;
+  };
+  for (const Variant& variant :
+       {Variant{"iou", loss::MaskLoss::iou, 0.0}, Variant{"l1", loss::MaskLoss::l1, 0.0},
+        Variant{"chamfer + soft IoU", loss::MaskLoss::chamfer, 5.0}}) {
+    InversionOptions options = small_options();
+    options.losses.chamfer_texture_pixel.enabled = false;
+    loss::select_mask_loss(options.losses, variant.mask, loss::kChamferMaskWeight);
+    if (variant.silhouette_weight > 0) options.losses.iou_mask = {true, variant.silhouette_weight};
+    ObjectiveFixture fixture(11, options);
+    std::mt19937 rng(12);
+    int agreeing = 0;
+    for (int trial = 0; trial < 4; ++trial) {
+      const nn::Tensor z = prior::sample_latent(1, 8, uint64_t(60 + trial), std::nullopt);
+      const DirectionalCheck check =
+          check_direction(*fixture.objective, z, fixture.camera, rng, 2e-4f);
+      MESSAGE(std::string(variant.name)
+              << ": analytic " << check.analytic << ", numeric " << check.numeric);
+      CHECK((check.numeric > 0) == (check.analytic > 0));
+      if (std::abs(check.numeric - check.analytic) <= 0.03 * std::abs(check.analytic)) ++agreeing;
+    }
+    CHECK(agreeing >= 3);
+    const LossTerms terms =
+        fixture.objective
+            ->evaluate(prior::sample_latent(1, 8, 60, std::nullopt), {1}, fixture.camera, false)
+            .terms;
+    const double silhouette = variant.mask == loss::MaskLoss::l1 ? terms.l1_mask : terms.iou_mask;
+    CHECK(silhouette > 0);
+    CHECK((terms.chamfer_mask > 0) == (variant.mask == loss::MaskLoss::chamfer));
+  }
+}
+
+TEST_CASE("objective gradient with the L1 texture baseline matches central differences") {
+  InversionOptions options = small_options();
+  loss::select_texture_loss(options.losses, loss::TextureLoss::l1, 1.0);
+  ObjectiveFixture fixture(13, options);
+  std::mt19937 rng(14);
+  int agreeing = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    const nn::Tensor z = prior::sample_latent(1, 8, uint64_t(70 + trial), std::nullopt);
+    const DirectionalCheck check =
+        check_direction(*fixture.objective, z, fixture.camera, rng, 1e-3f);
+    MESSAGE("analytic " << check.analytic << ", numeric " << check.numeric);
+    // As for the Chamfer texture term: pixels entering or leaving the hard mask are not
+    // differentiated (method-reference §4); for a pixel-aligned L1 their jumps weigh more (a
+    // pixel goes from background 0 to a colour against the target's), so fewer directions
+    // agree within 10 % (5 of 8 here), all in sign.
+    CHECK((check.numeric > 0) == (check.analytic > 0));
+    if (std::abs(check.numeric - check.analytic) <= 0.1 * std::abs(check.analytic)) ++agreeing;
+  }
+  CHECK(agreeing >= 5);
+  const LossTerms terms =
+      fixture.objective
+          ->evaluate(prior::sample_latent(1, 8, 70, std::nullopt), {1}, fixture.camera, false)
+          .terms;
+  CHECK(terms.l1_texture > 0);
+  CHECK(terms.chamfer_texture_pixel == 0);
+}
+
+TEST_CASE("objective: the baselines' values are the loss functions' on the render") {
+  InversionOptions options = small_options();
+  loss::select_mask_loss(options.losses, loss::MaskLoss::l1, 3.0);
+  options.losses.iou_mask = {true, 2.0};
+  loss::select_texture_loss(options.losses, loss::TextureLoss::l1, 0.5);
+  ObjectiveFixture fixture(15, options);
+  const nn::Tensor z = prior::sample_latent(1, 8, 80, std::nullopt);
+  const LossTerms terms = fixture.objective->evaluate(z, {1}, fixture.camera, false).terms;
+  const render::RenderResult& r = fixture.objective->render_result();
+  REQUIRE(r.soft_mask.pixels.size() == 64u * 64u);
+  // The target as the objective sees it: the prepared sample photo.
+  const SyntheticPhoto photo = render_generator_sample(
+      *fixture.generator, prior::sample_latent(1, 8, 16, std::nullopt), {1}, fixture.camera, 64);
+  const PreparedPhoto target = prepare_photo(photo.photo, photo.mask, 64);
+  Image signed_target = target.image;
+  for (float& v : signed_target.pixels) v = 2 * v - 1;
+  const double iou = loss::iou_mask_loss(r.soft_mask, target.mask).value;
+  const double l1 = loss::l1_mask_loss(r.soft_mask, target.mask).value;
+  const double texture = loss::l1_texture_loss(r.image, signed_target, target.mask).value;
+  CHECK(terms.iou_mask == doctest::Approx(iou));
+  CHECK(terms.l1_mask == doctest::Approx(l1));
+  CHECK(terms.l1_texture == doctest::Approx(texture));
+  CHECK(terms.total == doctest::Approx(3 * l1 + 2 * iou + 0.5 * texture +
+                                       options.losses.latent.weight * terms.latent));
+  // Screening computes the silhouette terms too, with the same values (the silhouette does not
+  // depend on the texture).
+  const LossTerms shape = fixture.objective->evaluate_shape(z, {1}, fixture.camera);
+  CHECK(shape.iou_mask == terms.iou_mask);
+  CHECK(shape.l1_mask == terms.l1_mask);
+  CHECK(shape.l1_texture == 0);
+  CHECK(shape.total == doctest::Approx(terms.total - 0.5 * texture));
 }

@@ -1,0 +1,117 @@
+#include "tools/inversion_arguments.h"
+
+#include <cmath>
+#include <string>
+
+#include "geometry/error.h"
+
+namespace meshinv::cli {
+namespace {
+
+double weight_option(const Arguments& args, const std::string& name, double fallback) {
+  const double weight = args.get_number(name).value_or(fallback);
+  if (weight < 0) throw Error("option --" + name + " must be ≥ 0, got " + *args.get(name));
+  return weight;
+}
+
+}  // namespace
+
+const std::vector<OptionSpec>& inversion_option_specs() {
+  static const std::vector<OptionSpec> specs = {
+      {"seed", true, "seed of the z candidates and the Chamfer subsampling (default 1234)"},
+      {"init-samples", true, "random z candidates scored for the start (default 500)"},
+      {"init-finalists", true,
+       "candidates scored by the full objective after screening all by the mask and latent "
+       "terms (default 10; 0: all by the full objective, as the reference)"},
+      {"iterations", true,
+       "iterations per stage, comma-separated, 1 to 4 stages (default 50,50,50,50)"},
+      {"mask-loss", true,
+       "chamfer (default, the reference's), iou (1 − soft IoU of the soft silhouette) or l1 "
+       "(mean |soft silhouette − mask|): the paper's Table 4 ablation"},
+      {"mask-weight", true, "weight of the mask loss (default 10)"},
+      {"texture-loss", true,
+       "chamfer (default, pixel-level Chamfer texture loss) or l1 (pixel-aligned L1 inside the "
+       "mask): the paper's Table 4 ablation"},
+      {"texture-weight", true, "weight of the texture loss (default 1)"},
+      {"silhouette-weight", true,
+       "weight of an additional soft-IoU silhouette term next to the mask loss (default 0: off, "
+       "the reference's objective)"},
+      {"spatial-threshold", true,
+       "NDC distance below which the Chamfer texture loss ignores position (xy_threshold, "
+       "default 0.16, i.e. ε_s = 1 − (2·0.16)² = 0.8976; the paper's Table 6 sweep)"},
+      {"fixed-camera", false,
+       "keep the initial camera (given or estimated); the reference fine-tunes it"},
+      {"smoothness", false, "add the smoothness term (weight 5e-5; off in the reference)"},
+      {"raw-quaternion", false, "reference quirk: optimise the quaternion unnormalised"},
+      {"threads", true, "threads for rendering and losses (default: all)"},
+  };
+  return specs;
+}
+
+inversion::InversionOptions read_inversion_options(const Arguments& args) {
+  inversion::InversionOptions options;
+  if (args.has("seed")) {
+    const double seed = *args.get_number("seed");
+    if (seed < 0 || seed != std::floor(seed)) throw Error("option --seed must be an integer ≥ 0");
+    options.seed = std::uint64_t(seed);
+  }
+  options.init_samples = args.get_int("init-samples", inversion::kInitSamples);
+  if (options.init_samples < 0) throw Error("option --init-samples must be ≥ 0");
+  options.init_finalists = args.get_int("init-finalists", inversion::kInitFinalists);
+  if (options.init_finalists < 0) throw Error("option --init-finalists must be ≥ 0");
+  if (args.has("iterations")) {
+    try {
+      options.iterations = inversion::parse_stage_iterations(*args.get("iterations"));
+    } catch (const Error& error) {
+      throw Error(std::string("option --iterations: ") + error.what());
+    }
+  }
+
+  loss::LossOptions& losses = options.losses;
+  loss::MaskLoss mask_loss = loss::MaskLoss::chamfer;
+  if (args.has("mask-loss")) {
+    try {
+      mask_loss = loss::parse_mask_loss(*args.get("mask-loss"));
+    } catch (const Error& error) {
+      throw Error(std::string("option --mask-loss: ") + error.what());
+    }
+  }
+  loss::select_mask_loss(losses, mask_loss,
+                         weight_option(args, "mask-weight", loss::kChamferMaskWeight));
+  loss::TextureLoss texture_loss = loss::TextureLoss::chamfer;
+  if (args.has("texture-loss")) {
+    try {
+      texture_loss = loss::parse_texture_loss(*args.get("texture-loss"));
+    } catch (const Error& error) {
+      throw Error(std::string("option --texture-loss: ") + error.what());
+    }
+  }
+  loss::select_texture_loss(
+      losses, texture_loss,
+      weight_option(args, "texture-weight", loss::kChamferTexturePixelWeight));
+  const double silhouette = weight_option(args, "silhouette-weight", 0);
+  if (silhouette > 0) {
+    if (mask_loss == loss::MaskLoss::iou) {
+      throw Error(
+          "option --silhouette-weight: the soft IoU is already the mask loss (--mask-loss iou)");
+    }
+    losses.iou_mask = {true, silhouette};
+  }
+  if (args.has("spatial-threshold")) {
+    if (texture_loss != loss::TextureLoss::chamfer) {
+      throw Error("option --spatial-threshold applies to the Chamfer texture loss only");
+    }
+    const double threshold = *args.get_number("spatial-threshold");
+    if (threshold < 0) throw Error("option --spatial-threshold must be ≥ 0");
+    losses.chamfer_texture.spatial_threshold = threshold;
+  }
+  options.fine_tune_camera = !args.has("fixed-camera");
+  losses.smoothness.enabled = args.has("smoothness");
+  if (args.has("raw-quaternion")) options.quaternion_mode = QuaternionMode::raw;
+  options.threads = args.get_int("threads", 0);
+  if (options.threads < 0) throw Error("option --threads must be ≥ 0");
+  inversion::validate(options);
+  return options;
+}
+
+}  // namespace meshinv::cli

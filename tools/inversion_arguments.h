@@ -1,0 +1,22 @@
+#pragma once
+// The command-line options of the inversion (method-reference §5, §6, and the ablations of the
+// paper's Table 4 / Table 6), shared by every subcommand that inverts photos (reconstruct,
+// evaluate): the option table and its reading into InversionOptions.
+#include <vector>
+
+#include "core/inversion/inversion_options.h"
+#include "tools/arguments.h"
+
+namespace meshinv::cli {
+
+// --seed, --init-samples, --init-finalists, --iterations, --mask-loss, --mask-weight,
+// --texture-loss, --texture-weight, --silhouette-weight, --spatial-threshold, --fixed-camera,
+// --smoothness, --raw-quaternion, --threads.
+const std::vector<OptionSpec>& inversion_option_specs();
+
+// The options given in `args` over the reference's defaults. Throws meshinv::Error naming the
+// option for a value out of range or a combination that does not apply (a silhouette term on
+// top of the IoU mask loss, a spatial threshold without the Chamfer texture loss).
+inversion::InversionOptions read_inversion_options(const Arguments& args);
+
+}  // namespace meshinv::cli
