@@ -38,3 +38,28 @@ TEST_CASE("loss options: bad values are errors naming the option") {
   o.chamfer_texture.spatial_threshold = -0.1;
   CHECK_THROWS_AS(validate(o), Error);
 }
+
+TEST_CASE("loss options: selecting an ablation baseline replaces the reference's term") {
+  LossOptions o;
+  select_mask_loss(o, MaskLoss::iou, 4.0);
+  CHECK_FALSE(o.chamfer_mask.enabled);
+  CHECK(o.iou_mask.enabled);
+  CHECK(o.iou_mask.weight == 4.0);
+  CHECK_FALSE(o.l1_mask.enabled);
+  select_mask_loss(o, MaskLoss::chamfer, 10.0);
+  CHECK(o.chamfer_mask.enabled);
+  CHECK_FALSE(o.iou_mask.enabled);
+  select_texture_loss(o, TextureLoss::l1, 2.0);
+  CHECK_FALSE(o.chamfer_texture_pixel.enabled);
+  CHECK(o.l1_texture.enabled);
+  CHECK(o.l1_texture.weight == 2.0);
+  CHECK(o.chamfer_texture_feature.enabled);  // the feature level is not part of the choice
+  for (const MaskLoss loss : {MaskLoss::chamfer, MaskLoss::iou, MaskLoss::l1}) {
+    CHECK(parse_mask_loss(to_string(loss)) == loss);
+  }
+  for (const TextureLoss loss : {TextureLoss::chamfer, TextureLoss::l1}) {
+    CHECK(parse_texture_loss(to_string(loss)) == loss);
+  }
+  CHECK_THROWS_WITH_AS(parse_mask_loss("dice"), doctest::Contains("'dice'"), Error);
+  CHECK_THROWS_WITH_AS(parse_texture_loss("iou"), doctest::Contains("chamfer or l1"), Error);
+}
