@@ -4,6 +4,7 @@ add_executable(meshinv
   dataset_command.cpp
   evaluate_command.cpp
   generate_command.cpp
+  inversion_arguments.cpp
   meshinv.cpp
   postprocess_command.cpp
   progress_bar.cpp

@@ -27,6 +27,7 @@
 #include "geometry/postprocess/postprocess.h"
 #include "tools/arguments.h"
 #include "tools/commands.h"
+#include "tools/inversion_arguments.h"
 #include "tools/shard.h"
 
 namespace meshinv::cli {
@@ -35,7 +36,8 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-const std::vector<OptionSpec> kOptions = {
+// The inversion's options (tools/inversion_arguments.h) come after these.
+const std::vector<OptionSpec> kCommandOptions = {
     {"mask", true, "silhouette image (default: the photo's alpha channel)"},
     {"model", true,
      "generator model (.safetensors, from tools/convert_checkpoint.py); default: the bundled "
@@ -59,19 +61,6 @@ const std::vector<OptionSpec> kOptions = {
     {"texture-start", true,
      "with --no-prior: the start texture, photo-mean (default: the masked photo's mean colour) "
      "or grey"},
-    {"seed", true, "seed of the z candidates and the Chamfer subsampling (default 1234)"},
-    {"init-samples", true, "random z candidates scored for the start (default 500)"},
-    {"init-finalists", true,
-     "candidates scored by the full objective after screening all by the mask and latent terms "
-     "(default 10; 0: all by the full objective, as the reference)"},
-    {"iterations", true,
-     "iterations per stage, comma-separated, 1 to 4 stages (default 50,50,50,50)"},
-    {"smoothness", false, "add the smoothness term (weight 5e-5; off in the reference)"},
-    {"smoothness-weight", true,
-     "weight of the smoothness term, 0: off (default: 5e-5 with --smoothness; with --no-prior "
-     "on at 1e-3)"},
-    {"raw-quaternion", false, "reference quirk: optimise the quaternion unnormalised"},
-    {"threads", true, "threads for rendering and losses (default: all)"},
     {"subdivide", true, "subdivision levels of the output mesh, wedge UVs kept (default 0)"},
     {"scheme", true, "subdivision scheme: loop (default, x4 faces per level) or sqrt3 (x3)"},
     {"texture-size", true,
@@ -86,9 +75,18 @@ const std::vector<OptionSpec> kOptions = {
     {"output", true, "output folder"},
     {"help", false, "show this help"},
 };
+
+std::vector<OptionSpec> all_options() {
+  std::vector<OptionSpec> options = kCommandOptions;
+  const std::vector<OptionSpec>& inversion = inversion_option_specs();
+  options.insert(options.end() - 1, inversion.begin(), inversion.end());  // help stays last
+  return options;
+}
 constexpr char kUsage[] =
     "usage: meshinv reconstruct PHOTO [--mask M] [--model MODEL] [--class K] [--camera cam.json]\n"
     "       [--seed S] [--init-samples N] [--init-finalists K] [--iterations a,b,c,d]\n"
+    "       [--mask-loss chamfer|iou|l1] [--texture-loss chamfer|l1] [--silhouette-weight W]\n"
+    "       [--spatial-threshold T] [--fixed-camera]\n"
     "       [--quiet | --json-progress] -o out/\n"
     "       meshinv reconstruct PHOTO --no-prior [--rings 31|16] [--texture-size 128] [...] -o "
     "out/\n"
@@ -238,9 +236,10 @@ std::vector<Job> read_batch(const std::string& path, const fs::path& output) {
 }  // namespace
 
 int run_reconstruct_command(int argc, char** argv) {
-  const Arguments args(argc, argv, 2, kOptions);
+  const std::vector<OptionSpec> options_table = all_options();
+  const Arguments args(argc, argv, 2, options_table);
   if (args.has("help")) {
-    std::cout << kUsage << usage_lines(kOptions);
+    std::cout << kUsage << usage_lines(options_table);
     return 0;
   }
   const bool batch = args.has("batch");
@@ -253,6 +252,12 @@ int run_reconstruct_command(int argc, char** argv) {
        {"model", "class", "init-samples", "init-finalists", "raw-quaternion"}) {
     if (no_prior && args.has(option)) {
       throw Error(std::string("--") + option + " does not apply to --no-prior (there is no model)");
+    }
+  }
+  // The baseline's objective has the Chamfer mask and texture terms only, and refines its camera.
+  for (const char* option : {"mask-loss", "texture-loss", "silhouette-weight", "fixed-camera"}) {
+    if (no_prior && args.has(option)) {
+      throw Error(std::string("--") + option + " is an ablation of the GAN inversion, not of --no-prior");
     }
   }
   for (const char* option : {"rings", "texture-start", "shape-rate", "texture-rate"}) {
@@ -271,36 +276,8 @@ int run_reconstruct_command(int argc, char** argv) {
   if (args.has("quiet") && args.has("json-progress")) {
     throw Error("give at most one of --quiet and --json-progress");
   }
-  inversion::InversionOptions options =
-      no_prior ? inversion::direct_fit_inversion_options() : inversion::InversionOptions();
-  if (args.has("seed")) {
-    const double seed = *args.get_number("seed");
-    if (seed < 0 || seed != std::floor(seed)) throw Error("option --seed must be an integer ≥ 0");
-    options.seed = std::uint64_t(seed);
-  }
-  if (!no_prior) {
-    options.init_samples = args.get_int("init-samples", inversion::kInitSamples);
-    if (options.init_samples < 0) throw Error("option --init-samples must be ≥ 0");
-    options.init_finalists = args.get_int("init-finalists", inversion::kInitFinalists);
-    if (options.init_finalists < 0) throw Error("option --init-finalists must be ≥ 0");
-  }
-  if (args.has("iterations")) {
-    try {
-      options.iterations = inversion::parse_stage_iterations(*args.get("iterations"));
-    } catch (const Error& error) {
-      throw Error(std::string("option --iterations: ") + error.what());
-    }
-  }
-  if (args.has("smoothness")) options.losses.smoothness.enabled = true;
-  if (args.has("smoothness-weight")) {
-    const double weight = *args.get_number("smoothness-weight");
-    if (weight < 0) throw Error("option --smoothness-weight must be ≥ 0");
-    options.losses.smoothness.enabled = weight > 0;
-    options.losses.smoothness.weight = weight;
-  }
-  if (args.has("raw-quaternion")) options.quaternion_mode = QuaternionMode::raw;
-  options.threads = args.get_int("threads", 0);
-  if (options.threads < 0) throw Error("option --threads must be ≥ 0");
+  const inversion::InversionOptions options = read_inversion_options(
+      args, no_prior ? inversion::direct_fit_inversion_options() : inversion::InversionOptions());
   reconstruction::ReconstructionOutputOptions output_options;
   output_options.mesh.subdivision_levels = args.get_int("subdivide", 0);
   if (output_options.mesh.subdivision_levels < 0 ||

@@ -1,0 +1,24 @@
+#pragma once
+// The command-line options of the inversion (method-reference §5, §6, and the ablations of the
+// paper's Table 4 / Table 6), shared by every subcommand that inverts photos (reconstruct,
+// evaluate): the option table and its reading into InversionOptions.
+#include <vector>
+
+#include "core/inversion/inversion_options.h"
+#include "tools/arguments.h"
+
+namespace meshinv::cli {
+
+// --seed, --init-samples, --init-finalists, --iterations, --mask-loss, --mask-weight,
+// --texture-loss, --texture-weight, --silhouette-weight, --spatial-threshold, --fixed-camera,
+// --smoothness, --smoothness-weight, --raw-quaternion, --threads.
+const std::vector<OptionSpec>& inversion_option_specs();
+
+// The options given in `args` over `defaults` (the reference's unless a method has its own, e.g.
+// the no-prior baseline's direct_fit_inversion_options()). Throws meshinv::Error naming the
+// option for a value out of range or a combination that does not apply (a silhouette term on
+// top of the IoU mask loss, a spatial threshold without the Chamfer texture loss).
+inversion::InversionOptions read_inversion_options(
+    const Arguments& args, inversion::InversionOptions defaults = inversion::InversionOptions());
+
+}  // namespace meshinv::cli
