@@ -74,6 +74,11 @@ meshinv_target_warnings(meshinv_tests)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::assets meshinv::postprocess
   meshinv::reconstruction meshinv_plugin_facade doctest::doctest nlohmann_json::nlohmann_json)
+# Only the renderer test opens parallel regions of its own (a backward nested in one); the other
+# files keep their flags (and their ccache entries).
+find_package(OpenMP REQUIRED)
+set_source_files_properties(core/render/renderer_test.cpp PROPERTIES COMPILE_OPTIONS
+  "${OpenMP_CXX_FLAGS}")
 target_compile_definitions(meshinv_tests PRIVATE
   MESHINV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MESHINV_TEST_SCRATCH_DIR="${MESHINV_TEST_SCRATCH_DIR}")

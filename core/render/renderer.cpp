@@ -16,6 +16,8 @@ namespace {
 
 // Below this |twice the NDC area| a face is degenerate: its barycentric gradients would blow up.
 constexpr float kMinDoubledArea = 1e-12f;
+// Soft terms keep their pixel as 16-bit column and row.
+constexpr int kMaxImageSide = 1 << 16;
 
 struct TileRect {
   int col0, col1, row0, row1;  // half-open
@@ -45,8 +47,10 @@ Span clip(const PixelBox& box, const PixelBox& within) {
 }  // namespace
 
 Renderer::Renderer(const RenderSettings& settings) : settings_(settings) {
-  if (settings_.width <= 0 || settings_.height <= 0 || settings_.tile_size <= 0) {
-    throw Error("renderer: image size and tile size must be positive (got " +
+  if (settings_.width <= 0 || settings_.height <= 0 || settings_.tile_size <= 0 ||
+      settings_.width > kMaxImageSide || settings_.height > kMaxImageSide) {
+    throw Error("renderer: image size and tile size must be positive, the image at most " +
+                std::to_string(kMaxImageSide) + " pixels a side (got " +
                 std::to_string(settings_.width) + "x" + std::to_string(settings_.height) + ")");
   }
 }
@@ -150,13 +154,17 @@ const RenderResult& Renderer::render(const MatrixX3fR& ndc, const MeshArrays& me
   const size_t tile_pixels = size_t(settings_.tile_size) * size_t(settings_.tile_size + kSpanLanes);
 #pragma omp parallel num_threads(threads)
   {
-    TileScratch& scratch = tile_scratch_[size_t(omp_get_thread_num())];
+    const int t = omp_get_thread_num();
+    TileScratch& scratch = tile_scratch_[size_t(t)];
     scratch.depth.resize(tile_pixels);
     scratch.winner.resize(tile_pixels);
     scratch.counts.resize(tile_pixels);
+    // The backward's texture-gradient sort counts its pixels here, where the taps are made.
+#pragma omp single
+    texture_splats_.start(texture.height, omp_get_num_threads());
 #pragma omp for schedule(static)
     for (int tile = 0; tile < bins_.tile_count(); ++tile) {
-      hard_pass_tile(tile, scratch);
+      hard_pass_tile(tile, t, scratch);
       if (settings_.soft_silhouette) soft_pass_tile(tile, scratch);
     }
   }
@@ -174,7 +182,7 @@ Eigen::Vector3f Renderer::barycentrics(int col, int row) const {
   return faces_[size_t(result_.face[pixel])].planes.at(col, row);
 }
 
-void Renderer::hard_pass_tile(int tile, TileScratch& scratch) {
+void Renderer::hard_pass_tile(int tile, int thread, TileScratch& scratch) {
   const int w = settings_.width, h = settings_.height, size = settings_.tile_size;
   const int stride = size + kSpanLanes;
   const TileRect r = tile_rect(bins_, tile, w, h);
@@ -217,7 +225,9 @@ void Renderer::hard_pass_tile(int tile, TileScratch& scratch) {
       const Face& face = faces_[size_t(f)];
       const Eigen::Vector3f b = face.planes.at(col, row);
       const Eigen::Vector2f uv = b[0] * face.uv[0] + b[1] * face.uv[1] + b[2] * face.uv[2];
-      pixel_taps_[pixel] = bilinear_tap(uv.x(), uv.y(), texture_->width, texture_->height);
+      const BilinearTap tap = bilinear_tap(uv.x(), uv.y(), texture_->width, texture_->height);
+      pixel_taps_[pixel] = tap;
+      texture_splats_.count(thread, tap);
     }
     // Texture lookups in a loop of their own: with nothing else in flight, the core overlaps
     // more of their cache misses.
@@ -285,7 +295,8 @@ void Renderer::soft_pass_tile(int tile, TileScratch& scratch) {
           }
           if (span.miss[l] == 1.0f) continue;  // exp(−σ d²) rounds to 0: no value, no gradient
           outside *= span.miss[l];
-          terms.push_back({int(pixel), f, span.feature[l], span.t[l], span.miss[l]});
+          terms.push_back({std::uint16_t(col + l), std::uint16_t(row), f, span.feature[l],
+                           span.t[l], span.miss[l]});
         }
       }
     }
@@ -318,11 +329,13 @@ const RenderGradient& Renderer::backward(const Image& image_gradient,
        soft_mask_gradient->height != h || soft_mask_gradient->channels != 1)) {
     throw Error("renderer: soft mask gradient does not match the render (or the soft pass is off)");
   }
-  const int threads = thread_count();
+  // The forward's team size: each thread then records the pixels it counted there, in the same
+  // order (the same static schedule).
+  const int threads = texture_splats_.threads();
   thread_xy_gradients_.resize(size_t(threads));
   thread_moments_.resize(size_t(threads));
-  texture_splats_.start(gradient_.texture, texture_->channels, texture_->height, texture_->width,
-                        threads);
+  texture_splats_.prepare_gradient(gradient_.texture, texture_->channels, texture_->width);
+  int team = threads;
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
@@ -330,9 +343,16 @@ const RenderGradient& Renderer::backward(const Image& image_gradient,
     xy.assign(size_t(vertex_count_), Eigen::Vector2f::Zero());
     std::vector<FaceMoments>& moments = thread_moments_[size_t(t)];
     moments.assign(faces_.size(), FaceMoments{UvMoments::Zero()});
-    // The same static schedule twice: each thread records the pixels it counted, in that order.
+#pragma omp single
+    {
+      // A smaller team than the forward's (called from inside a parallel region): count again.
+      team = omp_get_num_threads();
+      if (team != threads) texture_splats_.start(texture_->height, team);
+    }
+    if (team != threads) {
 #pragma omp for schedule(static)
-    for (int tile = 0; tile < bins_.tile_count(); ++tile) count_texture_splats_tile(tile, t);
+      for (int tile = 0; tile < bins_.tile_count(); ++tile) count_texture_splats_tile(tile, t);
+    }
 #pragma omp single
     texture_splats_.place();
 #pragma omp for schedule(static)
@@ -340,7 +360,8 @@ const RenderGradient& Renderer::backward(const Image& image_gradient,
       hard_backward_tile(tile, t, image_gradient, moments);
       if (soft_mask_gradient) soft_backward_tile(tile, *soft_mask_gradient, xy);
     }
-    texture_splats_.accumulate(t, gradient_.texture);
+    texture_splats_.accumulate(t, pixel_taps_.data(), image_gradient.pixels.data(),
+                               gradient_.texture);
 #pragma omp barrier
 #pragma omp single
     texture_splats_.add_borders(gradient_.texture);
@@ -352,7 +373,7 @@ const RenderGradient& Renderer::backward(const Image& image_gradient,
   const Eigen::Vector2f origin(0, 0), unit_x(1, 0), unit_y(0, 1);
   for (size_t f = 0; f < faces_.size(); ++f) {
     UvMoments uv_moments = thread_moments_[0][f].m;
-    for (size_t t = 1; t < size_t(threads); ++t) uv_moments += thread_moments_[t][f].m;
+    for (size_t t = 1; t < size_t(team); ++t) uv_moments += thread_moments_[t][f].m;
     if (uv_moments.isZero(0)) continue;
     const Face& face = faces_[f];
     // g_w for weight i is g_u·u_i + g_v·v_i, the same (u_i, v_i) at every pixel of the face.
@@ -378,7 +399,7 @@ const RenderGradient& Renderer::backward(const Image& image_gradient,
     }
   }
   gradient_.ndc.setZero(vertex_count_, 3);
-  for (size_t t = 0; t < size_t(threads); ++t) {
+  for (size_t t = 0; t < size_t(team); ++t) {
     for (int v = 0; v < vertex_count_; ++v) {
       gradient_.ndc(v, 0) += thread_xy_gradients_[t][size_t(v)].x();
       gradient_.ndc(v, 1) += thread_xy_gradients_[t][size_t(v)].y();
@@ -417,7 +438,7 @@ void Renderer::hard_backward_tile(int tile, int thread, const Image& image_gradi
       const int f = result_.face[pixel];
       if (f < 0) continue;
       const float* g = &image_gradient.pixels[pixel * size_t(channels)];
-      texture_splats_.record(thread, pixel_taps_[pixel], g);
+      texture_splats_.record(thread, pixel_taps_[pixel], int(pixel));
       const float* d_du = &pixel_uv_derivatives_[pixel * 2 * size_t(channels)];
       float g_u = 0, g_v = 0;
       for (int c = 0; c < channels; ++c) {
@@ -443,17 +464,20 @@ void Renderer::soft_backward_tile(int tile, const Image& soft_gradient,
   const int w = settings_.width, h = settings_.height;
   const double sigma = settings_.soft_sharpness;
   for (const SoftTerm& term : tile_soft_terms_[size_t(tile)]) {
-    const double outside = soft_outside_[size_t(term.pixel)];
-    const float g = soft_gradient.pixels[size_t(term.pixel)];
+    const size_t pixel = size_t(term.row) * size_t(w) + size_t(term.col);
+    const double outside = soft_outside_[pixel];
+    const float g = soft_gradient.pixels[pixel];
     if (outside == 0.0 || g == 0) continue;  // inside a face: mask 1, no gradient
     // soft = 1 − Π q_j, so d soft / d d²_k = −σ·exp(−σ d²_k)·Π_{j≠k} q_j (every q > 0 here).
     const float g_d2 = float(-double(g) * sigma * (1.0 - term.q) * (outside / term.q));
     const Face& face = faces_[size_t(term.face)];
-    std::array<Eigen::Vector2f, 3> grad;
-    grad.fill(Eigen::Vector2f::Zero());
-    boundary_distance2_backward(pixel_center_ndc(term.pixel % w, term.pixel / w, w, h), face.xy,
-                                term.feature, term.t, g_d2, grad);
-    for (int k = 0; k < 3; ++k) xy[size_t(mesh_->faces(term.face, k))] += grad[size_t(k)];
+    const BoundaryFoot foot = boundary_foot(term.feature, term.t);
+    const Vec2 r = pixel_center_ndc(term.col, term.row, w, h) -
+                   (foot.weight[0] * face.xy[size_t(foot.corner[0])] +
+                    foot.weight[1] * face.xy[size_t(foot.corner[1])]);
+    for (int k = 0; k < 2; ++k) {
+      xy[size_t(mesh_->faces(term.face, foot.corner[k]))] += (-2.0f * g_d2 * foot.weight[k]) * r;
+    }
   }
 }
 

@@ -18,6 +18,7 @@
 // inversion renders 700 times per photo.
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -85,8 +86,9 @@ class Renderer {
   };
   // One (pixel, face) factor of a soft-mask product, kept by the forward pass for the backward.
   struct SoftTerm {
-    int pixel, face, feature;  // feature and t: what attains the face's boundary distance
-    float t, q;                // q = 1 − exp(−σ d²)
+    std::uint16_t col, row;  // the pixel (a column and row, not an index: no division to undo)
+    int face, feature;       // feature and t: what attains the face's boundary distance
+    float t, q;              // q = 1 − exp(−σ d²)
   };
   // Per thread: what the image gradient asks of each face's interpolated (u, v), Σ g, Σ g·x,
   // Σ g·y over its pixels (barycentric weights are affine in the pixel position and (u, v) is
@@ -106,7 +108,7 @@ class Renderer {
     std::vector<int> counts;  // faces the soft pass has visited per pixel
   };
 
-  void hard_pass_tile(int tile, TileScratch& scratch);
+  void hard_pass_tile(int tile, int thread, TileScratch& scratch);
   void soft_pass_tile(int tile, TileScratch& scratch);
   void count_texture_splats_tile(int tile, int thread);
   void hard_backward_tile(int tile, int thread, const Image& image_gradient,

@@ -3,17 +3,21 @@
 #include <algorithm>
 
 namespace meshinv::render {
-void TextureSplats::start(PlanarMap& gradient, int channels, int height, int width, int threads) {
-  if (gradient.channels != channels || gradient.height != height || gradient.width != width ||
-      written_.size() != size_t(height)) {
-    gradient = PlanarMap(channels, height, width);
-    written_.assign(size_t(height), Interval());
-  }
-  channels_ = channels, height_ = height, width_ = width, threads_ = threads;
+void TextureSplats::start(int height, int threads) {
+  height_ = height, threads_ = threads;
   counts_.resize(size_t(threads));
   cursor_.resize(size_t(threads));
   for (std::vector<int>& counts : counts_) counts.assign(size_t(height), 0);
   borders_.resize(size_t(threads));
+}
+
+void TextureSplats::prepare_gradient(PlanarMap& gradient, int channels, int width) {
+  if (gradient.channels != channels || gradient.height != height_ || gradient.width != width ||
+      written_.size() != size_t(height_)) {
+    gradient = PlanarMap(channels, height_, width);
+    written_.assign(size_t(height_), Interval());
+  }
+  channels_ = channels, width_ = width;
 }
 
 void TextureSplats::place() {
@@ -28,8 +32,7 @@ void TextureSplats::place() {
     }
   }
   bucket_begin_[size_t(height_)] = slot;
-  taps_.resize(size_t(slot));
-  gradients_.resize(size_t(slot) * size_t(channels_));
+  pixels_.resize(size_t(slot));
   // Rows split so that each thread gets about as many records.
   thread_rows_.assign(size_t(threads_) + 1, height_);
   thread_rows_[0] = 0;
@@ -41,7 +44,8 @@ void TextureSplats::place() {
   }
 }
 
-void TextureSplats::accumulate(int thread, PlanarMap& gradient) {
+void TextureSplats::accumulate(int thread, const BilinearTap* taps, const float* gradients,
+                               PlanarMap& gradient) {
   const int begin = thread_rows_[size_t(thread)], end = thread_rows_[size_t(thread) + 1];
   Border& border = borders_[size_t(thread)];
   border.row = -1;
@@ -49,7 +53,7 @@ void TextureSplats::accumulate(int thread, PlanarMap& gradient) {
   const auto columns_of = [&](int y) {
     Interval columns;
     for (int i = bucket_begin_[size_t(y)]; i < bucket_begin_[size_t(y) + 1]; ++i) {
-      const BilinearTap& t = taps_[size_t(i)];
+      const BilinearTap& t = taps[pixels_[size_t(i)]];
       columns.add({std::min(t.x0, t.x1), std::max(t.x0, t.x1)});  // wrap: x1 = 0, x0 = W − 1
     }
     return columns;
@@ -93,8 +97,9 @@ void TextureSplats::accumulate(int thread, PlanarMap& gradient) {
       float* const row0 = &gradient.at(c, y, 0);
       float* const row1 = below_row ? below_row + c * below_plane : row0;
       for (int i = bucket_begin_[size_t(y)]; i < bucket_begin_[size_t(y) + 1]; ++i) {
-        const BilinearTap& t = taps_[size_t(i)];
-        const float g = gradients_[size_t(i) * size_t(channels_) + size_t(c)];
+        const size_t pixel = size_t(pixels_[size_t(i)]);
+        const BilinearTap& t = taps[pixel];
+        const float g = gradients[pixel * size_t(channels_) + size_t(c)];
         float* const bottom = t.y1 == y ? row0 : row1;  // a one-row map: y1 = y0
         const float w00 = (1 - t.wx) * (1 - t.wy), w10 = t.wx * (1 - t.wy);
         const float w01 = (1 - t.wx) * t.wy, w11 = t.wx * t.wy;

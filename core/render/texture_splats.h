@@ -9,14 +9,18 @@
 // top texel row of their tap and the adds walk the map one texel row at a time: each row is zeroed
 // right before its adds, and the rows being added to (a few KB per channel) stay in L1.
 //
-// Use, inside one OpenMP parallel region of `threads` threads (phases separated by barriers):
+// Use, with `threads` threads (phases separated by barriers; the renderer counts in its forward
+// pass and does the rest in its backward):
 //   start (one thread) → count (every thread, its pixels) → place (one thread) →
-//   record (every thread, the same pixels in the same order) → accumulate (every thread) →
-//   add_borders (one thread).
+//   record (every thread, the same pixels in the same order) → prepare_gradient (one thread) →
+//   accumulate (every thread) → add_borders (one thread).
+// A record is only the pixel's index: accumulate gathers each pixel's tap and gradient from the
+// caller's per-pixel arrays in texel-row order, bucket by bucket (the loads of a bucket are
+// independent and overlap; scattered 36-byte record stores did not).
 // The sum for each texel is formed in the same order for any thread count, except at the texel
 // rows where the threads' row ranges meet (the rows above's pixels are added last there).
 // Texels outside what the last two backwards touched are never written: the map must hold zeros
-// there, which start() guarantees when it (re)allocates it.
+// there, which prepare_gradient() guarantees when it (re)allocates it.
 #include <algorithm>
 #include <vector>
 
@@ -27,23 +31,25 @@ namespace meshinv::render {
 
 class TextureSplats {
  public:
-  // Prepares a backward into `gradient` (allocated as `channels` × `height` × `width` zeros when
-  // its shape differs) for `threads` threads; forgets the previous backward's pixels.
-  void start(PlanarMap& gradient, int channels, int height, int width, int threads);
+  // Forgets the previous pixels; counts for a map of `height` texel rows and `threads` threads.
+  void start(int height, int threads);
+  int threads() const { return threads_; }
   // Counts one covered pixel with forward tap `tap` for `thread`.
   void count(int thread, const BilinearTap& tap) { ++counts_[size_t(thread)][size_t(tap.y0)]; }
   // Lays out the sorted pixel list and splits the texel rows among the threads.
   void place();
-  // Stores the pixel counted as the same tap, with its image gradient `g` (channels values).
-  // Each thread records its pixels in the order it counted them.
-  void record(int thread, const BilinearTap& tap, const float* g) {
-    const size_t slot = size_t(cursor_[size_t(thread)][size_t(tap.y0)]++);
-    taps_[slot] = tap;
-    for (int c = 0; c < channels_; ++c) gradients_[slot * size_t(channels_) + size_t(c)] = g[c];
+  // Stores `pixel`, counted by `thread` with the same tap. Each thread records its pixels in the
+  // order it counted them.
+  void record(int thread, const BilinearTap& tap, int pixel) {
+    pixels_[size_t(cursor_[size_t(thread)][size_t(tap.y0)]++)] = pixel;
   }
-  // Zeroes and accumulates the texel rows of `thread` into `gradient`; the adds to the first row
-  // of the next thread's range wait in a border row.
-  void accumulate(int thread, PlanarMap& gradient);
+  // Makes `gradient` a `channels` × height × `width` map for accumulate (zeros when its shape
+  // changes: the rows that accumulate does not touch must be zero).
+  void prepare_gradient(PlanarMap& gradient, int channels, int width);
+  // Zeroes and accumulates the texel rows of `thread` into `gradient`, for the recorded pixels p
+  // with taps `taps[p]` and image gradients `gradients[p · channels + c]`; the adds to the first
+  // row of the next thread's range wait in a border row.
+  void accumulate(int thread, const BilinearTap* taps, const float* gradients, PlanarMap& gradient);
   // Adds the threads' border rows into `gradient`.
   void add_borders(PlanarMap& gradient);
 
@@ -68,10 +74,9 @@ class TextureSplats {
   std::vector<std::vector<int>> cursor_;  // per thread, per texel row: next record slot
   std::vector<int> bucket_begin_;         // per texel row y0 (+1): its records' first slot
   std::vector<int> thread_rows_;          // per thread (+1): first texel row it owns
-  std::vector<BilinearTap> taps_;         // sorted records: tap and channels_ gradient values
-  std::vector<float> gradients_;
-  std::vector<Interval> written_;  // per texel row: columns the last backward wrote
-  std::vector<Border> borders_;    // per thread
+  std::vector<int> pixels_;               // the recorded pixels, sorted by their tap's top row
+  std::vector<Interval> written_;         // per texel row: columns the last backward wrote
+  std::vector<Border> borders_;           // per thread
 };
 
 }  // namespace meshinv::render

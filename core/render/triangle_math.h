@@ -141,18 +141,19 @@ inline float soft_miss(float x) {
   return x > 0.5f ? 1.0f - std::exp(-x) : -std::expm1(-x);
 }
 
-// Accumulates into grad_v the gradient of g·boundary_distance2(p, v) for the feature found.
-inline void boundary_distance2_backward(const Vec2& p, const std::array<Vec2, 3>& v, int feature,
-                                        float t, float g, std::array<Vec2, 3>& grad_v) {
-  if (feature < 3) {
-    grad_v[size_t(feature)] += -2.0f * g * (p - v[size_t(feature)]);
-    return;
-  }
-  // At the perpendicular foot d(d²)/dt = 0, so only the endpoints' weights (1 − t, t) remain.
-  const int i = feature - 3, j = (i + 1) % 3;
-  const Vec2 r = p - ((1 - t) * v[size_t(i)] + t * v[size_t(j)]);
-  grad_v[size_t(i)] += -2.0f * g * (1 - t) * r;
-  grad_v[size_t(j)] += -2.0f * g * t * r;
+// The point of triangle v nearest to p for a boundary_distance2 feature and t, as weights of two
+// corners: foot = weight[0]·v[corner[0]] + weight[1]·v[corner[1]] (a vertex feature: weights 1, 0).
+// The gradient of boundary_distance2 = |p − foot|² w.r.t. v[corner[k]] is −2·weight[k]·(p − foot):
+// at an edge's perpendicular foot d(d²)/dt = 0, so t's own dependence on the corners drops out.
+struct BoundaryFoot {
+  int corner[2];
+  float weight[2];
+};
+
+inline BoundaryFoot boundary_foot(int feature, float t) {
+  if (feature < 3) return {{feature, feature}, {1.0f, 0.0f}};
+  const int i = feature - 3;
+  return {{i, (i + 1) % 3}, {1 - t, t}};
 }
 
 }  // namespace meshinv::render

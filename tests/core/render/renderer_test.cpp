@@ -210,6 +210,30 @@ TEST_CASE("renderer results do not depend on the thread count") {
   CHECK((a.ndc - b.ndc).cwiseAbs().maxCoeff() <= 1e-4f * a.ndc.cwiseAbs().maxCoeff());
 }
 
+TEST_CASE("a backward in a smaller OpenMP team than its forward's gives the one-thread result") {
+  // The forward counts the texture-gradient sort per thread of its team; a backward called from
+  // inside a parallel region runs in a team of one and must count again, not reuse those counts.
+  const PlanarMap texture = smooth_texture(64);
+  const Scene scene = scenes()[1];
+  const MatrixX3fR ndc = project_scene(scene);
+  RenderSettings one, two;
+  one.threads = 1;
+  two.threads = 2;
+  Renderer single(one), nested(two);
+  const Image g = random_image(256, 256, 3, 25), s = random_image(256, 256, 1, 26);
+  single.render(ndc, scene.mesh, texture);
+  const RenderGradient expected = single.backward(g, &s);
+  nested.render(ndc, scene.mesh, texture);
+  RenderGradient inside;
+#pragma omp parallel num_threads(2)
+  {
+#pragma omp single
+    inside = nested.backward(g, &s);
+  }
+  CHECK(inside.texture.values == expected.texture.values);
+  CHECK(inside.ndc == expected.ndc);
+}
+
 TEST_CASE("a renderer reused for another pose gives the gradients of a fresh one") {
   // The backward zeroes and sums only the texels it touched last time: a second pose that
   // touches other texels must not see the first one's.

@@ -17,14 +17,13 @@ namespace {
 // the pixels, as the renderer's static schedule gives it.
 void splat_all(TextureSplats& splats, PlanarMap& gradient, const std::vector<BilinearTap>& taps,
                const std::vector<float>& g, int channels, int height, int width, int threads) {
-  splats.start(gradient, channels, height, width, threads);
+  splats.start(height, threads);
   const auto owner = [&](size_t i) { return int(i * size_t(threads) / taps.size()); };
   for (size_t i = 0; i < taps.size(); ++i) splats.count(owner(i), taps[i]);
   splats.place();
-  for (size_t i = 0; i < taps.size(); ++i) {
-    splats.record(owner(i), taps[i], &g[i * size_t(channels)]);
-  }
-  for (int t = 0; t < threads; ++t) splats.accumulate(t, gradient);
+  for (size_t i = 0; i < taps.size(); ++i) splats.record(owner(i), taps[i], int(i));
+  splats.prepare_gradient(gradient, channels, width);
+  for (int t = 0; t < threads; ++t) splats.accumulate(t, taps.data(), g.data(), gradient);
   splats.add_borders(gradient);
 }
 
