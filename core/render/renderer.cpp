@@ -144,7 +144,7 @@ const RenderResult& Renderer::render(const MatrixX3fR& ndc, const MeshArrays& me
   if (settings_.soft_silhouette &&
       (result_.soft_mask.width != w || result_.soft_mask.height != h)) {
     result_.soft_mask = Image(w, h, 1);
-    soft_outside_.assign(size_t(w) * size_t(h), 1.0);
+    soft_outside_.assign(size_t(w) * size_t(h), 1.0f);
   }
 
   // Background first, in one fill: per-pixel or per-tile-row fills cost thousands of memset calls.
@@ -159,6 +159,7 @@ const RenderResult& Renderer::render(const MatrixX3fR& ndc, const MeshArrays& me
     scratch.depth.resize(tile_pixels);
     scratch.winner.resize(tile_pixels);
     scratch.counts.resize(tile_pixels);
+    scratch.outside.resize(tile_pixels);
     // The backward's texture-gradient sort counts its pixels here, where the taps are made.
 #pragma omp single
     texture_splats_.start(texture.height, omp_get_num_threads());
@@ -264,10 +265,9 @@ void Renderer::soft_pass_tile(int tile, TileScratch& scratch) {
   std::vector<SoftTerm>& terms = tile_soft_terms_[size_t(tile)];
   terms.clear();
   std::fill(scratch.counts.begin(), scratch.counts.end(), 0);
-  for (int row = r.row0; row < r.row1; ++row) {
-    std::fill_n(&soft_outside_[size_t(row) * size_t(w) + size_t(r.col0)], r.col1 - r.col0, 1.0);
-  }
+  std::fill(scratch.outside.begin(), scratch.outside.end(), 1.0f);
   const std::pair<int, int>* uncovered_rows = &tile_uncovered_rows_[size_t(tile) * size_t(size)];
+  const int max_faces = settings_.soft_max_faces;
   SpanSoftTerms span;
   // Face-major in ascending face order, so that each pixel sees its first soft_max_faces faces.
   for (int i = bins_.begin(tile); i < bins_.end(tile); ++i) {
@@ -280,21 +280,24 @@ void Renderer::soft_pass_tile(int tile, TileScratch& scratch) {
       for (int col = c0; col <= c1; col += kSpanLanes) {
         span_soft_terms(face.planes, face.xy, face.edges, settings_.soft_sharpness, col, row, w, h,
                         span);
-        const int lanes = std::min(kSpanLanes, c1 - col + 1);
-        int* counts =
-            scratch.counts.data() + size_t(row - r.row0) * size_t(stride) + size_t(col - r.col0);
-        for (int l = 0; l < lanes; ++l) {
-          const size_t pixel = size_t(row) * size_t(w) + size_t(col + l);
-          if (result_.face[pixel] >= 0 || counts[l] >= settings_.soft_max_faces) continue;
-          ++counts[l];
-          double& outside = soft_outside_[pixel];
-          if (outside == 0.0) continue;
-          if (span.inside[l]) {
-            outside = 0.0;  // inside a (back) face
-            continue;
-          }
-          if (span.miss[l] == 1.0f) continue;  // exp(−σ d²) rounds to 0: no value, no gradient
-          outside *= span.miss[l];
+        // The hard pass's winners are still in the scratch (−1 in its padding columns).
+        const size_t offset = size_t(row - r.row0) * size_t(stride) + size_t(col - r.col0);
+        int* counts = scratch.counts.data() + offset;
+        float* outside = scratch.outside.data() + offset;
+        const IntLanes count = load_lanes(counts);
+        const IntLanes visits = (kLaneOffsets < float(c1 - col + 1)) &
+                                (load_lanes(scratch.winner.data() + offset) < 0) &
+                                (count < max_faces);
+        store_lanes(count - visits, counts);  // a true lane is −1
+        const FloatLanes product = load_lanes(outside), miss = load_lanes(span.miss);
+        // Not yet inside a face; inside this one the product becomes 0 (soft mask 1).
+        const IntLanes open = visits & (product != 0.0f);
+        const IntLanes inside = open & (load_lanes(span.inside) != 0);
+        // exp(−σ d²) rounding to 0 leaves no value and no gradient: no term.
+        const IntLanes term = open & ~inside & (miss != 1.0f);
+        store_lanes(inside ? 0.0f : (term ? product * miss : product), outside);
+        for (int l = 0; l < kSpanLanes; ++l) {
+          if (!term[l]) continue;
           terms.push_back({std::uint16_t(col + l), std::uint16_t(row), f, span.feature[l],
                            span.t[l], span.miss[l]});
         }
@@ -302,10 +305,12 @@ void Renderer::soft_pass_tile(int tile, TileScratch& scratch) {
     }
   }
   for (int row = r.row0; row < r.row1; ++row) {
-    for (int col = r.col0; col < r.col1; ++col) {
-      const size_t pixel = size_t(row) * size_t(w) + size_t(col);
-      result_.soft_mask.pixels[pixel] =
-          result_.face[pixel] >= 0 ? 1.0f : float(1.0 - soft_outside_[pixel]);
+    const size_t first = size_t(row) * size_t(w) + size_t(r.col0);
+    const float* outside = scratch.outside.data() + size_t(row - r.row0) * size_t(stride);
+    const int* winner = scratch.winner.data() + size_t(row - r.row0) * size_t(stride);
+    for (int col = 0; col < r.col1 - r.col0; ++col) {
+      soft_outside_[first + size_t(col)] = outside[col];
+      result_.soft_mask.pixels[first + size_t(col)] = winner[col] >= 0 ? 1.0f : 1.0f - outside[col];
     }
   }
 }
@@ -465,7 +470,7 @@ void Renderer::soft_backward_tile(int tile, const Image& soft_gradient,
   const double sigma = settings_.soft_sharpness;
   for (const SoftTerm& term : tile_soft_terms_[size_t(tile)]) {
     const size_t pixel = size_t(term.row) * size_t(w) + size_t(term.col);
-    const double outside = soft_outside_[pixel];
+    const float outside = soft_outside_[pixel];
     const float g = soft_gradient.pixels[pixel];
     if (outside == 0.0 || g == 0) continue;  // inside a face: mask 1, no gradient
     // soft = 1 − Π q_j, so d soft / d d²_k = −σ·exp(−σ d²_k)·Π_{j≠k} q_j (every q > 0 here).

@@ -104,8 +104,9 @@ class Renderer {
   // starting anywhere in the tile fits.
   struct TileScratch {
     std::vector<float> depth;
-    std::vector<int> winner;  // front-most face so far, or −1
-    std::vector<int> counts;  // faces the soft pass has visited per pixel
+    std::vector<int> winner;     // front-most face so far, or −1
+    std::vector<int> counts;     // faces the soft pass has visited per pixel
+    std::vector<float> outside;  // the soft pass's products Π(1 − exp(−σ d²)) so far
   };
 
   void hard_pass_tile(int tile, int thread, TileScratch& scratch);
@@ -129,7 +130,8 @@ class Renderer {
   // derivatives w.r.t. the interpolated (u, v), channels × d/du then channels × d/dv.
   std::vector<BilinearTap> pixel_taps_;
   std::vector<float> pixel_uv_derivatives_;
-  std::vector<double> soft_outside_;  // per pixel Π(1 − exp(−σ d²)); 0 inside a face
+  // Per pixel Π(1 − exp(−σ d²)); 0 inside a face. In float, as DIB-R's kernel forms it.
+  std::vector<float> soft_outside_;
   std::vector<std::vector<SoftTerm>> tile_soft_terms_;  // per tile, in evaluation order
   // Per tile: the bounding box of its pixels that no front face covers (the only ones the soft
   // pass computes); empty when the tile is fully covered.
