@@ -138,9 +138,11 @@ const RenderResult& Renderer::render(const MatrixX3fR& ndc, const MeshArrays& me
   if (result_.hard_mask.width != w || result_.hard_mask.height != h) {
     result_.hard_mask = Image(w, h, 1);
     result_.face.assign(size_t(w) * size_t(h), -1);
-    pixel_taps_.resize(size_t(w) * size_t(h));
   }
-  pixel_uv_derivatives_.resize(size_t(w) * size_t(h) * 2 * size_t(texture.channels));
+  const size_t slots = size_t(bins_.tile_count()) * size_t(tile_slots());
+  covered_taps_.resize(slots);
+  covered_pixels_.resize(slots);
+  covered_uv_derivatives_.resize(slots * 2 * size_t(texture.channels));
   if (settings_.soft_silhouette &&
       (result_.soft_mask.width != w || result_.soft_mask.height != h)) {
     result_.soft_mask = Image(w, h, 1);
@@ -205,7 +207,9 @@ void Renderer::hard_pass_tile(int tile, int thread, TileScratch& scratch) {
   const int channels = result_.image.channels;
   PixelBox uncovered{r.col1, r.col0 - 1, r.row1, r.row0 - 1};
   std::pair<int, int>* uncovered_rows = &tile_uncovered_rows_[size_t(tile) * size_t(size)];
+  size_t slot = size_t(tile) * size_t(tile_slots());
   for (int row = r.row0; row < r.row1; ++row) {
+    const size_t row_slot = slot;
     std::pair<int, int>& row_span = uncovered_rows[row - r.row0];
     row_span = {r.col1, r.col0 - 1};
     const int* winner = scratch.winner.data() + size_t(row - r.row0) * size_t(stride);
@@ -227,20 +231,17 @@ void Renderer::hard_pass_tile(int tile, int thread, TileScratch& scratch) {
       const Eigen::Vector3f b = face.planes.at(col, row);
       const Eigen::Vector2f uv = b[0] * face.uv[0] + b[1] * face.uv[1] + b[2] * face.uv[2];
       const BilinearTap tap = bilinear_tap(uv.x(), uv.y(), texture_->width, texture_->height);
-      pixel_taps_[pixel] = tap;
+      covered_taps_[slot] = tap;
+      covered_pixels_[slot++] = int(pixel);
       texture_splats_.count(thread, tap);
     }
     // Texture lookups in a loop of their own: with nothing else in flight, the core overlaps
     // more of their cache misses.
-    for (int col = r.col0; col < r.col1; ++col) {
-      const int f = winner[col - r.col0];
-      if (f < 0) continue;
-      const size_t pixel = size_t(row) * size_t(w) + size_t(col);
-      float* colour = &result_.image.pixels[pixel * size_t(channels)];
-      float* d_du = &pixel_uv_derivatives_[pixel * 2 * size_t(channels)];
-      sample_bilinear_with_derivatives(*texture_, pixel_taps_[pixel], colour, d_du,
-                                       d_du + channels);
-      const float shade = faces_[size_t(f)].shade;
+    for (size_t k = row_slot; k < slot; ++k) {
+      float* colour = &result_.image.pixels[size_t(covered_pixels_[k]) * size_t(channels)];
+      float* d_du = &covered_uv_derivatives_[k * 2 * size_t(channels)];
+      sample_bilinear_with_derivatives(*texture_, covered_taps_[k], colour, d_du, d_du + channels);
+      const float shade = faces_[size_t(result_.face[size_t(covered_pixels_[k])])].shade;
       if (shade != 1.0f) {
         const float black = settings_.lambert.black;
         for (int c = 0; c < channels; ++c) colour[c] = black + (colour[c] - black) * shade;
@@ -365,8 +366,8 @@ const RenderGradient& Renderer::backward(const Image& image_gradient,
       hard_backward_tile(tile, t, image_gradient, moments);
       if (soft_mask_gradient) soft_backward_tile(tile, *soft_mask_gradient, xy);
     }
-    texture_splats_.accumulate(t, pixel_taps_.data(), image_gradient.pixels.data(),
-                               gradient_.texture);
+    texture_splats_.accumulate(t, covered_taps_.data(), covered_pixels_.data(),
+                               image_gradient.pixels.data(), gradient_.texture);
 #pragma omp barrier
 #pragma omp single
     texture_splats_.add_borders(gradient_.texture);
@@ -416,10 +417,11 @@ const RenderGradient& Renderer::backward(const Image& image_gradient,
 void Renderer::count_texture_splats_tile(int tile, int thread) {
   const int w = settings_.width, h = settings_.height;
   const TileRect r = tile_rect(bins_, tile, w, h);
+  size_t slot = size_t(tile) * size_t(tile_slots());
   for (int row = r.row0; row < r.row1; ++row) {
     for (int col = r.col0; col < r.col1; ++col) {
       const size_t pixel = size_t(row) * size_t(w) + size_t(col);
-      if (result_.face[pixel] >= 0) texture_splats_.count(thread, pixel_taps_[pixel]);
+      if (result_.face[pixel] >= 0) texture_splats_.count(thread, covered_taps_[slot++]);
     }
   }
 }
@@ -436,6 +438,7 @@ void Renderer::hard_backward_tile(int tile, int thread, const Image& image_gradi
     if (run_face >= 0) moments[size_t(run_face)].m += run;
     run.setZero();
   };
+  size_t slot = size_t(tile) * size_t(tile_slots());
   for (int row = r.row0; row < r.row1; ++row) {
     const double y = pixel_center_ndc(0, row, w, h).y();
     for (int col = r.col0; col < r.col1; ++col) {
@@ -443,8 +446,8 @@ void Renderer::hard_backward_tile(int tile, int thread, const Image& image_gradi
       const int f = result_.face[pixel];
       if (f < 0) continue;
       const float* g = &image_gradient.pixels[pixel * size_t(channels)];
-      texture_splats_.record(thread, pixel_taps_[pixel], int(pixel));
-      const float* d_du = &pixel_uv_derivatives_[pixel * 2 * size_t(channels)];
+      texture_splats_.record(thread, covered_taps_[slot], int(slot));
+      const float* d_du = &covered_uv_derivatives_[slot++ * 2 * size_t(channels)];
       float g_u = 0, g_v = 0;
       for (int c = 0; c < channels; ++c) {
         g_u += g[c] * d_du[c];

@@ -117,6 +117,7 @@ class Renderer {
   void soft_backward_tile(int tile, const Image& soft_gradient,
                           std::vector<Eigen::Vector2f>& xy) const;
   int thread_count() const;
+  int tile_slots() const { return settings_.tile_size * settings_.tile_size; }
 
   RenderSettings settings_;
   const PlanarMap* texture_ = nullptr;
@@ -126,10 +127,14 @@ class Renderer {
   std::vector<PixelBox> soft_boxes_;
   TileBins bins_;
   RenderResult result_;
-  // Per covered pixel, from the hard pass for the backward: the texture tap and the colour's
-  // derivatives w.r.t. the interpolated (u, v), channels × d/du then channels × d/dv.
-  std::vector<BilinearTap> pixel_taps_;
-  std::vector<float> pixel_uv_derivatives_;
+  // Per covered pixel, from the hard pass for the backward, in slots: tile t's covered pixels in
+  // row order from slot t · tile_slots(), so that both passes read them as one stream (per-pixel
+  // arrays in image order were read 16 pixels per image row, a cache miss per tile row): the
+  // pixel, its texture tap and the colour's derivatives w.r.t. the interpolated (u, v),
+  // channels × d/du then channels × d/dv.
+  std::vector<BilinearTap> covered_taps_;
+  std::vector<int> covered_pixels_;
+  std::vector<float> covered_uv_derivatives_;
   // Per pixel Π(1 − exp(−σ d²)); 0 inside a face. In float, as DIB-R's kernel forms it.
   std::vector<float> soft_outside_;
   std::vector<std::vector<SoftTerm>> tile_soft_terms_;  // per tile, in evaluation order

@@ -32,7 +32,7 @@ void TextureSplats::place() {
     }
   }
   bucket_begin_[size_t(height_)] = slot;
-  pixels_.resize(size_t(slot));
+  slots_.resize(size_t(slot));
   // Rows split so that each thread gets about as many records.
   thread_rows_.assign(size_t(threads_) + 1, height_);
   thread_rows_[0] = 0;
@@ -44,8 +44,8 @@ void TextureSplats::place() {
   }
 }
 
-void TextureSplats::accumulate(int thread, const BilinearTap* taps, const float* gradients,
-                               PlanarMap& gradient) {
+void TextureSplats::accumulate(int thread, const BilinearTap* taps, const int* pixels,
+                               const float* gradients, PlanarMap& gradient) {
   const int begin = thread_rows_[size_t(thread)], end = thread_rows_[size_t(thread) + 1];
   Border& border = borders_[size_t(thread)];
   border.row = -1;
@@ -53,7 +53,7 @@ void TextureSplats::accumulate(int thread, const BilinearTap* taps, const float*
   const auto columns_of = [&](int y) {
     Interval columns;
     for (int i = bucket_begin_[size_t(y)]; i < bucket_begin_[size_t(y) + 1]; ++i) {
-      const BilinearTap& t = taps[pixels_[size_t(i)]];
+      const BilinearTap& t = taps[slots_[size_t(i)]];
       columns.add({std::min(t.x0, t.x1), std::max(t.x0, t.x1)});  // wrap: x1 = 0, x0 = W − 1
     }
     return columns;
@@ -97,9 +97,9 @@ void TextureSplats::accumulate(int thread, const BilinearTap* taps, const float*
       float* const row0 = &gradient.at(c, y, 0);
       float* const row1 = below_row ? below_row + c * below_plane : row0;
       for (int i = bucket_begin_[size_t(y)]; i < bucket_begin_[size_t(y) + 1]; ++i) {
-        const size_t pixel = size_t(pixels_[size_t(i)]);
-        const BilinearTap& t = taps[pixel];
-        const float g = gradients[pixel * size_t(channels_) + size_t(c)];
+        const size_t slot = size_t(slots_[size_t(i)]);
+        const BilinearTap& t = taps[slot];
+        const float g = gradients[size_t(pixels[slot]) * size_t(channels_) + size_t(c)];
         float* const bottom = t.y1 == y ? row0 : row1;  // a one-row map: y1 = y0
         const float w00 = (1 - t.wx) * (1 - t.wy), w10 = t.wx * (1 - t.wy);
         const float w01 = (1 - t.wx) * t.wy, w11 = t.wx * t.wy;

@@ -14,8 +14,8 @@
 //   start (one thread) → count (every thread, its pixels) → place (one thread) →
 //   record (every thread, the same pixels in the same order) → prepare_gradient (one thread) →
 //   accumulate (every thread) → add_borders (one thread).
-// A record is only the pixel's index: accumulate gathers each pixel's tap and gradient from the
-// caller's per-pixel arrays in texel-row order, bucket by bucket (the loads of a bucket are
+// A record is only the caller's index of the pixel: accumulate gathers its tap and gradient from
+// the caller's arrays in texel-row order, bucket by bucket (the loads of a bucket are
 // independent and overlap; scattered 36-byte record stores did not).
 // The sum for each texel is formed in the same order for any thread count, except at the texel
 // rows where the threads' row ranges meet (the rows above's pixels are added last there).
@@ -38,18 +38,19 @@ class TextureSplats {
   void count(int thread, const BilinearTap& tap) { ++counts_[size_t(thread)][size_t(tap.y0)]; }
   // Lays out the sorted pixel list and splits the texel rows among the threads.
   void place();
-  // Stores `pixel`, counted by `thread` with the same tap. Each thread records its pixels in the
-  // order it counted them.
-  void record(int thread, const BilinearTap& tap, int pixel) {
-    pixels_[size_t(cursor_[size_t(thread)][size_t(tap.y0)]++)] = pixel;
+  // Stores the caller's index `slot` of a pixel counted by `thread` with the same tap. Each thread
+  // records its pixels in the order it counted them.
+  void record(int thread, const BilinearTap& tap, int slot) {
+    slots_[size_t(cursor_[size_t(thread)][size_t(tap.y0)]++)] = slot;
   }
   // Makes `gradient` a `channels` × height × `width` map for accumulate (zeros when its shape
   // changes: the rows that accumulate does not touch must be zero).
   void prepare_gradient(PlanarMap& gradient, int channels, int width);
-  // Zeroes and accumulates the texel rows of `thread` into `gradient`, for the recorded pixels p
-  // with taps `taps[p]` and image gradients `gradients[p · channels + c]`; the adds to the first
-  // row of the next thread's range wait in a border row.
-  void accumulate(int thread, const BilinearTap* taps, const float* gradients, PlanarMap& gradient);
+  // Zeroes and accumulates the texel rows of `thread` into `gradient`, for the recorded slots i
+  // with taps `taps[i]` and image gradients `gradients[pixels[i] · channels + c]`; the adds to the
+  // first row of the next thread's range wait in a border row.
+  void accumulate(int thread, const BilinearTap* taps, const int* pixels, const float* gradients,
+                  PlanarMap& gradient);
   // Adds the threads' border rows into `gradient`.
   void add_borders(PlanarMap& gradient);
 
@@ -74,7 +75,7 @@ class TextureSplats {
   std::vector<std::vector<int>> cursor_;  // per thread, per texel row: next record slot
   std::vector<int> bucket_begin_;         // per texel row y0 (+1): its records' first slot
   std::vector<int> thread_rows_;          // per thread (+1): first texel row it owns
-  std::vector<int> pixels_;               // the recorded pixels, sorted by their tap's top row
+  std::vector<int> slots_;                // the recorded slots, sorted by their tap's top row
   std::vector<Interval> written_;         // per texel row: columns the last backward wrote
   std::vector<Border> borders_;           // per thread
 };

@@ -23,7 +23,16 @@ void splat_all(TextureSplats& splats, PlanarMap& gradient, const std::vector<Bil
   splats.place();
   for (size_t i = 0; i < taps.size(); ++i) splats.record(owner(i), taps[i], int(i));
   splats.prepare_gradient(gradient, channels, width);
-  for (int t = 0; t < threads; ++t) splats.accumulate(t, taps.data(), g.data(), gradient);
+  std::vector<int> pixels(taps.size());
+  for (size_t i = 0; i < taps.size(); ++i) pixels[i] = int(taps.size() - 1 - i);  // not the slot
+  std::vector<float> g_by_pixel(g.size());
+  for (size_t i = 0; i < taps.size(); ++i) {
+    std::copy_n(&g[i * size_t(channels)], channels,
+                &g_by_pixel[size_t(pixels[i]) * size_t(channels)]);
+  }
+  for (int t = 0; t < threads; ++t) {
+    splats.accumulate(t, taps.data(), pixels.data(), g_by_pixel.data(), gradient);
+  }
   splats.add_borders(gradient);
 }
 
