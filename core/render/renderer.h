@@ -18,6 +18,7 @@
 // inversion renders 700 times per photo.
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -85,8 +86,9 @@ class Renderer {
   };
   // One (pixel, face) factor of a soft-mask product, kept by the forward pass for the backward.
   struct SoftTerm {
-    int pixel, face, feature;  // feature and t: what attains the face's boundary distance
-    float t, q;                // q = 1 − exp(−σ d²)
+    std::uint16_t col, row;  // the pixel (a column and row, not an index: no division to undo)
+    int face, feature;       // feature and t: what attains the face's boundary distance
+    float t, q;              // q = 1 − exp(−σ d²)
   };
   // Per thread: what the image gradient asks of each face's interpolated (u, v), Σ g, Σ g·x,
   // Σ g·y over its pixels (barycentric weights are affine in the pixel position and (u, v) is
@@ -102,11 +104,12 @@ class Renderer {
   // starting anywhere in the tile fits.
   struct TileScratch {
     std::vector<float> depth;
-    std::vector<int> winner;  // front-most face so far, or −1
-    std::vector<int> counts;  // faces the soft pass has visited per pixel
+    std::vector<int> winner;     // front-most face so far, or −1
+    std::vector<int> counts;     // faces the soft pass has visited per pixel
+    std::vector<float> outside;  // the soft pass's products Π(1 − exp(−σ d²)) so far
   };
 
-  void hard_pass_tile(int tile, TileScratch& scratch);
+  void hard_pass_tile(int tile, int thread, TileScratch& scratch);
   void soft_pass_tile(int tile, TileScratch& scratch);
   void count_texture_splats_tile(int tile, int thread);
   void hard_backward_tile(int tile, int thread, const Image& image_gradient,
@@ -114,6 +117,7 @@ class Renderer {
   void soft_backward_tile(int tile, const Image& soft_gradient,
                           std::vector<Eigen::Vector2f>& xy) const;
   int thread_count() const;
+  int tile_slots() const { return settings_.tile_size * settings_.tile_size; }
 
   RenderSettings settings_;
   const PlanarMap* texture_ = nullptr;
@@ -123,11 +127,16 @@ class Renderer {
   std::vector<PixelBox> soft_boxes_;
   TileBins bins_;
   RenderResult result_;
-  // Per covered pixel, from the hard pass for the backward: the texture tap and the colour's
-  // derivatives w.r.t. the interpolated (u, v), channels × d/du then channels × d/dv.
-  std::vector<BilinearTap> pixel_taps_;
-  std::vector<float> pixel_uv_derivatives_;
-  std::vector<double> soft_outside_;  // per pixel Π(1 − exp(−σ d²)); 0 inside a face
+  // Per covered pixel, from the hard pass for the backward, in slots: tile t's covered pixels in
+  // row order from slot t · tile_slots(), so that both passes read them as one stream (per-pixel
+  // arrays in image order were read 16 pixels per image row, a cache miss per tile row): the
+  // pixel, its texture tap and the colour's derivatives w.r.t. the interpolated (u, v),
+  // channels × d/du then channels × d/dv.
+  std::vector<BilinearTap> covered_taps_;
+  std::vector<int> covered_pixels_;
+  std::vector<float> covered_uv_derivatives_;
+  // Per pixel Π(1 − exp(−σ d²)); 0 inside a face. In float, as DIB-R's kernel forms it.
+  std::vector<float> soft_outside_;
   std::vector<std::vector<SoftTerm>> tile_soft_terms_;  // per tile, in evaluation order
   // Per tile: the bounding box of its pixels that no front face covers (the only ones the soft
   // pass computes); empty when the tile is fully covered.

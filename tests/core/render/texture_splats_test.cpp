@@ -17,14 +17,22 @@ namespace {
 // the pixels, as the renderer's static schedule gives it.
 void splat_all(TextureSplats& splats, PlanarMap& gradient, const std::vector<BilinearTap>& taps,
                const std::vector<float>& g, int channels, int height, int width, int threads) {
-  splats.start(gradient, channels, height, width, threads);
+  splats.start(height, threads);
   const auto owner = [&](size_t i) { return int(i * size_t(threads) / taps.size()); };
   for (size_t i = 0; i < taps.size(); ++i) splats.count(owner(i), taps[i]);
   splats.place();
+  for (size_t i = 0; i < taps.size(); ++i) splats.record(owner(i), taps[i], int(i));
+  splats.prepare_gradient(gradient, channels, width);
+  std::vector<int> pixels(taps.size());
+  for (size_t i = 0; i < taps.size(); ++i) pixels[i] = int(taps.size() - 1 - i);  // not the slot
+  std::vector<float> g_by_pixel(g.size());
   for (size_t i = 0; i < taps.size(); ++i) {
-    splats.record(owner(i), taps[i], &g[i * size_t(channels)]);
+    std::copy_n(&g[i * size_t(channels)], channels,
+                &g_by_pixel[size_t(pixels[i]) * size_t(channels)]);
   }
-  for (int t = 0; t < threads; ++t) splats.accumulate(t, gradient);
+  for (int t = 0; t < threads; ++t) {
+    splats.accumulate(t, taps.data(), pixels.data(), g_by_pixel.data(), gradient);
+  }
   splats.add_borders(gradient);
 }
 
