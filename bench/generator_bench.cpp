@@ -2,7 +2,8 @@
 // threads (OMP_NUM_THREADS, 2 for the figures): forward and forward + VJP to z (the inversion's
 // step) at batch 1 and 8, plus single convolutions of the two kinds the network has: 3×3 with
 // many channels (most of the work) and the 5×5, 3-channel texture head at 512 × 256. The PyTorch
-// CPU peer runs the same architecture in the same session: bench/generator_torch_peer.py.
+// CPU peer runs the same architecture in the same session: bench/generator_torch_peer.py (its
+// `conv` mode: the single convolutions and their input gradients).
 // Run: OMP_NUM_THREADS=2 build/bench/generator_bench  (docs/performance.md has the figures)
 #include <benchmark/benchmark.h>
 #include <malloc.h>
@@ -98,6 +99,29 @@ void BM_Conv(benchmark::State& state) {
   report(state, conv.forward_flops(x.shape()));
 }
 
+// The input gradient of the same convolutions (the VJP's other half), same args.
+void BM_ConvInputGradient(benchmark::State& state) {
+  const int in = int(state.range(0)), out = int(state.range(1)), k = int(state.range(2));
+  nn::Conv2dOptions options;
+  options.kernel_h = options.kernel_w = k;
+  options.pad_h = options.pad_w = k / 2;
+  options.mode_w = nn::PaddingMode::replicate;
+  options.bias = false;
+  nn::Conv2d conv("conv", in, out, options);
+  conv.weight.value = random_tensor(conv.weight.value.shape(), 7);
+  const nn::Tensor x =
+      random_tensor({int(state.range(5)), in, int(state.range(3)), int(state.range(4))}, 8);
+  nn::Tensor y, dx;
+  conv.forward(x, y);
+  const nn::Tensor dy = random_tensor(y.shape(), 9);
+  conv.backward(dy, &dx, false);
+  for (auto _ : state) {
+    conv.backward(dy, &dx, false);
+    benchmark::DoNotOptimize(dx.data());
+  }
+  report(state, conv.forward_flops(x.shape()));
+}
+
 }  // namespace
 
 BENCHMARK(BM_GeneratorForward)
@@ -117,6 +141,13 @@ BENCHMARK(BM_Conv)
     ->Args({256, 256, 3, 64, 32, 1})    // blk3b
     ->Args({128, 64, 3, 512, 256, 1})   // blk6 conv1
     ->Args({64, 3, 5, 512, 256, 1})     // conv_final: small-channel, high-resolution
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_ConvInputGradient)
+    ->Args({128, 128, 3, 256, 128, 1})
+    ->Args({256, 256, 3, 64, 32, 1})
+    ->Args({128, 64, 3, 512, 256, 1})
+    ->Args({64, 3, 5, 512, 256, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -35,6 +35,7 @@ add_library(meshinv_core STATIC
   nn/embedding.cpp
   nn/instance_norm.cpp
   nn/linear.cpp
+  nn/narrow_conv2d.cpp
   nn/padding.cpp
   nn/pooling.cpp
   nn/safetensors.cpp
@@ -42,6 +43,7 @@ add_library(meshinv_core STATIC
   nn/state_dict.cpp
   nn/tensor.cpp
   nn/upsample.cpp
+  nn/winograd3x3.cpp
   prior/generator.cpp
   prior/generator_config.cpp
   prior/generator_file.cpp

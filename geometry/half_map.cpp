@@ -1,5 +1,6 @@
 #include "geometry/half_map.h"
 
+#include <algorithm>
 #include <string>
 
 #include "geometry/error.h"
@@ -30,15 +31,29 @@ void average_row(PlanarMap& map, int c, int y) {
 
 }  // namespace
 
+void symmetrize_half_map(const float* half, int channels, int height, int n, float* full) {
+  for (Eigen::Index row = 0; row < Eigen::Index(channels) * height; ++row) {
+    const float* in = half + row * n;
+    float* out = full + row * 2 * n;
+    for (int j = 0; j < 2 * n; ++j) out[j] = in[half_column(j, n)];
+  }
+}
+
+void symmetrize_half_map_adjoint(const float* full_gradient, int channels, int height, int n,
+                                 float* half_gradient) {
+  for (Eigen::Index row = 0; row < Eigen::Index(channels) * height; ++row) {
+    const float* in = full_gradient + row * 2 * n;
+    float* out = half_gradient + row * n;
+    std::fill(out, out + n, 0.0f);
+    for (int j = 0; j < 2 * n; ++j) out[half_column(j, n)] += in[j];
+  }
+}
+
 PlanarMap symmetrize_half_map(const PlanarMap& half) {
   check_even_width(half, "half map");
-  const int n = half.width;
-  PlanarMap full(half.channels, half.height, 2 * n);
-  for (int c = 0; c < half.channels; ++c) {
-    for (int y = 0; y < half.height; ++y) {
-      for (int j = 0; j < 2 * n; ++j) full.at(c, y, j) = half.at(c, y, half_column(j, n));
-    }
-  }
+  PlanarMap full(half.channels, half.height, 2 * half.width);
+  symmetrize_half_map(half.values.data(), half.channels, half.height, half.width,
+                      full.values.data());
   return full;
 }
 
@@ -47,13 +62,9 @@ PlanarMap symmetrize_half_map_adjoint(const PlanarMap& full_gradient) {
     throw Error("full map width must be a multiple of 4 (got " +
                 std::to_string(full_gradient.width) + ")");
   }
-  const int n = full_gradient.width / 2;
-  PlanarMap half(full_gradient.channels, full_gradient.height, n);
-  for (int c = 0; c < half.channels; ++c) {
-    for (int y = 0; y < half.height; ++y) {
-      for (int j = 0; j < 2 * n; ++j) half.at(c, y, half_column(j, n)) += full_gradient.at(c, y, j);
-    }
-  }
+  PlanarMap half(full_gradient.channels, full_gradient.height, full_gradient.width / 2);
+  symmetrize_half_map_adjoint(full_gradient.values.data(), half.channels, half.height, half.width,
+                              half.values.data());
   return half;
 }
 

@@ -11,6 +11,13 @@ PlanarMap symmetrize_half_map(const PlanarMap& half);
 // Gradient w.r.t. the half map of symmetrize_half_map, for the full-map gradient.
 PlanarMap symmetrize_half_map_adjoint(const PlanarMap& full_gradient);
 
+// The same two on caller-owned planes (the generator's per-iteration buffers): half is
+// channels × height × n, full channels × height × 2n, n even (and, for the adjoint, a multiple
+// of 2 so that every half column has its two full columns).
+void symmetrize_half_map(const float* half, int channels, int height, int n, float* full);
+void symmetrize_half_map_adjoint(const float* full_gradient, int channels, int height, int n,
+                                 float* half_gradient);
+
 // Replaces the first and last rows of every channel by their mean over the columns, so that each
 // pole gets one displacement (applied to half mesh maps before symmetrising). In place.
 void adjust_poles(PlanarMap& map);

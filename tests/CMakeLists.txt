@@ -33,6 +33,7 @@ add_executable(meshinv_tests
   core/nn/linear_test.cpp
   core/nn/safetensors_test.cpp
   core/nn/spectral_norm_test.cpp
+  core/nn/winograd3x3_test.cpp
   core/prior/generator_test.cpp
   core/prior/res_block_up_test.cpp
   core/pseudogt/gradient_visibility_test.cpp

@@ -1,4 +1,6 @@
 // The `meshinv` command line: one binary, one subcommand per job.
+#include <malloc.h>
+
 #include <iostream>
 #include <string>
 
@@ -24,6 +26,12 @@ constexpr char kUsage[] =
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Keep freed memory in the heap instead of returning it to the kernel: the generator's and
+  // renderer's per-iteration buffers of a few MiB would otherwise be mmap'ed afresh and
+  // page-faulted on every call (~15 µs per 4 KiB page on these VMs, build-notes §7;
+  // docs/performance.md, "End-to-end inversion").
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     std::cout << kUsage;
     return argc < 2 ? 2 : 0;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "core/nn/narrow_conv2d.h"
 #include "geometry/error.h"
 
 namespace meshinv::nn {
@@ -14,6 +15,10 @@ namespace {
 // GEMM, small enough to stay in the core's L2 between im2col and the product (bench:
 // generator_bench, docs/performance.md).
 constexpr Eigen::Index kBandColumnFloats = Eigen::Index(1) << 18;
+// Below these the Winograd transforms cost more than the multiplies they save (the 32 × 16 maps
+// of the trunk, the 3-channel heads; bench: generator_bench BM_Conv).
+constexpr int kWinogradMinChannels = 16;
+constexpr Eigen::Index kWinogradMinPlane = 64 * 32;
 
 using StridedMap = Eigen::Map<MatrixXfR, 0, Eigen::OuterStride<>>;
 using ConstStridedMap = Eigen::Map<const MatrixXfR, 0, Eigen::OuterStride<>>;
@@ -61,6 +66,45 @@ bool Conv2d::is_pointwise() const {
   const Conv2dOptions& o = options_;
   return o.kernel_h == 1 && o.kernel_w == 1 && o.stride_h == 1 && o.stride_w == 1 && o.pad_h == 0 &&
          o.pad_w == 0;
+}
+
+bool Conv2d::uses_winograd(const Shape& input) const {
+  const Conv2dOptions& o = options_;
+  return o.kernel_h == 3 && o.kernel_w == 3 && o.stride_h == 1 && o.stride_w == 1 && o.pad_h == 1 &&
+         o.pad_w == 1 && o.mode_h == PaddingMode::zeros && in_ >= kWinogradMinChannels &&
+         out_ >= kWinogradMinChannels && Eigen::Index(input.h) * input.w >= kWinogradMinPlane;
+}
+
+void Conv2d::plan_winograd(const Shape& input) {
+  if (input.h == winograd_input_.h && input.w == winograd_input_.w) return;
+  winograd_input_ = input;
+  const int h = input.h, w = input.w;
+  const auto inside = [](int i, int size) { return i >= 0 && i < size ? i : -1; };
+  // Forward: result (i, j) reads padded (i + a, j + e), i.e. x row i + a − 1 (zero outside) and
+  // column j + e − 1 through the x padding mode.
+  forward_plan_.out_h = h;
+  forward_plan_.out_w = w;
+  forward_plan_.rows.resize(size_t(h) + 2);
+  for (int t = 0; t < h + 2; ++t) forward_plan_.rows[size_t(t)] = inside(t - 1, h);
+  forward_plan_.columns.resize(size_t(w) + 2);
+  for (int t = 0; t < w + 2; ++t)
+    forward_plan_.columns[size_t(t)] = padded_source(t - 1, w, options_.mode_w);
+  forward_plan_.destination.resize(size_t(w));
+  for (int j = 0; j < w; ++j) forward_plan_.destination[size_t(j)] = j;
+  forward_plan_.accumulate.assign(size_t(w), 0);
+  // Input gradient: the gradient of padded column c (c < w + 2) is the flipped kernel's
+  // correlation of dy around it (dy rows t − 1, columns t − 2, zero outside), and goes to x
+  // column padded_source(c − 1): the two border columns add into the ones they replicate.
+  adjoint_plan_.out_h = h;
+  adjoint_plan_.out_w = w + 2;
+  adjoint_plan_.rows = forward_plan_.rows;
+  adjoint_plan_.columns.resize(size_t(w) + 4);
+  for (int t = 0; t < w + 4; ++t) adjoint_plan_.columns[size_t(t)] = inside(t - 2, w);
+  adjoint_plan_.destination.resize(size_t(w) + 2);
+  adjoint_plan_.accumulate.assign(size_t(w) + 2, 0);
+  for (int c = 0; c < w + 2; ++c)
+    adjoint_plan_.destination[size_t(c)] = padded_source(c - 1, w, options_.mode_w);
+  adjoint_plan_.accumulate.front() = adjoint_plan_.accumulate.back() = 1;
 }
 
 void Conv2d::check_input(const Shape& input) const {
@@ -186,6 +230,20 @@ void Conv2d::forward(const Tensor& x, Tensor& y) {
   input_ = &x;
   plan_bands(x.shape());
   y.resize(output_);
+  if (uses_winograd(x.shape())) {
+    plan_winograd(x.shape());
+    winograd_forward_.set_kernel(weight.value, false);
+    winograd_forward_.correlate(x, forward_plan_, y);
+    if (options_.bias) {
+      for (int b = 0; b < y.n(); ++b)
+        Eigen::Map<MatrixXfR>(y.sample(b), out_, y.plane_size()).colwise() += bias.value.flat();
+    }
+    return;
+  }
+  if (narrow_conv2d_applies(options_, out_)) {
+    narrow_conv2d(x, weight.value, options_.bias ? bias.value.data() : nullptr, options_, y);
+    return;
+  }
   const Eigen::Index k = weight.value.sample_size();
   const Eigen::Index plane = Eigen::Index(output_.h) * output_.w;
   const Eigen::Index input_plane = x.plane_size();
@@ -439,7 +497,13 @@ void Conv2d::backward(const Tensor& dy, Tensor* dx, bool weight_gradients) {
   if (weight_gradients) accumulate_weight_gradients(dy);
   if (!dx) return;
   dx->resize(input_->shape());
-  if (options_.stride_h == 1 && options_.stride_w == 1) {
+  if (uses_winograd(input_->shape())) {
+    plan_winograd(input_->shape());
+    winograd_adjoint_.set_kernel(weight.value, true);
+    winograd_adjoint_.correlate(dy, adjoint_plan_, *dx);
+  } else if (narrow_conv2d_applies(options_, out_)) {
+    narrow_conv2d_backward(dy, weight.value, options_, *dx);
+  } else if (options_.stride_h == 1 && options_.stride_w == 1) {
     input_gradient_gather(dy, *dx);
   } else {
     input_gradient_scatter(dy, *dx);

@@ -9,12 +9,17 @@
 // position collects the output-gradient taps that read it (the padding's adjoint folded into the
 // gather), so bands write disjoint rows and no thread needs a private copy of the gradient.
 // Strided convolutions, whose gather would mostly multiply zeros, scatter the column gradient
-// instead. The object keeps its per-thread buffers between calls.
+// instead. Stride-1 3×3 convolutions with zero padding in y, large enough to pay, run forward
+// and input gradient as F(4×4, 3×3) Winograd correlations instead (core/nn/winograd3x3.h; the
+// weight gradient of training keeps the im2col product); layers with at most 4 output channels
+// (the 5×5 heads) run directly (core/nn/narrow_conv2d.h). The object keeps its per-thread buffers,
+// and the Winograd-transformed kernels until the weights change, between calls.
 #include <utility>
 #include <vector>
 
 #include "core/nn/padding.h"
 #include "core/nn/tensor.h"
+#include "core/nn/winograd3x3.h"
 
 namespace meshinv::nn {
 
@@ -67,6 +72,9 @@ class Conv2d {
   void check_input(const Shape& input) const;
   void plan_bands(const Shape& input);
   bool is_pointwise() const;
+  // Whether forward and input gradient for this input run as Winograd correlations.
+  bool uses_winograd(const Shape& input) const;
+  void plan_winograd(const Shape& input);
   // Column matrix (K × rows·Wo, K = in·kh·kw) of one band of sample `b` of x.
   void gather_columns(const Tensor& x, const Band& band, float* columns) const;
   // Adjoint of gather_columns: adds the columns' gradient into one sample's input gradient.
@@ -100,6 +108,10 @@ class Conv2d {
   TapLists row_taps_, column_taps_;
   Shape planned_input_;
   MatrixXfR transposed_weight_;
+  // Winograd path: the kernel and its adjoint transformed, and where they read and write.
+  Winograd3x3 winograd_forward_, winograd_adjoint_;
+  WinogradPlan forward_plan_, adjoint_plan_;
+  Shape winograd_input_;
 };
 
 }  // namespace meshinv::nn

@@ -23,26 +23,33 @@ nn::Conv2dOptions head_conv() {
   return options;
 }
 
-// Per sample: the full map of each half map in `half` (N × C × H × W/2), into `full`.
+// Per sample: the full map of each half map in `half` (N × C × H × W/2), into `full`. Straight
+// between the tensors (the texture's are 3 MiB per sample: no per-call maps); the small mesh
+// maps average their poles on a copy first.
 void symmetrize(const nn::Tensor& half, bool average_poles, nn::Tensor& full) {
   full.resize(half.n(), half.c(), half.h(), 2 * half.w());
-  PlanarMap map(half.c(), half.h(), half.w());
   for (int b = 0; b < half.n(); ++b) {
-    map.values = Eigen::Map<const Eigen::VectorXf>(half.sample(b), half.sample_size());
-    if (average_poles) adjust_poles(map);
-    Eigen::Map<Eigen::VectorXf>(full.sample(b), full.sample_size()) =
-        symmetrize_half_map(map).values;
+    const float* source = half.sample(b);
+    PlanarMap map;
+    if (average_poles) {
+      map = PlanarMap(half.c(), half.h(), half.w());
+      map.values = Eigen::Map<const Eigen::VectorXf>(source, half.sample_size());
+      adjust_poles(map);
+      source = map.values.data();
+    }
+    symmetrize_half_map(source, half.c(), half.h(), half.w(), full.sample(b));
   }
 }
 
 // Adjoint of symmetrize: the half-map gradient of each full-map gradient.
 void symmetrize_adjoint(const nn::Tensor& full, bool average_poles, nn::Tensor& half) {
   half.resize(full.n(), full.c(), full.h(), full.w() / 2);
-  PlanarMap map(full.c(), full.h(), full.w());
   for (int b = 0; b < full.n(); ++b) {
-    map.values = Eigen::Map<const Eigen::VectorXf>(full.sample(b), full.sample_size());
-    PlanarMap gradient = symmetrize_half_map_adjoint(map);
-    if (average_poles) adjust_poles_adjoint(gradient);
+    symmetrize_half_map_adjoint(full.sample(b), full.c(), full.h(), half.w(), half.sample(b));
+    if (!average_poles) continue;
+    PlanarMap gradient(half.c(), half.h(), half.w());
+    gradient.values = Eigen::Map<const Eigen::VectorXf>(half.sample(b), half.sample_size());
+    adjust_poles_adjoint(gradient);
     Eigen::Map<Eigen::VectorXf>(half.sample(b), half.sample_size()) = gradient.values;
   }
 }

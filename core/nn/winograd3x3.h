@@ -1,0 +1,76 @@
+#pragma once
+// Winograd minimal filtering F(4×4, 3×3) (Lavin & Gray, "Fast Algorithms for Convolutional Neural
+// Networks", 2016) for the stride-1 3×3 correlations of the generator's ResBlocks: each 4×4 output
+// tile costs 36 multiplies per channel pair instead of 144. With x split into 6×6 input tiles
+// (overlapping by 2), V = Bᵀ d B per tile and channel, U = G g Gᵀ per kernel, and the output tile
+// Aᵀ (Σ_c U ⊙ V) A; the sum over channels is, for each of the 36 transformed positions k, one
+// GEMM M_k (out × tiles) = U_k (out × in) · V_k (in × tiles) over a band of tile rows.
+//
+// The padding of the layer is folded into the tile gather (an index map per padded row and
+// column, −1 reading a zero) and, for the input gradient, the padding's adjoint into the store (a
+// destination column per result column, several result columns adding into one). So the same
+// routine runs a layer's forward and its input gradient (a correlation of the output gradient with
+// the flipped, transposed kernel: `set_kernel(..., adjoint = true)`).
+//
+// Float rounding differs from the direct product (the transforms mix taps with weights up to 8 and
+// 1/24): the relative error against the direct convolution is ~1e-6 of the output scale, see
+// tests/core/nn/winograd3x3_test.cpp and docs/performance.md.
+#include <vector>
+
+#include "core/nn/tensor.h"
+
+namespace meshinv::nn {
+
+// Where the correlation reads and writes, for one input/output size.
+struct WinogradPlan {
+  int out_h = 0, out_w = 0;  // size of the result
+  // rows[i + a] (i < out_h, a < 3): the x row the result row i reads through kernel row a, −1 for
+  // a zero; likewise columns (out_w + 2 entries).
+  std::vector<int> rows, columns;
+  // Per result column: the y column it goes to (−1: dropped), and whether it adds into a column
+  // another result column of the same row assigned (then it must come after that one in the row).
+  std::vector<int> destination;
+  std::vector<char> accumulate;
+};
+
+class Winograd3x3 {
+ public:
+  // weight: out × in × 3 × 3 (PyTorch layout). Keeps the 36 transformed matrices U_k: out × in,
+  // or, with `adjoint`, in × out of the flipped kernel g'(c, o, a, e) = g(o, c, 2 − a, 2 − e),
+  // which correlates an output gradient into an input gradient. Recomputes them only when the
+  // weights differ (bitwise) from those of the last call: an inference run transforms once.
+  void set_kernel(const Tensor& weight, bool adjoint);
+
+  // x: N × C × H × W with C the kernel's input count → y(b, o, i, destination[j]) =
+  // Σ_c Σ_{a,e<3} g(o, c, a, e) · x(b, c, rows[i + a], columns[j + e]) for i < out_h, j < out_w.
+  // y must already have shape N × O × out_h × W' (W' > every destination); columns of y that no
+  // result column assigns are left as they are.
+  void correlate(const Tensor& x, const WinogradPlan& plan, Tensor& y);
+
+  int in_channels() const { return in_; }
+  int out_channels() const { return out_; }
+
+ private:
+  struct Workspace {
+    std::vector<float> rows, row_transform, deinterleaved, transformed, products, lines;
+  };
+  struct Band {
+    int sample, first_tile_row, tile_rows;
+  };
+  void input_transform(const Tensor& x, const Band& band, Workspace& work) const;
+  void output_transform(const Band& band, Workspace& work, Tensor& y) const;
+
+  int in_ = 0, out_ = 0;  // of the transformed kernel (swapped for an adjoint one)
+  std::vector<float> source_weights_;
+  bool adjoint_ = false;
+  // 36 × out × in, row-major per k.
+  std::vector<float, Eigen::aligned_allocator<float>> kernel_;
+  // Per call: tile counts, the extended gather maps (tiles·4 + 2 entries), the bands.
+  const WinogradPlan* plan_ = nullptr;
+  int tiles_h_ = 0, tiles_w_ = 0;
+  std::vector<int> tile_rows_source_, tile_columns_source_;
+  std::vector<Band> bands_;
+  std::vector<Workspace> workspaces_;
+};
+
+}  // namespace meshinv::nn
