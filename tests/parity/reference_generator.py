@@ -115,7 +115,9 @@ def main():
     torch.set_num_threads(1)
     torch.manual_seed(5)
     latent, classes = 8, 5
-    generator = Generator(latent, classes, 8, [16, 16, 12, 12, 8, 8, 6, 4, 6])
+    # blk5 and blk6 (16 channels at 64 × 32 and 128 × 64) are large enough for our Winograd
+    # path, conv_final (16 → 3) takes the direct few-output kernel: both are checked here.
+    generator = Generator(latent, classes, 8, [16, 16, 12, 12, 8, 16, 16, 16, 6])
     with torch.no_grad():
         generator.conv_mesh.weight.normal_(0, 0.05)
         generator.conv_mesh.bias.normal_(0, 0.05)
