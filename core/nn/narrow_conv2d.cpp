@@ -18,7 +18,8 @@ constexpr int kMaxNarrowOutputs = 4;
 // Padded x column t (t < W + 2p) → x column, −1 for a zero.
 std::vector<int> padded_columns(int width, int pad, PaddingMode mode) {
   std::vector<int> columns(size_t(width + 2 * pad));
-  for (int t = 0; t < width + 2 * pad; ++t) columns[size_t(t)] = padded_source(t - pad, width, mode);
+  for (int t = 0; t < width + 2 * pad; ++t)
+    columns[size_t(t)] = padded_source(t - pad, width, mode);
   return columns;
 }
 
@@ -85,7 +86,8 @@ void backward(const Tensor& dy, const Tensor& weight, PaddingMode mode_w, Tensor
 #pragma omp parallel
   {
     // dy rows zero-padded by K − 1 columns each side, one per (output channel, kernel row), and
-    // the flipped taps: gradient[t] = Σ_{o,a,e} g(o, c, a, K−1−e) · dy(o, i + p − a, t − K + 1 + e).
+    // the flipped taps: gradient[t] = Σ_{o,a,e} g(o, c, a, K−1−e) · dy(o, i + p − a, t − K + 1 +
+    // e).
     std::vector<float> rows(size_t(outs) * K * row_w, 0.0f), gradient(size_t(padded_w), 0.0f);
     std::vector<char> present(size_t(outs) * K);
 #pragma omp for schedule(static)

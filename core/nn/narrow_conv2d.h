@@ -16,7 +16,8 @@ void narrow_conv2d(const Tensor& x, const Tensor& weight, const float* bias,
                    const Conv2dOptions& options, Tensor& y);
 
 // The input gradient of narrow_conv2d: dy: N × O × H × W → dx: N × C × H × W (resized), the x
-// padding's adjoint included (a replicated border column's gradient adds into the column it copies).
+// padding's adjoint included (a replicated border column's gradient adds into the column it
+// copies).
 void narrow_conv2d_backward(const Tensor& dy, const Tensor& weight, const Conv2dOptions& options,
                             Tensor& dx);
 

@@ -10,8 +10,8 @@
 namespace meshinv::nn {
 namespace {
 
-constexpr int kTile = 4;                 // outputs per tile side: F(4×4, 3×3)
-constexpr int kInputTile = kTile + 2;    // inputs per tile side
+constexpr int kTile = 4;                          // outputs per tile side: F(4×4, 3×3)
+constexpr int kInputTile = kTile + 2;             // inputs per tile side
 constexpr int kPoints = kInputTile * kInputTile;  // transformed positions, one GEMM each
 // Tiles per band: enough columns for an efficient GEMM (U_k is out × in, up to 256 × 256), few
 // enough that a band's transformed input and products stay within a few MiB (bench:
@@ -20,6 +20,8 @@ constexpr int kTilesPerBand = 128;
 
 using ConstMatrixMap = Eigen::Map<const MatrixXfR>;
 using MatrixMap = Eigen::Map<MatrixXfR>;
+using ArrayMap = Eigen::Map<Eigen::ArrayXf>;
+using ConstArrayMap = Eigen::Map<const Eigen::ArrayXf>;
 
 // G g Gᵀ of one 3×3 kernel g (row-major), in double: the 1/6 and 1/24 of G would otherwise round
 // twice.
@@ -42,15 +44,15 @@ void transform_kernel(const double g[9], double u[kPoints]) {
   for (int k = 0; k < kInputTile; ++k) column(left + k * 3, 1, u + k * kInputTile);
 }
 
-// Bᵀ d for six values at `d` with stride s, written to six outputs with stride t.
-inline void input_1d(const float* d, int s, float* v, int t) {
-  const float d0 = d[0], d1 = d[s], d2 = d[2 * s], d3 = d[3 * s], d4 = d[4 * s], d5 = d[5 * s];
-  v[0] = 4.0f * d0 - 5.0f * d2 + d4;
-  v[t] = (d3 + d4) - 4.0f * (d1 + d2);
-  v[2 * t] = (d4 - d3) + 4.0f * (d1 - d2);
-  v[3 * t] = (d4 - d2) + 2.0f * (d3 - d1);
-  v[4 * t] = (d4 - d2) - 2.0f * (d3 - d1);
-  v[5 * t] = 4.0f * d1 - 5.0f * d3 + d5;
+// Bᵀ d, elementwise over arrays: d(a) gives input row a < 6, v(k) output row k < 6.
+template <typename Input, typename Output>
+inline void input_1d(const Input& d, const Output& v) {
+  v(0) = 4.0f * d(0) - 5.0f * d(2) + d(4);
+  v(1) = (d(3) + d(4)) - 4.0f * (d(1) + d(2));
+  v(2) = (d(4) - d(3)) + 4.0f * (d(1) - d(2));
+  v(3) = (d(4) - d(2)) + 2.0f * (d(3) - d(1));
+  v(4) = (d(4) - d(2)) - 2.0f * (d(3) - d(1));
+  v(5) = 4.0f * d(1) - 5.0f * d(3) + d(5);
 }
 
 }  // namespace
@@ -83,22 +85,19 @@ void Winograd3x3::set_kernel(const Tensor& weight, bool adjoint) {
 
 void Winograd3x3::input_transform(const Tensor& x, const Band& band, Workspace& work) const {
   const int padded_w = tiles_w_ * kTile + 2;
+  // Row buffers hold whole groups of four (the de-interleave below reads 4 (tiles_w + 1)).
+  const int phase_stride = kTile * (tiles_w_ + 1);
   const Eigen::Index tiles = Eigen::Index(band.tile_rows) * tiles_w_;
   const Eigen::Index point_stride = Eigen::Index(in_) * tiles;
-  // The run of columns that read consecutive x columns: copied as one block.
   const int* columns = tile_columns_source_.data();
-  int begin = 0;
-  while (begin < padded_w && columns[begin] < 0) ++begin;
-  int end = begin + 1;
-  while (end < padded_w && columns[end] == columns[end - 1] + 1) ++end;
-  end = std::min(end, padded_w);
+  const int begin = copied_columns_.first, end = copied_columns_.second;
   for (int c = 0; c < in_; ++c) {
     const float* plane = x.plane(band.sample, c);
     for (int tr = 0; tr < band.tile_rows; ++tr) {
       const int ty = band.first_tile_row + tr;
       float* rows = work.rows.data();
       for (int a = 0; a < kInputTile; ++a) {
-        float* row = rows + a * padded_w;
+        float* row = rows + a * phase_stride;
         const int source = tile_rows_source_[size_t(ty * kTile + a)];
         if (source < 0) {
           std::fill(row, row + padded_w, 0.0f);
@@ -106,24 +105,36 @@ void Winograd3x3::input_transform(const Tensor& x, const Band& band, Workspace& 
         }
         const float* in = plane + Eigen::Index(source) * x.w();
         for (int j = 0; j < begin; ++j) row[j] = columns[j] >= 0 ? in[columns[j]] : 0.0f;
-        if (end > begin) std::memcpy(row + begin, in + columns[begin], sizeof(float) * (end - begin));
+        if (end > begin)
+          std::memcpy(row + begin, in + columns[begin], sizeof(float) * (end - begin));
         for (int j = std::max(begin, end); j < padded_w; ++j)
           row[j] = columns[j] >= 0 ? in[columns[j]] : 0.0f;
       }
-      // Bᵀ along the rows, all columns at once (contiguous, vectorised).
+      // Bᵀ along the rows, all columns at once (Eigen arrays: vectorised).
       float* rt = work.row_transform.data();
-      for (int j = 0; j < padded_w; ++j) input_1d(rows + j, padded_w, rt + j, padded_w);
-      // B along the columns, per tile; the tiles of a row overlap by two columns.
+      input_1d([&](int a) { return ConstArrayMap(rows + a * phase_stride, phase_stride); },
+               [&](int k) { return ArrayMap(rt + k * phase_stride, phase_stride); });
+      // B along the columns, per tile. Tile t reads columns 4t … 4t + 5, i.e. the four phases
+      // P_e[t] = line[4t + e] at t and P_0, P_1 at t + 1: a 4-way de-interleave (vectorised as
+      // a group of four) makes every read contiguous.
       float* out = work.transformed.data() + Eigen::Index(c) * tiles + Eigen::Index(tr) * tiles_w_;
+      const int phase_w = tiles_w_ + 1;
       for (int k1 = 0; k1 < kInputTile; ++k1) {
-        const float* line = rt + k1 * padded_w;
-        float* d = work.deinterleaved.data();
-        for (int e = 0; e < kInputTile; ++e) {
-          for (int t = 0; t < tiles_w_; ++t) d[e * tiles_w_ + t] = line[t * kTile + e];
+        const float* line = rt + k1 * phase_stride;
+        float* __restrict p0 = work.deinterleaved.data();
+        float* __restrict p1 = p0 + phase_w;
+        float* __restrict p2 = p1 + phase_w;
+        float* __restrict p3 = p2 + phase_w;
+        for (int t = 0; t < phase_w; ++t) {
+          p0[t] = line[4 * t];
+          p1[t] = line[4 * t + 1];
+          p2[t] = line[4 * t + 2];
+          p3[t] = line[4 * t + 3];
         }
         float* v = out + Eigen::Index(k1 * kInputTile) * point_stride;
-        for (int t = 0; t < tiles_w_; ++t)
-          input_1d(d + t, tiles_w_, v + t, int(point_stride));
+        const float* phases[] = {p0, p1, p2, p3};
+        input_1d([&](int e) { return ConstArrayMap(phases[e % kTile] + e / kTile, tiles_w_); },
+                 [&](int k) { return ArrayMap(v + k * point_stride, tiles_w_); });
       }
     }
   }
@@ -141,31 +152,44 @@ void Winograd3x3::output_transform(const Band& band, Workspace& work, Tensor& y)
   float* lines = work.lines.data();      // 4 × line_w
   for (int o = 0; o < out_; ++o) {
     for (int tr = 0; tr < band.tile_rows; ++tr) {
-      const float* m = work.products.data() + Eigen::Index(o) * tiles + Eigen::Index(tr) * tiles_w_;
+      const float* products =
+          work.products.data() + Eigen::Index(o) * tiles + Eigen::Index(tr) * tiles_w_;
       for (int k1 = 0; k1 < kInputTile; ++k1) {
-        const float* p = m + Eigen::Index(k1 * kInputTile) * point_stride;
+        const float* p = products + Eigen::Index(k1 * kInputTile) * point_stride;
         float* zk = z + k1 * kTile * tiles_w_;
-        for (int t = 0; t < tiles_w_; ++t) {
-          const float m0 = p[t], m1 = p[point_stride + t], m2 = p[2 * point_stride + t],
-                      m3 = p[3 * point_stride + t], m4 = p[4 * point_stride + t],
-                      m5 = p[5 * point_stride + t];
-          zk[t] = m0 + m1 + m2 + m3 + m4;
-          zk[tiles_w_ + t] = (m1 - m2) + 2.0f * (m3 - m4);
-          zk[2 * tiles_w_ + t] = (m1 + m2) + 4.0f * (m3 + m4);
-          zk[3 * tiles_w_ + t] = (m1 - m2) + 8.0f * (m3 - m4) + m5;
-        }
+        const auto m = [&](int k2) { return ConstArrayMap(p + k2 * point_stride, tiles_w_); };
+        const auto out = [&](int s) { return ArrayMap(zk + s * tiles_w_, tiles_w_); };
+        out(0) = m(0) + m(1) + m(2) + m(3) + m(4);
+        out(1) = (m(1) - m(2)) + 2.0f * (m(3) - m(4));
+        out(2) = (m(1) + m(2)) + 4.0f * (m(3) + m(4));
+        out(3) = (m(1) - m(2)) + 8.0f * (m(3) - m(4)) + m(5);
       }
-      const int zs = kTile * tiles_w_;  // stride between k1 in z
+      // Aᵀ along k1 for each column s: the output rows r of every tile, as arrays over t.
+      float* outputs = work.tile_outputs.data();  // (r, s) × tiles_w
+      const int zs = kTile * tiles_w_;            // stride between k1 in z
       for (int s = 0; s < kTile; ++s) {
-        const float* zc = z + s * tiles_w_;
+        const auto m = [&](int k1) { return ConstArrayMap(z + k1 * zs + s * tiles_w_, tiles_w_); };
+        const auto out = [&](int r) {
+          return ArrayMap(outputs + (r * kTile + s) * tiles_w_, tiles_w_);
+        };
+        out(0) = m(0) + m(1) + m(2) + m(3) + m(4);
+        out(1) = (m(1) - m(2)) + 2.0f * (m(3) - m(4));
+        out(2) = (m(1) + m(2)) + 4.0f * (m(3) + m(4));
+        out(3) = (m(1) - m(2)) + 8.0f * (m(3) - m(4)) + m(5);
+      }
+      // Interleave the four columns of each tile into the output lines (a group of four
+      // stores, vectorised like the input's de-interleave).
+      for (int r = 0; r < kTile; ++r) {
+        const float* __restrict q0 = outputs + r * kTile * tiles_w_;
+        const float* __restrict q1 = q0 + tiles_w_;
+        const float* __restrict q2 = q1 + tiles_w_;
+        const float* __restrict q3 = q2 + tiles_w_;
+        float* __restrict line = lines + r * line_w;
         for (int t = 0; t < tiles_w_; ++t) {
-          const float m0 = zc[t], m1 = zc[zs + t], m2 = zc[2 * zs + t], m3 = zc[3 * zs + t],
-                      m4 = zc[4 * zs + t], m5 = zc[5 * zs + t];
-          const int j = t * kTile + s;
-          lines[j] = m0 + m1 + m2 + m3 + m4;
-          lines[line_w + j] = (m1 - m2) + 2.0f * (m3 - m4);
-          lines[2 * line_w + j] = (m1 + m2) + 4.0f * (m3 + m4);
-          lines[3 * line_w + j] = (m1 - m2) + 8.0f * (m3 - m4) + m5;
+          line[4 * t] = q0[t];
+          line[4 * t + 1] = q1[t];
+          line[4 * t + 2] = q2[t];
+          line[4 * t + 3] = q3[t];
         }
       }
       for (int r = 0; r < kTile; ++r) {
@@ -207,6 +231,18 @@ void Winograd3x3::correlate(const Tensor& x, const WinogradPlan& plan, Tensor& y
   };
   tile_rows_source_ = extend(plan.rows, tiles_h_ * kTile + 2);
   tile_columns_source_ = extend(plan.columns, tiles_w_ * kTile + 2);
+  // The longest run of padded columns reading consecutive x columns: gathered as one copy.
+  copied_columns_ = {0, 0};
+  for (int j = 0; j < int(tile_columns_source_.size());) {
+    int k = j + 1;
+    if (tile_columns_source_[size_t(j)] >= 0) {
+      while (k < int(tile_columns_source_.size()) &&
+             tile_columns_source_[size_t(k)] == tile_columns_source_[size_t(k - 1)] + 1)
+        ++k;
+      if (k - j > copied_columns_.second - copied_columns_.first) copied_columns_ = {j, k};
+    }
+    j = k;
+  }
 
   const int threads = omp_get_max_threads();
   int tile_rows = std::clamp(kTilesPerBand / tiles_w_, 1, tiles_h_);
@@ -220,14 +256,16 @@ void Winograd3x3::correlate(const Tensor& x, const WinogradPlan& plan, Tensor& y
   }
   workspaces_.resize(size_t(threads));
   const size_t band_tiles = size_t(tile_rows) * tiles_w_;
-  const size_t padded_w = size_t(tiles_w_) * kTile + 2;
+  const size_t phase_stride = size_t(tiles_w_ + 1) * kTile;
   for (Workspace& work : workspaces_) {
-    work.rows.resize(kInputTile * padded_w);
-    work.row_transform.resize(kInputTile * padded_w);
+    // The two columns past the padded row are read (as zeros) by the grouped de-interleave.
+    work.rows.assign(kInputTile * phase_stride, 0.0f);
+    work.row_transform.resize(kInputTile * phase_stride);
     work.deinterleaved.resize(kInputTile * std::max<size_t>(kTile, kInputTile) * tiles_w_);
     work.transformed.resize(kPoints * size_t(in_) * band_tiles);
     work.products.resize(kPoints * size_t(out_) * band_tiles);
     work.lines.resize(kTile * size_t(tiles_w_) * kTile);
+    work.tile_outputs.resize(kTile * size_t(tiles_w_) * kTile);
   }
   const size_t matrix = size_t(out_) * in_;
 #pragma omp parallel for schedule(dynamic) if (bands_.size() > 1)

@@ -15,6 +15,7 @@
 // Float rounding differs from the direct product (the transforms mix taps with weights up to 8 and
 // 1/24): the relative error against the direct convolution is ~1e-6 of the output scale, see
 // tests/core/nn/winograd3x3_test.cpp and docs/performance.md.
+#include <utility>
 #include <vector>
 
 #include "core/nn/tensor.h"
@@ -52,7 +53,8 @@ class Winograd3x3 {
 
  private:
   struct Workspace {
-    std::vector<float> rows, row_transform, deinterleaved, transformed, products, lines;
+    std::vector<float> rows, row_transform, deinterleaved, transformed, products, tile_outputs,
+        lines;
   };
   struct Band {
     int sample, first_tile_row, tile_rows;
@@ -69,6 +71,7 @@ class Winograd3x3 {
   const WinogradPlan* plan_ = nullptr;
   int tiles_h_ = 0, tiles_w_ = 0;
   std::vector<int> tile_rows_source_, tile_columns_source_;
+  std::pair<int, int> copied_columns_;  // [begin, end) of padded columns gathered as one copy
   std::vector<Band> bands_;
   std::vector<Workspace> workspaces_;
 };

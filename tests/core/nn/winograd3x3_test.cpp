@@ -60,7 +60,8 @@ TEST_CASE("winograd correlation matches the direct 3x3 convolution for every x p
       plan.out_w = shape.w;
       for (int t = 0; t < shape.h + 2; ++t)
         plan.rows.push_back(padded_source(t - 1, shape.h, PaddingMode::zeros));
-      for (int t = 0; t < shape.w + 2; ++t) plan.columns.push_back(padded_source(t - 1, shape.w, mode));
+      for (int t = 0; t < shape.w + 2; ++t)
+        plan.columns.push_back(padded_source(t - 1, shape.w, mode));
       for (int j = 0; j < shape.w; ++j) plan.destination.push_back(j);
       plan.accumulate.assign(size_t(shape.w), 0);
       Winograd3x3 winograd;
@@ -167,9 +168,8 @@ TEST_CASE("winograd error at the generator's channel counts stays near float rou
   Tensor difference = y, gemm_difference = gemm;
   difference.flat() -= expected.flat();
   gemm_difference.flat() -= expected.flat();
-  MESSAGE("max error against double: winograd F(4x4,3x3) " << max_abs(difference) << ", im2col "
-                                                             << max_abs(gemm_difference)
-                                                             << ", outputs up to "
-                                                             << max_abs(expected));
+  MESSAGE("max error against double: winograd F(4x4,3x3) "
+          << max_abs(difference) << ", im2col " << max_abs(gemm_difference) << ", outputs up to "
+          << max_abs(expected));
   CHECK(max_abs(difference) <= 1e-5f * max_abs(expected));
 }
