@@ -23,14 +23,14 @@ THREADS = int(sys.argv[1]) if len(sys.argv) > 1 else 2
 FORWARD_GFLOP_PER_SAMPLE = 66.55  # Generator::forward_flops_per_sample() of the official config
 
 
-def timed(function, repetitions):
+def timed(function, repetitions, clock=time.perf_counter, summary=statistics.median):
     function()  # warm-up: allocations, oneDNN primitive cache
     times = []
     for _ in range(repetitions):
-        start = time.perf_counter()
+        start = clock()
         function()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
+        times.append(clock() - start)
+    return summary(times)
 
 
 # generator_bench's BM_Conv shapes: in, out, kernel, height, width.
@@ -62,10 +62,13 @@ def conv_main():
             out = conv(torch.nn.functional.pad(code, (pad, pad, 0, 0), mode="replicate"))
             torch.autograd.grad([out], [code], [upstream])
 
-        seconds = timed(forward, 10)
-        # The input gradient timing includes one forward (autograd needs the graph): subtract it.
-        backward_seconds = timed(input_gradient, 10) - seconds
-        print(f"conv {cin}->{cout} {k}x{k} at {h}x{w}: forward {seconds * 1e3:7.2f} ms "
+        # Minimum process CPU time (all threads), as generator_bench's figures on a shared
+        # machine are read; the input gradient's run includes a forward (autograd needs the
+        # graph), which is subtracted.
+        cpu = dict(clock=time.process_time, summary=min)
+        seconds = timed(forward, 10, **cpu)
+        backward_seconds = timed(input_gradient, 10, **cpu) - seconds
+        print(f"conv {cin}->{cout} {k}x{k} at {h}x{w}: forward {seconds * 1e3:7.2f} ms CPU "
               f"({gflop / seconds:6.1f} GFLOP/s), input gradient {backward_seconds * 1e3:7.2f} ms")
 
 

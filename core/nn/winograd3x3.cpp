@@ -254,24 +254,26 @@ void Winograd3x3::correlate(const Tensor& x, const WinogradPlan& plan, Tensor& y
     for (int ty = 0; ty < tiles_h_; ty += tile_rows)
       bands_.push_back({b, ty, std::min(tile_rows, tiles_h_ - ty)});
   }
-  workspaces_.resize(size_t(threads));
   const size_t band_tiles = size_t(tile_rows) * tiles_w_;
   const size_t phase_stride = size_t(tiles_w_ + 1) * kTile;
-  for (Workspace& work : workspaces_) {
-    // The two columns past the padded row are read (as zeros) by the grouped de-interleave.
-    work.rows.assign(kInputTile * phase_stride, 0.0f);
-    work.row_transform.resize(kInputTile * phase_stride);
-    work.deinterleaved.resize(kInputTile * std::max<size_t>(kTile, kInputTile) * tiles_w_);
-    work.transformed.resize(kPoints * size_t(in_) * band_tiles);
-    work.products.resize(kPoints * size_t(out_) * band_tiles);
-    work.lines.resize(kTile * size_t(tiles_w_) * kTile);
-    work.tile_outputs.resize(kTile * size_t(tiles_w_) * kTile);
-  }
   const size_t matrix = size_t(out_) * in_;
 #pragma omp parallel for schedule(dynamic) if (bands_.size() > 1)
   for (size_t j = 0; j < bands_.size(); ++j) {
     const Band& band = bands_[j];
-    Workspace& work = workspaces_[size_t(omp_get_thread_num())];
+    // One workspace per thread shared by every layer (they run one after another): the
+    // buffers are sized for the largest layer once instead of per layer object, and are not
+    // page-faulted afresh by each layer.
+    static thread_local Workspace work;
+    const auto grow = [](std::vector<float>& buffer, size_t size) {
+      if (buffer.size() < size) buffer.resize(size);
+    };
+    grow(work.rows, kInputTile * phase_stride);
+    grow(work.row_transform, kInputTile * phase_stride);
+    grow(work.deinterleaved, kInputTile * std::max<size_t>(kTile, kInputTile) * tiles_w_);
+    grow(work.transformed, kPoints * size_t(in_) * band_tiles);
+    grow(work.products, kPoints * size_t(out_) * band_tiles);
+    grow(work.lines, kTile * size_t(tiles_w_) * kTile);
+    grow(work.tile_outputs, kTile * size_t(tiles_w_) * kTile);
     const Eigen::Index tiles = Eigen::Index(band.tile_rows) * tiles_w_;
     input_transform(x, band, work);
     for (int k = 0; k < kPoints; ++k) {

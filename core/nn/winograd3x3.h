@@ -73,7 +73,6 @@ class Winograd3x3 {
   std::vector<int> tile_rows_source_, tile_columns_source_;
   std::pair<int, int> copied_columns_;  // [begin, end) of padded columns gathered as one copy
   std::vector<Band> bands_;
-  std::vector<Workspace> workspaces_;
 };
 
 }  // namespace meshinv::nn
