@@ -37,6 +37,7 @@ add_library(meshinv_core STATIC
   nn/embedding.cpp
   nn/instance_norm.cpp
   nn/linear.cpp
+  nn/narrow_conv2d.cpp
   nn/padding.cpp
   nn/pooling.cpp
   nn/safetensors.cpp
@@ -44,6 +45,7 @@ add_library(meshinv_core STATIC
   nn/state_dict.cpp
   nn/tensor.cpp
   nn/upsample.cpp
+  nn/winograd3x3.cpp
   prior/generator.cpp
   prior/generator_config.cpp
   prior/generator_file.cpp
