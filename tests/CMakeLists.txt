@@ -13,6 +13,7 @@ add_executable(meshinv_tests
   core/inversion/direct_fit_test.cpp
   core/inversion/inverter_test.cpp
   core/metrics/camera_alignment_test.cpp
+  core/metrics/evaluation_comparison_test.cpp
   core/metrics/evaluation_report_test.cpp
   core/metrics/latent_sensitivity_test.cpp
   core/metrics/novel_views_test.cpp

@@ -9,6 +9,7 @@ add_executable(meshinv
   progress_bar.cpp
   pseudogt_command.cpp
   reconstruct_command.cpp
+  reconstruction_method.cpp
   shard.cpp
   render_command.cpp
   template_command.cpp

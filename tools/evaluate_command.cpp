@@ -1,7 +1,9 @@
 // meshinv evaluate: reconstructions of a dataset split scored against the dataset's ground truth
 // (mask IoUs, surface Chamfer / F-score, voxel 3D IoU, novel views; docs/evaluation.md), resumable
-// item by item; `meshinv evaluate sensitivity`: the Appendix C study of the mask losses against
-// the 3D error.
+// item by item, with the GAN prior or (--no-prior) the baseline that fits the maps directly;
+// `meshinv evaluate sensitivity`: the Appendix C study of the mask losses against the 3D error;
+// `meshinv evaluate compare A/ B/`: two finished evaluations side by side.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -13,7 +15,9 @@
 #include <tuple>
 
 #include "core/dataset/dataset_manifest.h"
+#include "core/inversion/direct_fit.h"
 #include "core/inversion/inverter.h"
+#include "core/metrics/evaluation_comparison.h"
 #include "core/metrics/evaluation_report.h"
 #include "core/metrics/latent_sensitivity.h"
 #include "core/metrics/log_log_plot.h"
@@ -31,6 +35,7 @@
 #include "tools/arguments.h"
 #include "tools/commands.h"
 #include "tools/progress_bar.h"
+#include "tools/reconstruction_method.h"
 #include "tools/shard.h"
 
 namespace meshinv::cli {
@@ -42,6 +47,16 @@ using Clock = std::chrono::steady_clock;
 
 const std::vector<OptionSpec> kOptions = {
     {"model", true, "generator model (default: the bundled prior, as reconstruct)"},
+    {"no-prior", false,
+     "the no-prior baseline instead of the GAN inversion: fit the mesh map and texture directly "
+     "(no model; docs/reconstruction.md)"},
+    {"rings", true, "with --no-prior: template rings, 31 (cars, default) or 16 (CUB)"},
+    {"texture-start", true, "with --no-prior: the start texture, photo-mean (default) or grey"},
+    {"texture-size", true,
+     "side of the written texture in pixels (default: the model's); with --no-prior the side of "
+     "the fitted texture, a multiple of 4 (default 128)"},
+    {"smoothness-weight", true,
+     "weight of the smoothness term, 0: off (default: off; with --no-prior 1e-3)"},
     {"output", true, "output folder (items/<id>/, report.json, report.md, grid.png)"},
     {"split", true, "manifest rows to evaluate: val (default), train or all"},
     {"limit", true, "only the first N rows of the split (before sharding)"},
@@ -63,7 +78,15 @@ const std::vector<OptionSpec> kOptions = {
 constexpr char kUsage[] =
     "usage: meshinv evaluate MANIFEST --model M -o eval/ [--split val] [--limit N] [--shard i/N]\n"
     "       [--camera given|estimate] [--threads T] [...]\n"
-    "       meshinv evaluate sensitivity --model M -o dir/ [--samples 100] [...]\n";
+    "       meshinv evaluate MANIFEST --no-prior [--rings 31|16] [--texture-size 128] [...] -o "
+    "eval_np/\n"
+    "       meshinv evaluate sensitivity --model M -o dir/ [--samples 100] [...]\n"
+    "       meshinv evaluate compare A/ B/ [-o comparison.md]\n";
+
+const std::vector<OptionSpec> kCompareOptions = {
+    {"output", true, "the markdown file to write (default: print it)"},
+    {"help", false, "show this help"},
+};
 
 const std::vector<OptionSpec> kSensitivityOptions = {
     {"model", true, "generator model (default: the bundled prior)"},
@@ -142,14 +165,14 @@ ItemInput read_item(const fs::path& root, const dataset::DatasetRow& row) {
 
 // Inverts the row's photo, writes the reconstruction and the metric files into `folder`
 // (item.json last: it marks the item done) and returns the item's record.
-Json evaluate_item(inversion::Inverter& inverter, const MeshArrays& template_arrays,
+Json evaluate_item(ReconstructionMethod& method, const MeshArrays& template_arrays,
                    const dataset::DatasetRow& row, const fs::path& root, const fs::path& folder,
                    const Settings& settings, const reconstruction::ModelIdentity& model) {
   const auto start = Clock::now();
   const ItemInput input = read_item(root, row);
-  const inversion::InversionOptions& options = inverter.options();
+  const inversion::InversionOptions& options = method.options();
   std::optional<std::int64_t> class_index;
-  if (model.config.class_count > 0) {
+  if (method.inverter && model.config.class_count > 0) {
     if (row.class_index < 0 || row.class_index >= model.config.class_count) {
       throw Error("class " + std::to_string(row.class_index) + " is outside the model's [0, " +
                   std::to_string(model.config.class_count) + ")");
@@ -167,11 +190,11 @@ Json evaluate_item(inversion::Inverter& inverter, const MeshArrays& template_arr
   const double read_seconds = seconds_since(start);
 
   reconstruction::StagingFolder staging(folder);
-  const inversion::InversionResult result =
-      inverter.invert(input.photo.photo, input.photo.mask, class_index, camera);
+  const inversion::InversionResult result = method.run(input.photo, class_index, camera);
   auto stage_start = Clock::now();
-  reconstruction::write_reconstruction(staging, inverter.template_mesh(), result, options,
-                                       (root / row.photo).string(), model, settings.output);
+  reconstruction::write_reconstruction(staging, method.template_mesh(), result, options,
+                                       (root / row.photo).string(), model, settings.output,
+                                       method.direct_options());
   const double write_seconds = seconds_since(stage_start);
 
   const metrics::ReconstructionMetrics scores = metrics::evaluate_reconstruction(
@@ -190,6 +213,7 @@ Json evaluate_item(inversion::Inverter& inverter, const MeshArrays& template_arr
   pictures.commit();
 
   Json record;
+  record["method"] = inversion::inversion_method_name(method.kind());
   record["id"] = row.id;
   record["asset"] = row.asset;
   record["split"] = row.split;
@@ -219,8 +243,36 @@ Json evaluate_item(inversion::Inverter& inverter, const MeshArrays& template_arr
 Json read_record(const fs::path& path) {
   std::ifstream in(path);
   Json record = Json::parse(in, nullptr, false);
-  if (record.is_discarded()) throw file_error(path.string(), "is not valid JSON");
+  if (record.is_discarded() || !record.is_object()) {
+    throw file_error(path.string(), "is not valid JSON");
+  }
   return record;
+}
+
+// The method an item.json was written by (items from before the no-prior variant were all the
+// GAN inversion's).
+std::string record_method(const Json& record) {
+  return record.value("method",
+                      inversion::inversion_method_name(inversion::InversionMethod::gan_inversion));
+}
+
+// One output folder holds one method's items: resuming with the other method would mix the two
+// in one report. Throws meshinv::Error naming the first item.json of another method.
+void check_one_method(const fs::path& items_folder, const std::string& method) {
+  if (!fs::is_directory(items_folder)) return;
+  std::vector<fs::path> records;
+  for (const fs::directory_entry& entry : fs::directory_iterator(items_folder)) {
+    if (fs::exists(entry.path() / "item.json")) records.push_back(entry.path() / "item.json");
+  }
+  std::sort(records.begin(), records.end());
+  for (const fs::path& path : records) {
+    const std::string found = record_method(read_record(path));
+    if (found != method) {
+      throw file_error(path.string(), "was written by method " + found + ", this run is " + method +
+                                          ": one output folder holds one method's "
+                                          "items (give another -o)");
+    }
+  }
 }
 
 int run_evaluation(const Arguments& args) {
@@ -237,6 +289,17 @@ int run_evaluation(const Arguments& args) {
   int shard = 0, shards = 1;
   if (args.has("shard")) std::tie(shard, shards) = parse_shard(*args.get("shard"));
 
+  const bool no_prior = args.has("no-prior");
+  for (const char* option : {"model", "init-samples", "init-finalists"}) {
+    if (no_prior && args.has(option)) {
+      throw Error(std::string("--") + option + " does not apply to --no-prior (there is no model)");
+    }
+  }
+  for (const char* option : {"rings", "texture-start"}) {
+    if (!no_prior && args.has(option)) {
+      throw Error(std::string("--") + option + " goes with --no-prior");
+    }
+  }
   Settings settings;
   const std::string camera_mode = args.get("camera").value_or("given");
   if (camera_mode != "given" && camera_mode != "estimate") {
@@ -244,15 +307,18 @@ int run_evaluation(const Arguments& args) {
   }
   settings.dataset_camera = camera_mode == "given";
   inversion::InversionOptions& options = settings.inversion;
+  if (no_prior) options = inversion::direct_fit_inversion_options();
   if (args.has("seed")) {
     const double seed = *args.get_number("seed");
     if (seed < 0 || seed != std::floor(seed)) throw Error("option --seed must be an integer ≥ 0");
     options.seed = std::uint64_t(seed);
   }
-  options.init_samples = args.get_int("init-samples", inversion::kInitSamples);
-  options.init_finalists = args.get_int("init-finalists", inversion::kInitFinalists);
-  if (options.init_samples < 0 || options.init_finalists < 0) {
-    throw Error("options --init-samples and --init-finalists must be ≥ 0");
+  if (!no_prior) {
+    options.init_samples = args.get_int("init-samples", inversion::kInitSamples);
+    options.init_finalists = args.get_int("init-finalists", inversion::kInitFinalists);
+    if (options.init_samples < 0 || options.init_finalists < 0) {
+      throw Error("options --init-samples and --init-finalists must be ≥ 0");
+    }
   }
   if (args.has("iterations")) {
     try {
@@ -261,8 +327,26 @@ int run_evaluation(const Arguments& args) {
       throw Error(std::string("option --iterations: ") + error.what());
     }
   }
+  if (args.has("smoothness-weight")) {
+    const double weight = *args.get_number("smoothness-weight");
+    if (weight < 0) throw Error("option --smoothness-weight must be ≥ 0");
+    options.losses.smoothness.enabled = weight > 0;
+    options.losses.smoothness.weight = weight;
+  }
   options.threads = args.get_int("threads", 0);
   if (options.threads < 0) throw Error("option --threads must be ≥ 0");
+  inversion::DirectFitOptions direct;
+  if (no_prior) {
+    direct.template_rings = args.get_int("rings", inversion::kDirectTemplateRings);
+    direct.texture_resolution = args.get_int("texture-size", inversion::kDirectTextureResolution);
+    if (args.has("texture-start")) {
+      direct.texture_start = inversion::parse_texture_start(*args.get("texture-start"));
+    }
+    inversion::validate(direct, options.iterations.size());
+  } else {
+    settings.output.texture_size = args.get_int("texture-size", 0);
+    reconstruction::validate(settings.output);
+  }
   settings.metrics.surface.samples =
       args.get_int("surface-samples", metrics::kDefaultSurfaceSamples);
   if (settings.metrics.surface.samples < 1) throw Error("option --surface-samples must be ≥ 1");
@@ -285,14 +369,22 @@ int run_evaluation(const Arguments& args) {
     if (split == "all" || row.split == split) rows.push_back(row);
     if (limit > 0 && int(rows.size()) == limit) break;
   }
-  reconstruction::ModelIdentity model;
-  model.path = args.has("model") ? *args.get("model") : reconstruction::default_model_path();
-  model.hash = reconstruction::file_hash(model.path);
-  auto generator = prior::load_generator(model.path);
-  model.config = generator->config();
-  inversion::Inverter inverter(std::move(generator), options);
-  const MeshArrays template_arrays = extract_mesh_arrays(inverter.template_mesh());
+  const std::string method_name = inversion::inversion_method_name(
+      no_prior ? inversion::InversionMethod::no_prior : inversion::InversionMethod::gan_inversion);
   const fs::path items_folder = output / "items";
+  check_one_method(items_folder, method_name);
+  reconstruction::ModelIdentity model;
+  ReconstructionMethod method;
+  if (no_prior) {
+    method.direct.emplace(options, direct);
+  } else {
+    model.path = args.has("model") ? *args.get("model") : reconstruction::default_model_path();
+    model.hash = reconstruction::file_hash(model.path);
+    auto generator = prior::load_generator(model.path);
+    model.config = generator->config();
+    method.inverter.emplace(std::move(generator), options);
+  }
+  const MeshArrays template_arrays = extract_mesh_arrays(method.template_mesh());
   fs::create_directories(items_folder);
 
   std::map<std::string, std::string> failures;
@@ -309,8 +401,8 @@ int run_evaluation(const Arguments& args) {
   for (const size_t k : todo) {
     const dataset::DatasetRow& row = rows[k];
     try {
-      const Json record = evaluate_item(inverter, template_arrays, row, root, items_folder / row.id,
-                                        settings, model);
+      const Json record =
+          evaluate_item(method, template_arrays, row, root, items_folder / row.id, settings, model);
       ++evaluated;
       std::ostringstream note;
       note << row.id << ": IoU " << record["metrics"]["mask_iou_input"].get<double>()
@@ -344,19 +436,29 @@ int run_evaluation(const Arguments& args) {
     }
   }
   Json header;
+  header["method"] = method_name;
   header["manifest"] = manifest_path;
-  header["model"] = {{"path", model.path}, {"hash", model.hash}};
+  header["model"] = no_prior ? Json() : Json{{"path", model.path}, {"hash", model.hash}};
   header["fid"] = kFidNote;
-  header["options"] = {{"split", split},
-                       {"limit", limit},
-                       {"camera", camera_mode},
-                       {"seed", options.seed},
-                       {"init_samples", options.init_samples},
-                       {"init_finalists", options.init_finalists},
-                       {"iterations", options.iterations},
-                       {"surface_samples", settings.metrics.surface.samples},
-                       {"thresholds", settings.metrics.surface.thresholds},
-                       {"voxels", settings.metrics.voxel_resolution}};
+  header["options"] = {
+      {"split", split}, {"limit", limit}, {"camera", camera_mode}, {"seed", options.seed}};
+  if (!no_prior) {
+    header["options"]["init_samples"] = options.init_samples;
+    header["options"]["init_finalists"] = options.init_finalists;
+  }
+  header["options"]["iterations"] = options.iterations;
+  header["options"]["smoothness_weight"] =
+      options.losses.smoothness.enabled ? options.losses.smoothness.weight : 0.0;
+  header["options"]["surface_samples"] = settings.metrics.surface.samples;
+  header["options"]["thresholds"] = settings.metrics.surface.thresholds;
+  header["options"]["voxels"] = settings.metrics.voxel_resolution;
+  if (no_prior) {
+    header["no_prior"] = {{"texture_resolution", direct.texture_resolution},
+                          {"template_rings", direct.template_rings},
+                          {"texture_start", inversion::texture_start_name(direct.texture_start)},
+                          {"shape_learning_rates", direct.shape_learning_rates},
+                          {"texture_learning_rates", direct.texture_learning_rates}};
+  }
   header["rows"] = rows.size();
   header["pending"] = pending;
   header["this_run"] = {{"shard", std::to_string(shard) + "/" + std::to_string(shards)},
@@ -466,9 +568,39 @@ int run_sensitivity(const Arguments& args) {
   return 0;
 }
 
+// Two finished evaluation folders (their report.json) side by side, as markdown.
+int run_compare(const Arguments& args) {
+  if (args.positionals().size() != 2) {
+    throw Error(std::string("give two evaluation folders A/ B/\n") + kUsage);
+  }
+  std::vector<metrics::LabelledReport> reports;
+  for (const std::string& folder : args.positionals()) {
+    const fs::path path = fs::path(folder) / "report.json";
+    if (!fs::exists(path)) throw file_error(path.string(), "does not exist (not an evaluation?)");
+    reports.push_back({folder, read_record(path)});
+  }
+  const std::string md = metrics::evaluation_comparison_markdown(reports[0], reports[1]);
+  if (const auto output = args.get("output")) {
+    StagedOutput file;
+    std::ofstream(file.stage(*output)) << md;
+    file.commit();
+  } else {
+    std::cout << md;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int run_evaluate_command(int argc, char** argv) {
+  if (argc >= 3 && std::string(argv[2]) == "compare") {
+    const Arguments args(argc, argv, 3, kCompareOptions);
+    if (args.has("help")) {
+      std::cout << kUsage << usage_lines(kCompareOptions);
+      return 0;
+    }
+    return run_compare(args);
+  }
   if (argc >= 3 && std::string(argv[2]) == "sensitivity") {
     const Arguments args(argc, argv, 3, kSensitivityOptions);
     if (args.has("help")) {

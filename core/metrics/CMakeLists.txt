@@ -6,6 +6,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(meshinv_evaluation STATIC
   camera_alignment.cpp
+  evaluation_comparison.cpp
   evaluation_report.cpp
   latent_sensitivity.cpp
   log_log_plot.cpp

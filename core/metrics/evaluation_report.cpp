@@ -16,16 +16,6 @@ const Json* find(const Json& record, const std::string& pointer) {
   return value.is_number() ? &value : nullptr;
 }
 
-Json statistics(std::vector<double> values) {
-  if (values.empty()) return {{"count", 0}};
-  std::sort(values.begin(), values.end());
-  double sum = 0;
-  for (const double v : values) sum += v;
-  const size_t n = values.size();
-  const double median = n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-  return {{"count", n}, {"mean", sum / double(n)}, {"median", median}};
-}
-
 std::string number(const Json& value) {
   if (!value.is_number()) return "–";
   std::ostringstream out;
@@ -35,11 +25,35 @@ std::string number(const Json& value) {
 
 }  // namespace
 
+Json summary_statistics(std::vector<double> values) {
+  if (values.empty()) return {{"count", 0}};
+  std::sort(values.begin(), values.end());
+  double sum = 0;
+  for (const double v : values) sum += v;
+  const size_t n = values.size();
+  const double median = n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  return {{"count", n}, {"mean", sum / double(n)}, {"median", median}};
+}
+
+std::string summary_name(const SummaryEntry& entry, const Json& item) {
+  if (entry.pointer.rfind("/metrics/fscores/", 0) == 0) {
+    const std::string threshold_pointer =
+        entry.pointer.substr(0, entry.pointer.size() - 6) + "threshold";
+    if (const Json* t = find(item, threshold_pointer)) return "fscore@" + number(*t);
+  }
+  return entry.name;
+}
+
+std::optional<double> summary_value(const SummaryEntry& entry, const Json& item) {
+  if (const Json* v = find(item, entry.pointer)) return v->get<double>();
+  return std::nullopt;
+}
+
 const std::vector<SummaryEntry>& summary_entries() {
   static const std::vector<SummaryEntry> entries = {
       {"mask_iou_input", "/metrics/mask_iou_input"},
       {"mask_iou_ground_truth", "/metrics/mask_iou_ground_truth"},
-      {"chamfer_l2", "/metrics/chamfer_l2"},
+      {"chamfer_l2", "/metrics/chamfer_l2", true},
       {"fscore@0.01", "/metrics/fscores/0/fscore"},
       {"fscore@0.02", "/metrics/fscores/1/fscore"},
       {"fscore@0.05", "/metrics/fscores/2/fscore"},
@@ -59,16 +73,11 @@ Json evaluation_report_json(const Json& header, const std::vector<Json>& items,
   for (const SummaryEntry& entry : summary_entries()) {
     std::vector<double> values;
     for (const Json& item : items) {
-      if (const Json* v = find(item, entry.pointer)) values.push_back(v->get<double>());
+      if (const auto v = summary_value(entry, item)) values.push_back(*v);
     }
-    // The F-score thresholds are options: name the entry by the threshold the items used.
-    std::string name = entry.name;
-    if (entry.pointer.rfind("/metrics/fscores/", 0) == 0 && !items.empty()) {
-      const std::string threshold_pointer =
-          entry.pointer.substr(0, entry.pointer.size() - 6) + "threshold";
-      if (const Json* t = find(items.front(), threshold_pointer)) name = "fscore@" + number(*t);
+    if (!values.empty()) {
+      summary[summary_name(entry, items.front())] = summary_statistics(values);
     }
-    if (!values.empty()) summary[name] = statistics(values);
   }
   report["summary"] = summary;
   Json timings = Json::object();
@@ -78,7 +87,7 @@ Json evaluation_report_json(const Json& header, const std::vector<Json>& items,
       for (const Json& item : items) {
         if (const Json* v = find(item, "/seconds/" + stage)) values.push_back(v->get<double>());
       }
-      timings[stage] = statistics(values);
+      timings[stage] = summary_statistics(values);
     }
   }
   report["seconds_per_item"] = timings;
@@ -92,10 +101,15 @@ Json evaluation_report_json(const Json& header, const std::vector<Json>& items,
 
 std::string evaluation_report_markdown(const Json& report) {
   std::ostringstream md;
-  md << "# Evaluation report\n\n";
+  const std::string method = report.value("method", "gan_inversion");
+  md << "# Evaluation report: "
+     << (method == "no_prior"        ? "no-prior baseline"
+         : method == "gan_inversion" ? "GAN inversion"
+                                     : method)
+     << "\n\n- method: `" << method << "`\n";
   if (report.contains("manifest"))
     md << "- manifest: `" << report["manifest"].get<std::string>() << "`\n";
-  if (report.contains("model"))
+  if (report.contains("model") && report["model"].is_object())
     md << "- model: `" << report["/model/path"_json_pointer].get<std::string>() << "`\n";
   md << "- items evaluated: " << report.value("evaluated", 0)
      << ", skipped: " << report["skipped"].size() << "\n";

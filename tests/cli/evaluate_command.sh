@@ -2,7 +2,8 @@
 # meshinv evaluate end to end on a tiny dataset manifest: a generator sample (a closed mesh,
 # written to OBJ and read back through OpenMesh) and the real CC0 chicken OBJ (an open surface)
 # as ground-truth assets (exact and approximate 3D IoU), photographed by `meshinv render` from known cameras, plus bad rows;
-# checks every output, the skip reasons, resume, sharding and the sensitivity study.
+# checks every output, the skip reasons, resume, sharding, the no-prior variant (and that one
+# folder refuses the other method), the comparison of two evaluations and the sensitivity study.
 # Usage: evaluate_command.sh MESHINV SCRATCH MODEL DATA
 set -u
 source "$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/cli_checks.sh"
@@ -126,6 +127,46 @@ assert r['evaluated'] == 1 and r['rows'] == 1, r['evaluated']
 item = r['items'][0]
 assert item['camera_source'] == 'estimated' and item['metrics']['chamfer_l2'] > 0, item
 PY
+
+# The no-prior baseline as the method variant: the same metrics, the method recorded, no model.
+np_fast=(--no-prior --rings 16 --texture-size 32 --texture-start grey --smoothness-weight 2e-3
+         --iterations 3,2 --surface-samples 800 --voxels 20 --threads 2 --seed 5)
+"$meshinv" evaluate ds/manifest.csv "${np_fast[@]}" --limit 1 --quiet -o eval_np 2> err.txt ||
+  fail "evaluate --no-prior exited $?: $(cat err.txt)"
+[ -s eval_np/items/a/mesh.obj ] && [ ! -e eval_np/items/a/z.npy ] || fail "eval_np/items/a outputs"
+grep -q "^# Evaluation report: no-prior baseline" eval_np/report.md ||
+  fail "report.md title: $(head -1 eval_np/report.md)"
+"$py" - <<'PY' || fail "no-prior report content"
+import json
+r = json.load(open('eval_np/report.json'))
+assert list(r)[0] == 'method' and r['method'] == 'no_prior' and r['model'] is None, list(r)[:3]
+assert r['no_prior']['template_rings'] == 16 and r['no_prior']['texture_resolution'] == 32, r['no_prior']
+assert r['no_prior']['texture_start'] == 'grey' and r['options']['smoothness_weight'] == 2e-3, r['options']
+assert 'init_samples' not in r['options'] and r['evaluated'] == 1, r['options']
+item = r['items'][0]
+assert item['method'] == 'no_prior' and item['metrics']['chamfer_l2'] > 0, item
+assert 0 < item['metrics']['mask_iou_ground_truth'] <= 1, item['metrics']
+assert len(item['metrics']['novel_views']['per_view']) == 12
+rec = json.load(open('eval_np/items/a/report.json'))
+assert rec['method'] == 'no_prior' and rec['z'] is None, rec['method']
+assert json.load(open('eval/report.json'))['method'] == 'gan_inversion'
+PY
+# One folder holds one method: resuming with the other is refused, naming the item.
+expect_error "eval_np/items/a/item.json: was written by method no_prior" evaluate ds/manifest.csv \
+  "${fast[@]}" --limit 1 -o eval_np
+expect_error "eval/items/a/item.json: was written by method gan_inversion" evaluate ds/manifest.csv \
+  "${np_fast[@]}" -o eval
+expect_error "does not apply to --no-prior" evaluate ds/manifest.csv --no-prior --model "$model" -o bad
+expect_error "goes with --no-prior" evaluate ds/manifest.csv --model "$model" --rings 16 -o bad
+
+# Prior vs baseline side by side on the items both have (item a).
+"$meshinv" evaluate compare eval eval_np -o comparison.md 2> err.txt ||
+  fail "compare exited $?: $(cat err.txt)"
+grep -q "items in common: 1 (A has 3, B has 1)" comparison.md || fail "compare counts: $(cat comparison.md)"
+grep -q "^| mask_iou_input | [0-9.e-]* | [0-9.e-]* | [0-9.e-]* | [0-9.e-]* | 1 | [01] | [01] |" comparison.md ||
+  fail "compare table: $(cat comparison.md)"
+grep -q "^| chamfer_l2 ↓ |" comparison.md || fail "compare lacks the Chamfer row: $(cat comparison.md)"
+expect_error "nothere/report.json" evaluate compare eval nothere
 
 # The Appendix C sensitivity study.
 "$meshinv" evaluate sensitivity --model "$model" --samples 3 --etas 1e-4,1e-3,1e-2,1e-1 --size 64 \

@@ -32,7 +32,16 @@ TEST_CASE("evaluation report: means and medians over the items that have each me
   CHECK(report["seconds_per_item"]["total"]["mean"].get<double>() == doctest::Approx(3.0));
   CHECK(report["skipped"][0]["reason"] == "photo: x.png: cannot read");
   const std::string md = evaluation_report_markdown(report);
+  CHECK(md.find("# Evaluation report: GAN inversion") != std::string::npos);
   CHECK(md.find("| mask_iou_input | 0.7 | 0.7 | 3 |") != std::string::npos);
   CHECK(md.find("| b | car | 0.7 |") != std::string::npos);
   CHECK(md.find("| x | photo: x.png: cannot read |") != std::string::npos);
+}
+
+TEST_CASE("evaluation report: the title names the no-prior baseline") {
+  const Json report = evaluation_report_json({{"method", "no_prior"}, {"model", nullptr}}, {}, {});
+  const std::string md = evaluation_report_markdown(report);
+  CHECK(md.rfind("# Evaluation report: no-prior baseline\n", 0) == 0);
+  CHECK(md.find("- method: `no_prior`") != std::string::npos);
+  CHECK(md.find("- model:") == std::string::npos);
 }
