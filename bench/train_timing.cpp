@@ -30,10 +30,10 @@ int main(int argc, char** argv) {
   options.items = 2 * config.batch_size;
   options.texture_resolution = config.generator.texture_resolution;
   options.photo_size = config.image_size;
-  options.rings = config.template_rings;
+  options.rings = config.generator.template_rings;
   test::write_tiny_pseudogt(folder, options);
   const train::PseudoGtDataset set(folder);
-  train::GanTrainer trainer(config, set, make_template_sphere(config.template_rings), 1);
+  train::GanTrainer trainer(config, set, make_template_sphere(config.generator.template_rings), 1);
   trainer.step();  // warm-up: first-touch allocations
   trainer.step();
   trainer.step();

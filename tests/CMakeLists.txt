@@ -252,6 +252,11 @@ add_test(NAME "cli: reconstruct --no-prior" COMMAND bash
   ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors ${PROJECT_SOURCE_DIR}/samples/photos)
 set_tests_properties("cli: reconstruct --no-prior" PROPERTIES FIXTURES_REQUIRED generator_model
   ENVIRONMENT OMP_WAIT_POLICY=passive)
+add_test(NAME "cli: bundled prior reconstructs a held-out car" COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/bundled_prior.sh $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR}
+  ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: bundled prior reconstructs a held-out car" PROPERTIES
+  ENVIRONMENT OMP_WAIT_POLICY=passive)
 
 # Real 3D assets (scripts/fetch-assets.sh; scripts/test.sh fetches the small packages) through
 # assimp, the canonical frame, and `meshinv dataset render` end to end. Skipped (exit 77) when the

@@ -16,7 +16,6 @@
 namespace meshinv::cli {
 namespace {
 
-constexpr int kCubTemplateRings = 16;  // method-reference §1.2
 
 const std::vector<OptionSpec> kOptions = {
     {"model", true, "generator model (.safetensors, from tools/convert_checkpoint.py)"},
@@ -24,7 +23,7 @@ const std::vector<OptionSpec> kOptions = {
     {"seed", true, "sample z ~ N(0, I) with this seed instead of --z"},
     {"truncation", true, "with --seed: redraw components with |z_i| > σ (CUB class models: 0.25)"},
     {"class", true, "class index (required for a class-conditional model)"},
-    {"rings", true, "template rings for the mesh: 16 (CUB, default) or 31 (cars)"},
+    {"rings", true, "template rings for the mesh: 16 (CUB) or 31 (cars); default: the model's"},
     {"output", true, "output folder: sample.obj/.mtl/.png (mesh + texture), mesh_map.npy, z.npy"},
     {"help", false, "show this help"},
 };
@@ -60,10 +59,9 @@ int run_generate_command(int argc, char** argv) {
   const std::string output = args.require("output");
   if (args.has("z") == args.has("seed")) throw Error("give exactly one of --z and --seed");
   if (args.has("truncation") && !args.has("seed")) throw Error("--truncation needs --seed");
-  const int rings = args.get_int("rings", kCubTemplateRings);
-
   auto generator = prior::load_generator(model_path);
   const prior::GeneratorConfig& config = generator->config();
+  const int rings = args.get_int("rings", config.template_rings);
   std::vector<int64_t> classes;
   if (config.class_count > 0) {
     if (!args.has("class")) {

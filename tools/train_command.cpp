@@ -191,14 +191,14 @@ int run_train_command(int argc, char** argv) {
   config.batch_size = args.get_int("batch", config.batch_size);
   if (config.batch_size < 1) throw Error("option --batch must be at least 1");
   const std::optional<int> fitted_rings = pseudogt_template_rings(pseudogt);
-  config.template_rings = args.get_int("rings", fitted_rings.value_or(config.template_rings));
-  if (fitted_rings && *fitted_rings != config.template_rings) {
+  config.generator.template_rings = args.get_int("rings", fitted_rings.value_or(config.generator.template_rings));
+  if (fitted_rings && *fitted_rings != config.generator.template_rings) {
     throw file_error((fs::path(pseudogt) / "report.json").string(),
                      "the pseudo-GT meshes were fitted on the " + std::to_string(*fitted_rings) +
-                         "-ring template; --rings " + std::to_string(config.template_rings) +
+                         "-ring template; --rings " + std::to_string(config.generator.template_rings) +
                          " would train on another");
   }
-  const Mesh template_mesh = make_template_sphere(config.template_rings);
+  const Mesh template_mesh = make_template_sphere(config.generator.template_rings);
 
   train::GanTrainer trainer(config, dataset, template_mesh, uint64_t(seed));
   const std::string checkpoint = (fs::path(work) / "checkpoint.safetensors").string();

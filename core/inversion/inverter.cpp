@@ -14,7 +14,6 @@
 namespace meshinv::inversion {
 namespace {
 
-constexpr int kCubTemplateRings = 16;  // method-reference §1.2
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) {
@@ -39,7 +38,7 @@ struct FiniteState {
 Inverter::Inverter(std::unique_ptr<prior::Generator> generator, const InversionOptions& options)
     : options_(options),
       generator_(std::move(generator)),
-      template_(make_template_sphere(kCubTemplateRings)),
+      template_(make_template_sphere(generator_->config().template_rings)),
       objective_(*generator_, template_, options_) {
   generator_->set_training(false);  // eval mode: BN running statistics (method-reference §6)
   z_.name = "z";

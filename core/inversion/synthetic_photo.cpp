@@ -11,14 +11,13 @@ namespace meshinv::inversion {
 SyntheticPhoto render_generator_sample(prior::Generator& generator, const nn::Tensor& z,
                                        const std::vector<std::int64_t>& classes,
                                        const WeakPerspectiveCamera<float>& camera, int size) {
-  constexpr int kCubTemplateRings = 16;  // method-reference §1.2
   const prior::GeneratorOutput& out = generator.forward(z, classes);
   SyntheticPhoto sample;
   sample.texture = PlanarMap(out.texture.c(), out.texture.h(), out.texture.w());
   sample.texture.values = out.texture.flat();
   PlanarMap mesh_map(out.mesh_map.c(), out.mesh_map.h(), out.mesh_map.w());
   mesh_map.values = out.mesh_map.flat();
-  const Mesh sphere = make_template_sphere(kCubTemplateRings);
+  const Mesh sphere = make_template_sphere(generator.config().template_rings);
   sample.vertices = MeshMapDecoder(sphere, mesh_map.width, mesh_map.height).vertices(mesh_map);
   render::RenderSettings settings;
   settings.width = settings.height = size;

@@ -18,7 +18,6 @@ namespace meshinv::metrics {
 namespace {
 
 constexpr int kDefaultEtaCount = 11;   // two per decade over [1e-6, 1e-1]
-constexpr int kCubTemplateRings = 16;  // method-reference §1.2, the inversion's template
 
 // The mask losses of one render against the target.
 struct MaskLosses {
@@ -96,7 +95,7 @@ SensitivityStudy run_sensitivity_study(prior::Generator& generator,
   std::mt19937_64 rng(options.seed ^ 0x9e3779b97f4a7c15ull);
   std::normal_distribution<float> normal;
 
-  const Mesh sphere = make_template_sphere(kCubTemplateRings);
+  const Mesh sphere = make_template_sphere(config.template_rings);
   const MeshArrays mesh = extract_mesh_arrays(sphere);
   std::optional<MeshMapDecoder> decoder;
   render::RenderSettings settings;

@@ -57,6 +57,9 @@ void GeneratorConfig::validate(const std::string& where) const {
   for (const int w : widths) {
     if (w < 1 || w > kMaxWidth) fail("every width must be in [1, 4096]");
   }
+  if (template_rings != kCubTemplateRings && template_rings != kCarTemplateRings) {
+    fail("template_rings must be 16 or 31, got " + std::to_string(template_rings));
+  }
 }
 
 std::map<std::string, std::string> GeneratorConfig::to_metadata() const {
@@ -67,7 +70,8 @@ std::map<std::string, std::string> GeneratorConfig::to_metadata() const {
           {"class_count", std::to_string(class_count)},
           {"mesh_resolution", std::to_string(mesh_resolution)},
           {"texture_resolution", std::to_string(texture_resolution)},
-          {"widths", list.str()}};
+          {"widths", list.str()},
+          {"template_rings", std::to_string(template_rings)}};
 }
 
 GeneratorConfig generator_config_from_metadata(const std::map<std::string, std::string>& metadata,
@@ -95,6 +99,9 @@ GeneratorConfig generator_config_from_metadata(const std::map<std::string, std::
         where, "model metadata \"widths\" must list 9 integers, got \"" + widths->second + "\"");
   }
   std::copy(values.begin(), values.end(), config.widths.begin());
+  if (metadata.count("template_rings")) {
+    config.template_rings = parse_int(metadata, "template_rings", where);
+  }
   config.validate(where);
   return config;
 }

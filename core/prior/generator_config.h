@@ -10,6 +10,10 @@ namespace meshinv::prior {
 // The architecture name in model files.
 inline constexpr char kGeneratorArchitecture[] = "convmesh_generator";
 
+// Template rings of method-reference §1.2.
+inline constexpr int kCubTemplateRings = 16;
+inline constexpr int kCarTemplateRings = 31;
+
 // The official CUB model (method-reference §2.1, Appendix A): latent 64, 200 classes, 512²
 // texture, 32² mesh map, 13.06 M parameters.
 struct GeneratorConfig {
@@ -20,6 +24,10 @@ struct GeneratorConfig {
   // Output channels of: the fc map, blk1, blk2 (the shared trunk), blk3a, blk3b, blk4, blk5,
   // blk6 and blk3_mesh.
   std::array<int, 9> widths = {512, 512, 256, 256, 256, 128, 128, 64, 64};
+  // Rings of the template sphere the mesh maps deform (method-reference §1.2): 16 for CUB (the
+  // official checkpoints, whose files do not say), 31 for cars. A mesh map decoded on another
+  // template gives another shape, so the model file records it.
+  int template_rings = kCubTemplateRings;
 
   // Size of the code w = cat(z, embedding(class)) every conditional layer sees.
   int code_dim() const { return class_count > 0 ? 2 * latent_dim : latent_dim; }

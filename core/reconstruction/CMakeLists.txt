@@ -19,3 +19,6 @@ target_link_libraries(meshinv_reconstruction
   PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
 set_source_files_properties(default_model.cpp PROPERTIES COMPILE_DEFINITIONS
   "MESHINV_INSTALLED_MODELS_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/meshinv/models\";MESHINV_SOURCE_MODELS_DIR=\"${PROJECT_SOURCE_DIR}/samples/models\"")
+# The bundled prior (issue 8), where default_model_path() looks for it after $MESHINV_MODEL.
+install(FILES ${PROJECT_SOURCE_DIR}/samples/models/cars_small.safetensors
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/meshinv/models)

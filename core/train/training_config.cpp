@@ -18,6 +18,7 @@ TrainingConfig training_config(const std::string& name, int class_count) {
   config.name = name;
   config.generator.class_count = class_count > 1 ? class_count : 0;
   config.generator.mesh_resolution = 32;
+  config.generator.template_rings = prior::kCarTemplateRings;
   if (name == "official") {
     config.generator.latent_dim = 64;
     config.generator.texture_resolution = 512;

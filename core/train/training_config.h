@@ -21,7 +21,6 @@ inline constexpr int kDiscriminatorStepsPerGeneratorStep = 2;
 inline constexpr float kPatchGanWeight = 0.2f;
 inline constexpr float kFlatnessWeight = 1e-4f;
 inline constexpr float kSampleTruncation = 0.75f;  // P3D class models (§7)
-inline constexpr int kCarTemplateRings = 31;       // method-reference §1.2
 
 struct TrainingConfig {
   std::string name;
@@ -36,7 +35,6 @@ struct TrainingConfig {
   int discriminator_steps = kDiscriminatorStepsPerGeneratorStep;
   float patch_weight = kPatchGanWeight;
   float flatness_weight = kFlatnessWeight;
-  int template_rings = kCarTemplateRings;
 
   // Weights of the texture and the mesh discriminator in the averaged UV loss: [2, 1]/3 for a
   // texture of 512² or more (the reference's two-discriminator case, §2.2), else [1, 1]/2.

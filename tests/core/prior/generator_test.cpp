@@ -198,6 +198,16 @@ TEST_CASE("generator files round-trip and bad ones are rejected by file and tens
   metadata["texture_resolution"] = "256";
   expect_error(write("sizes.safetensors", metadata, entries), "must be 2, 4, 8 or 16 × mesh_resolution (8)");
   metadata = small_config().to_metadata();
+  metadata["template_rings"] = "20";
+  expect_error(write("rings.safetensors", metadata, entries), "template_rings must be 16 or 31, got 20");
+  // The template a model's mesh maps deform travels with the file; files without it (the
+  // official checkpoints, converted) are CUB's 16-ring template.
+  GeneratorConfig cars = small_config();
+  cars.template_rings = 31;
+  CHECK(load_generator(write("cars.safetensors", cars.to_metadata(), entries))->config().template_rings == 31);
+  metadata = small_config().to_metadata();
+  metadata.erase("template_rings");
+  CHECK(load_generator(write("cub.safetensors", metadata, entries))->config().template_rings == 16);
   metadata["widths"] = "8,8,6";
   expect_error(write("widths.safetensors", metadata, entries), "must list 9 integers");
   metadata["architecture"] = "vgg19";

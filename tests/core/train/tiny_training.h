@@ -15,7 +15,7 @@ inline train::TrainingConfig tiny_training_config(int class_count = 0) {
   config.patch_channels = 4;
   config.image_size = 32;
   config.batch_size = 2;
-  config.template_rings = 16;
+  config.generator.template_rings = 16;
   return config;
 }
 
