@@ -34,6 +34,7 @@
 #include "geometry/texture_image.h"
 #include "tools/arguments.h"
 #include "tools/commands.h"
+#include "tools/inversion_arguments.h"
 #include "tools/progress_bar.h"
 #include "tools/reconstruction_method.h"
 #include "tools/shard.h"
@@ -55,26 +56,27 @@ const std::vector<OptionSpec> kOptions = {
     {"texture-size", true,
      "side of the written texture in pixels (default: the model's); with --no-prior the side of "
      "the fitted texture, a multiple of 4 (default 128)"},
-    {"smoothness-weight", true,
-     "weight of the smoothness term, 0: off (default: off; with --no-prior 1e-3)"},
     {"output", true, "output folder (items/<id>/, report.json, report.md, grid.png)"},
     {"split", true, "manifest rows to evaluate: val (default), train or all"},
     {"limit", true, "only the first N rows of the split (before sharding)"},
     {"shard", true, "run only rows k with k mod N = i (i/N); the report covers all done rows"},
     {"camera", true,
      "given (default: the dataset camera starts the inversion) or estimate (from the mask)"},
-    {"seed", true, "seed of the inversion and of the surface samples (default 1234)"},
-    {"init-samples", true, "random z candidates of the inversion (default 500)"},
-    {"init-finalists", true, "candidates scored by the full objective (default 10)"},
-    {"iterations", true, "iterations per stage, comma-separated (default 50,50,50,50)"},
     {"surface-samples", true, "points per surface for Chamfer / F-score (default 10000)"},
     {"thresholds", true, "F-score thresholds, comma-separated (default 0.01,0.02,0.05)"},
     {"voxels", true, "N of the N³ grid of the 3D IoU (default 64)"},
     {"grid", true, "items in grid.png (default 8)"},
-    {"threads", true, "threads for rendering and losses (default: all)"},
     {"quiet", false, "no progress output"},
     {"help", false, "show this help"},
 };
+// The evaluation's own options and the inversion's (tools/inversion_arguments.h: the seed, which
+// also seeds the surface samples, the schedule, the ablation switches, threads).
+std::vector<OptionSpec> evaluation_options() {
+  std::vector<OptionSpec> options = kOptions;
+  const std::vector<OptionSpec>& inversion = inversion_option_specs();
+  options.insert(options.end() - 1, inversion.begin(), inversion.end());  // help stays last
+  return options;
+}
 constexpr char kUsage[] =
     "usage: meshinv evaluate MANIFEST --model M -o eval/ [--split val] [--limit N] [--shard i/N]\n"
     "       [--camera given|estimate] [--threads T] [...]\n"
@@ -290,9 +292,16 @@ int run_evaluation(const Arguments& args) {
   if (args.has("shard")) std::tie(shard, shards) = parse_shard(*args.get("shard"));
 
   const bool no_prior = args.has("no-prior");
-  for (const char* option : {"model", "init-samples", "init-finalists"}) {
+  for (const char* option : {"model", "init-samples", "init-finalists", "raw-quaternion"}) {
     if (no_prior && args.has(option)) {
       throw Error(std::string("--") + option + " does not apply to --no-prior (there is no model)");
+    }
+  }
+  // The baseline's objective has the Chamfer mask and texture terms only, and refines its camera.
+  for (const char* option : {"mask-loss", "texture-loss", "silhouette-weight", "fixed-camera"}) {
+    if (no_prior && args.has(option)) {
+      throw Error(std::string("--") + option +
+                  " is an ablation of the GAN inversion, not of --no-prior");
     }
   }
   for (const char* option : {"rings", "texture-start"}) {
@@ -307,34 +316,8 @@ int run_evaluation(const Arguments& args) {
   }
   settings.dataset_camera = camera_mode == "given";
   inversion::InversionOptions& options = settings.inversion;
-  if (no_prior) options = inversion::direct_fit_inversion_options();
-  if (args.has("seed")) {
-    const double seed = *args.get_number("seed");
-    if (seed < 0 || seed != std::floor(seed)) throw Error("option --seed must be an integer ≥ 0");
-    options.seed = std::uint64_t(seed);
-  }
-  if (!no_prior) {
-    options.init_samples = args.get_int("init-samples", inversion::kInitSamples);
-    options.init_finalists = args.get_int("init-finalists", inversion::kInitFinalists);
-    if (options.init_samples < 0 || options.init_finalists < 0) {
-      throw Error("options --init-samples and --init-finalists must be ≥ 0");
-    }
-  }
-  if (args.has("iterations")) {
-    try {
-      options.iterations = inversion::parse_stage_iterations(*args.get("iterations"));
-    } catch (const Error& error) {
-      throw Error(std::string("option --iterations: ") + error.what());
-    }
-  }
-  if (args.has("smoothness-weight")) {
-    const double weight = *args.get_number("smoothness-weight");
-    if (weight < 0) throw Error("option --smoothness-weight must be ≥ 0");
-    options.losses.smoothness.enabled = weight > 0;
-    options.losses.smoothness.weight = weight;
-  }
-  options.threads = args.get_int("threads", 0);
-  if (options.threads < 0) throw Error("option --threads must be ≥ 0");
+  options = read_inversion_options(
+      args, no_prior ? inversion::direct_fit_inversion_options() : inversion::InversionOptions());
   inversion::DirectFitOptions direct;
   if (no_prior) {
     direct.template_rings = args.get_int("rings", inversion::kDirectTemplateRings);
@@ -449,6 +432,20 @@ int run_evaluation(const Arguments& args) {
   header["options"]["iterations"] = options.iterations;
   header["options"]["smoothness_weight"] =
       options.losses.smoothness.enabled ? options.losses.smoothness.weight : 0.0;
+  // Which mask and texture terms the run optimised (the ablations of docs/results.md), as
+  // weights, 0 when off; each item's report.json has the full term list.
+  const auto weight_of = [](const loss::LossTerm& term) {
+    return term.enabled ? term.weight : 0.0;
+  };
+  const loss::LossOptions& l = options.losses;
+  header["options"]["loss_weights"] = {
+      {"chamfer_mask", weight_of(l.chamfer_mask)},
+      {"iou_mask", weight_of(l.iou_mask)},
+      {"l1_mask", weight_of(l.l1_mask)},
+      {"chamfer_texture_pixel", weight_of(l.chamfer_texture_pixel)},
+      {"l1_texture", weight_of(l.l1_texture)}};
+  header["options"]["spatial_threshold"] = l.chamfer_texture.spatial_threshold;
+  header["options"]["fine_tune_camera"] = options.fine_tune_camera;
   header["options"]["surface_samples"] = settings.metrics.surface.samples;
   header["options"]["thresholds"] = settings.metrics.surface.thresholds;
   header["options"]["voxels"] = settings.metrics.voxel_resolution;
@@ -610,9 +607,10 @@ int run_evaluate_command(int argc, char** argv) {
     if (!args.positionals().empty()) throw Error(std::string("unexpected arguments\n") + kUsage);
     return run_sensitivity(args);
   }
-  const Arguments args(argc, argv, 2, kOptions);
+  const std::vector<OptionSpec> options_table = evaluation_options();
+  const Arguments args(argc, argv, 2, options_table);
   if (args.has("help")) {
-    std::cout << kUsage << usage_lines(kOptions);
+    std::cout << kUsage << usage_lines(options_table);
     return 0;
   }
   return run_evaluation(args);

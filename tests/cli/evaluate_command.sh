@@ -158,6 +158,20 @@ expect_error "eval/items/a/item.json: was written by method gan_inversion" evalu
   "${np_fast[@]}" -o eval
 expect_error "does not apply to --no-prior" evaluate ds/manifest.csv --no-prior --model "$model" -o bad
 expect_error "goes with --no-prior" evaluate ds/manifest.csv --model "$model" --rings 16 -o bad
+expect_error "--mask-loss is an ablation of the GAN inversion" evaluate ds/manifest.csv --no-prior \
+  --mask-loss iou -o bad
+expect_error "option --mask-loss" evaluate ds/manifest.csv --model "$model" --mask-loss dice -o bad
+
+# An ablation is one evaluate run: the IoU mask loss in place of the Chamfer one, recorded.
+"$meshinv" evaluate ds/manifest.csv "${fast[@]}" --limit 1 --mask-loss iou -o ablation \
+  > out.txt 2> err.txt || fail "evaluate --mask-loss iou exited $?: $(cat err.txt)"
+"$py" - <<'PY' || fail "ablation report"
+import json
+w = json.load(open('ablation/report.json'))['options']['loss_weights']
+assert w['chamfer_mask'] == 0 and w['iou_mask'] == 10 and w['chamfer_texture_pixel'] == 1, w
+item = json.load(open('ablation/items/a/report.json'))['options']
+assert item['iou_mask']['enabled'] and not item['chamfer_mask']['enabled'], item
+PY
 
 # Prior vs baseline side by side on the items both have (item a).
 "$meshinv" evaluate compare eval eval_np -o comparison.md 2> err.txt ||
