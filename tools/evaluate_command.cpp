@@ -69,14 +69,6 @@ const std::vector<OptionSpec> kOptions = {
     {"quiet", false, "no progress output"},
     {"help", false, "show this help"},
 };
-// The evaluation's own options and the inversion's (tools/inversion_arguments.h: the seed, which
-// also seeds the surface samples, the schedule, the ablation switches, threads).
-std::vector<OptionSpec> evaluation_options() {
-  std::vector<OptionSpec> options = kOptions;
-  const std::vector<OptionSpec>& inversion = inversion_option_specs();
-  options.insert(options.end() - 1, inversion.begin(), inversion.end());  // help stays last
-  return options;
-}
 constexpr char kUsage[] =
     "usage: meshinv evaluate MANIFEST --model M -o eval/ [--split val] [--limit N] [--shard i/N]\n"
     "       [--camera given|estimate] [--threads T] [...]\n"
@@ -297,13 +289,7 @@ int run_evaluation(const Arguments& args) {
       throw Error(std::string("--") + option + " does not apply to --no-prior (there is no model)");
     }
   }
-  // The baseline's objective has the Chamfer mask and texture terms only, and refines its camera.
-  for (const char* option : {"mask-loss", "texture-loss", "silhouette-weight", "fixed-camera"}) {
-    if (no_prior && args.has(option)) {
-      throw Error(std::string("--") + option +
-                  " is an ablation of the GAN inversion, not of --no-prior");
-    }
-  }
+  refuse_ablations_with_no_prior(args, no_prior);
   for (const char* option : {"rings", "texture-start"}) {
     if (!no_prior && args.has(option)) {
       throw Error(std::string("--") + option + " goes with --no-prior");
@@ -607,7 +593,7 @@ int run_evaluate_command(int argc, char** argv) {
     if (!args.positionals().empty()) throw Error(std::string("unexpected arguments\n") + kUsage);
     return run_sensitivity(args);
   }
-  const std::vector<OptionSpec> options_table = evaluation_options();
+  const std::vector<OptionSpec> options_table = with_inversion_options(kOptions);
   const Arguments args(argc, argv, 2, options_table);
   if (args.has("help")) {
     std::cout << kUsage << usage_lines(options_table);

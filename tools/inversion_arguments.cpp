@@ -52,6 +52,21 @@ const std::vector<OptionSpec>& inversion_option_specs() {
   return specs;
 }
 
+std::vector<OptionSpec> with_inversion_options(std::vector<OptionSpec> command_options) {
+  const std::vector<OptionSpec>& inversion = inversion_option_specs();
+  command_options.insert(command_options.end() - 1, inversion.begin(), inversion.end());
+  return command_options;
+}
+
+void refuse_ablations_with_no_prior(const Arguments& args, bool no_prior) {
+  for (const char* option : {"mask-loss", "texture-loss", "silhouette-weight", "fixed-camera"}) {
+    if (no_prior && args.has(option)) {
+      throw Error(std::string("--") + option +
+                  " is an ablation of the GAN inversion, not of --no-prior");
+    }
+  }
+}
+
 inversion::InversionOptions read_inversion_options(const Arguments& args,
                                                    inversion::InversionOptions defaults) {
   inversion::InversionOptions options = std::move(defaults);

@@ -14,6 +14,14 @@ namespace meshinv::cli {
 // --smoothness, --smoothness-weight, --raw-quaternion, --threads.
 const std::vector<OptionSpec>& inversion_option_specs();
 
+// `command_options` (ending with --help) with the inversion's options inserted before --help.
+std::vector<OptionSpec> with_inversion_options(std::vector<OptionSpec> command_options);
+
+// Throws meshinv::Error when `no_prior` and an ablation switch of the GAN inversion is given:
+// the no-prior baseline's objective has the Chamfer mask and texture terms only, and refines its
+// camera.
+void refuse_ablations_with_no_prior(const Arguments& args, bool no_prior);
+
 // The options given in `args` over `defaults` (the reference's unless a method has its own, e.g.
 // the no-prior baseline's direct_fit_inversion_options()). Throws meshinv::Error naming the
 // option for a value out of range or a combination that does not apply (a silhouette term on

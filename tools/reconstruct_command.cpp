@@ -76,12 +76,6 @@ const std::vector<OptionSpec> kCommandOptions = {
     {"help", false, "show this help"},
 };
 
-std::vector<OptionSpec> all_options() {
-  std::vector<OptionSpec> options = kCommandOptions;
-  const std::vector<OptionSpec>& inversion = inversion_option_specs();
-  options.insert(options.end() - 1, inversion.begin(), inversion.end());  // help stays last
-  return options;
-}
 constexpr char kUsage[] =
     "usage: meshinv reconstruct PHOTO [--mask M] [--model MODEL] [--class K] [--camera cam.json]\n"
     "       [--seed S] [--init-samples N] [--init-finalists K] [--iterations a,b,c,d]\n"
@@ -236,7 +230,7 @@ std::vector<Job> read_batch(const std::string& path, const fs::path& output) {
 }  // namespace
 
 int run_reconstruct_command(int argc, char** argv) {
-  const std::vector<OptionSpec> options_table = all_options();
+  const std::vector<OptionSpec> options_table = with_inversion_options(kCommandOptions);
   const Arguments args(argc, argv, 2, options_table);
   if (args.has("help")) {
     std::cout << kUsage << usage_lines(options_table);
@@ -254,12 +248,7 @@ int run_reconstruct_command(int argc, char** argv) {
       throw Error(std::string("--") + option + " does not apply to --no-prior (there is no model)");
     }
   }
-  // The baseline's objective has the Chamfer mask and texture terms only, and refines its camera.
-  for (const char* option : {"mask-loss", "texture-loss", "silhouette-weight", "fixed-camera"}) {
-    if (no_prior && args.has(option)) {
-      throw Error(std::string("--") + option + " is an ablation of the GAN inversion, not of --no-prior");
-    }
-  }
+  refuse_ablations_with_no_prior(args, no_prior);
   for (const char* option : {"rings", "texture-start", "shape-rate", "texture-rate"}) {
     if (!no_prior && args.has(option)) {
       throw Error(std::string("--") + option + " goes with --no-prior");
