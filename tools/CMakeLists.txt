@@ -9,6 +9,7 @@ add_executable(meshinv
   postprocess_command.cpp
   progress_bar.cpp
   pseudogt_command.cpp
+  pseudogt_shapes.cpp
   reconstruct_command.cpp
   reconstruction_method.cpp
   shard.cpp

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <numeric>
+#include <random>
 #include <string>
 
 #include "core/inversion/inverter.h"
@@ -75,11 +78,14 @@ MatrixX3fR MeshFitter::vertices_of_half_map(const PlanarMap& half_map, PlanarMap
   return decoder_.vertices(half_map, full_map);
 }
 
-MeshFit MeshFitter::fit(const Image& mask, const WeakPerspectiveCamera<float>& camera) {
+FitView MeshFitter::prepare_view(const Image& mask,
+                                 const WeakPerspectiveCamera<float>& camera) const {
   // prepare_photo wants a photo: the mask stands in (only the mask crop is used).
   const inversion::PreparedPhoto prepared = inversion::prepare_photo(mask, mask, options_.fit_size);
-  const WeakPerspectiveCamera<float> crop_camera = inversion::camera_in_crop(camera, prepared);
-  const Image target = fit_target_mask(mask, prepared.crop, options_.fit_size);
+  FitView view;
+  view.camera = camera;
+  view.crop_camera = inversion::camera_in_crop(camera, prepared);
+  view.target = fit_target_mask(mask, prepared.crop, options_.fit_size);
   {
     const MatrixX3fR ndc = project(camera, decoder_.template_vertices(), options_.quaternion_mode);
     const Eigen::Vector3f lo = ndc.colwise().minCoeff(), hi = ndc.colwise().maxCoeff();
@@ -87,8 +93,28 @@ MeshFit MeshFitter::fit(const Image& mask, const WeakPerspectiveCamera<float>& c
       throw Error("the camera puts the object off-screen");
     }
   }
+  view.mask = Image(mask.width, mask.height, 1);
+  for (int y = 0; y < mask.height; ++y) {
+    for (int x = 0; x < mask.width; ++x) {
+      view.mask.at(x, y, 0) = mask.at(x, y, 0) > kMaskThreshold ? 1.0f : 0.0f;
+    }
+  }
+  return view;
+}
 
-  loss::ChamferMask chamfer(target, options_.threads);
+MeshFit MeshFitter::fit(const Image& mask, const WeakPerspectiveCamera<float>& camera) {
+  return fit(std::vector<FitView>{prepare_view(mask, camera)});
+}
+
+MeshFit MeshFitter::fit(const std::vector<FitView>& views) {
+  if (views.empty()) throw Error("mesh fit: no view to fit");
+  std::vector<std::unique_ptr<loss::ChamferMask>> chamfers;
+  for (const FitView& view : views) {
+    if (view.target.width != options_.fit_size || view.target.height != options_.fit_size) {
+      throw Error("mesh fit: a view was prepared for another fit size");
+    }
+    chamfers.push_back(std::make_unique<loss::ChamferMask>(view.target, options_.threads));
+  }
   const loss::Smoothness smoothness(template_);
   render::Renderer renderer(fit_render_settings(options_.fit_size, options_.threads));
   const PlanarMap texture = blank_texture();
@@ -102,32 +128,52 @@ MeshFit MeshFitter::fit(const Image& mask, const WeakPerspectiveCamera<float>& c
   adam_options.learning_rate = options_.learning_rate;
   nn::Adam adam({&half}, adam_options);
 
+  const int batch = std::max(1, std::min(options_.views_per_step, int(views.size())));
+  std::vector<int> order(views.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::mt19937_64 draw(options_.seed);
+
   MeshFit result;
   PlanarMap half_map(3, kMeshMapSize, kMeshMapSize / 2);
   for (int it = 0; it < options_.iterations; ++it) {
     std::copy_n(half.value.data(), half_map.values.size(), half_map.values.data());
     const MatrixX3fR vertices = vertices_of_half_map(half_map);
-    const MatrixX3fR ndc = project(crop_camera, vertices, options_.quaternion_mode);
+    if (batch < int(views.size())) {
+      for (int b = 0; b < batch; ++b) {  // the first `batch` of a partial Fisher–Yates shuffle
+        const int pick = b + int(draw() % std::uint64_t(order.size() - b));
+        std::swap(order[size_t(b)], order[size_t(pick)]);
+      }
+    }
 
     const double chamfer_weight =
         options_.chamfer_mask_weight *
         second_half_ramp(it, options_.iterations, options_.chamfer_mask_final_fraction);
-    const loss::ChamferMaskValue& mask_term = chamfer.evaluate(ndc);
-    const render::RenderResult& r = renderer.render(ndc, mesh_, texture);
-    const loss::ImageLossValue silhouette = loss::iou_mask_loss(r.soft_mask, target);
-    const loss::SmoothnessValue flat = smoothness.evaluate(vertices);
-    result.losses.push_back(chamfer_weight * mask_term.value +
-                            options_.silhouette_weight * silhouette.value +
-                            options_.smoothness_weight * flat.value);
+    const float view_share = 1.0f / float(batch);  // the loss is the mean over the step's views
+    double loss = 0;
+    MatrixX3fR vertex_gradient = MatrixX3fR::Zero(vertices.rows(), 3);
+    for (int b = 0; b < batch; ++b) {
+      const int v = order[size_t(b)];
+      const FitView& view = views[size_t(v)];
+      const MatrixX3fR ndc = project(view.crop_camera, vertices, options_.quaternion_mode);
+      const loss::ChamferMaskValue& mask_term = chamfers[size_t(v)]->evaluate(ndc);
+      const render::RenderResult& r = renderer.render(ndc, mesh_, texture);
+      const loss::ImageLossValue silhouette = loss::iou_mask_loss(r.soft_mask, view.target);
+      loss += (chamfer_weight * mask_term.value + options_.silhouette_weight * silhouette.value) /
+              batch;
 
-    Image soft_gradient = silhouette.gradient;
-    for (float& g : soft_gradient.pixels) g *= float(options_.silhouette_weight);
-    const render::RenderGradient& rg = renderer.backward(zero_image_gradient, &soft_gradient);
-    const MatrixX3fR ndc_gradient = rg.ndc + float(chamfer_weight) * mask_term.gradient;
-    ProjectionGradient<float> pg =
-        project_backward(crop_camera, vertices, ndc_gradient, options_.quaternion_mode);
-    pg.vertices += float(options_.smoothness_weight) * flat.gradient;
-    const PlanarMap map_gradient = decoder_.vertices_adjoint(pg.vertices);
+      Image soft_gradient = silhouette.gradient;
+      for (float& g : soft_gradient.pixels) g *= float(options_.silhouette_weight) * view_share;
+      const render::RenderGradient& rg = renderer.backward(zero_image_gradient, &soft_gradient);
+      const MatrixX3fR ndc_gradient =
+          rg.ndc + float(chamfer_weight) * view_share * mask_term.gradient;
+      vertex_gradient +=
+          project_backward(view.crop_camera, vertices, ndc_gradient, options_.quaternion_mode)
+              .vertices;
+    }
+    const loss::SmoothnessValue flat = smoothness.evaluate(vertices);
+    result.losses.push_back(loss + options_.smoothness_weight * flat.value);
+    vertex_gradient += float(options_.smoothness_weight) * flat.gradient;
+    const PlanarMap map_gradient = decoder_.vertices_adjoint(vertex_gradient);
     std::copy_n(map_gradient.values.data(), map_gradient.values.size(), half.gradient.data());
 
     adam.options.learning_rate =
@@ -138,20 +184,20 @@ MeshFit MeshFitter::fit(const Image& mask, const WeakPerspectiveCamera<float>& c
   std::copy_n(half.value.data(), half_map.values.size(), half_map.values.data());
   result.vertices = vertices_of_half_map(half_map, &result.mesh_map);
 
-  // The IoU at the photo's own resolution, against its own mask.
-  render::RenderSettings full = fit_render_settings(mask.width, options_.threads);
-  full.height = mask.height;
-  full.soft_silhouette = false;
-  render::Renderer full_renderer(full);
-  const render::RenderResult& final_render = full_renderer.render(
-      project(camera, result.vertices, options_.quaternion_mode), mesh_, texture);
-  Image binary(mask.width, mask.height, 1);
-  for (int y = 0; y < mask.height; ++y) {
-    for (int x = 0; x < mask.width; ++x) {
-      binary.at(x, y, 0) = mask.at(x, y, 0) > kMaskThreshold ? 1.0f : 0.0f;
-    }
+  // The IoU of every view at its photo's own resolution, against its own mask.
+  const PlanarMap texture_for_iou = blank_texture();
+  for (const FitView& view : views) {
+    render::RenderSettings full = fit_render_settings(view.mask.width, options_.threads);
+    full.height = view.mask.height;
+    full.soft_silhouette = false;
+    render::Renderer full_renderer(full);
+    const render::RenderResult& final_render = full_renderer.render(
+        project(view.camera, result.vertices, options_.quaternion_mode), mesh_, texture_for_iou);
+    result.view_mask_ious.push_back(inversion::mask_iou(view.mask, final_render.hard_mask));
   }
-  result.mask_iou = inversion::mask_iou(binary, final_render.hard_mask);
+  result.mask_iou =
+      std::accumulate(result.view_mask_ious.begin(), result.view_mask_ious.end(), 0.0) /
+      double(views.size());
   return result;
 }
 

@@ -8,7 +8,9 @@
 #include "core/inversion/inverter.h"
 #include "core/render/renderer.h"
 #include "geometry/error.h"
+#include "geometry/metrics/surface_chamfer.h"
 #include "geometry/template_sphere.h"
+#include "tests/test_support.h"
 
 using namespace meshinv;
 using namespace meshinv::pseudogt;
@@ -30,6 +32,17 @@ PlanarMap elongating_half_map() {
     }
   }
   return half;
+}
+
+// A camera at `azimuth` about the object's z axis (up) and `elevation` above the xy plane,
+// looking at the origin (the dataset's cameras, docs/datasets.md).
+WeakPerspectiveCamera<float> orbit_camera(float azimuth, float elevation) {
+  WeakPerspectiveCamera<float> camera;
+  camera.scale = 0.6f;
+  const Eigen::Quaternionf q = Eigen::AngleAxisf(elevation - 1.5708f, Eigen::Vector3f::UnitX()) *
+                               Eigen::AngleAxisf(azimuth, Eigen::Vector3f::UnitZ());
+  camera.quaternion = Eigen::Vector4f(q.w(), q.x(), q.y(), q.z());
+  return camera;
 }
 
 WeakPerspectiveCamera<float> oblique_camera() {
@@ -100,4 +113,68 @@ TEST_CASE("mesh fit rejects an empty mask and an off-screen camera") {
   WeakPerspectiveCamera<float> away = oblique_camera();
   away.tx = 5;
   CHECK_THROWS_AS(fitter.fit(mask, away), Error);
+}
+
+TEST_CASE(
+    "mesh fit: one mesh fitted to several views recovers the shape better than any one view") {
+  // The deformed template rendered from six cameras round it, masks written to and read back from
+  // PNG files; the truth's surface against each fit by Chamfer-L2 (the shape in 3D, where a single
+  // silhouette leaves depth free).
+  const Mesh sphere = make_template_sphere(16);
+  MeshFitOptions options;
+  options.threads = 1;
+  options.fit_size = 96;
+  options.iterations = 150;
+  options.views_per_step = 3;
+  MeshFitter fitter(sphere, options);
+  const MatrixX3fR truth = fitter.vertices_of_half_map(elongating_half_map());
+  const test::ScratchFolder folder;
+  std::vector<FitView> views;
+  for (int k = 0; k < 6; ++k) {
+    const WeakPerspectiveCamera<float> camera = orbit_camera(0.4f + 1.05f * k, 0.1f + 0.12f * k);
+    const std::string path = folder.file("mask_" + std::to_string(k) + ".png");
+    write_image(path, render_mask(fitter.mesh(), truth, camera, 128));
+    views.push_back(fitter.prepare_view(read_image(path), camera));
+  }
+  auto shape_error = [&](const MatrixX3fR& vertices) {
+    return metrics::compare_surfaces(vertices, fitter.mesh().faces, truth, fitter.mesh().faces)
+        .chamfer_l2;
+  };
+
+  double best_single = 1e30, single_iou_sum = 0;
+  for (const FitView& view : views) {
+    const MeshFit single = fitter.fit(std::vector<FitView>{view});
+    REQUIRE(single.view_mask_ious.size() == 1);
+    best_single = std::min(best_single, shape_error(single.vertices));
+    single_iou_sum += single.mask_iou;
+  }
+  const MeshFit joint = fitter.fit(views);
+  const double joint_error = shape_error(joint.vertices);
+  MESSAGE("Chamfer-L2 to the truth: template ", shape_error(fitter.mesh().vertices),
+          ", best single view ", best_single, ", joint ", joint_error, "; mean IoU single ",
+          single_iou_sum / 6, ", joint ", joint.mask_iou);
+  REQUIRE(joint.view_mask_ious.size() == views.size());
+  CHECK(joint_error < 0.5 * best_single);
+  for (const double iou : joint.view_mask_ious) CHECK(iou > 0.85);
+
+  // Seeded: the same views give the same mesh; another seed draws other views.
+  CHECK(fitter.fit(views).mesh_map.values == joint.mesh_map.values);
+  MeshFitOptions reseeded = options;
+  reseeded.seed = 2;
+  CHECK(MeshFitter(sphere, reseeded).fit(views).mesh_map.values != joint.mesh_map.values);
+}
+
+TEST_CASE("mesh fit refuses no view and a view prepared for another fit size") {
+  const Mesh sphere = make_template_sphere(16);
+  MeshFitOptions options;
+  options.iterations = 2;
+  MeshFitter fitter(sphere, options);
+  CHECK_THROWS_AS(fitter.fit(std::vector<FitView>{}), Error);
+  Image mask(64, 64, 1);
+  for (int y = 20; y < 40; ++y)
+    for (int x = 20; x < 40; ++x) mask.at(x, y, 0) = 1;
+  MeshFitOptions smaller = options;
+  smaller.fit_size = 32;
+  const FitView view = MeshFitter(sphere, smaller).prepare_view(mask, oblique_camera());
+  CHECK_THROWS_AS(fitter.fit(std::vector<FitView>{view}), Error);
 }
