@@ -280,6 +280,10 @@ set_tests_properties("assets: real assets and dataset render" PROPERTIES SKIP_RE
 add_test(NAME "cli: pseudogt command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/pseudogt_command.sh
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties("cli: pseudogt command" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
+add_test(NAME "cli: pseudogt per-asset shapes" COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/pseudogt_per_asset.sh $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties("cli: pseudogt per-asset shapes" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
 
 # The MeshLab plugin through the real meshlabserver under Xvfb (tests/plugin/meshlab_plugin.sh);
 # skipped, saying why, where the plugin is not built.
