@@ -723,8 +723,9 @@ int run_pseudogt_command(int argc, char** argv) {
     for (size_t i = 0; i < items.size(); ++i) {
       if (!outcomes[i].ok) continue;
       const auto [at, added] = index_of.emplace(items[i].asset, assets.size());
-      if (added) assets.push_back(AssetShapes{items[i].asset, items[i].gt_mesh, {}});
+      if (added) assets.push_back(AssetShapes{items[i].asset, items[i].gt_mesh, {}, {}});
       assets[at->second].mesh_maps.push_back((item_folder(s, items[i]) / "mesh_map.npy").string());
+      assets[at->second].textures.push_back((item_folder(s, items[i]) / "texture.png").string());
     }
     const std::vector<AssetShapeMetrics> shapes = compare_asset_shapes(
         s.template_mesh, assets, metrics::SurfaceComparisonOptions(), kShapeCell, threads);

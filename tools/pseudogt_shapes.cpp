@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "core/dataset/random_view.h"
@@ -30,6 +31,48 @@ PlanarMap read_mesh_map(const std::string& path) {
   PlanarMap map(3, kMeshMapSize, kMeshMapSize);
   std::copy(array.values.begin(), array.values.end(), map.values.data());
   return map;
+}
+
+// AssetShapeMetrics::texture_spread of RGBA textures of one size (Welford's running variance).
+void measure_texture_spread(const std::vector<std::string>& paths, AssetShapeMetrics& result) {
+  if (paths.empty()) return;
+  std::vector<double> mean, m2;
+  std::vector<int> seen;
+  int width = 0, height = 0;
+  for (const std::string& path : paths) {
+    const Image texture = read_image(path);
+    if (mean.empty()) {
+      width = texture.width;
+      height = texture.height;
+      mean.assign(size_t(width) * size_t(height) * 3, 0.0);
+      m2.assign(mean.size(), 0.0);
+      seen.assign(size_t(width) * size_t(height), 0);
+    }
+    if (texture.width != width || texture.height != height || texture.channels != 4) {
+      throw file_error(path, "is not an RGBA texture of the asset's other textures' size");
+    }
+    for (size_t t = 0; t < seen.size(); ++t) {
+      if (texture.pixels[4 * t + 3] <= 0.5f) continue;
+      const int n = ++seen[t];
+      for (size_t c = 0; c < 3; ++c) {
+        const double x = texture.pixels[4 * t + c];
+        const double delta = x - mean[3 * t + c];
+        mean[3 * t + c] += delta / n;
+        m2[3 * t + c] += delta * (x - mean[3 * t + c]);
+      }
+    }
+  }
+  double sum = 0;
+  long count = 0;
+  for (size_t t = 0; t < seen.size(); ++t) {
+    if (seen[t] < 2) continue;
+    double deviation = 0;
+    for (size_t c = 0; c < 3; ++c) deviation += std::sqrt(m2[3 * t + c] / (seen[t] - 1)) / 3;
+    sum += deviation;
+    ++count;
+  }
+  result.texture_spread = count ? sum / double(count) : 0;
+  result.texture_spread_texels = count;
 }
 
 // The mesh from kShapeViews, composited on white.
@@ -94,6 +137,7 @@ AssetShapeMetrics compare_one(const Mesh& template_mesh, const MeshArrays& templ
         result.fscores[t].fscore += last.fscores[t].fscore / double(result.items);
       }
     }
+    measure_texture_spread(asset.textures, result);
     if (picture_size > 0 && result.items > 0) {
       std::vector<Image> row = view_pictures(truth, truth.vertices, picture_size);
       for (const MatrixX3fR* vertices : {&first_vertices, &last_vertices}) {
@@ -146,7 +190,7 @@ std::vector<AssetShapeMetrics> compare_asset_shapes(
 
 Json asset_shapes_json(const std::vector<AssetShapeMetrics>& shapes) {
   Json per_asset = Json::array();
-  double chamfer_sum = 0;
+  double chamfer_sum = 0, spread_sum = 0;
   std::vector<metrics::FscoreAt> fscore_sums;  // thresholds and summed F-scores
   int measured = 0;
   auto key_of = [](double threshold) {
@@ -174,7 +218,9 @@ Json asset_shapes_json(const std::vector<AssetShapeMetrics>& shapes) {
         fscore_sums[t].fscore += m.fscores[t].fscore;
       }
       j["fscore"] = f;
+      j["texture_spread"] = {{"std", m.texture_spread}, {"texels", m.texture_spread_texels}};
       chamfer_sum += m.chamfer_l2;
+      spread_sum += m.texture_spread;
       ++measured;
     }
     per_asset.push_back(j);
@@ -183,6 +229,7 @@ Json asset_shapes_json(const std::vector<AssetShapeMetrics>& shapes) {
   Json f = Json::object();
   for (const metrics::FscoreAt& at : fscore_sums) f[key_of(at.threshold)] = at.fscore / measured;
   mean["fscore"] = f;
+  mean["texture_spread"] = measured ? spread_sum / measured : 0.0;
   return {{"mean_over_assets", mean}, {"assets", per_asset}};
 }
 

@@ -4,6 +4,8 @@
 // is the asset's canonical frame: the fit used the dataset's camera, so no alignment is needed)
 // against the asset's gt_mesh, by Chamfer-L2 and F-score@τ of the surfaces
 // (geometry/metrics/surface_chamfer.h, the figures of `meshinv evaluate`), and a picture of both.
+// Also how much the asset's partial textures disagree where several of its views see a texel: on
+// a wrong shape each view's photo lands in other texels.
 // A weak-perspective camera has no depth translation, so there is no depth to align either.
 #include <nlohmann/json.hpp>
 #include <string>
@@ -23,6 +25,7 @@ struct AssetShapes {
   std::string asset;
   std::string gt_mesh;                 // path; empty when the dataset names none
   std::vector<std::string> mesh_maps;  // 3 × 32 × 32 float32 .npy paths
+  std::vector<std::string> textures;   // the items' RGBA texture.png paths, same order
 };
 
 struct AssetShapeMetrics {
@@ -31,6 +34,10 @@ struct AssetShapeMetrics {
   // Means over the items (items sharing one mesh map count once each).
   double chamfer_l2 = 0;
   std::vector<metrics::FscoreAt> fscores;
+  // Over the texels that ≥ 2 items see (alpha > 0.5): the standard deviation of their colour
+  // across those items (unbiased, mean of R, G, B; colours in [0, 1]), averaged over the texels.
+  double texture_spread = 0;
+  long texture_spread_texels = 0;
   // gt_mesh | the first item's mesh | the last item's mesh, each from kShapeViews.
   Image picture;
 };

@@ -185,14 +185,13 @@ MeshFit MeshFitter::fit(const std::vector<FitView>& views) {
   result.vertices = vertices_of_half_map(half_map, &result.mesh_map);
 
   // The IoU of every view at its photo's own resolution, against its own mask.
-  const PlanarMap texture_for_iou = blank_texture();
   for (const FitView& view : views) {
     render::RenderSettings full = fit_render_settings(view.mask.width, options_.threads);
     full.height = view.mask.height;
     full.soft_silhouette = false;
     render::Renderer full_renderer(full);
     const render::RenderResult& final_render = full_renderer.render(
-        project(view.camera, result.vertices, options_.quaternion_mode), mesh_, texture_for_iou);
+        project(view.camera, result.vertices, options_.quaternion_mode), mesh_, texture);
     result.view_mask_ious.push_back(inversion::mask_iou(view.mask, final_render.hard_mask));
   }
   result.mask_iou =

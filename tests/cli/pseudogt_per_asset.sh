@@ -76,6 +76,10 @@ assert shapes['sphere']['distinct_meshes'] == 1 and shapes['sphere']['items'] ==
 # The sphere's fit against the sphere itself: close; the chicken's legs are beyond a sphere.
 assert shapes['sphere']['chamfer_l2'] < 0.01 < shapes['chicken']['chamfer_l2'], shapes
 assert shapes['sphere']['fscore']['0.05']['fscore'] > 0.8, shapes
+# Three views of the sphere overlap in texels; the chicken has one readable view.
+assert shapes['sphere']['texture_spread']['texels'] > 0, shapes
+assert 0 < shapes['sphere']['texture_spread']['std'] < 0.5, shapes
+assert shapes['chicken']['texture_spread']['texels'] == 0, shapes
 vs = {a['asset']: a for a in json.load(open('view/report.json'))['shapes']['assets']}
 assert vs['sphere']['distinct_meshes'] == 3, vs
 PY
