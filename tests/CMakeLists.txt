@@ -15,6 +15,9 @@ add_executable(meshinv_tests
   core/metrics/camera_alignment_test.cpp
   core/metrics/evaluation_comparison_test.cpp
   core/metrics/evaluation_report_test.cpp
+  core/metrics/fid_protocol_test.cpp
+  core/metrics/frechet_distance_test.cpp
+  core/metrics/inception_features_test.cpp
   core/metrics/latent_sensitivity_test.cpp
   core/metrics/novel_views_test.cpp
   core/inversion/objective_test.cpp
@@ -164,6 +167,32 @@ set_tests_properties("parity: convert vgg19" PROPERTIES
 set_tests_properties("parity: run vgg19" PROPERTIES
   FIXTURES_REQUIRED vgg_model FIXTURES_SETUP vgg_outputs)
 set_tests_properties("parity: vgg19 vs PyTorch" PROPERTIES FIXTURES_REQUIRED vgg_outputs)
+
+# Inception-v3 pool3 features (FID) on random weights in torchvision's layout, converted by
+# tools/convert_inception.py, and the Fréchet distance against NumPy.
+add_executable(inception_parity_dump parity/inception_parity_dump.cpp)
+meshinv_target_warnings(inception_parity_dump)
+target_link_libraries(inception_parity_dump PRIVATE meshinv::evaluation)
+set(inception_dir ${MESHINV_TEST_SCRATCH_DIR}/inception_parity)
+add_test(NAME "parity: inception folder" COMMAND ${CMAKE_COMMAND} -E make_directory ${inception_dir})
+add_test(NAME "parity: random inception_v3 from PyTorch" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/parity/reference_inception.py make ${inception_dir})
+add_test(NAME "parity: convert inception_v3" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${PROJECT_SOURCE_DIR}/tools/convert_inception.py ${inception_dir}/inception_v3.pth
+  ${inception_dir}/inception.safetensors)
+add_test(NAME "parity: run inception_v3" COMMAND inception_parity_dump
+  ${inception_dir}/inception.safetensors ${inception_dir} 107)
+add_test(NAME "parity: inception_v3 and FID vs PyTorch" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/parity/reference_inception.py compare ${inception_dir})
+set_tests_properties("parity: inception folder" PROPERTIES FIXTURES_SETUP inception_folder)
+set_tests_properties("parity: random inception_v3 from PyTorch" PROPERTIES
+  FIXTURES_REQUIRED inception_folder FIXTURES_SETUP inception_checkpoint)
+set_tests_properties("parity: convert inception_v3" PROPERTIES
+  FIXTURES_REQUIRED inception_checkpoint FIXTURES_SETUP inception_model)
+set_tests_properties("parity: run inception_v3" PROPERTIES
+  FIXTURES_REQUIRED inception_model FIXTURES_SETUP inception_outputs)
+set_tests_properties("parity: inception_v3 and FID vs PyTorch" PROPERTIES
+  FIXTURES_REQUIRED inception_outputs)
 
 # The generator against a PyTorch re-implementation (random weights, small configuration, saved in
 # the official checkpoint layout and converted by tools/convert_checkpoint.py) and against the

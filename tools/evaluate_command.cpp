@@ -11,6 +11,7 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <tuple>
 
@@ -19,6 +20,8 @@
 #include "core/inversion/inverter.h"
 #include "core/metrics/evaluation_comparison.h"
 #include "core/metrics/evaluation_report.h"
+#include "core/metrics/fid_protocol.h"
+#include "core/metrics/inception_features.h"
 #include "core/metrics/latent_sensitivity.h"
 #include "core/metrics/log_log_plot.h"
 #include "core/metrics/reconstruction_metrics.h"
@@ -31,6 +34,7 @@
 #include "geometry/contact_sheet.h"
 #include "geometry/error.h"
 #include "geometry/mesh_io.h"
+#include "geometry/npy.h"
 #include "geometry/texture_image.h"
 #include "tools/arguments.h"
 #include "tools/commands.h"
@@ -66,6 +70,9 @@ const std::vector<OptionSpec> kOptions = {
     {"thresholds", true, "F-score thresholds, comma-separated (default 0.01,0.02,0.05)"},
     {"voxels", true, "N of the N³ grid of the 3D IoU (default 64)"},
     {"grid", true, "items in grid.png (default 8)"},
+    {"inception", true,
+     "Inception-v3 weights (tools/convert_inception.py of torchvision's inception_v3): adds "
+     "FID_1, FID_10 and FID_12 (default: FID skipped)"},
     {"quiet", false, "no progress output"},
     {"help", false, "show this help"},
 };
@@ -99,8 +106,11 @@ const std::vector<OptionSpec> kSensitivityOptions = {
 // The turntable views (of 12: 0°, 120°, 240°) shown in grid.png, and the number of its items.
 constexpr int kGridViews[] = {0, 4, 8};
 constexpr int kDefaultGridItems = 8;
-constexpr char kFidNote[] =
-    "FID skipped: no --inception weights (meshinv has no Inception network yet)";
+constexpr char kFidSkippedNote[] =
+    "FID skipped: no --inception weights given (convert torchvision's inception_v3 state dict "
+    "with tools/convert_inception.py; docs/evaluation.md)";
+// Per item: the Inception features of its FID pictures (core/metrics/fid_protocol.h).
+constexpr char kFeaturesFile[] = "inception_features.npy";
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -127,12 +137,43 @@ std::vector<double> parse_numbers(const std::string& option, const std::string& 
   return values;
 }
 
+// The FID feature extractor of a run with --inception, and its weights' identity.
+struct FidNetwork {
+  std::string path, hash;
+  metrics::InceptionFeatures network;
+};
+
 struct Settings {
   inversion::InversionOptions inversion;
   bool dataset_camera = true;
   metrics::ReconstructionMetricsOptions metrics;
   reconstruction::ReconstructionOutputOptions output;
+  std::optional<FidNetwork> fid;
 };
+
+void write_features(const std::string& path, const Eigen::MatrixXf& features) {
+  NpyArray<float> a;
+  a.shape = {size_t(features.rows()), size_t(features.cols())};
+  a.values.reserve(size_t(features.size()));
+  for (Eigen::Index r = 0; r < features.rows(); ++r) {
+    for (Eigen::Index c = 0; c < features.cols(); ++c) a.values.push_back(features(r, c));
+  }
+  write_npy(path, a);
+}
+
+Eigen::MatrixXf read_features(const std::string& path) {
+  const NpyArray<float> a = read_npy_float32(path);
+  if (a.shape.size() != 2 || a.shape[0] != size_t(metrics::kFidRowsPerItem) ||
+      a.shape[1] != size_t(metrics::kInceptionFeatureSize)) {
+    throw file_error(path, "is not a " + std::to_string(metrics::kFidRowsPerItem) + " × " +
+                               std::to_string(metrics::kInceptionFeatureSize) + " feature matrix");
+  }
+  Eigen::MatrixXf m(metrics::kFidRowsPerItem, metrics::kInceptionFeatureSize);
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    for (Eigen::Index c = 0; c < m.cols(); ++c) m(r, c) = a.values[size_t(r * m.cols() + c)];
+  }
+  return m;
+}
 
 // One manifest row's inputs, read and checked before the long inversion.
 struct ItemInput {
@@ -161,7 +202,7 @@ ItemInput read_item(const fs::path& root, const dataset::DatasetRow& row) {
 // (item.json last: it marks the item done) and returns the item's record.
 Json evaluate_item(ReconstructionMethod& method, const MeshArrays& template_arrays,
                    const dataset::DatasetRow& row, const fs::path& root, const fs::path& folder,
-                   const Settings& settings, const reconstruction::ModelIdentity& model) {
+                   Settings& settings, const reconstruction::ModelIdentity& model) {
   const auto start = Clock::now();
   const ItemInput input = read_item(root, row);
   const inversion::InversionOptions& options = method.options();
@@ -204,6 +245,16 @@ Json evaluate_item(ReconstructionMethod& method, const MeshArrays& template_arra
   write_image(pictures.stage((folder / "novel_views.png").string()),
               contact_sheet(views, int(scores.views.reconstruction_pictures.size())));
   write_image(pictures.stage((folder / "grid_row.png").string()), contact_sheet(grid_row, 8));
+  double inception_seconds = 0;
+  Json inception;
+  if (settings.fid) {
+    stage_start = Clock::now();
+    const Eigen::MatrixXf features =
+        settings.fid->network.features(metrics::fid_pictures(result, scores.views));
+    write_features(pictures.stage((folder / kFeaturesFile).string()), features);
+    inception = {{"weights_hash", settings.fid->hash}, {"features", kFeaturesFile}};
+    inception_seconds = seconds_since(stage_start);
+  }
   pictures.commit();
 
   Json record;
@@ -215,6 +266,7 @@ Json evaluate_item(ReconstructionMethod& method, const MeshArrays& template_arra
   record["photo"] = row.photo;
   record["camera_source"] = settings.dataset_camera ? "dataset" : "estimated";
   record["metrics"] = metrics::metrics_json(scores);
+  if (!inception.is_null()) record["inception"] = inception;
   record["warnings"] = result.warnings;
   const metrics::MetricTimings& t = scores.seconds;
   record["seconds"] = {{"read", read_seconds},
@@ -227,6 +279,7 @@ Json evaluate_item(ReconstructionMethod& method, const MeshArrays& template_arra
                        {"surface_metrics", t.surface},
                        {"voxel_iou", t.voxels},
                        {"novel_views", t.views},
+                       {"inception_features", inception_seconds},
                        {"total", seconds_since(start)}};
   StagedOutput done;
   std::ofstream((done.stage((folder / "item.json").string()))) << record.dump(2) << "\n";
@@ -267,6 +320,57 @@ void check_one_method(const fs::path& items_folder, const std::string& method) {
                                           "items (give another -o)");
     }
   }
+}
+
+// The report's "fid" section: FID_1/10/12 (fid_protocol.h) over the done items whose features
+// come from these weights, or why there is none.
+Json fid_report(const FidNetwork* fid, const std::vector<Json>& records,
+                const fs::path& items_folder) {
+  if (!fid) return {{"computed", false}, {"note", kFidSkippedNote}};
+  std::vector<Eigen::MatrixXf> features;
+  int other_weights = 0;
+  for (const Json& record : records) {
+    const Json* inception = record.contains("inception") ? &record["inception"] : nullptr;
+    if (!inception || inception->value("weights_hash", "") != fid->hash) {
+      ++other_weights;
+      continue;
+    }
+    const std::string id = record.value("id", "");
+    features.push_back(read_features((items_folder / id / kFeaturesFile).string()));
+  }
+  Json report = {{"weights", {{"path", fid->path}, {"hash", fid->hash}}},
+                 {"items", features.size()},
+                 {"items_without_features", other_weights}};
+  if (features.size() < 2) {
+    report["computed"] = false;
+    report["note"] = "FID skipped: " + std::to_string(features.size()) +
+                     " item(s) with features of these weights, at least 2 needed (items done "
+                     "without --inception or with other weights have none)";
+    return report;
+  }
+  const metrics::FidScores s = metrics::fid_scores(features);
+  report["computed"] = true;
+  report["fid_1"] = s.fid_1;
+  report["fid_10"] = s.fid_10;
+  report["fid_12"] = s.fid_12;
+  report["fid_10_reference_filter"] = s.fid_10_reference_filter;
+  report["note"] =
+      "FID_1: predictions vs inputs (black background); FID_12: the reconstructions' 12 views vs "
+      "the assets' 12 views (white background); FID_10: without 90° and 270°; "
+      "fid_10_reference_filter: the reference's filter, which drops only 270° (11 views). " +
+      std::to_string(features.size()) + " items: " + std::to_string(features.size()) +
+      " samples per FID_1 set, 12 per item for FID_12; FID is biased upwards at so few "
+      "samples, so compare runs over the same items only.";
+  return report;
+}
+
+std::string fid_summary_line(const Json& fid) {
+  if (!fid.value("computed", false)) return fid.value("note", "FID skipped");
+  std::ostringstream line;
+  line << "FID_1 " << fid["fid_1"].get<double>() << ", FID_10 " << fid["fid_10"].get<double>()
+       << ", FID_12 " << fid["fid_12"].get<double>() << " over " << fid["items"].get<int>()
+       << " items";
+  return line.str();
 }
 
 int run_evaluation(const Arguments& args) {
@@ -328,6 +432,10 @@ int run_evaluation(const Arguments& args) {
     throw Error("option --voxels must be in [2, 1024]");
   }
   settings.metrics.views.threads = options.threads;
+  if (const auto weights = args.get("inception")) {
+    settings.fid.emplace(FidNetwork{*weights, reconstruction::file_hash(*weights),
+                                    metrics::InceptionFeatures(*weights)});
+  }
   const int grid_items = args.get_int("grid", kDefaultGridItems);
   if (grid_items < 0) throw Error("option --grid must be ≥ 0");
 
@@ -408,7 +516,7 @@ int run_evaluation(const Arguments& args) {
   header["method"] = method_name;
   header["manifest"] = manifest_path;
   header["model"] = no_prior ? Json() : Json{{"path", model.path}, {"hash", model.hash}};
-  header["fid"] = kFidNote;
+  header["fid"] = fid_report(settings.fid ? &*settings.fid : nullptr, records, items_folder);
   header["options"] = {
       {"split", split}, {"limit", limit}, {"camera", camera_mode}, {"seed", options.seed}};
   if (!no_prior) {
@@ -458,7 +566,8 @@ int run_evaluation(const Arguments& args) {
   files.commit();
   if (!quiet) {
     std::cout << "evaluated " << evaluated << " items (" << records.size() << " done in all, "
-              << skipped.size() << " skipped, " << pending << " pending); " << kFidNote << "\n"
+              << skipped.size() << " skipped, " << pending << " pending); "
+              << fid_summary_line(header["fid"]) << "\n"
               << "wrote " << (output / "report.md").string() << "\n";
   }
   return records.empty() && !rows.empty() ? 1 : 0;

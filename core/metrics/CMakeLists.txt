@@ -1,6 +1,6 @@
 # meshinv::evaluation — the evaluation of reconstructions on a dataset with ground truth
 # (docs/evaluation.md): camera alignment, novel-view comparison, per-item metrics and the report,
-# and the latent sensitivity study (Appendix C). Apart from meshinv::core because it uses the CGAL
+# FID (Inception-v3 features, Fréchet distance) and the latent sensitivity study (Appendix C). Apart from meshinv::core because it uses the CGAL
 # metrics of geometry/metrics.
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -8,6 +8,9 @@ add_library(meshinv_evaluation STATIC
   camera_alignment.cpp
   evaluation_comparison.cpp
   evaluation_report.cpp
+  fid_protocol.cpp
+  frechet_distance.cpp
+  inception_features.cpp
   latent_sensitivity.cpp
   log_log_plot.cpp
   novel_views.cpp

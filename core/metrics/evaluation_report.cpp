@@ -99,6 +99,28 @@ Json evaluation_report_json(const Json& header, const std::vector<Json>& items,
   return report;
 }
 
+namespace {
+
+// The FID line(s): the scores with their note, or the reason there are none (a plain string
+// in reports from before the Inception network).
+std::string fid_markdown(const Json& fid) {
+  std::ostringstream md;
+  if (fid.is_string()) {
+    md << "- FID: " << fid.get<std::string>() << "\n";
+  } else if (!fid.value("computed", false)) {
+    md << "- FID: " << fid.value("note", "skipped") << "\n";
+  } else {
+    md << "- FID (Inception weights `" << fid["/weights/path"_json_pointer].get<std::string>()
+       << "`, " << fid.value("items", 0) << " items): FID_1 " << number(fid["fid_1"]) << ", FID_10 "
+       << number(fid["fid_10"]) << ", FID_12 " << number(fid["fid_12"])
+       << ", FID_10 with the reference's filter (11 views) "
+       << number(fid["fid_10_reference_filter"]) << ". " << fid.value("note", "") << "\n";
+  }
+  return md.str();
+}
+
+}  // namespace
+
 std::string evaluation_report_markdown(const Json& report) {
   std::ostringstream md;
   const std::string method = report.value("method", "gan_inversion");
@@ -113,7 +135,7 @@ std::string evaluation_report_markdown(const Json& report) {
     md << "- model: `" << report["/model/path"_json_pointer].get<std::string>() << "`\n";
   md << "- items evaluated: " << report.value("evaluated", 0)
      << ", skipped: " << report["skipped"].size() << "\n";
-  if (report.contains("fid")) md << "- FID: " << report["fid"].get<std::string>() << "\n";
+  if (report.contains("fid")) md << fid_markdown(report["fid"]);
   md << "\n## Summary\n\n| metric | mean | median | items |\n|---|---|---|---|\n";
   for (const auto& [name, s] : report["summary"].items()) {
     md << "| " << name << " | " << number(s.value("mean", Json())) << " | "

@@ -1,6 +1,8 @@
 #include "core/nn/pooling.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "geometry/error.h"
 
@@ -82,6 +84,70 @@ void MaxPool2x2::backward(const Tensor& dy, Tensor& dx) const {
   for (Eigen::Index p = 0; p < Eigen::Index(input_.n) * input_.c; ++p) {
     for (Eigen::Index i = 0; i < out_plane; ++i) {
       dx.data()[p * in_plane + argmax_[size_t(p * out_plane + i)]] += dy.data()[p * out_plane + i];
+    }
+  }
+}
+
+namespace {
+
+// Output side of a window sliding over `size` (+ padding on both sides); throws when none fits.
+int pooled_size(int size, int kernel, int stride, int padding, const char* what,
+                const Shape& input) {
+  if (kernel < 1 || stride < 1 || padding < 0 || 2 * padding > kernel ||
+      size + 2 * padding < kernel) {
+    throw Error(std::string(what) + ": window " + std::to_string(kernel) + ", stride " +
+                std::to_string(stride) + ", padding " + std::to_string(padding) + " does not fit " +
+                input.to_string());
+  }
+  return (size + 2 * padding - kernel) / stride + 1;
+}
+
+}  // namespace
+
+void max_pool(const Tensor& x, int kernel, int stride, Tensor& y) {
+  const int ho = pooled_size(x.h(), kernel, stride, 0, "max pooling", x.shape());
+  const int wo = pooled_size(x.w(), kernel, stride, 0, "max pooling", x.shape());
+  y.resize(x.n(), x.c(), ho, wo);
+  const int planes = x.n() * x.c();
+#pragma omp parallel for schedule(static) if (x.size() > (1 << 16))
+  for (int p = 0; p < planes; ++p) {
+    const float* in = x.data() + Eigen::Index(p) * x.plane_size();
+    float* out = y.data() + Eigen::Index(p) * ho * wo;
+    for (int i = 0; i < ho; ++i) {
+      for (int j = 0; j < wo; ++j) {
+        float best = in[Eigen::Index(i * stride) * x.w() + j * stride];
+        for (int a = 0; a < kernel; ++a) {
+          const float* row = in + Eigen::Index(i * stride + a) * x.w() + j * stride;
+          for (int b = 0; b < kernel; ++b) best = std::max(best, row[b]);
+        }
+        out[i * wo + j] = best;
+      }
+    }
+  }
+}
+
+void padded_average_pool(const Tensor& x, int kernel, int stride, int padding, Tensor& y) {
+  const int ho = pooled_size(x.h(), kernel, stride, padding, "average pooling", x.shape());
+  const int wo = pooled_size(x.w(), kernel, stride, padding, "average pooling", x.shape());
+  y.resize(x.n(), x.c(), ho, wo);
+  const float scale = 1.0f / float(kernel * kernel);
+  const int planes = x.n() * x.c();
+#pragma omp parallel for schedule(static) if (x.size() > (1 << 16))
+  for (int p = 0; p < planes; ++p) {
+    const float* in = x.data() + Eigen::Index(p) * x.plane_size();
+    float* out = y.data() + Eigen::Index(p) * ho * wo;
+    for (int i = 0; i < ho; ++i) {
+      const int y0 = std::max(i * stride - padding, 0);
+      const int y1 = std::min(i * stride - padding + kernel, x.h());
+      for (int j = 0; j < wo; ++j) {
+        const int x0 = std::max(j * stride - padding, 0);
+        const int x1 = std::min(j * stride - padding + kernel, x.w());
+        float sum = 0.0f;
+        for (int a = y0; a < y1; ++a) {
+          for (int b = x0; b < x1; ++b) sum += in[Eigen::Index(a) * x.w() + b];
+        }
+        out[i * wo + j] = sum * scale;
+      }
     }
   }
 }

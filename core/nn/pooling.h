@@ -1,7 +1,8 @@
 #pragma once
 // Pooling over non-overlapping windows (stride = window, no padding): average pooling as
 // F.avg_pool2d(x, k) (the discriminators' α masks, method-reference §2.2) and 2 × 2 max pooling
-// (VGG-19).
+// (VGG-19); and, forward only, the overlapping windows of Inception-v3 (FID, method-reference §8):
+// 3 × 3 max pooling with stride 2 and 3 × 3 average pooling with stride 1 and zero padding 1.
 #include <vector>
 
 #include "core/nn/tensor.h"
@@ -26,5 +27,13 @@ class MaxPool2x2 {
   Shape input_;
   std::vector<int> argmax_;  // per output element: index inside its input plane
 };
+
+// F.max_pool2d(x, kernel, stride) without padding: y is N × C × ((H − kernel)/stride + 1) ×
+// ((W − kernel)/stride + 1), each the maximum of its window.
+void max_pool(const Tensor& x, int kernel, int stride, Tensor& y);
+// F.avg_pool2d(x, kernel, stride, padding) with count_include_pad=True (PyTorch's default): the
+// zero padding counts, so every window is divided by kernel². y is N × C ×
+// ((H + 2·padding − kernel)/stride + 1) × (likewise for W).
+void padded_average_pool(const Tensor& x, int kernel, int stride, int padding, Tensor& y);
 
 }  // namespace meshinv::nn
