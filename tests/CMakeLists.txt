@@ -339,6 +339,6 @@ set_tests_properties("parity: metrics vs NumPy" PROPERTIES FIXTURES_REQUIRED met
 
 add_test(NAME "cli: evaluate command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/evaluate_command.sh
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors
-  ${CMAKE_CURRENT_SOURCE_DIR}/data)
-set_tests_properties("cli: evaluate command" PROPERTIES FIXTURES_REQUIRED generator_model
+  ${CMAKE_CURRENT_SOURCE_DIR}/data ${inception_dir}/inception.safetensors)
+set_tests_properties("cli: evaluate command" PROPERTIES FIXTURES_REQUIRED "generator_model;inception_model"
   ENVIRONMENT OMP_WAIT_POLICY=passive)

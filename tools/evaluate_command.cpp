@@ -73,6 +73,9 @@ const std::vector<OptionSpec> kOptions = {
     {"inception", true,
      "Inception-v3 weights (tools/convert_inception.py of torchvision's inception_v3): adds "
      "FID_1, FID_10 and FID_12 (default: FID skipped)"},
+    {"inception-size", true,
+     "side the FID pictures are resized to for Inception (default 299, the reference's; smaller "
+     "is faster but not comparable to published FIDs)"},
     {"quiet", false, "no progress output"},
     {"help", false, "show this help"},
 };
@@ -141,6 +144,9 @@ std::vector<double> parse_numbers(const std::string& option, const std::string& 
 struct FidNetwork {
   std::string path, hash;
   metrics::InceptionFeatures network;
+
+  // What an item's features must match to enter this run's FID.
+  Json identity() const { return {{"weights_hash", hash}, {"input_size", network.input_size()}}; }
 };
 
 struct Settings {
@@ -252,7 +258,8 @@ Json evaluate_item(ReconstructionMethod& method, const MeshArrays& template_arra
     const Eigen::MatrixXf features =
         settings.fid->network.features(metrics::fid_pictures(result, scores.views));
     write_features(pictures.stage((folder / kFeaturesFile).string()), features);
-    inception = {{"weights_hash", settings.fid->hash}, {"features", kFeaturesFile}};
+    inception = settings.fid->identity();
+    inception["features"] = kFeaturesFile;
     inception_seconds = seconds_since(stage_start);
   }
   pictures.commit();
@@ -331,21 +338,24 @@ Json fid_report(const FidNetwork* fid, const std::vector<Json>& records,
   int other_weights = 0;
   for (const Json& record : records) {
     const Json* inception = record.contains("inception") ? &record["inception"] : nullptr;
-    if (!inception || inception->value("weights_hash", "") != fid->hash) {
+    if (!inception || inception->value("weights_hash", "") != fid->hash ||
+        inception->value("input_size", 0) != fid->network.input_size()) {
       ++other_weights;
       continue;
     }
     const std::string id = record.value("id", "");
     features.push_back(read_features((items_folder / id / kFeaturesFile).string()));
   }
-  Json report = {{"weights", {{"path", fid->path}, {"hash", fid->hash}}},
-                 {"items", features.size()},
-                 {"items_without_features", other_weights}};
+  Json report = {
+      {"weights",
+       {{"path", fid->path}, {"hash", fid->hash}, {"input_size", fid->network.input_size()}}},
+      {"items", features.size()},
+      {"items_without_features", other_weights}};
   if (features.size() < 2) {
     report["computed"] = false;
     report["note"] = "FID skipped: " + std::to_string(features.size()) +
-                     " item(s) with features of these weights, at least 2 needed (items done "
-                     "without --inception or with other weights have none)";
+                     " item(s) with features of these weights and input size, at least 2 needed "
+                     "(items done without --inception or with other weights have none)";
     return report;
   }
   const metrics::FidScores s = metrics::fid_scores(features);
@@ -433,8 +443,11 @@ int run_evaluation(const Arguments& args) {
   }
   settings.metrics.views.threads = options.threads;
   if (const auto weights = args.get("inception")) {
+    const int size = args.get_int("inception-size", metrics::kInceptionInputSize);
     settings.fid.emplace(FidNetwork{*weights, reconstruction::file_hash(*weights),
-                                    metrics::InceptionFeatures(*weights)});
+                                    metrics::InceptionFeatures(*weights, size)});
+  } else if (args.has("inception-size")) {
+    throw Error("--inception-size goes with --inception");
   }
   const int grid_items = args.get_int("grid", kDefaultGridItems);
   if (grid_items < 0) throw Error("option --grid must be ≥ 0");

@@ -291,11 +291,14 @@ InceptionFeatures::InceptionFeatures(const std::string& path, int input_size)
                 " is below the network's minimum " + std::to_string(kInceptionMinimumInputSize));
   }
   nn::SafetensorsReader reader(path);
-  if (reader.metadata_value("architecture") != kInceptionArchitecture) {
-    throw file_error(path, "not an Inception-v3 feature model (architecture '" +
-                               reader.metadata_value("architecture") + "', expected '" +
-                               kInceptionArchitecture +
-                               "'; convert with tools/convert_inception.py)");
+  const auto architecture = reader.metadata().find("architecture");
+  const std::string found =
+      architecture == reader.metadata().end() ? "none" : "'" + architecture->second + "'";
+  if (found != std::string("'") + kInceptionArchitecture + "'") {
+    throw file_error(path, "not an Inception-v3 feature model (architecture " + found +
+                               ", expected '" + kInceptionArchitecture +
+                               "'; convert torchvision's state dict with "
+                               "tools/convert_inception.py)");
   }
   std::vector<nn::StateEntry> entries;
   const std::vector<BasicConv*> layers = network_->layers();

@@ -3,14 +3,17 @@
 # written to OBJ and read back through OpenMesh) and the real CC0 chicken OBJ (an open surface)
 # as ground-truth assets (exact and approximate 3D IoU), photographed by `meshinv render` from known cameras, plus bad rows;
 # checks every output, the skip reasons, resume, sharding, the no-prior variant (and that one
-# folder refuses the other method), the comparison of two evaluations and the sensitivity study.
-# Usage: evaluate_command.sh MESHINV SCRATCH MODEL DATA
+# folder refuses the other method), FID with Inception weights (random, converted by
+# tools/convert_inception.py; at a reduced Inception input size to stay fast), the comparison of
+# two evaluations and the sensitivity study.
+# Usage: evaluate_command.sh MESHINV SCRATCH MODEL DATA INCEPTION
 set -u
 source "$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/cli_checks.sh"
 meshinv=$1
 scratch=$2/evaluate_command
 model=$3
 data=$4
+inception=$5
 rm -rf "$scratch" && mkdir -p "$scratch/ds/assets" && cd "$scratch" || exit 1
 py=/usr/bin/python3
 
@@ -69,7 +72,7 @@ oiiotool --info eval/grid.png | grep -q "2092 x *808" ||
 import json, math
 r = json.load(open('eval/report.json'))
 assert r['evaluated'] == 3 and r['rows'] == 6 and r['pending'] == 0, (r['evaluated'], r['rows'])
-assert r['fid'].startswith('FID skipped'), r['fid']
+assert not r['fid']['computed'] and r['fid']['note'].startswith('FID skipped: no --inception'), r['fid']
 reasons = {s['id']: s['reason'] for s in r['skipped']}
 assert set(reasons) == {'missing', 'failed', 'nomesh'}, reasons
 assert 'nothere.png' in reasons['missing'] and 'jeep.x' in reasons['failed'], reasons
@@ -127,6 +130,41 @@ assert r['evaluated'] == 1 and r['rows'] == 1, r['evaluated']
 item = r['items'][0]
 assert item['camera_source'] == 'estimated' and item['metrics']['chamfer_l2'] > 0, item
 PY
+
+# FID with Inception weights: the 26 pictures' features per item, FID_1/10/12 over the 2 items.
+"$meshinv" evaluate ds/manifest.csv "${fast[@]}" --limit 3 --inception "$inception" \
+  --inception-size 75 -o eval_fid > out.txt 2> err.txt ||
+  fail "evaluate --inception exited $?: $(cat err.txt)"
+grep -q "FID_1 .*, FID_10 .*, FID_12 .* over 2 items" out.txt || fail "no FID line: $(cat out.txt)"
+grep -q "^- FID (Inception weights .*2 items): FID_1 [0-9]" eval_fid/report.md ||
+  fail "report.md lacks the FID: $(grep FID eval_fid/report.md)"
+"$py" - <<'PY' || fail "FID report content"
+import json, math
+import numpy as np
+r = json.load(open('eval_fid/report.json'))
+f = r['fid']
+assert f['computed'] and f['items'] == 2 and f['items_without_features'] == 0, f
+assert f['weights']['input_size'] == 75 and len(f['weights']['hash']) > 0, f
+for k in ('fid_1', 'fid_10', 'fid_12', 'fid_10_reference_filter'):
+    assert math.isfinite(f[k]) and f[k] > 0, (k, f)
+assert len({f['fid_10'], f['fid_12'], f['fid_10_reference_filter']}) == 3, f
+for item in r['items']:
+    assert item['inception']['input_size'] == 75 and item['seconds']['inception_features'] > 0, item
+    x = np.load(f"eval_fid/items/{item['id']}/inception_features.npy")
+    assert x.shape == (26, 2048) and np.isfinite(x).all() and x.std() > 0, x.shape
+PY
+# Features of another input size are not mixed into a FID: the resumed run has none to use.
+"$meshinv" evaluate ds/manifest.csv "${fast[@]}" --limit 3 --inception "$inception" \
+  --inception-size 80 --quiet -o eval_fid 2> err.txt || fail "resumed evaluate --inception exited $?"
+"$py" -c "
+import json; f = json.load(open('eval_fid/report.json'))['fid']
+assert not f['computed'] and f['items_without_features'] == 2 and 'at least 2' in f['note'], f" ||
+  fail "FID mixed features of another input size"
+expect_error "nothere.safetensors" evaluate ds/manifest.csv "${fast[@]}" --inception nothere.safetensors -o bad
+expect_error "not an Inception-v3 feature model" evaluate ds/manifest.csv "${fast[@]}" \
+  --inception "$model" -o bad
+expect_error "--inception-size goes with --inception" evaluate ds/manifest.csv "${fast[@]}" \
+  --inception-size 75 -o bad
 
 # The no-prior baseline as the method variant: the same metrics, the method recorded, no model.
 np_fast=(--no-prior --rings 16 --texture-size 32 --texture-start grey --smoothness-weight 2e-3
