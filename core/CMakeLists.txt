@@ -38,6 +38,7 @@ add_library(meshinv_core STATIC
   nn/instance_norm.cpp
   nn/linear.cpp
   nn/narrow_conv2d.cpp
+  nn/space_to_depth.cpp
   nn/padding.cpp
   nn/pooling.cpp
   nn/safetensors.cpp

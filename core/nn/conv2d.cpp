@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "core/nn/narrow_conv2d.h"
+#include "core/nn/space_to_depth.h"
 #include "geometry/error.h"
 
 namespace meshinv::nn {
@@ -228,6 +229,19 @@ void Conv2d::scatter_columns(const float* column_gradient, const Band& band,
 void Conv2d::forward(const Tensor& x, Tensor& y) {
   check_input(x.shape());
   input_ = &x;
+  if (space_to_depth_applies(options_)) {
+    output_ = output_shape(x.shape());
+    if (!depth_conv_) {
+      depth_conv_ = std::make_unique<Conv2d>(weight.name + " (stride-1 form)",
+                                             in_ * options_.stride_h * options_.stride_w, out_,
+                                             space_to_depth_options(options_));
+    }
+    space_to_depth_weight(weight.value, options_, depth_conv_->weight.value);
+    if (options_.bias) depth_conv_->bias.value = bias.value;
+    space_to_depth(x, options_, output_.h, output_.w, depth_input_);
+    depth_conv_->forward(depth_input_, y);
+    return;
+  }
   plan_bands(x.shape());
   y.resize(output_);
   if (uses_winograd(x.shape())) {
@@ -494,6 +508,20 @@ void Conv2d::accumulate_weight_gradients(const Tensor& dy) {
 
 void Conv2d::backward(const Tensor& dy, Tensor* dx, bool weight_gradients) {
   check_shape(dy, output_, weight.name + " output gradient");
+  if (depth_conv_ && space_to_depth_applies(options_)) {
+    if (weight_gradients) {
+      depth_conv_->weight.gradient.set_zero();
+      if (options_.bias) depth_conv_->bias.gradient.set_zero();
+    }
+    depth_conv_->backward(dy, dx ? &depth_gradient_ : nullptr, weight_gradients);
+    if (weight_gradients) {
+      depth_to_space_weight(depth_conv_->weight.gradient, options_, depth_weight_gradient_);
+      weight.gradient.flat() += depth_weight_gradient_.flat();
+      if (options_.bias) bias.gradient.flat() += depth_conv_->bias.gradient.flat();
+    }
+    if (dx) space_to_depth_backward(depth_gradient_, options_, input_->shape(), *dx);
+    return;
+  }
   if (weight_gradients) accumulate_weight_gradients(dy);
   if (!dx) return;
   dx->resize(input_->shape());
@@ -503,6 +531,21 @@ void Conv2d::backward(const Tensor& dy, Tensor* dx, bool weight_gradients) {
     winograd_adjoint_.correlate(dy, adjoint_plan_, *dx);
   } else if (narrow_conv2d_applies(options_, out_)) {
     narrow_conv2d_backward(dy, weight.value, options_, *dx);
+  } else if (narrow_conv2d_applies(options_, in_) && options_.mode_w != PaddingMode::replicate) {
+    // Few input channels: the input gradient is the flipped, transposed kernel's convolution of
+    // dy with the same padding (zero and circular padding are their own adjoints' padding), a
+    // narrow convolution of its own, instead of a product with a column matrix of out·kh·kw rows.
+    const int kh = options_.kernel_h, kw = options_.kernel_w;
+    adjoint_weight_.resize(in_, out_, kh, kw);
+    for (int ci = 0; ci < in_; ++ci) {
+      for (int co = 0; co < out_; ++co) {
+        for (int ky = 0; ky < kh; ++ky) {
+          for (int kx = 0; kx < kw; ++kx)
+            adjoint_weight_.at(ci, co, ky, kx) = weight.value.at(co, ci, kh - 1 - ky, kw - 1 - kx);
+        }
+      }
+    }
+    narrow_conv2d(dy, adjoint_weight_, nullptr, options_, *dx);
   } else if (options_.stride_h == 1 && options_.stride_w == 1) {
     input_gradient_gather(dy, *dx);
   } else {

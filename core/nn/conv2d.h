@@ -12,8 +12,12 @@
 // instead. Stride-1 3×3 convolutions with zero padding in y, large enough to pay, run forward
 // and input gradient as F(4×4, 3×3) Winograd correlations instead (core/nn/winograd3x3.h; the
 // weight gradient of training keeps the im2col product); layers with at most 4 output channels
-// (the 5×5 heads) run directly (core/nn/narrow_conv2d.h). The object keeps its per-thread buffers,
-// and the Winograd-transformed kernels until the weights change, between calls.
+// (the 5×5 heads) run directly (core/nn/narrow_conv2d.h), and so does the input gradient of those
+// with at most 4 input channels (zero or circular x padding); strided convolutions whose kernel is
+// a multiple of the stride (the discriminators' 4×4 stride-2 layers) run as the equivalent stride-1
+// convolution of the space-to-depth input (core/nn/space_to_depth.h). The object keeps its
+// per-thread buffers, and the Winograd-transformed kernels until the weights change, between calls.
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -112,6 +116,12 @@ class Conv2d {
   Winograd3x3 winograd_forward_, winograd_adjoint_;
   WinogradPlan forward_plan_, adjoint_plan_;
   Shape winograd_input_;
+  // Space-to-depth path: the stride-1 form (its weights rearranged from ours at every forward),
+  // its input X and X's gradient, and its weight gradient arranged back.
+  std::unique_ptr<Conv2d> depth_conv_;
+  Tensor depth_input_, depth_gradient_, depth_weight_gradient_;
+  // Few-input-channel input gradient: the kernel flipped and transposed (in × out × kh × kw).
+  Tensor adjoint_weight_;
 };
 
 }  // namespace meshinv::nn

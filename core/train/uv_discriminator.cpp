@@ -60,6 +60,13 @@ UvDiscriminator::UvDiscriminator(const std::string& name, int input_channels,
   convolutions_.push_back(
       std::make_unique<nn::Conv2d>(name + ".output", channels, 1, uv_conv(kOutputKernel, 1)));
   for (auto& conv : convolutions_) initialize_default(*conv, rng);
+  const nn::Conv2dOptions first = convolutions_[0]->options();
+  map_conv_ = std::make_unique<nn::Conv2d>(name + ".conv0 (maps)", input_channels,
+                                           layers[0].out_channels, first);
+  nn::Conv2dOptions positional = first;
+  positional.bias = false;
+  positional_conv_ = std::make_unique<nn::Conv2d>(name + ".conv0 (positional)", kPositionalChannels,
+                                                  layers[0].out_channels, positional);
   norms_.reserve(convolutions_.size());
   for (auto& conv : convolutions_) norms_.emplace_back(*conv, rng);
   if (class_count > 0) {
@@ -77,17 +84,19 @@ const nn::Tensor& UvDiscriminator::forward(const nn::Tensor& x, const std::vecto
                 x.shape().to_string());
   }
   const int n = x.n();
-  input_.resize(n, input_channels_ + kPositionalChannels, x.h(), x.w());
-  const nn::Tensor positional = positional_channels(x.h(), x.w());
-  for (int b = 0; b < n; ++b) {
-    std::copy(x.sample(b), x.sample(b) + x.sample_size(), input_.sample(b));
-    std::copy(positional.data(), positional.data() + positional.size(),
-              input_.sample(b) + x.sample_size());
-  }
+  if (positional_.h() != x.h() || positional_.w() != x.w())
+    positional_ = positional_channels(x.h(), x.w());
   for (SpectralNormBinding& norm : norms_) norm.prepare(training);
-  const nn::Tensor* current = &input_;
+  split_first_layer();
+  map_conv_->forward(x, activations_[0]);
+  positional_conv_->forward(positional_, positional_output_);
+  for (int b = 0; b < n; ++b) {
+    Eigen::Map<Eigen::VectorXf>(activations_[0].sample(b), positional_output_.size()) +=
+        positional_output_.flat();
+  }
+  const nn::Tensor* current = &activations_[0];
   for (size_t i = 0; i + 1 < convolutions_.size(); ++i) {
-    convolutions_[i]->forward(*current, activations_[i]);
+    if (i > 0) convolutions_[i]->forward(*current, activations_[i]);
     // In place: a positive slope keeps the sign, so backward can read the output.
     nn::leaky_relu(activations_[i], nn::kLeakyReluSlope, activations_[i]);
     current = &activations_[i];
@@ -129,22 +138,56 @@ void UvDiscriminator::backward(const nn::Tensor& output_gradient, nn::Tensor* x_
     }
     if (weight_gradients) embedding_->backward(feature_gradient_);
   }
-  for (size_t i = convolutions_.size() - 1; i-- > 0;) {
+  for (size_t i = convolutions_.size() - 1; i-- > 1;) {
     nn::leaky_relu_backward(activations_[i], gradient_a_, nn::kLeakyReluSlope, gradient_a_);
-    const bool need_input = i > 0 || x_gradient != nullptr;
-    convolutions_[i]->backward(gradient_a_, need_input ? &gradient_b_ : nullptr, weight_gradients);
+    convolutions_[i]->backward(gradient_a_, &gradient_b_, weight_gradients);
     std::swap(gradient_a_, gradient_b_);
   }
+  nn::leaky_relu_backward(activations_[0], gradient_a_, nn::kLeakyReluSlope, gradient_a_);
   if (weight_gradients) {
+    map_conv_->weight.gradient.set_zero();
+    map_conv_->bias.gradient.set_zero();
+    positional_conv_->weight.gradient.set_zero();
+  }
+  map_conv_->backward(gradient_a_, x_gradient, weight_gradients);
+  if (weight_gradients) {
+    positional_gradient_.resize(positional_output_.shape());
+    positional_gradient_.set_zero();
+    for (int b = 0; b < n; ++b) {
+      positional_gradient_.flat() +=
+          Eigen::Map<const Eigen::VectorXf>(gradient_a_.sample(b), positional_gradient_.size());
+    }
+    positional_conv_->backward(positional_gradient_, nullptr, true);
+    join_first_layer_gradients();
     for (SpectralNormBinding& norm : norms_) norm.collect_gradient();
   }
-  if (x_gradient) {
-    x_gradient->resize(n, input_channels_, input_.h(), input_.w());
-    const Eigen::Index size = x_gradient->sample_size();
-    for (int b = 0; b < n; ++b) {
-      std::copy(gradient_a_.sample(b), gradient_a_.sample(b) + size, x_gradient->sample(b));
-    }
+}
+
+void UvDiscriminator::split_first_layer() {
+  const nn::Tensor& weight = convolutions_[0]->weight.value;
+  const Eigen::Index taps = weight.plane_size();
+  for (int o = 0; o < weight.n(); ++o) {
+    const float* row = weight.sample(o);
+    std::copy(row, row + input_channels_ * taps, map_conv_->weight.value.sample(o));
+    std::copy(row + input_channels_ * taps, row + weight.sample_size(),
+              positional_conv_->weight.value.sample(o));
   }
+  map_conv_->bias.value = convolutions_[0]->bias.value;
+}
+
+void UvDiscriminator::join_first_layer_gradients() {
+  nn::Tensor& gradient = convolutions_[0]->weight.gradient;
+  const Eigen::Index taps = gradient.plane_size();
+  for (int o = 0; o < gradient.n(); ++o) {
+    Eigen::Map<Eigen::VectorXf>(gradient.sample(o), input_channels_ * taps) +=
+        Eigen::Map<const Eigen::VectorXf>(map_conv_->weight.gradient.sample(o),
+                                          input_channels_ * taps);
+    Eigen::Map<Eigen::VectorXf>(gradient.sample(o) + input_channels_ * taps,
+                                kPositionalChannels * taps) +=
+        Eigen::Map<const Eigen::VectorXf>(positional_conv_->weight.gradient.sample(o),
+                                          kPositionalChannels * taps);
+  }
+  convolutions_[0]->bias.gradient.flat() += map_conv_->bias.gradient.flat();
 }
 
 std::vector<nn::Parameter*> UvDiscriminator::parameters() {

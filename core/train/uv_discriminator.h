@@ -4,6 +4,10 @@
 // y, LeakyReLU 0.2) → a 5×5 convolution to one channel, plus, with classes, the projection term
 // Σ_c feature_c · Embedding(class)_c of the last hidden features at each output cell.
 // Texture discriminators and the mesh discriminator differ only in their inputs and layers.
+//
+// The positional channels are the same for every sample, so the first layer runs split: the
+// maps' channels per sample, the positional channels' share once for the batch (and its weight
+// gradient from the batch's summed output gradient), the same sums in another order.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -40,7 +44,8 @@ class UvDiscriminator {
   UvDiscriminator& operator=(const UvDiscriminator&) = delete;
 
   // x: N × input_channels × H × W → N × 1 × h × w (cached until the next forward). In training,
-  // one power iteration per spectral norm first. classes: N entries when class_count > 0.
+  // one power iteration per spectral norm first. classes: N entries when class_count > 0. x must
+  // stay alive and unchanged until backward (the first layer reads it there).
   const nn::Tensor& forward(const nn::Tensor& x, const std::vector<int64_t>& classes,
                             bool training);
   // For dL/doutput: writes dL/dx into *x_gradient (skipped when null) and, with
@@ -54,12 +59,20 @@ class UvDiscriminator {
   const std::string& name() const { return name_; }
 
  private:
+  // The first layer's W (as the spectral norm left it) and bias into map_conv_ and
+  // positional_conv_, and their weight gradients back into the first layer's.
+  void split_first_layer();
+  void join_first_layer_gradients();
+
   std::string name_;
   int input_channels_;
-  std::vector<std::unique_ptr<nn::Conv2d>> convolutions_;  // hidden layers, then the output layer
+  // Hidden layers, then the output layer; the first one holds the first layer's parameters (the
+  // spectral norm's W and the bias), which run as map_conv_ and positional_conv_.
+  std::vector<std::unique_ptr<nn::Conv2d>> convolutions_;
   std::vector<SpectralNormBinding> norms_;
+  std::unique_ptr<nn::Conv2d> map_conv_, positional_conv_;
   std::optional<nn::Embedding> embedding_;
-  nn::Tensor input_;                     // x ‖ positional channels
+  nn::Tensor positional_, positional_output_, positional_gradient_;
   std::vector<nn::Tensor> activations_;  // per hidden layer, after LeakyReLU
   nn::Tensor output_, class_rows_;
   nn::Tensor gradient_a_, gradient_b_, feature_gradient_;

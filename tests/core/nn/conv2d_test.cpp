@@ -78,6 +78,22 @@ const Case kCases[] = {
      {1, 4, 16, 16},
      8,
      {5, 5, 2, 2, 2, 2, PaddingMode::zeros, PaddingMode::zeros, false}},
+    {"4x4 stride 2 zero, odd sizes (space to depth)",
+     {2, 3, 11, 9},
+     4,
+     {4, 4, 2, 2, 1, 1, PaddingMode::zeros, PaddingMode::zeros, true}},
+    {"6x4 stride 3x2 replicate y circular x (space to depth)",
+     {1, 2, 13, 10},
+     3,
+     {6, 4, 3, 2, 2, 1, PaddingMode::replicate, PaddingMode::circular, true}},
+    {"5x5 four inputs circular x (direct input gradient)",
+     {2, 4, 9, 12},
+     6,
+     {5, 5, 1, 1, 2, 2, PaddingMode::zeros, PaddingMode::circular, true}},
+    {"3x3 three inputs zero (direct input gradient)",
+     {1, 3, 8, 7},
+     5,
+     {3, 3, 1, 1, 1, 1, PaddingMode::zeros, PaddingMode::zeros, false}},
 };
 
 }  // namespace
