@@ -3,11 +3,17 @@
 //   tests/support/naive_rasterizer) for the 16-ring template (960 faces) and a 19,800-face sphere;
 // - the full forward (hard + soft) vs the hard pass alone (soft-pass cost);
 // - forward + backward;
+// - the first call of a new Renderer (fresh buffers: page faults) vs the calls after it.
+// Every steady-state benchmark makes one untimed call first: Google Benchmark runs the function
+// once per repetition and per iteration-count trial, and a renderer's first call (about 2,300 new
+// pages, ~30 ms on this VM) spread over a run's ~100 iterations added ~0.3 ms to each, while the
+// inversion makes it once per 700 calls. "page_faults" counts the faults per timed iteration.
 // - the alternative primary-hit strategy: Embree (refit + coherent rtcIntersect16) for the
 //   visible face of every pixel, vs our binned hard pass.
 // Run: build/bench/render_bench  (docs/performance.md has the figures)
 #include <benchmark/benchmark.h>
 #include <embree3/rtcore.h>
+#include <sys/resource.h>
 
 #include <random>
 
@@ -51,6 +57,18 @@ const Scene& scene(int faces) {
   return s;
 }
 
+long page_faults() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt + usage.ru_majflt;
+}
+
+// Faults per iteration of the timed loop, from the fault count when it started.
+void report_page_faults(benchmark::State& state, long faults_before) {
+  state.counters["page_faults"] =
+      benchmark::Counter(double(page_faults() - faults_before), benchmark::Counter::kAvgIterations);
+}
+
 RenderSettings settings_for(bool soft, int threads) {
   RenderSettings settings;
   settings.threads = threads;
@@ -62,9 +80,12 @@ RenderSettings settings_for(bool soft, int threads) {
 void BM_Render_Forward(benchmark::State& state, bool soft) {
   const Scene& s = scene(int(state.range(0)));
   Renderer renderer(settings_for(soft, 1));
+  renderer.render(s.ndc, s.mesh, s.texture);  // untimed: the first call's fresh pages
+  const long faults = page_faults();
   for (auto _ : state) {
     benchmark::DoNotOptimize(renderer.render(s.ndc, s.mesh, s.texture).image.pixels.data());
   }
+  report_page_faults(state, faults);
 }
 BENCHMARK_CAPTURE(BM_Render_Forward, Hard, false)
     ->Arg(960)
@@ -78,10 +99,14 @@ BENCHMARK_CAPTURE(BM_Render_Forward, HardAndSoft, true)
 void BM_Render_ForwardBackward(benchmark::State& state, int threads) {
   const Scene& s = scene(int(state.range(0)));
   Renderer renderer(settings_for(true, threads));
+  renderer.render(s.ndc, s.mesh, s.texture);  // untimed: the first call's fresh pages
+  renderer.backward(s.image_gradient, &s.soft_gradient);
+  const long faults = page_faults();
   for (auto _ : state) {
     renderer.render(s.ndc, s.mesh, s.texture);
     benchmark::DoNotOptimize(renderer.backward(s.image_gradient, &s.soft_gradient).ndc.data());
   }
+  report_page_faults(state, faults);
 }
 BENCHMARK_CAPTURE(BM_Render_ForwardBackward, OneThread, 1)
     ->Arg(960)
@@ -91,6 +116,20 @@ BENCHMARK_CAPTURE(BM_Render_ForwardBackward, TwoThreads, 2)
     ->Arg(960)
     ->Arg(19800)
     ->Unit(benchmark::kMillisecond);
+
+// A new Renderer's first forward + backward (what each benchmark run paid once before the
+// untimed first call above): its buffers' pages are touched for the first time.
+void BM_Render_FirstCall(benchmark::State& state) {
+  const Scene& s = scene(int(state.range(0)));
+  const long faults = page_faults();
+  for (auto _ : state) {
+    Renderer renderer(settings_for(true, 1));
+    renderer.render(s.ndc, s.mesh, s.texture);
+    benchmark::DoNotOptimize(renderer.backward(s.image_gradient, &s.soft_gradient).ndc.data());
+  }
+  report_page_faults(state, faults);
+}
+BENCHMARK(BM_Render_FirstCall)->Arg(960)->Unit(benchmark::kMillisecond);
 
 void BM_NaivePerPixelLoop_Forward(benchmark::State& state) {
   const Scene& s = scene(int(state.range(0)));
