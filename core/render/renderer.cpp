@@ -207,9 +207,9 @@ void Renderer::hard_pass_tile(int tile, int thread, TileScratch& scratch) {
   const int channels = result_.image.channels;
   PixelBox uncovered{r.col1, r.col0 - 1, r.row1, r.row0 - 1};
   std::pair<int, int>* uncovered_rows = &tile_uncovered_rows_[size_t(tile) * size_t(size)];
-  size_t slot = size_t(tile) * size_t(tile_slots());
+  const size_t tile_first_slot = size_t(tile) * size_t(tile_slots());
+  size_t slot = tile_first_slot;
   for (int row = r.row0; row < r.row1; ++row) {
-    const size_t row_slot = slot;
     std::pair<int, int>& row_span = uncovered_rows[row - r.row0];
     row_span = {r.col1, r.col0 - 1};
     const int* winner = scratch.winner.data() + size_t(row - r.row0) * size_t(stride);
@@ -234,18 +234,26 @@ void Renderer::hard_pass_tile(int tile, int thread, TileScratch& scratch) {
       covered_taps_[slot] = tap;
       covered_pixels_[slot++] = int(pixel);
       texture_splats_.count(thread, tap);
-    }
-    // Texture lookups in a loop of their own: with nothing else in flight, the core overlaps
-    // more of their cache misses.
-    for (size_t k = row_slot; k < slot; ++k) {
-      float* colour = &result_.image.pixels[size_t(covered_pixels_[k]) * size_t(channels)];
-      float* d_du = &covered_uv_derivatives_[k * 2 * size_t(channels)];
-      sample_bilinear_with_derivatives(*texture_, covered_taps_[k], colour, d_du, d_du + channels);
-      const float shade = faces_[size_t(result_.face[size_t(covered_pixels_[k])])].shade;
-      if (shade != 1.0f) {
-        const float black = settings_.lambert.black;
-        for (int c = 0; c < channels; ++c) colour[c] = black + (colour[c] - black) * shade;
+      // The texels are rarely in cache (the map is larger than L2): ask for them a tile ahead.
+      const float* texel =
+          texture_->values.data() + Eigen::Index(tap.y0) * texture_->width + tap.x0;
+      const Eigen::Index next_row = Eigen::Index(tap.y1 - tap.y0) * texture_->width;
+      for (int c = 0; c < channels; ++c, texel += texture_->plane_size()) {
+        __builtin_prefetch(texel);
+        __builtin_prefetch(texel + next_row);
       }
+    }
+  }
+  // Texture lookups in a loop of their own: with nothing else in flight, the core overlaps
+  // more of their cache misses.
+  for (size_t k = tile_first_slot; k < slot; ++k) {
+    float* colour = &result_.image.pixels[size_t(covered_pixels_[k]) * size_t(channels)];
+    float* d_du = &covered_uv_derivatives_[k * 2 * size_t(channels)];
+    sample_bilinear_with_derivatives(*texture_, covered_taps_[k], colour, d_du, d_du + channels);
+    const float shade = faces_[size_t(result_.face[size_t(covered_pixels_[k])])].shade;
+    if (shade != 1.0f) {
+      const float black = settings_.lambert.black;
+      for (int c = 0; c < channels; ++c) colour[c] = black + (colour[c] - black) * shade;
     }
   }
   tile_uncovered_[size_t(tile)] = uncovered;
