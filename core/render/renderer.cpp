@@ -117,9 +117,12 @@ void Renderer::prepare_faces(const MatrixX3fR& ndc, const MeshArrays& mesh) {
 
 const RenderResult& Renderer::render(const MatrixX3fR& ndc, const MeshArrays& mesh,
                                      const PlanarMap& texture) {
-  if (texture.channels <= 0 || texture.width <= 0 || texture.height <= 0) {
-    throw Error("renderer: empty texture (" + std::to_string(texture.channels) + " × " +
-                std::to_string(texture.height) + " × " + std::to_string(texture.width) + ")");
+  if (texture.channels <= 0 || texture.width <= 0 || texture.height <= 0 ||
+      texture.width > kMaxCompactTapTexels || texture.height > kMaxCompactTapTexels) {
+    throw Error("renderer: the texture must be non-empty and at most " +
+                std::to_string(kMaxCompactTapTexels) + " texels a side (got " +
+                std::to_string(texture.channels) + " × " + std::to_string(texture.height) + " × " +
+                std::to_string(texture.width) + ")");
   }
   const int w = settings_.width, h = settings_.height;
   prepare_faces(ndc, mesh);
@@ -231,9 +234,9 @@ void Renderer::hard_pass_tile(int tile, int thread, TileScratch& scratch) {
       const Eigen::Vector3f b = face.planes.at(col, row);
       const Eigen::Vector2f uv = b[0] * face.uv[0] + b[1] * face.uv[1] + b[2] * face.uv[2];
       const BilinearTap tap = bilinear_tap(uv.x(), uv.y(), texture_->width, texture_->height);
-      covered_taps_[slot] = tap;
+      covered_taps_[slot] = compact_tap(tap);
       covered_pixels_[slot++] = int(pixel);
-      texture_splats_.count(thread, tap);
+      texture_splats_.count(thread, tap.y0);
       // The texels are rarely in cache (the map is larger than L2): ask for them a tile ahead.
       const float* texel =
           texture_->values.data() + Eigen::Index(tap.y0) * texture_->width + tap.x0;
@@ -249,7 +252,8 @@ void Renderer::hard_pass_tile(int tile, int thread, TileScratch& scratch) {
   for (size_t k = tile_first_slot; k < slot; ++k) {
     float* colour = &result_.image.pixels[size_t(covered_pixels_[k]) * size_t(channels)];
     float* d_du = &covered_uv_derivatives_[k * 2 * size_t(channels)];
-    sample_bilinear_with_derivatives(*texture_, covered_taps_[k], colour, d_du, d_du + channels);
+    sample_bilinear_with_derivatives(*texture_, expand_tap(covered_taps_[k]), colour, d_du,
+                                     d_du + channels);
     const float shade = faces_[size_t(result_.face[size_t(covered_pixels_[k])])].shade;
     if (shade != 1.0f) {
       const float black = settings_.lambert.black;
@@ -429,7 +433,7 @@ void Renderer::count_texture_splats_tile(int tile, int thread) {
   for (int row = r.row0; row < r.row1; ++row) {
     for (int col = r.col0; col < r.col1; ++col) {
       const size_t pixel = size_t(row) * size_t(w) + size_t(col);
-      if (result_.face[pixel] >= 0) texture_splats_.count(thread, covered_taps_[slot++]);
+      if (result_.face[pixel] >= 0) texture_splats_.count(thread, covered_taps_[slot++].y0);
     }
   }
 }
@@ -454,7 +458,7 @@ void Renderer::hard_backward_tile(int tile, int thread, const Image& image_gradi
       const int f = result_.face[pixel];
       if (f < 0) continue;
       const float* g = &image_gradient.pixels[pixel * size_t(channels)];
-      texture_splats_.record(thread, covered_taps_[slot], int(slot));
+      texture_splats_.record(thread, covered_taps_[slot].y0, int(slot));
       const float* d_du = &covered_uv_derivatives_[slot++ * 2 * size_t(channels)];
       float g_u = 0, g_v = 0;
       for (int c = 0; c < channels; ++c) {

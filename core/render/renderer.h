@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/render/compact_tap.h"
 #include "core/render/render_settings.h"
 #include "core/render/texture_splats.h"
 #include "core/render/tile_bins.h"
@@ -132,7 +133,7 @@ class Renderer {
   // arrays in image order were read 16 pixels per image row, a cache miss per tile row): the
   // pixel, its texture tap and the colour's derivatives w.r.t. the interpolated (u, v),
   // channels × d/du then channels × d/dv.
-  std::vector<BilinearTap> covered_taps_;
+  std::vector<CompactTap> covered_taps_;
   std::vector<int> covered_pixels_;
   std::vector<float> covered_uv_derivatives_;
   // Per pixel Π(1 − exp(−σ d²)); 0 inside a face. In float, as DIB-R's kernel forms it.

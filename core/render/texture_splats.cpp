@@ -3,6 +3,11 @@
 #include <algorithm>
 
 namespace meshinv::render {
+namespace {
+// Records ahead at which accumulate's first pass over a bucket prefetches.
+constexpr int kPrefetchDistance = 8;
+}  // namespace
+
 void TextureSplats::start(int height, int threads) {
   height_ = height, threads_ = threads;
   counts_.resize(size_t(threads));
@@ -44,7 +49,7 @@ void TextureSplats::place() {
   }
 }
 
-void TextureSplats::accumulate(int thread, const BilinearTap* taps, const int* pixels,
+void TextureSplats::accumulate(int thread, const CompactTap* taps, const int* pixels,
                                const float* gradients, PlanarMap& gradient) {
   const int begin = thread_rows_[size_t(thread)], end = thread_rows_[size_t(thread) + 1];
   Border& border = borders_[size_t(thread)];
@@ -52,8 +57,16 @@ void TextureSplats::accumulate(int thread, const BilinearTap* taps, const int* p
   if (begin >= end) return;
   const auto columns_of = [&](int y) {
     Interval columns;
-    for (int i = bucket_begin_[size_t(y)]; i < bucket_begin_[size_t(y) + 1]; ++i) {
-      const BilinearTap& t = taps[slots_[size_t(i)]];
+    const int bucket_end = bucket_begin_[size_t(y) + 1];
+    for (int i = bucket_begin_[size_t(y)]; i < bucket_end; ++i) {
+      // The first touch of the bucket's taps and image gradients (the channel loops find them in
+      // L1 a row later): their addresses are known well ahead, their loads mostly miss.
+      if (i + kPrefetchDistance < bucket_end) {
+        const int ahead = slots_[size_t(i + kPrefetchDistance)];
+        __builtin_prefetch(&taps[ahead]);
+        __builtin_prefetch(&gradients[size_t(pixels[ahead]) * size_t(channels_)]);
+      }
+      const CompactTap& t = taps[slots_[size_t(i)]];
       columns.add({std::min(t.x0, t.x1), std::max(t.x0, t.x1)});  // wrap: x1 = 0, x0 = W − 1
     }
     return columns;
@@ -98,7 +111,7 @@ void TextureSplats::accumulate(int thread, const BilinearTap* taps, const int* p
       float* const row1 = below_row ? below_row + c * below_plane : row0;
       for (int i = bucket_begin_[size_t(y)]; i < bucket_begin_[size_t(y) + 1]; ++i) {
         const size_t slot = size_t(slots_[size_t(i)]);
-        const BilinearTap& t = taps[slot];
+        const CompactTap& t = taps[slot];
         const float g = gradients[size_t(pixels[slot]) * size_t(channels_) + size_t(c)];
         float* const bottom = t.y1 == y ? row0 : row1;  // a one-row map: y1 = y0
         const float w00 = (1 - t.wx) * (1 - t.wy), w10 = t.wx * (1 - t.wy);

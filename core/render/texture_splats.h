@@ -24,7 +24,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "geometry/bilinear.h"
+#include "core/render/compact_tap.h"
 #include "geometry/planar_map.h"
 
 namespace meshinv::render {
@@ -34,14 +34,14 @@ class TextureSplats {
   // Forgets the previous pixels; counts for a map of `height` texel rows and `threads` threads.
   void start(int height, int threads);
   int threads() const { return threads_; }
-  // Counts one covered pixel with forward tap `tap` for `thread`.
-  void count(int thread, const BilinearTap& tap) { ++counts_[size_t(thread)][size_t(tap.y0)]; }
+  // Counts one covered pixel whose forward tap's top texel row is `y0` for `thread`.
+  void count(int thread, int y0) { ++counts_[size_t(thread)][size_t(y0)]; }
   // Lays out the sorted pixel list and splits the texel rows among the threads.
   void place();
-  // Stores the caller's index `slot` of a pixel counted by `thread` with the same tap. Each thread
+  // Stores the caller's index `slot` of a pixel counted by `thread` with the same row. Each thread
   // records its pixels in the order it counted them.
-  void record(int thread, const BilinearTap& tap, int slot) {
-    slots_[size_t(cursor_[size_t(thread)][size_t(tap.y0)]++)] = slot;
+  void record(int thread, int y0, int slot) {
+    slots_[size_t(cursor_[size_t(thread)][size_t(y0)]++)] = slot;
   }
   // Makes `gradient` a `channels` × height × `width` map for accumulate (zeros when its shape
   // changes: the rows that accumulate does not touch must be zero).
@@ -49,7 +49,7 @@ class TextureSplats {
   // Zeroes and accumulates the texel rows of `thread` into `gradient`, for the recorded slots i
   // with taps `taps[i]` and image gradients `gradients[pixels[i] · channels + c]`; the adds to the
   // first row of the next thread's range wait in a border row.
-  void accumulate(int thread, const BilinearTap* taps, const int* pixels, const float* gradients,
+  void accumulate(int thread, const CompactTap* taps, const int* pixels, const float* gradients,
                   PlanarMap& gradient);
   // Adds the threads' border rows into `gradient`.
   void add_borders(PlanarMap& gradient);

@@ -435,6 +435,9 @@ TEST_CASE("renderer rejects mismatched inputs with a clear error") {
   CHECK_THROWS_AS(renderer.backward(Image(256, 256, 3), nullptr), Error);  // no render yet
   renderer.render(project_scene(scene), scene.mesh, texture);
   CHECK_THROWS_AS(renderer.backward(Image(128, 256, 3), nullptr), Error);
+  // Texel indices are kept in 16 bits (CompactTap).
+  const PlanarMap too_wide(1, 2, 1 << 17);
+  CHECK_THROWS_AS(renderer.render(project_scene(scene), scene.mesh, too_wide), Error);
 }
 
 TEST_CASE("non-square images match the reference and 1024x1024 covers the analytic area") {

@@ -19,9 +19,11 @@ void splat_all(TextureSplats& splats, PlanarMap& gradient, const std::vector<Bil
                const std::vector<float>& g, int channels, int height, int width, int threads) {
   splats.start(height, threads);
   const auto owner = [&](size_t i) { return int(i * size_t(threads) / taps.size()); };
-  for (size_t i = 0; i < taps.size(); ++i) splats.count(owner(i), taps[i]);
+  for (size_t i = 0; i < taps.size(); ++i) splats.count(owner(i), taps[i].y0);
   splats.place();
-  for (size_t i = 0; i < taps.size(); ++i) splats.record(owner(i), taps[i], int(i));
+  for (size_t i = 0; i < taps.size(); ++i) splats.record(owner(i), taps[i].y0, int(i));
+  std::vector<CompactTap> compact(taps.size());
+  for (size_t i = 0; i < taps.size(); ++i) compact[i] = compact_tap(taps[i]);
   splats.prepare_gradient(gradient, channels, width);
   std::vector<int> pixels(taps.size());
   for (size_t i = 0; i < taps.size(); ++i) pixels[i] = int(taps.size() - 1 - i);  // not the slot
@@ -31,7 +33,7 @@ void splat_all(TextureSplats& splats, PlanarMap& gradient, const std::vector<Bil
                 &g_by_pixel[size_t(pixels[i]) * size_t(channels)]);
   }
   for (int t = 0; t < threads; ++t) {
-    splats.accumulate(t, taps.data(), pixels.data(), g_by_pixel.data(), gradient);
+    splats.accumulate(t, compact.data(), pixels.data(), g_by_pixel.data(), gradient);
   }
   splats.add_borders(gradient);
 }
