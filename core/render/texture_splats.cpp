@@ -6,6 +6,7 @@ namespace meshinv::render {
 namespace {
 // Records ahead at which accumulate's first pass over a bucket prefetches.
 constexpr int kPrefetchDistance = 8;
+constexpr int kFloatsPerLine = 64 / sizeof(float);
 }  // namespace
 
 void TextureSplats::start(int height, int threads) {
@@ -91,6 +92,18 @@ void TextureSplats::accumulate(int thread, const CompactTap* taps, const int* pi
     // Channel 0 of row y + 1 and the distance between its channels.
     float* below_row = nullptr;
     Eigen::Index below_plane = plane;
+    if (y + 2 < end) {
+      // Row y + 2 is zeroed in the next step, mostly where the last backward wrote it: request
+      // its lines for writing now (the 3 MB map does not stay in cache between calls).
+      const Interval& guess = written_[size_t(y + 2)];
+      for (int c = 0; c < channels_ && !guess.empty(); ++c) {
+        const float* row = &gradient.at(c, y + 2, 0);
+        for (int x = guess.first; x <= guess.last; x += kFloatsPerLine) {
+          __builtin_prefetch(row + x, 1);
+        }
+        __builtin_prefetch(row + guess.last, 1);
+      }
+    }
     if (y + 1 < end) {
       const Interval below = columns_of(y + 1);
       zero_row(y + 1, below, bucket);
