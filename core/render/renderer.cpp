@@ -117,9 +117,12 @@ void Renderer::prepare_faces(const MatrixX3fR& ndc, const MeshArrays& mesh) {
 
 const RenderResult& Renderer::render(const MatrixX3fR& ndc, const MeshArrays& mesh,
                                      const PlanarMap& texture) {
-  if (texture.channels <= 0 || texture.width <= 0 || texture.height <= 0) {
-    throw Error("renderer: empty texture (" + std::to_string(texture.channels) + " × " +
-                std::to_string(texture.height) + " × " + std::to_string(texture.width) + ")");
+  if (texture.channels <= 0 || texture.width <= 0 || texture.height <= 0 ||
+      texture.width > kMaxCompactTapTexels || texture.height > kMaxCompactTapTexels) {
+    throw Error("renderer: the texture must be non-empty and at most " +
+                std::to_string(kMaxCompactTapTexels) + " texels a side (got " +
+                std::to_string(texture.channels) + " × " + std::to_string(texture.height) + " × " +
+                std::to_string(texture.width) + ")");
   }
   const int w = settings_.width, h = settings_.height;
   prepare_faces(ndc, mesh);
@@ -207,9 +210,9 @@ void Renderer::hard_pass_tile(int tile, int thread, TileScratch& scratch) {
   const int channels = result_.image.channels;
   PixelBox uncovered{r.col1, r.col0 - 1, r.row1, r.row0 - 1};
   std::pair<int, int>* uncovered_rows = &tile_uncovered_rows_[size_t(tile) * size_t(size)];
-  size_t slot = size_t(tile) * size_t(tile_slots());
+  const size_t tile_first_slot = size_t(tile) * size_t(tile_slots());
+  size_t slot = tile_first_slot;
   for (int row = r.row0; row < r.row1; ++row) {
-    const size_t row_slot = slot;
     std::pair<int, int>& row_span = uncovered_rows[row - r.row0];
     row_span = {r.col1, r.col0 - 1};
     const int* winner = scratch.winner.data() + size_t(row - r.row0) * size_t(stride);
@@ -231,21 +234,30 @@ void Renderer::hard_pass_tile(int tile, int thread, TileScratch& scratch) {
       const Eigen::Vector3f b = face.planes.at(col, row);
       const Eigen::Vector2f uv = b[0] * face.uv[0] + b[1] * face.uv[1] + b[2] * face.uv[2];
       const BilinearTap tap = bilinear_tap(uv.x(), uv.y(), texture_->width, texture_->height);
-      covered_taps_[slot] = tap;
+      covered_taps_[slot] = compact_tap(tap);
       covered_pixels_[slot++] = int(pixel);
-      texture_splats_.count(thread, tap);
-    }
-    // Texture lookups in a loop of their own: with nothing else in flight, the core overlaps
-    // more of their cache misses.
-    for (size_t k = row_slot; k < slot; ++k) {
-      float* colour = &result_.image.pixels[size_t(covered_pixels_[k]) * size_t(channels)];
-      float* d_du = &covered_uv_derivatives_[k * 2 * size_t(channels)];
-      sample_bilinear_with_derivatives(*texture_, covered_taps_[k], colour, d_du, d_du + channels);
-      const float shade = faces_[size_t(result_.face[size_t(covered_pixels_[k])])].shade;
-      if (shade != 1.0f) {
-        const float black = settings_.lambert.black;
-        for (int c = 0; c < channels; ++c) colour[c] = black + (colour[c] - black) * shade;
+      texture_splats_.count(thread, tap.y0);
+      // The texels are rarely in cache (the map is larger than L2): ask for them a tile ahead.
+      const float* texel =
+          texture_->values.data() + Eigen::Index(tap.y0) * texture_->width + tap.x0;
+      const Eigen::Index next_row = Eigen::Index(tap.y1 - tap.y0) * texture_->width;
+      for (int c = 0; c < channels; ++c, texel += texture_->plane_size()) {
+        __builtin_prefetch(texel);
+        __builtin_prefetch(texel + next_row);
       }
+    }
+  }
+  // Texture lookups in a loop of their own: with nothing else in flight, the core overlaps
+  // more of their cache misses.
+  for (size_t k = tile_first_slot; k < slot; ++k) {
+    float* colour = &result_.image.pixels[size_t(covered_pixels_[k]) * size_t(channels)];
+    float* d_du = &covered_uv_derivatives_[k * 2 * size_t(channels)];
+    sample_bilinear_with_derivatives(*texture_, expand_tap(covered_taps_[k]), colour, d_du,
+                                     d_du + channels);
+    const float shade = faces_[size_t(result_.face[size_t(covered_pixels_[k])])].shade;
+    if (shade != 1.0f) {
+      const float black = settings_.lambert.black;
+      for (int c = 0; c < channels; ++c) colour[c] = black + (colour[c] - black) * shade;
     }
   }
   tile_uncovered_[size_t(tile)] = uncovered;
@@ -421,7 +433,7 @@ void Renderer::count_texture_splats_tile(int tile, int thread) {
   for (int row = r.row0; row < r.row1; ++row) {
     for (int col = r.col0; col < r.col1; ++col) {
       const size_t pixel = size_t(row) * size_t(w) + size_t(col);
-      if (result_.face[pixel] >= 0) texture_splats_.count(thread, covered_taps_[slot++]);
+      if (result_.face[pixel] >= 0) texture_splats_.count(thread, covered_taps_[slot++].y0);
     }
   }
 }
@@ -446,7 +458,7 @@ void Renderer::hard_backward_tile(int tile, int thread, const Image& image_gradi
       const int f = result_.face[pixel];
       if (f < 0) continue;
       const float* g = &image_gradient.pixels[pixel * size_t(channels)];
-      texture_splats_.record(thread, covered_taps_[slot], int(slot));
+      texture_splats_.record(thread, covered_taps_[slot].y0, int(slot));
       const float* d_du = &covered_uv_derivatives_[slot++ * 2 * size_t(channels)];
       float g_u = 0, g_v = 0;
       for (int c = 0; c < channels; ++c) {

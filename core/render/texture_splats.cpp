@@ -3,6 +3,12 @@
 #include <algorithm>
 
 namespace meshinv::render {
+namespace {
+// Records ahead at which accumulate's first pass over a bucket prefetches.
+constexpr int kPrefetchDistance = 8;
+constexpr int kFloatsPerLine = 64 / sizeof(float);
+}  // namespace
+
 void TextureSplats::start(int height, int threads) {
   height_ = height, threads_ = threads;
   counts_.resize(size_t(threads));
@@ -44,7 +50,7 @@ void TextureSplats::place() {
   }
 }
 
-void TextureSplats::accumulate(int thread, const BilinearTap* taps, const int* pixels,
+void TextureSplats::accumulate(int thread, const CompactTap* taps, const int* pixels,
                                const float* gradients, PlanarMap& gradient) {
   const int begin = thread_rows_[size_t(thread)], end = thread_rows_[size_t(thread) + 1];
   Border& border = borders_[size_t(thread)];
@@ -52,8 +58,16 @@ void TextureSplats::accumulate(int thread, const BilinearTap* taps, const int* p
   if (begin >= end) return;
   const auto columns_of = [&](int y) {
     Interval columns;
-    for (int i = bucket_begin_[size_t(y)]; i < bucket_begin_[size_t(y) + 1]; ++i) {
-      const BilinearTap& t = taps[slots_[size_t(i)]];
+    const int bucket_end = bucket_begin_[size_t(y) + 1];
+    for (int i = bucket_begin_[size_t(y)]; i < bucket_end; ++i) {
+      // The first touch of the bucket's taps and image gradients (the channel loops find them in
+      // L1 a row later): their addresses are known well ahead, their loads mostly miss.
+      if (i + kPrefetchDistance < bucket_end) {
+        const int ahead = slots_[size_t(i + kPrefetchDistance)];
+        __builtin_prefetch(&taps[ahead]);
+        __builtin_prefetch(&gradients[size_t(pixels[ahead]) * size_t(channels_)]);
+      }
+      const CompactTap& t = taps[slots_[size_t(i)]];
       columns.add({std::min(t.x0, t.x1), std::max(t.x0, t.x1)});  // wrap: x1 = 0, x0 = W − 1
     }
     return columns;
@@ -78,6 +92,18 @@ void TextureSplats::accumulate(int thread, const BilinearTap* taps, const int* p
     // Channel 0 of row y + 1 and the distance between its channels.
     float* below_row = nullptr;
     Eigen::Index below_plane = plane;
+    if (y + 2 < end) {
+      // Row y + 2 is zeroed in the next step, mostly where the last backward wrote it: request
+      // its lines for writing now (the 3 MB map does not stay in cache between calls).
+      const Interval& guess = written_[size_t(y + 2)];
+      for (int c = 0; c < channels_ && !guess.empty(); ++c) {
+        const float* row = &gradient.at(c, y + 2, 0);
+        for (int x = guess.first; x <= guess.last; x += kFloatsPerLine) {
+          __builtin_prefetch(row + x, 1);
+        }
+        __builtin_prefetch(row + guess.last, 1);
+      }
+    }
     if (y + 1 < end) {
       const Interval below = columns_of(y + 1);
       zero_row(y + 1, below, bucket);
@@ -98,7 +124,7 @@ void TextureSplats::accumulate(int thread, const BilinearTap* taps, const int* p
       float* const row1 = below_row ? below_row + c * below_plane : row0;
       for (int i = bucket_begin_[size_t(y)]; i < bucket_begin_[size_t(y) + 1]; ++i) {
         const size_t slot = size_t(slots_[size_t(i)]);
-        const BilinearTap& t = taps[slot];
+        const CompactTap& t = taps[slot];
         const float g = gradients[size_t(pixels[slot]) * size_t(channels_) + size_t(c)];
         float* const bottom = t.y1 == y ? row0 : row1;  // a one-row map: y1 = y0
         const float w00 = (1 - t.wx) * (1 - t.wy), w10 = t.wx * (1 - t.wy);
