@@ -8,6 +8,7 @@ add_library(meshinv_core STATIC
   dataset/dataset_view.cpp
   dataset/random_view.cpp
   inversion/camera_estimation.cpp
+  inversion/chamfer_terms.cpp
   inversion/direct_fit.cpp
   inversion/direct_objective.cpp
   inversion/inversion_options.cpp

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/inversion/final_state.h"
 #include "core/nn/adam.h"
 #include "geometry/error.h"
 #include "geometry/template_sphere.h"
@@ -234,23 +235,7 @@ InversionResult DirectFitter::fit(const Image& photo, const Image& mask,
     result.warnings.push_back("the final state is not finite; the last finite state was restored");
   }
   result.final_losses = evaluate(false).terms;
-  result.camera = pose();
-  if (options_.quaternion_mode == QuaternionMode::normalized) {
-    result.camera.quaternion.normalize();  // the rotation the objective used
-  }
-  result.vertices = objective_.vertices();
-  result.texture = objective_.texture();
-  result.mesh_map = objective_.mesh_map();
-  const render::RenderResult& rendered =
-      objective_.render(result.vertices, result.texture, result.camera);
-  result.rendered_image = rendered.image;
-  result.rendered_mask = rendered.hard_mask;
-  result.mask_iou = mask_iou(result.input.mask, result.rendered_mask);
-  if (options_.losses.chamfer_texture_feature.enabled) {
-    result.warnings.push_back(
-        "the feature-level Chamfer texture term is off: it needs VGG-19 weights, which "
-        "reconstruct does not load");
-  }
+  record_final_state(objective_, pose(), options_, result);
   result.timings.total = seconds_since(start);
   return result;
 }

@@ -41,7 +41,8 @@ DirectObjective::DirectObjective(const Mesh& template_mesh, int texture_resoluti
       texture_resolution_(texture_resolution),
       mesh_(extract_mesh_arrays(template_mesh)),
       decoder_(template_mesh, kDirectMeshMapSize),
-      renderer_(direct_render_settings(options)) {
+      renderer_(direct_render_settings(options)),
+      chamfer_(options) {
   validate(options_);
   if (texture_resolution < 4 || texture_resolution % 4 != 0) {
     throw Error("no-prior texture size must be a positive multiple of 4, got " +
@@ -58,16 +59,10 @@ void DirectObjective::set_target(const PreparedPhoto& photo) {
   }
   Image signed_image = photo.image;  // I_t = 2·img − 1 (method-reference §5)
   for (float& v : signed_image.pixels) v = 2 * v - 1;
-  mask_loss_.emplace(photo.mask, options_.threads);
-  loss::ChamferTextureSettings settings = options_.losses.chamfer_texture;
-  settings.threads = options_.threads;
-  pixel_loss_.emplace(signed_image, photo.mask, settings, options_.losses.seed);
+  chamfer_.set_target(photo, signed_image);
 }
 
-loss::ChamferMask& DirectObjective::mask_loss() {
-  if (!mask_loss_) throw Error("no-prior objective: no target photo set");
-  return *mask_loss_;
-}
+loss::ChamferMask& DirectObjective::mask_loss() { return chamfer_.mask_loss(); }
 
 const render::RenderResult& DirectObjective::render(const MatrixX3fR& vertices,
                                                     const PlanarMap& texture,
@@ -80,7 +75,7 @@ const DirectObjectiveValue& DirectObjective::evaluate(const PlanarMap& half_mesh
                                                       const PlanarMap& texture_logits,
                                                       const WeakPerspectiveCamera<float>& camera,
                                                       bool gradient) {
-  if (!mask_loss_) throw Error("no-prior objective: no target photo set");
+  if (!chamfer_.has_target()) throw Error("no-prior objective: no target photo set");
   check_map(half_mesh_map, kDirectMeshMapSize, kDirectMeshMapSize / 2, "half mesh map");
   check_map(texture_logits, texture_resolution_, texture_resolution_ / 2, "texture logits");
   const loss::LossOptions& weights = options_.losses;
@@ -95,19 +90,11 @@ const DirectObjectiveValue& DirectObjective::evaluate(const PlanarMap& half_mesh
   }
   LossTerms& terms = value_.terms;
   ndc_gradient_ = MatrixX3fR::Zero(ndc_.rows(), 3);
-  if (weights.chamfer_mask.enabled) {
-    const loss::ChamferMaskValue& mask = mask_loss_->evaluate(ndc_);
-    terms.chamfer_mask = mask.value;
-    terms.total += weights.chamfer_mask.weight * mask.value;
-    if (gradient) ndc_gradient_ += float(weights.chamfer_mask.weight) * mask.gradient;
-  }
+  chamfer_.add_mask_term(ndc_, terms, gradient ? &ndc_gradient_ : nullptr);
   const bool pixel_term = weights.chamfer_texture_pixel.enabled;
   if (pixel_term) {
-    const render::RenderResult& r = renderer_.render(ndc_, mesh_, texture_);
-    const loss::ChamferTextureValue& pixel =
-        pixel_loss_->evaluate(r.image, r.hard_mask, gradient ? &image_gradient_ : nullptr);
-    terms.chamfer_texture_pixel = pixel.value;
-    terms.total += weights.chamfer_texture_pixel.weight * pixel.value;
+    chamfer_.add_pixel_term(renderer_.render(ndc_, mesh_, texture_), terms,
+                            gradient ? &image_gradient_ : nullptr);
   }
   loss::SmoothnessValue flat;
   if (smoothness_) {
@@ -122,8 +109,6 @@ const DirectObjectiveValue& DirectObjective::evaluate(const PlanarMap& half_mesh
   // texture → half texture → logits.
   value_.texture_gradient = PlanarMap(3, texture_resolution_, texture_resolution_ / 2);
   if (pixel_term) {
-    const float w = float(weights.chamfer_texture_pixel.weight);
-    for (float& g : image_gradient_.pixels) g *= w;
     const render::RenderGradient& rg = renderer_.backward(image_gradient_, nullptr);
     ndc_gradient_ += rg.ndc;
     value_.texture_gradient = symmetrize_half_map_adjoint(rg.texture);

@@ -12,11 +12,10 @@
 #include <Eigen/Core>
 #include <optional>
 
+#include "core/inversion/chamfer_terms.h"
 #include "core/inversion/inversion_options.h"
-#include "core/inversion/objective.h"
+#include "core/inversion/loss_terms.h"
 #include "core/inversion/prepare_photo.h"
-#include "core/loss/chamfer_mask.h"
-#include "core/loss/chamfer_texture_pixel.h"
 #include "core/loss/smoothness.h"
 #include "core/render/renderer.h"
 #include "geometry/camera.h"
@@ -72,8 +71,7 @@ class DirectObjective {
   HalfMeshMapDecoder decoder_;
   render::Renderer renderer_;
   std::optional<loss::Smoothness> smoothness_;
-  std::optional<loss::ChamferMask> mask_loss_;
-  std::optional<loss::ChamferTexturePixel> pixel_loss_;
+  ChamferTerms chamfer_;
   PlanarMap texture_, mesh_map_;
   MatrixX3fR vertices_, ndc_, ndc_gradient_;
   Image image_gradient_;

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numeric>
 
+#include "core/inversion/final_state.h"
 #include "core/prior/generator_file.h"
 #include "core/prior/latent_sampling.h"
 #include "geometry/error.h"
@@ -13,7 +14,6 @@
 
 namespace meshinv::inversion {
 namespace {
-
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) {
@@ -184,23 +184,7 @@ InversionResult Inverter::invert(const Image& photo, const Image& mask,
   }
   result.final_losses = objective_.evaluate(z_.value, classes, pose(), false).terms;
   result.z = z_.value;
-  result.camera = pose();
-  if (options_.quaternion_mode == QuaternionMode::normalized) {
-    result.camera.quaternion.normalize();  // the rotation the objective used
-  }
-  result.vertices = objective_.vertices();
-  result.texture = objective_.texture();
-  result.mesh_map = objective_.mesh_map();
-  const render::RenderResult& rendered =
-      objective_.render(result.vertices, result.texture, result.camera);
-  result.rendered_image = rendered.image;
-  result.rendered_mask = rendered.hard_mask;
-  result.mask_iou = mask_iou(result.input.mask, result.rendered_mask);
-  if (options_.losses.chamfer_texture_feature.enabled) {
-    result.warnings.push_back(
-        "the feature-level Chamfer texture term is off: it needs VGG-19 weights, which "
-        "reconstruct does not load");
-  }
+  record_final_state(objective_, pose(), options_, result);
   result.timings.total = seconds_since(start);
   return result;
 }

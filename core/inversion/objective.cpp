@@ -51,6 +51,7 @@ InversionObjective::InversionObjective(prior::Generator& generator, const Mesh& 
       decoder_(template_mesh, generator.config().mesh_resolution,
                generator.config().mesh_resolution),
       renderer_(inversion_render_settings(options)),
+      chamfer_(options),
       silhouette_terms_(uses_soft_silhouette(options.losses)),
       placeholder_texture_(3, 2, 2) {
   validate(options_);
@@ -66,10 +67,7 @@ void InversionObjective::set_target(const PreparedPhoto& photo) {
   signed_target_ = photo.image;  // I_t = 2·img − 1 (method-reference §5)
   for (float& v : signed_target_.pixels) v = 2 * v - 1;
   target_mask_ = photo.mask;
-  mask_loss_.emplace(photo.mask, options_.threads);
-  loss::ChamferTextureSettings settings = options_.losses.chamfer_texture;
-  settings.threads = options_.threads;
-  pixel_loss_.emplace(signed_target_, photo.mask, settings, options_.losses.seed);
+  chamfer_.set_target(photo, signed_target_);
 }
 
 void InversionObjective::add_silhouette_terms(LossTerms& terms, bool gradient) {
@@ -90,10 +88,7 @@ void InversionObjective::add_silhouette_terms(LossTerms& terms, bool gradient) {
   }
 }
 
-loss::ChamferMask& InversionObjective::mask_loss() {
-  if (!mask_loss_) throw Error("inversion objective: no target photo set");
-  return *mask_loss_;
-}
+loss::ChamferMask& InversionObjective::mask_loss() { return chamfer_.mask_loss(); }
 
 void InversionObjective::run_generator(const nn::Tensor& z,
                                        const std::vector<std::int64_t>& classes) {
@@ -106,7 +101,7 @@ void InversionObjective::run_generator(const nn::Tensor& z,
 LossTerms InversionObjective::evaluate_shape(const nn::Tensor& z,
                                              const std::vector<std::int64_t>& classes,
                                              const WeakPerspectiveCamera<float>& camera) {
-  if (!mask_loss_) throw Error("inversion objective: no target photo set");
+  if (!chamfer_.has_target()) throw Error("inversion objective: no target photo set");
   const loss::LossOptions& weights = options_.losses;
   copy_map(generator_.forward_mesh(z, classes), mesh_map_);
   vertices_ = decoder_.vertices(mesh_map_);
@@ -116,10 +111,7 @@ LossTerms InversionObjective::evaluate_shape(const nn::Tensor& z,
     terms.total = std::nan("");
     return terms;
   }
-  if (weights.chamfer_mask.enabled) {
-    terms.chamfer_mask = mask_loss_->evaluate(ndc_).value;
-    terms.total += weights.chamfer_mask.weight * terms.chamfer_mask;
-  }
+  chamfer_.add_mask_term(ndc_, terms, nullptr);
   if (silhouette_terms_) {
     renderer_.render(ndc_, mesh_, placeholder_texture_);
     add_silhouette_terms(terms, false);
@@ -153,7 +145,7 @@ const ObjectiveValue& InversionObjective::evaluate(const nn::Tensor& z,
                                                    const std::vector<std::int64_t>& classes,
                                                    const WeakPerspectiveCamera<float>& camera,
                                                    bool gradient) {
-  if (!mask_loss_) throw Error("inversion objective: no target photo set");
+  if (!chamfer_.has_target()) throw Error("inversion objective: no target photo set");
   const loss::LossOptions& weights = options_.losses;
   value_ = ObjectiveValue();
   run_generator(z, classes);
@@ -165,27 +157,14 @@ const ObjectiveValue& InversionObjective::evaluate(const nn::Tensor& z,
   }
   LossTerms& terms = value_.terms;
   ndc_gradient_ = MatrixX3fR::Zero(ndc_.rows(), 3);
-  if (weights.chamfer_mask.enabled) {
-    const loss::ChamferMaskValue& mask = mask_loss_->evaluate(ndc_);
-    terms.chamfer_mask = mask.value;
-    terms.total += weights.chamfer_mask.weight * mask.value;
-    if (gradient) ndc_gradient_ += float(weights.chamfer_mask.weight) * mask.gradient;
-  }
+  chamfer_.add_mask_term(ndc_, terms, gradient ? &ndc_gradient_ : nullptr);
   const bool pixel_term = weights.chamfer_texture_pixel.enabled;
   const bool image_terms = pixel_term || weights.l1_texture.enabled;
   const bool rendered = image_terms || silhouette_terms_;
   if (rendered) {
     const render::RenderResult& r = renderer_.render(ndc_, mesh_, texture_);
     if (gradient) image_gradient_ = Image(r.image.width, r.image.height, r.image.channels);
-    if (pixel_term) {
-      const loss::ChamferTextureValue& pixel =
-          pixel_loss_->evaluate(r.image, r.hard_mask, gradient ? &image_gradient_ : nullptr);
-      terms.chamfer_texture_pixel = pixel.value;
-      terms.total += weights.chamfer_texture_pixel.weight * pixel.value;
-      if (gradient) {
-        for (float& g : image_gradient_.pixels) g *= float(weights.chamfer_texture_pixel.weight);
-      }
-    }
+    chamfer_.add_pixel_term(r, terms, gradient ? &image_gradient_ : nullptr);
     if (weights.l1_texture.enabled) {
       const loss::ImageLossValue l1 = loss::l1_texture_loss(r.image, signed_target_, target_mask_);
       terms.l1_texture = l1.value;

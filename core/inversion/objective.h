@@ -14,10 +14,10 @@
 #include <optional>
 #include <vector>
 
+#include "core/inversion/chamfer_terms.h"
 #include "core/inversion/inversion_options.h"
+#include "core/inversion/loss_terms.h"
 #include "core/inversion/prepare_photo.h"
-#include "core/loss/chamfer_mask.h"
-#include "core/loss/chamfer_texture_pixel.h"
 #include "core/loss/smoothness.h"
 #include "core/prior/generator.h"
 #include "core/render/renderer.h"
@@ -25,13 +25,6 @@
 #include "geometry/mesh_map_decoder.h"
 
 namespace meshinv::inversion {
-
-// Unweighted values of the terms, and the weighted total of those that are on.
-struct LossTerms {
-  double total = 0;
-  double chamfer_mask = 0, chamfer_texture_pixel = 0, latent = 0, smoothness = 0;
-  double iou_mask = 0, l1_mask = 0, l1_texture = 0;  // the baselines, 0 when off
-};
 
 struct ObjectiveValue {
   LossTerms terms;
@@ -84,8 +77,7 @@ class InversionObjective {
   MeshMapDecoder decoder_;
   render::Renderer renderer_;
   std::optional<loss::Smoothness> smoothness_;
-  std::optional<loss::ChamferMask> mask_loss_;
-  std::optional<loss::ChamferTexturePixel> pixel_loss_;
+  ChamferTerms chamfer_;
   bool silhouette_terms_ = false;      // a term of the soft silhouette is on
   Image target_mask_, signed_target_;  // of set_target(); the image as I_t = 2·img − 1
   PlanarMap texture_, mesh_map_;
