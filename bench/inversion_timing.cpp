@@ -1,11 +1,16 @@
 // End-to-end inversion time by stage on a synthetic photo (a sample of the same random-weights
 // generator), for the small test configuration or the official architecture (13.06 M
 // parameters, 512² texture). Prints the measured phases and, from their per-evaluation cost, the
-// time the reference's defaults (500 candidates, 4 × 50 iterations) take.
+// time the reference's defaults (500 candidates, 4 × 50 iterations) take, then where one
+// optimisation iteration's time goes, phase by phase (wall and process CPU of all threads: under
+// load the CPU figures are the ones to compare; CPU / wall is the parallelism reached).
 // Usage: inversion_timing (small|official) [init_samples=8] [iterations_per_stage=5]
 //        [init_finalists=10]
+#include <malloc.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -19,6 +24,13 @@ using namespace meshinv;
 using namespace meshinv::inversion;
 
 int main(int argc, char** argv) {
+  // As meshinv does at start-up (tools/meshinv.cpp): freed buffers stay in the heap, so the
+  // per-iteration buffers are not page-faulted afresh on every call. MESHINV_NO_MALLOPT=1 measures
+  // without it.
+  if (!std::getenv("MESHINV_NO_MALLOPT")) {
+    mallopt(M_MMAP_MAX, 0);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  }
   const bool official = argc > 1 && std::strcmp(argv[1], "official") == 0;
   const prior::GeneratorConfig config =
       official ? prior::GeneratorConfig() : test::small_inversion_config();
@@ -67,5 +79,34 @@ int main(int argc, char** argv) {
               4 * per_stage, r.timings.optimisation, 1e3 * per_iteration, 200 * per_iteration);
   std::printf("| total | %.3f s | | %.1f s |\n", r.timings.total,
               r.timings.prepare + r.timings.camera + initialisation + 200 * per_iteration);
+  std::printf(
+      "\nprocess CPU seconds (all threads): prepare %.3f, camera %.3f, initialisation "
+      "%.3f (screening %.3f), optimisation %.3f, total %.3f\n",
+      r.cpu_timings.prepare, r.cpu_timings.camera, r.cpu_timings.initialisation,
+      r.cpu_timings.screening, r.cpu_timings.optimisation, r.cpu_timings.total);
+
+  const PhaseProfile& profile = inverter.iteration_profile();
+  const int iterations = profile[ObjectivePhase::generator_forward].calls;
+  if (iterations == 0) return 0;
+  std::printf("\none optimisation iteration, by phase (mean of %d):\n", iterations);
+  std::printf("| phase | wall ms | CPU ms | CPU / wall |\n|---|---|---|---|\n");
+  double wall = 0, cpu = 0;
+  const auto row = [&](const char* name, double wall_seconds, double cpu_seconds) {
+    std::printf("| %s | %.1f | %.1f | %.2f |\n", name, 1e3 * wall_seconds / iterations,
+                1e3 * cpu_seconds / iterations, wall_seconds > 0 ? cpu_seconds / wall_seconds : 0);
+  };
+  for (int k = 0; k < kObjectivePhaseCount; ++k) {
+    const auto phase = ObjectivePhase(k);
+    row(objective_phase_name(phase), profile[phase].wall_seconds, profile[phase].cpu_seconds);
+    wall += profile[phase].wall_seconds;
+    cpu += profile[phase].cpu_seconds;
+  }
+  double loop_wall = 0, loop_cpu = 0;  // the stages' iterations, without the start's evaluation
+  for (const StageLog& stage : r.stages) {
+    loop_wall += stage.seconds;
+    loop_cpu += stage.cpu_seconds;
+  }
+  row("Adam, state copies, progress (the rest of the loop)", loop_wall - wall, loop_cpu - cpu);
+  row("**iteration**", loop_wall, loop_cpu);
   return 0;
 }

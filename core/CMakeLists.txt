@@ -14,6 +14,7 @@ add_library(meshinv_core STATIC
   inversion/inversion_options.cpp
   inversion/inverter.cpp
   inversion/objective.cpp
+  inversion/phase_profile.cpp
   inversion/prepare_photo.cpp
   inversion/synthetic_photo.cpp
   loss/chamfer_mask.cpp

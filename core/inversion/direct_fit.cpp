@@ -1,7 +1,6 @@
 #include "core/inversion/direct_fit.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "core/inversion/final_state.h"
@@ -11,11 +10,6 @@
 
 namespace meshinv::inversion {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // tanh⁻¹ of a start colour; |c| < 1 keeps the logit finite and its gradient alive.
 constexpr float kMaxStartColour = 0.95f;
@@ -106,16 +100,17 @@ DirectFitter::DirectFitter(const InversionOptions& options, const DirectFitOptio
 InversionResult DirectFitter::fit(const Image& photo, const Image& mask,
                                   const std::optional<WeakPerspectiveCamera<float>>& camera,
                                   const ProgressCallback& progress) {
-  const Clock::time_point start = Clock::now();
+  const Stopwatch start;
   if (camera && !camera->to_vector().allFinite()) throw Error("the given camera is not finite");
   InversionResult result;
   result.method = InversionMethod::no_prior;
   result.input = prepare_photo(photo, mask, options_.image_size);
   objective_.set_target(result.input);
-  result.timings.prepare = seconds_since(start);
+  result.timings.prepare = start.wall();
+  result.cpu_timings.prepare = start.cpu();
 
   // Camera: given, or searched exactly as the inversion does, on the start shape (the sphere).
-  Clock::time_point phase = Clock::now();
+  Stopwatch phase;
   if (camera) {
     result.initial_camera = *camera;
   } else {
@@ -126,7 +121,8 @@ InversionResult DirectFitter::fit(const Image& photo, const Image& mask,
     result.initial_camera = result.camera_estimate->camera;
     if (progress) progress({"camera", 1, 1, result.camera_estimate->refined_loss});
   }
-  result.timings.camera = seconds_since(phase);
+  result.timings.camera = phase.wall();
+  result.cpu_timings.camera = phase.cpu();
 
   // The variables: zero displacement, a uniform texture, the camera as the inversion holds it.
   const int size = kDirectMeshMapSize, texture_size = direct_.texture_resolution;
@@ -185,14 +181,14 @@ InversionResult DirectFitter::fit(const Image& photo, const Image& mask,
     quaternion.value.flat() = s.quaternion;
   };
 
-  phase = Clock::now();
+  phase = Stopwatch();
   const DirectObjectiveValue& initial = evaluate(false);
   if (!initial.finite) throw Error("the objective is not finite at the template and camera");
   result.initial_losses = initial.terms;
   result.initial_vertices = objective_.vertices();
   State last_finite = save();
   for (size_t stage = 0; stage < options_.iterations.size(); ++stage) {
-    const Clock::time_point stage_start = Clock::now();
+    const Stopwatch stage_start;
     StageLog log;
     log.pose_learning_rate = options_.pose_learning_rates[stage];
     shape_adam.options.learning_rate = direct_.shape_learning_rates[stage];
@@ -224,10 +220,12 @@ InversionResult DirectFitter::fit(const Image& photo, const Image& mask,
       pose_adam.step();
       if (progress) progress({name, i + 1, iterations, value.terms.total});
     }
-    log.seconds = seconds_since(stage_start);
+    log.seconds = stage_start.wall();
+    log.cpu_seconds = stage_start.cpu();
     result.stages.push_back(std::move(log));
   }
-  result.timings.optimisation = seconds_since(phase);
+  result.timings.optimisation = phase.wall();
+  result.cpu_timings.optimisation = phase.cpu();
 
   // The final state (the last iterate, as the inversion returns), rendered.
   if (!evaluate(false).finite) {
@@ -236,7 +234,8 @@ InversionResult DirectFitter::fit(const Image& photo, const Image& mask,
   }
   result.final_losses = evaluate(false).terms;
   record_final_state(objective_, pose(), options_, result);
-  result.timings.total = seconds_since(start);
+  result.timings.total = start.wall();
+  result.cpu_timings.total = start.cpu();
   return result;
 }
 

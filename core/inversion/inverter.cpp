@@ -1,7 +1,6 @@
 #include "core/inversion/inverter.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -14,11 +13,6 @@
 
 namespace meshinv::inversion {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 nn::AdamOptions adam_options() {
   nn::AdamOptions options;
@@ -72,7 +66,7 @@ InversionResult Inverter::invert(const Image& photo, const Image& mask,
                                  std::optional<std::int64_t> class_index,
                                  const std::optional<WeakPerspectiveCamera<float>>& camera,
                                  const ProgressCallback& progress) {
-  const Clock::time_point start = Clock::now();
+  const Stopwatch start;
   const prior::GeneratorConfig& config = generator_->config();
   std::vector<std::int64_t> classes;
   if (config.class_count > 0) {
@@ -94,10 +88,12 @@ InversionResult Inverter::invert(const Image& photo, const Image& mask,
   result.class_index = class_index.value_or(-1);
   result.input = prepare_photo(photo, mask, options_.image_size);
   objective_.set_target(result.input);
-  result.timings.prepare = seconds_since(start);
+  objective_.profile().reset();
+  result.timings.prepare = start.wall();
+  result.cpu_timings.prepare = start.cpu();
 
   // Camera: given, or searched on the mean shape.
-  Clock::time_point phase = Clock::now();
+  Stopwatch phase;
   const int dim = config.latent_dim;
   nn::Tensor z(1, dim);
   if (camera) {
@@ -111,14 +107,16 @@ InversionResult Inverter::invert(const Image& photo, const Image& mask,
     result.initial_camera = result.camera_estimate->camera;
     if (progress) progress({"camera", 1, 1, result.camera_estimate->refined_loss});
   }
-  result.timings.camera = seconds_since(phase);
+  result.timings.camera = phase.wall();
+  result.cpu_timings.camera = phase.cpu();
 
-  phase = Clock::now();
+  phase = Stopwatch();
   choose_initial_latent(classes, result.initial_camera, progress, z, result);
-  result.timings.initialisation = seconds_since(phase);
+  result.timings.initialisation = phase.wall();
+  result.cpu_timings.initialisation = phase.cpu();
 
   // Optimisation: two Adams, fresh per photo unless the reference's carry-over is asked for.
-  phase = Clock::now();
+  phase = Stopwatch();
   z_.value.flat() = z.flat();
   set_pose(result.initial_camera);
   if (!options_.carry_optimizer_state || !latent_adam_) {
@@ -133,7 +131,7 @@ InversionResult Inverter::invert(const Image& photo, const Image& mask,
   FiniteState last_finite{z_.value.flat(), scale_.value.flat(), translation_.value.flat(),
                           quaternion_.value.flat()};
   for (size_t stage = 0; stage < options_.iterations.size(); ++stage) {
-    const Clock::time_point stage_start = Clock::now();
+    const Stopwatch stage_start;
     StageLog log;
     log.latent_learning_rate = options_.latent_learning_rates[stage];
     log.pose_learning_rate = options_.pose_learning_rates[stage];
@@ -167,10 +165,12 @@ InversionResult Inverter::invert(const Image& photo, const Image& mask,
       if (options_.fine_tune_camera) pose_adam_->step();
       if (progress) progress({name, i + 1, iterations, value.terms.total});
     }
-    log.seconds = seconds_since(stage_start);
+    log.seconds = stage_start.wall();
+    log.cpu_seconds = stage_start.cpu();
     result.stages.push_back(std::move(log));
   }
-  result.timings.optimisation = seconds_since(phase);
+  result.timings.optimisation = phase.wall();
+  result.cpu_timings.optimisation = phase.cpu();
 
   // The final state, rendered (the reference returns the last iterate).
   const ObjectiveValue& final_value = objective_.evaluate(z_.value, classes, pose(), false);
@@ -185,7 +185,8 @@ InversionResult Inverter::invert(const Image& photo, const Image& mask,
   result.final_losses = objective_.evaluate(z_.value, classes, pose(), false).terms;
   result.z = z_.value;
   record_final_state(objective_, pose(), options_, result);
-  result.timings.total = seconds_since(start);
+  result.timings.total = start.wall();
+  result.cpu_timings.total = start.cpu();
   return result;
 }
 
@@ -208,7 +209,7 @@ void Inverter::choose_initial_latent(const std::vector<std::int64_t>& classes,
   std::vector<int> order(static_cast<size_t>(count));
   std::iota(order.begin(), order.end(), 0);
   if (screening) {
-    const Clock::time_point start = Clock::now();
+    const Stopwatch start;
     // Non-finite scores sort last; ties keep the draw order (a deterministic choice).
     std::vector<double> score(static_cast<size_t>(count));
     for (int k = 0; k < count; ++k) {
@@ -220,7 +221,8 @@ void Inverter::choose_initial_latent(const std::vector<std::int64_t>& classes,
     std::stable_sort(order.begin(), order.end(),
                      [&](int a, int b) { return score[size_t(a)] < score[size_t(b)]; });
     order.resize(size_t(finalists));
-    result.timings.screening = seconds_since(start);
+    result.timings.screening = start.wall();
+    result.cpu_timings.screening = start.cpu();
   }
   double best = std::numeric_limits<double>::infinity();
   for (int i = 0; i < finalists; ++i) {

@@ -17,6 +17,7 @@
 #include "core/inversion/camera_estimation.h"
 #include "core/inversion/inversion_options.h"
 #include "core/inversion/objective.h"
+#include "core/inversion/phase_profile.h"
 #include "core/inversion/prepare_photo.h"
 #include "core/nn/adam.h"
 #include "core/prior/generator.h"
@@ -27,9 +28,10 @@ struct StageLog {
   float latent_learning_rate = 0, pose_learning_rate = 0;
   std::vector<LossTerms> losses;  // one per iteration, before its update
   std::string warning;            // set when the stage stopped on a non-finite value
-  double seconds = 0;
+  double seconds = 0, cpu_seconds = 0;  // wall clock; process CPU, all threads
 };
 
+// Seconds per phase of one photo.
 struct Timings {
   double prepare = 0, camera = 0, initialisation = 0, optimisation = 0, total = 0;
   double screening = 0;  // the part of initialisation spent screening candidates
@@ -61,7 +63,8 @@ struct InversionResult {
   Image rendered_mask;          // size × size × 1 hard mask
   double mask_iou = 0;          // vs the pre-processed input mask (method-reference §8)
   std::vector<std::string> warnings;
-  Timings timings;
+  Timings timings;      // wall clock
+  Timings cpu_timings;  // process CPU, all threads
 };
 
 // What the inversion is doing, for progress displays.
@@ -88,6 +91,8 @@ class Inverter {
   const prior::Generator& generator() const { return *generator_; }
   const InversionOptions& options() const { return options_; }
   const Mesh& template_mesh() const { return template_; }
+  // Time per phase of the last invert()'s optimisation iterations.
+  const PhaseProfile& iteration_profile() { return objective_.profile(); }
 
  private:
   WeakPerspectiveCamera<float> pose() const;

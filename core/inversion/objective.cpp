@@ -93,6 +93,7 @@ loss::ChamferMask& InversionObjective::mask_loss() { return chamfer_.mask_loss()
 void InversionObjective::run_generator(const nn::Tensor& z,
                                        const std::vector<std::int64_t>& classes) {
   const prior::GeneratorOutput& out = generator_.forward(z, classes);
+  profile_.lap(ObjectivePhase::generator_forward);
   copy_map(out.texture, texture_);
   copy_map(out.mesh_map, mesh_map_);
   vertices_ = decoder_.vertices(mesh_map_);
@@ -148,8 +149,10 @@ const ObjectiveValue& InversionObjective::evaluate(const nn::Tensor& z,
   if (!chamfer_.has_target()) throw Error("inversion objective: no target photo set");
   const loss::LossOptions& weights = options_.losses;
   value_ = ObjectiveValue();
+  profile_.start(gradient);
   run_generator(z, classes);
   ndc_ = project(camera, vertices_, options_.quaternion_mode);
+  profile_.lap(ObjectivePhase::decode_and_project);
   if (!ndc_.allFinite()) {
     value_.finite = false;
     value_.terms.total = std::nan("");
@@ -158,11 +161,13 @@ const ObjectiveValue& InversionObjective::evaluate(const nn::Tensor& z,
   LossTerms& terms = value_.terms;
   ndc_gradient_ = MatrixX3fR::Zero(ndc_.rows(), 3);
   chamfer_.add_mask_term(ndc_, terms, gradient ? &ndc_gradient_ : nullptr);
+  profile_.lap(ObjectivePhase::mask_loss);
   const bool pixel_term = weights.chamfer_texture_pixel.enabled;
   const bool image_terms = pixel_term || weights.l1_texture.enabled;
   const bool rendered = image_terms || silhouette_terms_;
   if (rendered) {
     const render::RenderResult& r = renderer_.render(ndc_, mesh_, texture_);
+    profile_.lap(ObjectivePhase::render);
     if (gradient) image_gradient_ = Image(r.image.width, r.image.height, r.image.channels);
     chamfer_.add_pixel_term(r, terms, gradient ? &image_gradient_ : nullptr);
     if (weights.l1_texture.enabled) {
@@ -185,6 +190,7 @@ const ObjectiveValue& InversionObjective::evaluate(const nn::Tensor& z,
     terms.smoothness = flat.value;
     terms.total += weights.smoothness.weight * flat.value;
   }
+  profile_.lap(ObjectivePhase::image_losses);
   value_.finite = std::isfinite(terms.total);
   if (!gradient || !value_.finite) return value_;
 
@@ -194,6 +200,7 @@ const ObjectiveValue& InversionObjective::evaluate(const nn::Tensor& z,
     const render::RenderGradient& rg =
         renderer_.backward(image_gradient_, silhouette_terms_ ? &soft_gradient_ : nullptr);
     ndc_gradient_ += rg.ndc;
+    profile_.lap(ObjectivePhase::render_backward);
     // Without an image term the texture gradient is zero: the generator skips its texture branch.
     if (image_terms) copy_map(rg.texture, texture_gradient_);
   }
@@ -202,7 +209,9 @@ const ObjectiveValue& InversionObjective::evaluate(const nn::Tensor& z,
       project_backward(camera, vertices_, ndc_gradient_, options_.quaternion_mode);
   if (smoothness_) pg.vertices += float(weights.smoothness.weight) * flat.gradient;
   copy_map(decoder_.vertices_adjoint(pg.vertices), mesh_gradient_);
+  profile_.lap(ObjectivePhase::geometry_backward);
   generator_.backward(texture_gradient_, mesh_gradient_, &z_gradient_, false);
+  profile_.lap(ObjectivePhase::generator_backward);
   value_.z_gradient = z_gradient_.flat();
   if (weights.latent.enabled) value_.z_gradient += float(weights.latent.weight) * latent.gradient;
   value_.camera_gradient = pg.camera;

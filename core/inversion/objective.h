@@ -17,6 +17,7 @@
 #include "core/inversion/chamfer_terms.h"
 #include "core/inversion/inversion_options.h"
 #include "core/inversion/loss_terms.h"
+#include "core/inversion/phase_profile.h"
 #include "core/inversion/prepare_photo.h"
 #include "core/loss/smoothness.h"
 #include "core/prior/generator.h"
@@ -61,6 +62,9 @@ class InversionObjective {
   const render::RenderResult& render_result() const { return renderer_.result(); }
   const MeshArrays& mesh() const { return mesh_; }
   loss::ChamferMask& mask_loss();
+  // Time per phase of the evaluate() calls with a gradient (the optimisation iterations) since
+  // construction or the last reset (smoothness and latent terms count in the image-loss phase).
+  PhaseProfile& profile() { return profile_; }
   // Renders `vertices` with `texture` under `camera` (for pictures, not for the losses).
   const render::RenderResult& render(const MatrixX3fR& vertices, const PlanarMap& texture,
                                      const WeakPerspectiveCamera<float>& camera);
@@ -86,6 +90,7 @@ class InversionObjective {
   Image image_gradient_, soft_gradient_;
   nn::Tensor texture_gradient_, mesh_gradient_, z_gradient_;
   ObjectiveValue value_;
+  PhaseProfile profile_;
 };
 
 }  // namespace meshinv::inversion
