@@ -27,6 +27,16 @@ void grow(Eigen::VectorXf& buffer, Eigen::Index size) {
   if (buffer.size() < size) buffer.resize(size);
 }
 
+// Rows per band of a product with `k` × (rows · width) columns: about kBandColumnFloats, and at
+// least one band per thread where the rows allow it. A single band would be left to Eigen's own
+// threads, whose GEMM spin-waits between its blocks (6 % of an inversion's CPU on 2 threads,
+// docs/performance.md).
+int band_rows(Eigen::Index k, int width, int height, int samples) {
+  const int rows = int(std::clamp<Eigen::Index>(kBandColumnFloats / (k * width), 1, height));
+  const int bands_wanted = (omp_get_max_threads() + samples - 1) / samples;
+  return std::min(rows, std::max(1, (height + bands_wanted - 1) / bands_wanted));
+}
+
 }  // namespace
 
 Conv2d::Conv2d(const std::string& name, int in_channels, int out_channels,
@@ -128,7 +138,7 @@ void Conv2d::plan_bands(const Shape& input) {
   output_ = output_shape(input);
   const Conv2dOptions& o = options_;
   const Eigen::Index k = Eigen::Index(in_) * o.kernel_h * o.kernel_w;
-  const int rows = int(std::clamp<Eigen::Index>(kBandColumnFloats / (k * output_.w), 1, output_.h));
+  const int rows = band_rows(k, output_.w, output_.h, input.n);
   bands_.clear();
   for (int b = 0; b < input.n; ++b) {
     for (int y = 0; y < output_.h; y += rows)
@@ -310,7 +320,7 @@ void Conv2d::plan_input_gradient(const Shape& input) {
     column_taps_ = tap_lists(input.w, output_.w, o.kernel_w, o.pad_w, o.mode_w);
   }
   if (input != planned_input_) {
-    const int rows = int(std::clamp<Eigen::Index>(kBandColumnFloats / (k * input.w), 1, input.h));
+    const int rows = band_rows(k, input.w, input.h, input.n);
     input_bands_.clear();
     for (int b = 0; b < input.n; ++b) {
       for (int y = 0; y < input.h; y += rows)
