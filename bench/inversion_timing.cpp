@@ -3,7 +3,8 @@
 // parameters, 512² texture). Prints the measured phases and, from their per-evaluation cost, the
 // time the reference's defaults (500 candidates, 4 × 50 iterations) take, then where one
 // optimisation iteration's time goes, phase by phase (wall and process CPU of all threads: under
-// load the CPU figures are the ones to compare; CPU / wall is the parallelism reached).
+// load the CPU figures are the ones to compare; process / main-thread CPU is the parallel speed-up
+// reached). Measures the second of two identical inversions (the first warms the buffers).
 // Usage: inversion_timing (small|official) [init_samples=8] [iterations_per_stage=5]
 //        [init_finalists=10]
 #include <malloc.h>
@@ -47,6 +48,9 @@ int main(int argc, char** argv) {
   if (argc > 4) options.init_finalists = std::atoi(argv[4]);
   options.iterations = {per_stage, per_stage, per_stage, per_stage};
   Inverter inverter(std::move(generator), options);
+  // The figures are the second photo's of a batch: the first call's buffers are page-faulted
+  // into place once (~15 µs per 4 KiB page here, build-notes §7), a cost MESHINV_ONE_RUN=1 shows.
+  if (!std::getenv("MESHINV_ONE_RUN")) inverter.invert(photo.photo, photo.mask, 1, std::nullopt);
   const InversionResult r = inverter.invert(photo.photo, photo.mask, 1, std::nullopt);
   // Extrapolation: every candidate screened (or fully scored without screening), then the
   // finalists by the full objective.
@@ -88,25 +92,37 @@ int main(int argc, char** argv) {
   const PhaseProfile& profile = inverter.iteration_profile();
   const int iterations = profile[ObjectivePhase::generator_forward].calls;
   if (iterations == 0) return 0;
-  std::printf("\none optimisation iteration, by phase (mean of %d):\n", iterations);
-  std::printf("| phase | wall ms | CPU ms | CPU / wall |\n|---|---|---|---|\n");
-  double wall = 0, cpu = 0;
-  const auto row = [&](const char* name, double wall_seconds, double cpu_seconds) {
-    std::printf("| %s | %.1f | %.1f | %.2f |\n", name, 1e3 * wall_seconds / iterations,
-                1e3 * cpu_seconds / iterations, wall_seconds > 0 ? cpu_seconds / wall_seconds : 0);
+  std::printf(
+      "\none optimisation iteration, by phase (mean of %d; parallel speed-up = process CPU /\n"
+      "main-thread CPU, what the phase reaches on idle cores):\n",
+      iterations);
+  std::printf(
+      "| phase | wall ms | CPU ms | main-thread CPU ms | parallel speed-up |\n"
+      "|---|---|---|---|---|\n");
+  const auto row = [&](const char* name, double wall_seconds, double cpu_seconds,
+                       double main_seconds) {
+    std::printf("| %s | %.1f | %.1f | %.1f | %.2f |\n", name, 1e3 * wall_seconds / iterations,
+                1e3 * cpu_seconds / iterations, 1e3 * main_seconds / iterations,
+                main_seconds > 0 ? cpu_seconds / main_seconds : 0);
   };
+  PhaseTime sum;
   for (int k = 0; k < kObjectivePhaseCount; ++k) {
-    const auto phase = ObjectivePhase(k);
-    row(objective_phase_name(phase), profile[phase].wall_seconds, profile[phase].cpu_seconds);
-    wall += profile[phase].wall_seconds;
-    cpu += profile[phase].cpu_seconds;
+    const PhaseTime& t = profile[ObjectivePhase(k)];
+    row(objective_phase_name(ObjectivePhase(k)), t.wall_seconds, t.cpu_seconds,
+        t.calling_thread_cpu_seconds);
+    sum.wall_seconds += t.wall_seconds;
+    sum.cpu_seconds += t.cpu_seconds;
+    sum.calling_thread_cpu_seconds += t.calling_thread_cpu_seconds;
   }
   double loop_wall = 0, loop_cpu = 0;  // the stages' iterations, without the start's evaluation
   for (const StageLog& stage : r.stages) {
     loop_wall += stage.seconds;
     loop_cpu += stage.cpu_seconds;
   }
-  row("Adam, state copies, progress (the rest of the loop)", loop_wall - wall, loop_cpu - cpu);
-  row("**iteration**", loop_wall, loop_cpu);
+  std::printf("| Adam, state copies, progress (the rest of the loop) | %.1f | %.1f | | |\n",
+              1e3 * (loop_wall - sum.wall_seconds) / iterations,
+              1e3 * (loop_cpu - sum.cpu_seconds) / iterations);
+  row("**iteration** (the phases)", sum.wall_seconds, sum.cpu_seconds,
+      sum.calling_thread_cpu_seconds);
   return 0;
 }

@@ -23,11 +23,16 @@ const char* objective_phase_name(ObjectivePhase phase);
 
 struct PhaseTime {
   double wall_seconds = 0, cpu_seconds = 0;
+  // Of the calling thread alone: with OpenMP's passive wait, process / calling-thread CPU is the
+  // speed-up the phase's parallel sections reach on idle cores, whatever the machine's load.
+  double calling_thread_cpu_seconds = 0;
   int calls = 0;
 };
 
 // Process CPU seconds of all threads so far (CLOCK_PROCESS_CPUTIME_ID).
 double process_cpu_seconds();
+// CPU seconds of the calling thread so far (CLOCK_THREAD_CPUTIME_ID).
+double thread_cpu_seconds();
 
 // Wall-clock and process CPU seconds since construction.
 class Stopwatch {
@@ -56,7 +61,7 @@ class PhaseProfile {
   using Clock = std::chrono::steady_clock;
   bool enabled_ = false;
   Clock::time_point wall_;
-  double cpu_ = 0;
+  double cpu_ = 0, thread_cpu_ = 0;
   std::array<PhaseTime, kObjectivePhaseCount> times_{};
 };
 
