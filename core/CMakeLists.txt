@@ -8,11 +8,13 @@ add_library(meshinv_core STATIC
   dataset/dataset_view.cpp
   dataset/random_view.cpp
   inversion/camera_estimation.cpp
+  inversion/chamfer_terms.cpp
   inversion/direct_fit.cpp
   inversion/direct_objective.cpp
   inversion/inversion_options.cpp
   inversion/inverter.cpp
   inversion/objective.cpp
+  inversion/phase_profile.cpp
   inversion/prepare_photo.cpp
   inversion/synthetic_photo.cpp
   loss/chamfer_mask.cpp

@@ -51,6 +51,7 @@ InversionObjective::InversionObjective(prior::Generator& generator, const Mesh& 
       decoder_(template_mesh, generator.config().mesh_resolution,
                generator.config().mesh_resolution),
       renderer_(inversion_render_settings(options)),
+      chamfer_(options),
       silhouette_terms_(uses_soft_silhouette(options.losses)),
       placeholder_texture_(3, 2, 2) {
   validate(options_);
@@ -66,10 +67,7 @@ void InversionObjective::set_target(const PreparedPhoto& photo) {
   signed_target_ = photo.image;  // I_t = 2·img − 1 (method-reference §5)
   for (float& v : signed_target_.pixels) v = 2 * v - 1;
   target_mask_ = photo.mask;
-  mask_loss_.emplace(photo.mask, options_.threads);
-  loss::ChamferTextureSettings settings = options_.losses.chamfer_texture;
-  settings.threads = options_.threads;
-  pixel_loss_.emplace(signed_target_, photo.mask, settings, options_.losses.seed);
+  chamfer_.set_target(photo, signed_target_);
 }
 
 void InversionObjective::add_silhouette_terms(LossTerms& terms, bool gradient) {
@@ -90,14 +88,12 @@ void InversionObjective::add_silhouette_terms(LossTerms& terms, bool gradient) {
   }
 }
 
-loss::ChamferMask& InversionObjective::mask_loss() {
-  if (!mask_loss_) throw Error("inversion objective: no target photo set");
-  return *mask_loss_;
-}
+loss::ChamferMask& InversionObjective::mask_loss() { return chamfer_.mask_loss(); }
 
 void InversionObjective::run_generator(const nn::Tensor& z,
                                        const std::vector<std::int64_t>& classes) {
   const prior::GeneratorOutput& out = generator_.forward(z, classes);
+  profile_.lap(ObjectivePhase::generator_forward);
   copy_map(out.texture, texture_);
   copy_map(out.mesh_map, mesh_map_);
   vertices_ = decoder_.vertices(mesh_map_);
@@ -106,7 +102,7 @@ void InversionObjective::run_generator(const nn::Tensor& z,
 LossTerms InversionObjective::evaluate_shape(const nn::Tensor& z,
                                              const std::vector<std::int64_t>& classes,
                                              const WeakPerspectiveCamera<float>& camera) {
-  if (!mask_loss_) throw Error("inversion objective: no target photo set");
+  if (!chamfer_.has_target()) throw Error("inversion objective: no target photo set");
   const loss::LossOptions& weights = options_.losses;
   copy_map(generator_.forward_mesh(z, classes), mesh_map_);
   vertices_ = decoder_.vertices(mesh_map_);
@@ -116,10 +112,7 @@ LossTerms InversionObjective::evaluate_shape(const nn::Tensor& z,
     terms.total = std::nan("");
     return terms;
   }
-  if (weights.chamfer_mask.enabled) {
-    terms.chamfer_mask = mask_loss_->evaluate(ndc_).value;
-    terms.total += weights.chamfer_mask.weight * terms.chamfer_mask;
-  }
+  chamfer_.add_mask_term(ndc_, terms, nullptr);
   if (silhouette_terms_) {
     renderer_.render(ndc_, mesh_, placeholder_texture_);
     add_silhouette_terms(terms, false);
@@ -153,11 +146,13 @@ const ObjectiveValue& InversionObjective::evaluate(const nn::Tensor& z,
                                                    const std::vector<std::int64_t>& classes,
                                                    const WeakPerspectiveCamera<float>& camera,
                                                    bool gradient) {
-  if (!mask_loss_) throw Error("inversion objective: no target photo set");
+  if (!chamfer_.has_target()) throw Error("inversion objective: no target photo set");
   const loss::LossOptions& weights = options_.losses;
   value_ = ObjectiveValue();
+  profile_.start(gradient);
   run_generator(z, classes);
   ndc_ = project(camera, vertices_, options_.quaternion_mode);
+  profile_.lap(ObjectivePhase::decode_and_project);
   if (!ndc_.allFinite()) {
     value_.finite = false;
     value_.terms.total = std::nan("");
@@ -165,27 +160,16 @@ const ObjectiveValue& InversionObjective::evaluate(const nn::Tensor& z,
   }
   LossTerms& terms = value_.terms;
   ndc_gradient_ = MatrixX3fR::Zero(ndc_.rows(), 3);
-  if (weights.chamfer_mask.enabled) {
-    const loss::ChamferMaskValue& mask = mask_loss_->evaluate(ndc_);
-    terms.chamfer_mask = mask.value;
-    terms.total += weights.chamfer_mask.weight * mask.value;
-    if (gradient) ndc_gradient_ += float(weights.chamfer_mask.weight) * mask.gradient;
-  }
+  chamfer_.add_mask_term(ndc_, terms, gradient ? &ndc_gradient_ : nullptr);
+  profile_.lap(ObjectivePhase::mask_loss);
   const bool pixel_term = weights.chamfer_texture_pixel.enabled;
   const bool image_terms = pixel_term || weights.l1_texture.enabled;
   const bool rendered = image_terms || silhouette_terms_;
   if (rendered) {
     const render::RenderResult& r = renderer_.render(ndc_, mesh_, texture_);
+    profile_.lap(ObjectivePhase::render);
     if (gradient) image_gradient_ = Image(r.image.width, r.image.height, r.image.channels);
-    if (pixel_term) {
-      const loss::ChamferTextureValue& pixel =
-          pixel_loss_->evaluate(r.image, r.hard_mask, gradient ? &image_gradient_ : nullptr);
-      terms.chamfer_texture_pixel = pixel.value;
-      terms.total += weights.chamfer_texture_pixel.weight * pixel.value;
-      if (gradient) {
-        for (float& g : image_gradient_.pixels) g *= float(weights.chamfer_texture_pixel.weight);
-      }
-    }
+    chamfer_.add_pixel_term(r, terms, gradient ? &image_gradient_ : nullptr);
     if (weights.l1_texture.enabled) {
       const loss::ImageLossValue l1 = loss::l1_texture_loss(r.image, signed_target_, target_mask_);
       terms.l1_texture = l1.value;
@@ -206,6 +190,7 @@ const ObjectiveValue& InversionObjective::evaluate(const nn::Tensor& z,
     terms.smoothness = flat.value;
     terms.total += weights.smoothness.weight * flat.value;
   }
+  profile_.lap(ObjectivePhase::image_losses);
   value_.finite = std::isfinite(terms.total);
   if (!gradient || !value_.finite) return value_;
 
@@ -215,6 +200,7 @@ const ObjectiveValue& InversionObjective::evaluate(const nn::Tensor& z,
     const render::RenderGradient& rg =
         renderer_.backward(image_gradient_, silhouette_terms_ ? &soft_gradient_ : nullptr);
     ndc_gradient_ += rg.ndc;
+    profile_.lap(ObjectivePhase::render_backward);
     // Without an image term the texture gradient is zero: the generator skips its texture branch.
     if (image_terms) copy_map(rg.texture, texture_gradient_);
   }
@@ -223,7 +209,9 @@ const ObjectiveValue& InversionObjective::evaluate(const nn::Tensor& z,
       project_backward(camera, vertices_, ndc_gradient_, options_.quaternion_mode);
   if (smoothness_) pg.vertices += float(weights.smoothness.weight) * flat.gradient;
   copy_map(decoder_.vertices_adjoint(pg.vertices), mesh_gradient_);
+  profile_.lap(ObjectivePhase::geometry_backward);
   generator_.backward(texture_gradient_, mesh_gradient_, &z_gradient_, false);
+  profile_.lap(ObjectivePhase::generator_backward);
   value_.z_gradient = z_gradient_.flat();
   if (weights.latent.enabled) value_.z_gradient += float(weights.latent.weight) * latent.gradient;
   value_.camera_gradient = pg.camera;
