@@ -148,6 +148,31 @@ def write_safetensors(path, metadata, tensors):
         raise
 
 
+def convert_state_dict_file(tool, description, convert_state):
+    """The command line shared by the converters of torchvision state dicts (VGG, Inception):
+    `tool STATE_DICT.pth OUTPUT.safetensors`, a plain state dict or a dict holding one under
+    "state_dict"; `convert_state(state)` gives (metadata, tensors) or raises ConversionError."""
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument("state_dict")
+    parser.add_argument("output")
+    args = parser.parse_args()
+    try:
+        state = torch.load(args.state_dict, map_location="cpu")
+    except Exception as error:  # torch raises many types for a bad file
+        sys.exit(f"{tool}: {args.state_dict}: cannot load ({error})")
+    if isinstance(state, dict) and "state_dict" in state:
+        state = state["state_dict"]
+    if not isinstance(state, dict):
+        sys.exit(f"{tool}: {args.state_dict}: not a state dict")
+    try:
+        metadata, tensors = convert_state(state)
+    except ConversionError as error:
+        sys.exit(f"{tool}: {args.state_dict}: {error}")
+    write_safetensors(args.output, metadata, tensors)
+    print(f"wrote {args.output}: {len(tensors)} tensors, "
+          f"{sum(a.size for _, a in tensors)} parameters")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("checkpoint")

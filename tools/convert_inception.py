@@ -11,14 +11,13 @@ Runs with Debian's python3 (python3-torch, numpy); the meshinv tool itself never
 
 Usage: convert_inception.py INCEPTION_V3_STATE_DICT.pth OUTPUT.safetensors
 """
-import argparse
 import os
 import sys
 
 import torch
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from convert_checkpoint import write_safetensors  # noqa: E402
+from convert_checkpoint import ConversionError, convert_state_dict_file  # noqa: E402
 
 ARCHITECTURE = "torchvision_inception_v3_pool3"
 DROPPED_PREFIXES = ("fc.", "AuxLogits.")
@@ -73,10 +72,6 @@ def basic_convs():
     return layers
 
 
-class ConversionError(Exception):
-    pass
-
-
 def convert_state(state):
     tensors, expected = [], set()
     for layer, cin, cout, kh, kw in basic_convs():
@@ -102,25 +97,7 @@ def convert_state(state):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("state_dict")
-    parser.add_argument("output")
-    args = parser.parse_args()
-    try:
-        state = torch.load(args.state_dict, map_location="cpu")
-    except Exception as error:  # torch raises many types for a bad file
-        sys.exit(f"convert_inception: {args.state_dict}: cannot load ({error})")
-    if isinstance(state, dict) and "state_dict" in state:
-        state = state["state_dict"]
-    if not isinstance(state, dict):
-        sys.exit(f"convert_inception: {args.state_dict}: not a state dict")
-    try:
-        metadata, tensors = convert_state(state)
-    except ConversionError as error:
-        sys.exit(f"convert_inception: {args.state_dict}: {error}")
-    write_safetensors(args.output, metadata, tensors)
-    print(f"wrote {args.output}: {len(tensors)} tensors, "
-          f"{sum(a.size for _, a in tensors)} parameters")
+    convert_state_dict_file("convert_inception", __doc__.split("\n\n")[0], convert_state)
 
 
 if __name__ == "__main__":
