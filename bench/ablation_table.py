@@ -52,6 +52,9 @@ def main():
     for variant in variants:
         ours = items(os.path.join(out, variant))
         common = sorted(set(ours) & set(baseline))
+        if not common:
+            print(f"| {variant} | 0 | " + " | ".join("not run" for _ in METRICS) + " |")
+            continue
         cells = []
         for name, read, higher in METRICS:
             a = [read(ours[i]) for i in common]
