@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/dataset/random_view.h"
 #include "core/prior/latent_sampling.h"
 #include "core/render/turntable.h"
 #include "geometry/contact_sheet.h"
@@ -28,6 +29,24 @@ Image resized(const Image& image, int size) {
 
 }  // namespace
 
+std::vector<Image> sample_views(const MeshArrays& mesh, const PlanarMap& texture,
+                                const render::RenderSettings& settings, int views) {
+  render::RenderSettings hard_only = settings;
+  hard_only.soft_silhouette = false;
+  render::Renderer renderer(hard_only);
+  const MatrixX3fR centred = render::centred_vertices(mesh.vertices);
+  std::vector<Image> pictures;
+  for (int k = 0; k < views; ++k) {
+    WeakPerspectiveCamera<float> camera;
+    camera.scale = render::kTurntableScale;
+    camera.quaternion =
+        dataset::view_quaternion(360.0f * float(k) / float(views), kSampleViewElevationDegrees);
+    pictures.push_back(render::white_background_picture(
+        renderer.render(project(camera, centred), mesh, texture)));
+  }
+  return pictures;
+}
+
 Image sample_grid(TrainableGenerator& generator, const Mesh& template_mesh,
                   const SampleGridOptions& options) {
   const prior::GeneratorConfig& config = generator.generator().config();
@@ -53,7 +72,7 @@ Image sample_grid(TrainableGenerator& generator, const Mesh& template_mesh,
         Eigen::Map<const Eigen::VectorXf>(out.mesh_map.sample(b), mesh_map.values.size());
     mesh.vertices = decoder.vertices(mesh_map);
     cells.push_back(resized(image_from_texture(texture), options.view_size));
-    for (Image& view : render::render_turntable(mesh, texture, settings, options.views)) {
+    for (Image& view : sample_views(mesh, texture, settings, options.views)) {
       cells.push_back(std::move(view));
     }
   }

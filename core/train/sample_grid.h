@@ -1,10 +1,14 @@
 #pragma once
 // The picture a person looks at to judge a GAN (method-reference §7, issue 8): for a few latent
-// codes drawn with truncation (0.75 for cars), one row each of the generated texture and
-// turntable renders of the generated mesh from several azimuths (core/render/turntable.h).
+// codes drawn with truncation (0.75 for cars), one row each of the generated texture and renders
+// of the generated mesh standing upright, seen from several azimuths a little from above, as the
+// dataset's cameras see the objects (core/dataset/random_view.h). The evaluation turntable
+// (core/render/turntable.h) spins about an axis tilted 30° from the picture's vertical, which
+// suits birds but shows a car nose-down in most views.
 #include <cstdint>
 #include <vector>
 
+#include "core/render/renderer.h"
 #include "core/train/trainable_generator.h"
 #include "geometry/image_io.h"
 #include "geometry/mesh.h"
@@ -13,11 +17,19 @@ namespace meshinv::train {
 
 struct SampleGridOptions {
   int samples = 4;
-  int views = 4;        // azimuths 360°·k/views
+  int views = 4;        // azimuths 360°·k/views: the side, the front, the other side, the back
   int view_size = 128;  // pixels per render (the texture is resized to the same size)
   float truncation = 0.75f;
   uint64_t seed = 0;  // the same seed gives the same codes every time
 };
+
+inline constexpr float kSampleViewElevationDegrees = 20.0f;
+
+// White-background renders of `mesh` (object-space vertices, up = +z, front = +y) at azimuths
+// 360°·k/views and kSampleViewElevationDegrees, centred on the vertices' mean at the turntable's
+// scale.
+std::vector<Image> sample_views(const MeshArrays& mesh, const PlanarMap& texture,
+                                const render::RenderSettings& settings, int views);
 
 // Folds `generator`'s spectral norms and samples it in inference mode. Classes cycle over
 // [0, class_count) for a conditional model.
