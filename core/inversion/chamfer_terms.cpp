@@ -4,11 +4,18 @@
 
 namespace meshinv::inversion {
 
-void ChamferTerms::set_target(const PreparedPhoto& photo, const Image& signed_image) {
+void ChamferTerms::set_target(const PreparedPhoto& photo) {
+  if (photo.image.width != options_.image_size || photo.image.height != options_.image_size) {
+    throw Error("the prepared photo is " + std::to_string(photo.image.width) + "x" +
+                std::to_string(photo.image.height) + ", the objective renders at " +
+                std::to_string(options_.image_size));
+  }
+  signed_target_ = photo.image;
+  for (float& v : signed_target_.pixels) v = 2 * v - 1;
   mask_loss_.emplace(photo.mask, options_.threads);
   loss::ChamferTextureSettings settings = options_.losses.chamfer_texture;
   settings.threads = options_.threads;
-  pixel_loss_.emplace(signed_image, photo.mask, settings, options_.losses.seed);
+  pixel_loss_.emplace(signed_target_, photo.mask, settings, options_.losses.seed);
 }
 
 loss::ChamferMask& ChamferTerms::mask_loss() {

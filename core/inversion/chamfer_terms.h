@@ -18,10 +18,12 @@ class ChamferTerms {
  public:
   // `options`: the weights, the texture settings and seed, the thread count; kept by copy.
   explicit ChamferTerms(const InversionOptions& options) : options_(options) {}
-  // The photo (pre-processed) and its signed image I_t = 2·img − 1 (H × W × 3): builds both
-  // losses' target points and restarts the subsampling stream from the options' seed.
-  void set_target(const PreparedPhoto& photo, const Image& signed_image);
+  // The photo (pre-processed, options' image_size square; meshinv::Error otherwise): keeps its
+  // signed image I_t = 2·img − 1 (method-reference §5), builds both losses' target points and
+  // restarts the subsampling stream from the options' seed.
+  void set_target(const PreparedPhoto& photo);
   bool has_target() const { return mask_loss_.has_value(); }
+  const Image& signed_target() const { return signed_target_; }  // H × W × 3, of set_target()
 
   // Adds weight·L_mask of the vertices' NDC positions `ndc` (#V by 3) to `terms` (when the term
   // is on); with `ndc_gradient` (#V by 3), adds weight · d L_mask / d ndc to it.
@@ -36,6 +38,7 @@ class ChamferTerms {
 
  private:
   InversionOptions options_;
+  Image signed_target_;
   std::optional<loss::ChamferMask> mask_loss_;
   std::optional<loss::ChamferTexturePixel> pixel_loss_;
 };

@@ -51,16 +51,7 @@ DirectObjective::DirectObjective(const Mesh& template_mesh, int texture_resoluti
   if (options_.losses.smoothness.enabled) smoothness_.emplace(template_mesh);
 }
 
-void DirectObjective::set_target(const PreparedPhoto& photo) {
-  if (photo.image.width != options_.image_size || photo.image.height != options_.image_size) {
-    throw Error("the prepared photo is " + std::to_string(photo.image.width) + "x" +
-                std::to_string(photo.image.height) + ", the fit renders at " +
-                std::to_string(options_.image_size));
-  }
-  Image signed_image = photo.image;  // I_t = 2·img − 1 (method-reference §5)
-  for (float& v : signed_image.pixels) v = 2 * v - 1;
-  chamfer_.set_target(photo, signed_image);
-}
+void DirectObjective::set_target(const PreparedPhoto& photo) { chamfer_.set_target(photo); }
 
 loss::ChamferMask& DirectObjective::mask_loss() { return chamfer_.mask_loss(); }
 

@@ -59,15 +59,8 @@ InversionObjective::InversionObjective(prior::Generator& generator, const Mesh& 
 }
 
 void InversionObjective::set_target(const PreparedPhoto& photo) {
-  if (photo.image.width != options_.image_size || photo.image.height != options_.image_size) {
-    throw Error("the prepared photo is " + std::to_string(photo.image.width) + "x" +
-                std::to_string(photo.image.height) + ", the inversion renders at " +
-                std::to_string(options_.image_size));
-  }
-  signed_target_ = photo.image;  // I_t = 2·img − 1 (method-reference §5)
-  for (float& v : signed_target_.pixels) v = 2 * v - 1;
   target_mask_ = photo.mask;
-  chamfer_.set_target(photo, signed_target_);
+  chamfer_.set_target(photo);
 }
 
 void InversionObjective::add_silhouette_terms(LossTerms& terms, bool gradient) {
@@ -171,7 +164,7 @@ const ObjectiveValue& InversionObjective::evaluate(const nn::Tensor& z,
     if (gradient) image_gradient_ = Image(r.image.width, r.image.height, r.image.channels);
     chamfer_.add_pixel_term(r, terms, gradient ? &image_gradient_ : nullptr);
     if (weights.l1_texture.enabled) {
-      const loss::ImageLossValue l1 = loss::l1_texture_loss(r.image, signed_target_, target_mask_);
+      const loss::ImageLossValue l1 = loss::l1_texture_loss(r.image, chamfer_.signed_target(), target_mask_);
       terms.l1_texture = l1.value;
       terms.total += weights.l1_texture.weight * l1.value;
       if (gradient) add_scaled(image_gradient_, weights.l1_texture.weight, l1.gradient);

@@ -83,7 +83,7 @@ class InversionObjective {
   std::optional<loss::Smoothness> smoothness_;
   ChamferTerms chamfer_;
   bool silhouette_terms_ = false;      // a term of the soft silhouette is on
-  Image target_mask_, signed_target_;  // of set_target(); the image as I_t = 2·img − 1
+  Image target_mask_;  // of set_target()
   PlanarMap texture_, mesh_map_;
   PlanarMap placeholder_texture_;  // what evaluate_shape() renders silhouettes with
   MatrixX3fR vertices_, ndc_, ndc_gradient_;

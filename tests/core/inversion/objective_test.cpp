@@ -7,6 +7,7 @@
 #include <optional>
 #include <random>
 
+#include "core/inversion/direct_objective.h"
 #include "core/inversion/synthetic_photo.h"
 #include "core/loss/silhouette_baselines.h"
 #include "core/loss/texture_l1.h"
@@ -274,4 +275,26 @@ TEST_CASE("objective: the baselines' values are the loss functions' on the rende
   CHECK(shape.l1_mask == terms.l1_mask);
   CHECK(shape.l1_texture == 0);
   CHECK(shape.total == doctest::Approx(terms.total - 0.5 * texture));
+}
+
+TEST_CASE("both objectives refuse a prepared photo of another size than they render") {
+  auto generator = test::small_inversion_generator(3);
+  const Mesh sphere = make_template_sphere(16);
+  InversionOptions options;
+  options.image_size = 64;
+  const SyntheticPhoto photo = render_generator_sample(
+      *generator, prior::sample_latent(1, 8, 5, std::nullopt), {1},
+      render::turntable_views(12)[0].camera, 48);
+  const PreparedPhoto wrong = prepare_photo(photo.photo, photo.mask, 48);
+  InversionObjective with_prior(*generator, sphere, options);
+  DirectObjective without_prior(sphere, 32, options);
+  CHECK_THROWS_WITH_AS(with_prior.set_target(wrong),
+                       "the prepared photo is 48x48, the objective renders at 64", Error);
+  CHECK_THROWS_WITH_AS(without_prior.set_target(wrong),
+                       "the prepared photo is 48x48, the objective renders at 64", Error);
+  with_prior.set_target(prepare_photo(photo.photo, photo.mask, 64));
+  CHECK(with_prior
+            .evaluate(prior::sample_latent(1, 8, 6, std::nullopt), {1},
+                      render::turntable_views(12)[0].camera, false)
+            .finite);
 }
