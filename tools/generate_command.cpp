@@ -1,10 +1,13 @@
-// meshinv generate: one textured mesh from the generator, for a given or sampled latent code.
+// meshinv generate: one textured mesh from the generator, for a given or sampled latent code, or
+// a sample grid of several codes (the picture `meshinv train` writes at its checkpoints).
 #include <filesystem>
 #include <iostream>
 
 #include "core/prior/generator_file.h"
 #include "core/prior/latent_sampling.h"
+#include "core/train/sample_grid.h"
 #include "geometry/error.h"
+#include "geometry/image_io.h"
 #include "geometry/mesh_io.h"
 #include "geometry/mesh_map_decoder.h"
 #include "geometry/npy.h"
@@ -23,8 +26,13 @@ const std::vector<OptionSpec> kOptions = {
     {"seed", true, "sample z ~ N(0, I) with this seed instead of --z"},
     {"truncation", true, "with --seed: redraw components with |z_i| > σ (CUB class models: 0.25)"},
     {"class", true, "class index (required for a class-conditional model)"},
+    {"grid", true,
+     "with --seed: a sample grid of N codes instead of one mesh (grid.png: texture and four "
+     "upright views per code; classes cycle); train's grids are --seed 2022 --truncation 0.75"},
     {"rings", true, "template rings for the mesh: 16 (CUB) or 31 (cars); default: the model's"},
-    {"output", true, "output folder: sample.obj/.mtl/.png (mesh + texture), mesh_map.npy, z.npy"},
+    {"output", true,
+     "output folder: sample.obj/.mtl/.png (mesh + texture), mesh_map.npy, z.npy; with --grid: "
+     "grid.png"},
     {"help", false, "show this help"},
 };
 
@@ -52,16 +60,35 @@ int run_generate_command(int argc, char** argv) {
   if (args.has("help")) {
     std::cout << "usage: meshinv generate --model M (--z z.npy | --seed S [--truncation σ]) "
                  "[--class K] -o out/\n"
+                 "       meshinv generate --model M --seed S --grid N [--truncation σ] -o out/\n"
               << usage_lines(kOptions);
     return 0;
   }
   const std::string model_path = args.require("model");
   const std::string output = args.require("output");
-  if (args.has("z") == args.has("seed")) throw Error("give exactly one of --z and --seed");
   if (args.has("truncation") && !args.has("seed")) throw Error("--truncation needs --seed");
   auto generator = prior::load_generator(model_path);
   const prior::GeneratorConfig& config = generator->config();
   const int rings = args.get_int("rings", config.template_rings);
+  std::optional<float> truncation;
+  if (const auto sigma = args.get_number("truncation")) truncation = float(*sigma);
+  if (args.has("grid")) {
+    if (!args.has("seed") || args.has("z")) {
+      throw Error("--grid needs --seed (the codes are drawn from it), not --z");
+    }
+    if (args.has("class")) throw Error("--grid cycles through the classes: --class does not apply");
+    train::SampleGridOptions grid;
+    grid.samples = args.get_int("grid", 4);
+    if (grid.samples < 1) throw Error("option --grid must be at least 1");
+    grid.seed = uint64_t(args.get_int("seed", 0));
+    grid.truncation = truncation;
+    std::filesystem::create_directories(output);
+    const std::string path = (std::filesystem::path(output) / "grid.png").string();
+    write_image(path, train::sample_grid(*generator, make_template_sphere(rings), grid));
+    std::cout << "wrote " << path << " (" << grid.samples << " codes)\n";
+    return 0;
+  }
+  if (args.has("z") == args.has("seed")) throw Error("give exactly one of --z and --seed");
   std::vector<int64_t> classes;
   if (config.class_count > 0) {
     if (!args.has("class")) {
@@ -77,8 +104,6 @@ int run_generate_command(int argc, char** argv) {
   } else if (args.has("class")) {
     throw Error("the model is unconditional: --class does not apply");
   }
-  std::optional<float> truncation;
-  if (const auto sigma = args.get_number("truncation")) truncation = float(*sigma);
   const nn::Tensor z = args.has("z")
                            ? read_latent(*args.get("z"), config.latent_dim)
                            : prior::sample_latent(1, config.latent_dim,

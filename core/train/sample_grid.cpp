@@ -47,17 +47,16 @@ std::vector<Image> sample_views(const MeshArrays& mesh, const PlanarMap& texture
   return pictures;
 }
 
-Image sample_grid(TrainableGenerator& generator, const Mesh& template_mesh,
+Image sample_grid(prior::Generator& generator, const Mesh& template_mesh,
                   const SampleGridOptions& options) {
-  const prior::GeneratorConfig& config = generator.generator().config();
+  const prior::GeneratorConfig& config = generator.config();
   const nn::Tensor z =
       prior::sample_latent(options.samples, config.latent_dim, options.seed, options.truncation);
   std::vector<int64_t> classes;
   for (int i = 0; config.class_count > 0 && i < options.samples; ++i) {
     classes.push_back(i % config.class_count);
   }
-  generator.fold();
-  const prior::GeneratorOutput& out = generator.generator().forward(z, classes);
+  const prior::GeneratorOutput& out = generator.forward(z, classes);
   MeshArrays mesh = extract_mesh_arrays(template_mesh);
   const MeshMapDecoder decoder(template_mesh, config.mesh_resolution, config.mesh_resolution);
   render::RenderSettings settings;
@@ -77,6 +76,12 @@ Image sample_grid(TrainableGenerator& generator, const Mesh& template_mesh,
     }
   }
   return contact_sheet(cells, options.views + 1);
+}
+
+Image sample_grid(TrainableGenerator& generator, const Mesh& template_mesh,
+                  const SampleGridOptions& options) {
+  generator.fold();
+  return sample_grid(generator.generator(), template_mesh, options);
 }
 
 }  // namespace meshinv::train

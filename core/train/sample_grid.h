@@ -6,8 +6,10 @@
 // (core/render/turntable.h) spins about an axis tilted 30° from the picture's vertical, which
 // suits birds but shows a car nose-down in most views.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
+#include "core/prior/generator.h"
 #include "core/render/renderer.h"
 #include "core/train/trainable_generator.h"
 #include "geometry/image_io.h"
@@ -19,7 +21,7 @@ struct SampleGridOptions {
   int samples = 4;
   int views = 4;        // azimuths 360°·k/views: the side, the front, the other side, the back
   int view_size = 128;  // pixels per render (the texture is resized to the same size)
-  float truncation = 0.75f;
+  std::optional<float> truncation = 0.75f;  // none: z ~ N(0, I)
   uint64_t seed = 0;  // the same seed gives the same codes every time
 };
 
@@ -31,8 +33,13 @@ inline constexpr float kSampleViewElevationDegrees = 20.0f;
 std::vector<Image> sample_views(const MeshArrays& mesh, const PlanarMap& texture,
                                 const render::RenderSettings& settings, int views);
 
-// Folds `generator`'s spectral norms and samples it in inference mode. Classes cycle over
-// [0, class_count) for a conditional model.
+// Samples `generator` (inference mode) with options.samples codes drawn from options.seed and
+// options.truncation (prior::sample_latent). Classes cycle over [0, class_count) for a
+// conditional model.
+Image sample_grid(prior::Generator& generator, const Mesh& template_mesh,
+                  const SampleGridOptions& options);
+
+// Folds `generator`'s spectral norms first: the grid of the model file it exports.
 Image sample_grid(TrainableGenerator& generator, const Mesh& template_mesh,
                   const SampleGridOptions& options);
 

@@ -37,6 +37,13 @@ grep -q "<polyline" full.work/loss_curves.svg || fail "loss_curves.svg has no cu
 "$meshinv" generate --model full.safetensors --seed 1 --rings 31 -o sample > /dev/null \
   || fail "generate with the trained model exited $?"
 [ "$(grep -c '^v ' sample/sample.obj)" = 962 ] || fail "sample.obj should have the 31-ring template's 962 vertices"
+# The model file's sample grid is the run's last one (the same codes, the exported EMA generator).
+"$meshinv" generate --model full.safetensors --seed 2022 --truncation 0.75 --grid 4 -o grid > /dev/null \
+  || fail "generate --grid exited $?"
+oiiotool grid/grid.png full.work/samples_0000004.png --diff > diff.txt 2>&1 \
+  || fail "generate --grid differs from the run's samples_0000004.png: $(tail -3 diff.txt)"
+expect_error "--grid needs --seed" generate --model full.safetensors --grid 2 -o x
+expect_error "option --grid must be at least 1" generate --model full.safetensors --seed 1 --grid 0 -o x
 
 cp -r pgt pgt16 && echo '{"template_rings": 16}' > pgt16/report.json
 expect_error "fitted on the 16-ring template; --rings 31 would train on another" train --pseudogt pgt16 --rings 31 -o x.safetensors
