@@ -63,18 +63,26 @@ Image white_background_picture(const RenderResult& render) {
   return picture;
 }
 
-std::vector<Image> render_turntable(const MeshArrays& mesh, const PlanarMap& texture,
-                                    const RenderSettings& settings, int views) {
+std::vector<Image> render_centred_views(const MeshArrays& mesh, const PlanarMap& texture,
+                                        const RenderSettings& settings,
+                                        const std::vector<WeakPerspectiveCamera<float>>& cameras) {
   RenderSettings hard_only = settings;
   hard_only.soft_silhouette = false;
   Renderer renderer(hard_only);
   const MatrixX3fR centred = centred_vertices(mesh.vertices);
   std::vector<Image> pictures;
-  for (const TurntableView& view : turntable_views(views)) {
+  for (const WeakPerspectiveCamera<float>& camera : cameras) {
     pictures.push_back(
-        white_background_picture(renderer.render(project(view.camera, centred), mesh, texture)));
+        white_background_picture(renderer.render(project(camera, centred), mesh, texture)));
   }
   return pictures;
+}
+
+std::vector<Image> render_turntable(const MeshArrays& mesh, const PlanarMap& texture,
+                                    const RenderSettings& settings, int views) {
+  std::vector<WeakPerspectiveCamera<float>> cameras;
+  for (const TurntableView& view : turntable_views(views)) cameras.push_back(view.camera);
+  return render_centred_views(mesh, texture, settings, cameras);
 }
 
 }  // namespace meshinv::render

@@ -30,6 +30,12 @@ MatrixX3fR centred_vertices(const MatrixX3fR& vertices);
 // [0, 1], for textures in [−1, 1].
 Image white_background_picture(const RenderResult& render);
 
+// Renders `mesh` (object-space vertices, centred at their mean first) with `texture` from each
+// camera, hard silhouette only, and returns the white-background pictures.
+std::vector<Image> render_centred_views(const MeshArrays& mesh, const PlanarMap& texture,
+                                        const RenderSettings& settings,
+                                        const std::vector<WeakPerspectiveCamera<float>>& cameras);
+
 // Renders all views of `mesh` (object-space vertices) with `texture` and returns their pictures.
 std::vector<Image> render_turntable(const MeshArrays& mesh, const PlanarMap& texture,
                                     const RenderSettings& settings, int views = kTurntableViews);

@@ -31,20 +31,13 @@ Image resized(const Image& image, int size) {
 
 std::vector<Image> sample_views(const MeshArrays& mesh, const PlanarMap& texture,
                                 const render::RenderSettings& settings, int views) {
-  render::RenderSettings hard_only = settings;
-  hard_only.soft_silhouette = false;
-  render::Renderer renderer(hard_only);
-  const MatrixX3fR centred = render::centred_vertices(mesh.vertices);
-  std::vector<Image> pictures;
+  std::vector<WeakPerspectiveCamera<float>> cameras(size_t(std::max(views, 0)));
   for (int k = 0; k < views; ++k) {
-    WeakPerspectiveCamera<float> camera;
-    camera.scale = render::kTurntableScale;
-    camera.quaternion =
+    cameras[size_t(k)].scale = render::kTurntableScale;
+    cameras[size_t(k)].quaternion =
         dataset::view_quaternion(360.0f * float(k) / float(views), kSampleViewElevationDegrees);
-    pictures.push_back(render::white_background_picture(
-        renderer.render(project(camera, centred), mesh, texture)));
   }
-  return pictures;
+  return render::render_centred_views(mesh, texture, settings, cameras);
 }
 
 Image sample_grid(prior::Generator& generator, const Mesh& template_mesh,
