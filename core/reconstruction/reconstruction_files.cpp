@@ -72,7 +72,8 @@ ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& te
   render::RenderSettings settings;
   settings.width = settings.height = options.image_size;
   settings.threads = options.threads;
-  const std::vector<Image> views = render::render_turntable(arrays, result.texture, settings);
+  const std::vector<Image> views = render::render_centred_views(
+      arrays, result.texture, settings, render::photo_turntable_cameras(result.camera));
   write_image(staging.file("turntable.png"), contact_sheet(views, kTurntableColumns));
   write_image(staging.file("overlay.png"), overlay_picture(result));
   write_camera_json(staging.file("camera.json"), result.camera);

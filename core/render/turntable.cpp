@@ -45,6 +45,19 @@ std::vector<TurntableView> turntable_views(int views) {
   return result;
 }
 
+std::vector<WeakPerspectiveCamera<float>> photo_turntable_cameras(
+    const WeakPerspectiveCamera<float>& photo, int views) {
+  std::vector<WeakPerspectiveCamera<float>> cameras;
+  const Eigen::Vector4f q = photo.quaternion.normalized();
+  for (int k = 0; k < views; ++k) {
+    WeakPerspectiveCamera<float> camera;
+    camera.scale = kTurntableScale;
+    camera.quaternion = hamilton(axis_angle(Eigen::Vector3f::UnitY(), 360.0 * k / views), q);
+    cameras.push_back(camera);
+  }
+  return cameras;
+}
+
 MatrixX3fR centred_vertices(const MatrixX3fR& vertices) {
   MatrixX3fR centred = vertices;
   centred.rowwise() -= vertices.colwise().mean();

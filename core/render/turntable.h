@@ -23,6 +23,13 @@ Eigen::Vector4f turntable_canonical_quaternion();
 // `views` views at azimuths 360°·k/views (12 → every 30°, the reference's protocol).
 std::vector<TurntableView> turntable_views(int views = kTurntableViews);
 
+// `views` cameras that spin the object about the picture's vertical axis starting from `photo`'s
+// rotation (view 0 sees it as the photo does): q_k = Ry(360°·k/views) ⊗ q_photo, at the
+// turntable's scale, no translation. Unlike turntable_views(), whose R0 suits CUB's canonical
+// birds, this shows any object upright when its photo does (reconstruct's turntable.png).
+std::vector<WeakPerspectiveCamera<float>> photo_turntable_cameras(
+    const WeakPerspectiveCamera<float>& photo, int views = kTurntableViews);
+
 // Vertices minus their mean, as the reference centres them for novel views.
 MatrixX3fR centred_vertices(const MatrixX3fR& vertices);
 

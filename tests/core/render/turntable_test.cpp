@@ -60,3 +60,31 @@ TEST_CASE("textures convert between images and [-1, 1] maps") {
   CHECK(texture.at(1, 0, 2) == doctest::Approx(2 * image.at(2, 0, 1) - 1));
   CHECK(image_from_texture(texture).pixels == image.pixels);
 }
+
+TEST_CASE("the photo turntable starts at the photo's rotation and spins about the picture's vertical") {
+  WeakPerspectiveCamera<float> photo;
+  photo.scale = 1.3f;
+  photo.tx = 0.2f;
+  photo.quaternion = Eigen::Vector4f(0.9f, 0.3f, -0.2f, 0.1f) * 2.0f;  // not unit: normalised
+  const std::vector<WeakPerspectiveCamera<float>> cameras = photo_turntable_cameras(photo, 12);
+  REQUIRE(cameras.size() == 12);
+  const Eigen::Vector4f q = photo.quaternion.normalized();
+  const Eigen::Quaternionf r_photo(q[0], q[1], q[2], q[3]);
+  const Eigen::Vector3f v(0.3f, -0.2f, 0.9f);
+  for (int k : {0, 3, 7}) {
+    const Eigen::Vector4f qk = cameras[size_t(k)].quaternion;
+    const Eigen::Quaternionf r(qk[0], qk[1], qk[2], qk[3]);
+    const Eigen::Vector3f expected =
+        Eigen::AngleAxisf(float(M_PI) * float(k) / 6.0f, Eigen::Vector3f::UnitY()) * (r_photo * v);
+    CHECK((r * v - expected).norm() < 1e-5f);
+    CHECK(cameras[size_t(k)].scale == kTurntableScale);
+    CHECK(cameras[size_t(k)].tx == 0.0f);
+  }
+  // A point on the picture's vertical through the centre stays there in every view.
+  const Eigen::Vector3f up_in_object = r_photo.inverse() * Eigen::Vector3f(0, 1, 0);
+  for (const WeakPerspectiveCamera<float>& camera : cameras) {
+    const Eigen::Vector3f seen = qrot(camera.quaternion, up_in_object);
+    CHECK(std::abs(seen.x()) < 1e-5f);
+    CHECK(std::abs(seen.z()) < 1e-5f);
+  }
+}
