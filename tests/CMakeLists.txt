@@ -188,6 +188,11 @@ add_test(NAME "parity: inception_v3 and FID vs PyTorch" COMMAND ${MESHINV_TORCH_
 set_tests_properties("parity: inception folder" PROPERTIES FIXTURES_SETUP inception_folder)
 set_tests_properties("parity: random inception_v3 from PyTorch" PROPERTIES
   FIXTURES_REQUIRED inception_folder FIXTURES_SETUP inception_checkpoint)
+add_test(NAME "parity: converters refuse bad state dicts" COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/parity/converter_errors.sh ${MESHINV_TORCH_PYTHON} ${PROJECT_SOURCE_DIR}
+  ${MESHINV_TEST_SCRATCH_DIR} ${vgg_dir}/vgg19.pth ${inception_dir}/inception_v3.pth)
+set_tests_properties("parity: converters refuse bad state dicts" PROPERTIES
+  FIXTURES_REQUIRED "vgg_checkpoint;inception_checkpoint")
 set_tests_properties("parity: convert inception_v3" PROPERTIES
   FIXTURES_REQUIRED inception_checkpoint FIXTURES_SETUP inception_model)
 set_tests_properties("parity: run inception_v3" PROPERTIES

@@ -148,6 +148,19 @@ def write_safetensors(path, metadata, tensors):
         raise
 
 
+def checked_tensor(state, name, shape, architecture):
+    """state[name] as a contiguous float32 array, or ConversionError naming the entry when it is
+    missing (not an `architecture` state dict?), of another shape or not finite."""
+    if name not in state:
+        raise ConversionError(f"state dict has no {name} (not a torchvision {architecture}?)")
+    tensor = state[name].detach().to(torch.float32)
+    if tuple(tensor.shape) != shape:
+        raise ConversionError(f"{name} has shape {tuple(tensor.shape)}, expected {shape}")
+    if not torch.isfinite(tensor).all():
+        raise ConversionError(f"{name} holds non-finite values")
+    return tensor.contiguous().numpy()
+
+
 def convert_state_dict_file(tool, description, convert_state):
     """The command line shared by the converters of torchvision state dicts (VGG, Inception):
     `tool STATE_DICT.pth OUTPUT.safetensors`, a plain state dict or a dict holding one under

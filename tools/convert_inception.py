@@ -14,10 +14,9 @@ Usage: convert_inception.py INCEPTION_V3_STATE_DICT.pth OUTPUT.safetensors
 import os
 import sys
 
-import torch
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from convert_checkpoint import ConversionError, convert_state_dict_file  # noqa: E402
+from convert_checkpoint import (ConversionError, checked_tensor,  # noqa: E402
+                                convert_state_dict_file)
 
 ARCHITECTURE = "torchvision_inception_v3_pool3"
 DROPPED_PREFIXES = ("fc.", "AuxLogits.")
@@ -80,14 +79,7 @@ def convert_state(state):
         for suffix, shape in entries:
             name = f"{layer}.{suffix}"
             expected.add(name)
-            if name not in state:
-                raise ConversionError(f"state dict has no {name} (not a torchvision inception_v3?)")
-            tensor = state[name].detach().to(torch.float32)
-            if tuple(tensor.shape) != shape:
-                raise ConversionError(f"{name} has shape {tuple(tensor.shape)}, expected {shape}")
-            if not torch.isfinite(tensor).all():
-                raise ConversionError(f"{name} holds non-finite values")
-            tensors.append((name, tensor.contiguous().numpy()))
+            tensors.append((name, checked_tensor(state, name, shape, "inception_v3")))
     for name in state:
         if name in expected or name.startswith(DROPPED_PREFIXES) or name.endswith(
                 ".num_batches_tracked"):

@@ -13,10 +13,8 @@ Usage: convert_vgg.py VGG19_STATE_DICT.pth OUTPUT.safetensors
 import os
 import sys
 
-import torch
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from convert_checkpoint import ConversionError, convert_state_dict_file  # noqa: E402
+from convert_checkpoint import checked_tensor, convert_state_dict_file  # noqa: E402
 
 ARCHITECTURE = "vgg19_features_relu3_1"
 # torchvision vgg19.features index, input and output channels of each convolution up to relu3_1.
@@ -29,14 +27,7 @@ def convert_state(state):
         for suffix, shape in (("weight", (out_channels, in_channels, 3, 3)),
                               ("bias", (out_channels,))):
             name = f"features.{index}.{suffix}"
-            if name not in state:
-                raise ConversionError(f"state dict has no {name} (not a torchvision vgg19?)")
-            tensor = state[name].detach().to(torch.float32)
-            if tuple(tensor.shape) != shape:
-                raise ConversionError(f"{name} has shape {tuple(tensor.shape)}, expected {shape}")
-            if not torch.isfinite(tensor).all():
-                raise ConversionError(f"{name} holds non-finite values")
-            tensors.append((name, tensor.contiguous().numpy()))
+            tensors.append((name, checked_tensor(state, name, shape, "vgg19")))
     return {"architecture": ARCHITECTURE}, tensors
 
 
