@@ -12,17 +12,11 @@
 #include "core/metrics/frechet_distance.h"
 #include "core/metrics/inception_features.h"
 #include "geometry/npy.h"
+#include "tests/parity/npy_image.h"
 
 using namespace meshinv;
 
 namespace {
-
-Image load_image(const std::string& path) {
-  const NpyArray<float> a = read_npy_float32(path);
-  Image image(int(a.shape.at(1)), int(a.shape.at(0)), int(a.shape.at(2)));
-  image.pixels = a.values;
-  return image;
-}
 
 Eigen::MatrixXd load_features(const std::string& path) {
   const NpyArray<float> a = read_npy_float32(path);
@@ -52,7 +46,7 @@ int main(int argc, char** argv) try {
   const std::string folder = argv[2];
   std::vector<Image> images;
   for (int k = 0; std::filesystem::exists(folder + "/image_" + std::to_string(k) + ".npy"); ++k) {
-    images.push_back(load_image(folder + "/image_" + std::to_string(k) + ".npy"));
+    images.push_back(test::read_npy_image(folder + "/image_" + std::to_string(k) + ".npy"));
   }
   metrics::InceptionFeatures reduced(argv[1], std::stoi(argv[3]));
   write_features(folder + "/ours_features_reduced.npy", reduced.features(images, 2));

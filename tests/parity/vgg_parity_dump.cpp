@@ -6,19 +6,9 @@
 
 #include "core/loss/vgg_features.h"
 #include "geometry/npy.h"
+#include "tests/parity/npy_image.h"
 
 using namespace meshinv;
-
-namespace {
-
-Image load_image(const std::string& path) {
-  const NpyArray<float> a = read_npy_float32(path);
-  Image image(int(a.shape.at(1)), int(a.shape.at(0)), int(a.shape.at(2)));
-  image.pixels = a.values;
-  return image;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 3) {
@@ -27,8 +17,8 @@ int main(int argc, char** argv) {
   }
   const std::string folder = argv[2];
   loss::VggFeatures vgg(argv[1]);
-  const PlanarMap& features =
-      vgg.forward(load_image(folder + "/image.npy"), load_image(folder + "/mask.npy"));
+  const PlanarMap& features = vgg.forward(test::read_npy_image(folder + "/image.npy"),
+                                          test::read_npy_image(folder + "/mask.npy"));
   const NpyArray<float> upstream = read_npy_float32(folder + "/upstream.npy");
   PlanarMap gradient(features.channels, features.height, features.width);
   std::copy(upstream.values.begin(), upstream.values.end(), gradient.values.data());
