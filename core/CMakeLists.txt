@@ -100,6 +100,9 @@ install(FILES ${train_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/c
 file(GLOB prior_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/prior/*.h)
 install(FILES ${prior_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/prior)
 
+# SVG curves of the inversion and of training (no CGAL).
+add_subdirectory(plot)
+
 # Reconstruction output files, shared by the CLI and the MeshLab plugin (links CGAL through postprocess).
 add_subdirectory(reconstruction)
 

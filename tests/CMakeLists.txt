@@ -43,6 +43,9 @@ add_executable(meshinv_tests
   core/nn/safetensors_test.cpp
   core/nn/spectral_norm_test.cpp
   core/nn/winograd3x3_test.cpp
+  core/plot/curves_svg_test.cpp
+  core/plot/loss_curves_svg_test.cpp
+  core/plot/training_curves_svg_test.cpp
   core/prior/generator_test.cpp
   core/prior/res_block_up_test.cpp
   core/pseudogt/gradient_visibility_test.cpp
@@ -87,6 +90,7 @@ add_executable(meshinv_tests
   plugin/meshinv_facade_test.cpp
 )
 meshinv_target_warnings(meshinv_tests)
+target_link_libraries(meshinv_tests PRIVATE meshinv::plot)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::assets meshinv::postprocess
   meshinv::reconstruction meshinv::evaluation meshinv_plugin_facade doctest::doctest nlohmann_json::nlohmann_json)

@@ -26,3 +26,5 @@ find_package(OpenMP REQUIRED)
 target_link_libraries(meshinv PRIVATE meshinv::core meshinv::assets meshinv::postprocess meshinv::reconstruction meshinv::evaluation
   nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 install(TARGETS meshinv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# train draws its loss curves through meshinv::plot (no CGAL of its own).
+target_link_libraries(meshinv PRIVATE meshinv::plot)

@@ -6,7 +6,6 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(meshinv_reconstruction STATIC
   default_model.cpp
   file_hash.cpp
-  loss_curves_svg.cpp
   reconstruction_files.cpp
   reconstruction_report.cpp
   resize_image.cpp
@@ -16,6 +15,7 @@ add_library(meshinv::reconstruction ALIAS meshinv_reconstruction)
 meshinv_target_warnings(meshinv_reconstruction)
 target_link_libraries(meshinv_reconstruction
   PUBLIC meshinv::core meshinv::postprocess
+  PRIVATE meshinv::plot
   PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
 set_source_files_properties(default_model.cpp PROPERTIES COMPILE_DEFINITIONS
   "MESHINV_INSTALLED_MODELS_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/meshinv/models\";MESHINV_SOURCE_MODELS_DIR=\"${PROJECT_SOURCE_DIR}/samples/models\"")

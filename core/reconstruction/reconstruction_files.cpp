@@ -3,7 +3,7 @@
 #include <fstream>
 #include <vector>
 
-#include "core/reconstruction/loss_curves_svg.h"
+#include "core/plot/loss_curves_svg.h"
 #include "core/reconstruction/resize_image.h"
 #include "core/render/turntable.h"
 #include "geometry/camera_json.h"
@@ -84,7 +84,7 @@ ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& te
   }
   {
     std::ofstream svg(staging.file("loss.svg"));
-    svg << loss_curves_svg(result.stages, options.losses);
+    svg << plot::loss_curves_svg(result.stages, options.losses);
     // report.json last: its presence marks a finished item for `reconstruct --batch`.
     std::ofstream report(staging.file("report.json"));
     report << reconstruction_report_json(result, options, photo, model, output.mesh_checks,
