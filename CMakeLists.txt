@@ -44,6 +44,11 @@ add_subdirectory(core)
 add_subdirectory(tools)
 add_subdirectory(plugin)
 
+# Where the tests make their scratch folders (tests/test_support.h).
+set(MESHINV_TEST_SCRATCH_DIR ${PROJECT_BINARY_DIR}/tests/scratch)
+if(MESHINV_BUILD_TESTS OR MESHINV_BUILD_BENCHMARKS)
+  add_subdirectory(tests/support)  # fixtures of the tests that the benchmarks use too
+endif()
 if(MESHINV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

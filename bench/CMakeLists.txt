@@ -5,9 +5,9 @@ meshinv_target_warnings(geometry_bench)
 target_link_libraries(geometry_bench PRIVATE meshinv::geometry benchmark::benchmark)
 
 find_package(embree 3 REQUIRED)
-add_executable(render_bench render_bench.cpp ${PROJECT_SOURCE_DIR}/tests/support/naive_rasterizer.cpp)
+add_executable(render_bench render_bench.cpp)
 meshinv_target_warnings(render_bench)
-target_link_libraries(render_bench PRIVATE meshinv::core benchmark::benchmark embree)
+target_link_libraries(render_bench PRIVATE meshinv::core meshinv::test_support benchmark::benchmark embree)
 
 add_executable(loss_bench loss_bench.cpp)
 meshinv_target_warnings(loss_bench)
@@ -36,8 +36,6 @@ add_executable(pseudogt_bench pseudogt_bench.cpp)
 meshinv_target_warnings(pseudogt_bench)
 target_link_libraries(pseudogt_bench PRIVATE meshinv::core benchmark::benchmark embree)
 # GAN training throughput by component (docs/performance.md, docs/training.md).
-add_executable(train_timing train_timing.cpp ${PROJECT_SOURCE_DIR}/tests/support/tiny_pseudogt.cpp)
+add_executable(train_timing train_timing.cpp)
 meshinv_target_warnings(train_timing)
-target_link_libraries(train_timing PRIVATE meshinv::core)
-target_compile_definitions(train_timing PRIVATE
-  MESHINV_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+target_link_libraries(train_timing PRIVATE meshinv::core meshinv::test_support)

@@ -1,15 +1,11 @@
 find_package(doctest REQUIRED)
 include(doctest)
 
-set(MESHINV_TEST_SCRATCH_DIR ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 file(MAKE_DIRECTORY ${MESHINV_TEST_SCRATCH_DIR})
 
 add_executable(meshinv_tests
   test_main.cpp
-  test_support.cpp
-  support/naive_rasterizer.cpp
   core/dataset/dataset_test.cpp
-  support/tiny_pseudogt.cpp
   core/inversion/direct_fit_test.cpp
   core/inversion/inverter_test.cpp
   core/metrics/camera_alignment_test.cpp
@@ -90,7 +86,7 @@ add_executable(meshinv_tests
   plugin/meshinv_facade_test.cpp
 )
 meshinv_target_warnings(meshinv_tests)
-target_link_libraries(meshinv_tests PRIVATE meshinv::plot)
+target_link_libraries(meshinv_tests PRIVATE meshinv::plot meshinv::test_support)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::assets meshinv::postprocess
   meshinv::reconstruction meshinv::evaluation meshinv_plugin_facade doctest::doctest nlohmann_json::nlohmann_json)
@@ -263,11 +259,9 @@ set_tests_properties("parity: discriminators vs PyTorch" PROPERTIES
   FIXTURES_REQUIRED discriminator_outputs)
 
 # A tiny pseudo-GT set for the train command's test (tests/support/tiny_pseudogt.h).
-add_executable(make_tiny_pseudogt support/make_tiny_pseudogt.cpp support/tiny_pseudogt.cpp)
+add_executable(make_tiny_pseudogt support/make_tiny_pseudogt.cpp)
 meshinv_target_warnings(make_tiny_pseudogt)
-target_link_libraries(make_tiny_pseudogt PRIVATE meshinv::core)
-target_compile_definitions(make_tiny_pseudogt PRIVATE
-  MESHINV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(make_tiny_pseudogt PRIVATE meshinv::test_support)
 add_test(NAME "cli: train command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_command.sh
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} $<TARGET_FILE:make_tiny_pseudogt>)
 set_tests_properties("cli: train command" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
@@ -302,9 +296,9 @@ set_tests_properties("cli: bundled prior reconstructs a held-out car" PROPERTIES
 # assets are absent.
 set(MESHINV_ASSETS_DIR ${PROJECT_SOURCE_DIR}/data/assets CACHE PATH
   "Assets fetched by scripts/fetch-assets.sh; the asset tests skip without them")
-add_executable(meshinv_asset_tests assets/asset_tests.cpp test_support.cpp)
+add_executable(meshinv_asset_tests assets/asset_tests.cpp)
 meshinv_target_warnings(meshinv_asset_tests)
-target_link_libraries(meshinv_asset_tests PRIVATE meshinv::core meshinv::assets doctest::doctest
+target_link_libraries(meshinv_asset_tests PRIVATE meshinv::test_support meshinv::core meshinv::assets doctest::doctest
   nlohmann_json::nlohmann_json)
 target_compile_definitions(meshinv_asset_tests PRIVATE
   MESHINV_ASSETS_DIR="${MESHINV_ASSETS_DIR}"
