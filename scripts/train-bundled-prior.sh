@@ -8,11 +8,19 @@
 # and a build in build/). Run it with `nice` on a shared machine.
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-work=${1:-"$repo/data/prior"}
 meshinv="$repo/build/tools/meshinv"
+assets="$repo/data/assets"
+if [ $# -ge 1 ]; then
+  work=$1  # as given: the reports record it so
+else
+  # From the repository, with paths relative to it: the reports name the folders they read that
+  # way (samples/models/cars_small.training_report.json ships one), never this machine's layout.
+  cd "$repo"
+  work=data/prior assets=data/assets
+fi
 export OMP_WAIT_POLICY=passive
 mkdir -p "$work"
-"$meshinv" dataset render "$repo/data/assets" -o "$work/cars" --views 100 --size 256 --seed 1 --quiet
+"$meshinv" dataset render "$assets" -o "$work/cars" --views 100 --size 256 --seed 1 --quiet
 pseudogt=pgt-asset
 "$meshinv" pseudogt "$work/cars/manifest.csv" -o "$work/$pseudogt" --resolution 128 --split train \
   --template-rings 31 --shape-fit per-asset --shape-metrics --quiet
