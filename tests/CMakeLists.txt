@@ -116,6 +116,10 @@ else()
                   "(scripts/setup.sh installs both)")
 endif()
 
+# F18: the shipped and documented meshlabserver scripts list every parameter (no MeshLab needed).
+add_test(NAME "faults: F18 .mlx scripts list every parameter" COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/faults/f18_mlx_scripts_complete.sh ${PROJECT_SOURCE_DIR})
+
 add_test(NAME "cli: template command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/template_command.sh
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR})
 
