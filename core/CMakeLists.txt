@@ -71,6 +71,7 @@ add_library(meshinv_core STATIC
   train/spectral_norm_binding.cpp
   train/trainable_generator.cpp
   train/training_config.cpp
+  train/training_report.cpp
   train/uv_discriminator.cpp
   train/uv_discriminators.cpp
   train/virtual_mirroring.cpp

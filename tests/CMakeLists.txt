@@ -58,6 +58,7 @@ add_executable(meshinv_tests
   core/train/pseudogt_dataset_test.cpp
   core/train/sample_grid_test.cpp
   core/train/spectral_norm_binding_test.cpp
+  core/train/training_report_test.cpp
   core/train/uv_discriminator_test.cpp
   core/train/virtual_mirroring_test.cpp
   geometry/camera_json_test.cpp

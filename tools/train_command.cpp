@@ -12,6 +12,7 @@
 #include "core/plot/training_curves_svg.h"
 #include "core/train/gan_trainer.h"
 #include "core/train/sample_grid.h"
+#include "core/train/training_report.h"
 #include "geometry/atomic_output.h"
 #include "geometry/error.h"
 #include "geometry/template_sphere.h"
@@ -116,24 +117,6 @@ class ProgressNote {
   double real_ = 0, fake_ = 0, generator_ = 0;
 };
 
-Json timings_json(const train::TrainingTimings& t) {
-  const double images = double(std::max<int64_t>(1, t.generated_images));
-  Json seconds_per_image = {{"data", t.data / images},
-                            {"generator_forward", t.generator_forward / images},
-                            {"generator_backward", t.generator_backward / images},
-                            {"uv_discriminators_forward", t.uv_forward / images},
-                            {"uv_discriminators_backward", t.uv_backward / images},
-                            {"render", t.render / images},
-                            {"render_backward", t.render_backward / images},
-                            {"patch_discriminator_forward", t.patch_forward / images},
-                            {"patch_discriminator_backward", t.patch_backward / images},
-                            {"optimiser", t.optimiser / images}};
-  return {{"generated_images", t.generated_images},
-          {"seconds", t.total()},
-          {"images_per_second", t.total() > 0 ? double(t.generated_images) / t.total() : 0.0},
-          {"seconds_per_image", seconds_per_image}};
-}
-
 // One training run's fixed facts: its inputs and where it writes.
 struct TrainingRun {
   std::string pseudogt, output, work, checkpoint;
@@ -198,8 +181,8 @@ void start_or_resume(train::GanTrainer& trainer, const TrainingRun& run, bool re
 }
 
 // The checkpoint and, beside it, the loss log, curves, this iteration's sample grid and the report.
-void write_products(train::GanTrainer& trainer, const TrainingRun& run,
-                    const train::TrainingConfig& config, int items, const Mesh& template_mesh) {
+void write_products(train::GanTrainer& trainer, const TrainingRun& run, int items,
+                    const Mesh& template_mesh) {
   trainer.save_checkpoint(run.checkpoint);
   const fs::path work(run.work);
   write_text((work / "log.csv").string(), train::training_log_csv(trainer.log()));
@@ -211,18 +194,8 @@ void write_products(train::GanTrainer& trainer, const TrainingRun& run,
   char name[64];
   std::snprintf(name, sizeof name, "samples_%07lld.png", (long long)trainer.iteration());
   write_image((work / name).string(), train::sample_grid(trainer.average(), template_mesh, grid));
-  const Json report = {{"configuration", config.name},
-                       {"pseudogt", run.pseudogt},
-                       {"items", items},
-                       {"batch_size", config.batch_size},
-                       {"seed", run.seed},
-                       {"iteration", trainer.iteration()},
-                       {"parameters",
-                        {{"generator", trainer.generator().generator().parameter_count()},
-                         {"uv_discriminators", trainer.uv_discriminators().parameter_count()},
-                         {"patch_discriminator", trainer.patch_discriminator().parameter_count()}}},
-                       {"this_run", timings_json(trainer.timings())}};
-  write_text((work / "report.json").string(), report.dump(2) + "\n");
+  write_text((work / "report.json").string(),
+             train::training_report_json(trainer, {run.pseudogt, items, run.seed}));
 }
 
 void check_finite(const train::IterationLog& l, const std::string& checkpoint) {
@@ -268,7 +241,7 @@ int run_train_command(int argc, char** argv) {
     note.record(l);
     progress.update(int(trainer.iteration()), note.text(trainer.timings()));
     if (trainer.iteration() % run.every == 0 || trainer.iteration() == run.iterations) {
-      write_products(trainer, run, config, dataset.size(), template_mesh);
+      write_products(trainer, run, dataset.size(), template_mesh);
     }
   }
   trainer.save_model(run.output);
