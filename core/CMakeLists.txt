@@ -15,7 +15,9 @@ add_library(meshinv_core STATIC
   inversion/inverter.cpp
   inversion/objective.cpp
   inversion/phase_profile.cpp
+  inversion/pose_variables.cpp
   inversion/prepare_photo.cpp
+  inversion/staged_optimisation.cpp
   inversion/synthetic_photo.cpp
   loss/chamfer_mask.cpp
   loss/chamfer_texture.cpp

@@ -21,7 +21,9 @@ add_executable(meshinv_tests
   core/metrics/latent_sensitivity_test.cpp
   core/metrics/novel_views_test.cpp
   core/inversion/objective_test.cpp
+  core/inversion/pose_variables_test.cpp
   core/inversion/prepare_photo_test.cpp
+  core/inversion/staged_optimisation_test.cpp
   core/loss/chamfer_mask_test.cpp
   core/loss/chamfer_texture_test.cpp
   core/loss/chamfer_texture_feature_test.cpp

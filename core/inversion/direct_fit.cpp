@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "core/inversion/final_state.h"
+#include "core/inversion/pose_variables.h"
+#include "core/inversion/staged_optimisation.h"
 #include "core/nn/adam.h"
 #include "geometry/error.h"
 #include "geometry/template_sphere.h"
@@ -31,11 +35,33 @@ Eigen::Vector3f start_colour(TextureStart start, const PreparedPhoto& photo) {
   return colour.cwiseMax(-kMaxStartColour).cwiseMin(kMaxStartColour);
 }
 
-nn::AdamOptions pose_adam_options() {
-  nn::AdamOptions options;
-  options.beta1 = kAdamBeta1;  // the inversion's pose betas (method-reference §6)
-  options.beta2 = kAdamBeta2;
-  return options;
+// What the baseline optimises: the half mesh map (zero: the template sphere), the half texture
+// logits (uniform) and the pose.
+struct DirectVariables {
+  DirectVariables(int texture_size, const Eigen::Vector3f& colour,
+                  const WeakPerspectiveCamera<float>& camera);
+  std::vector<nn::Parameter*> parameters();
+
+  nn::Parameter shape, texture;
+  PoseVariables pose;
+};
+
+DirectVariables::DirectVariables(int texture_size, const Eigen::Vector3f& colour,
+                                 const WeakPerspectiveCamera<float>& camera) {
+  shape.resize({1, 3, kDirectMeshMapSize, kDirectMeshMapSize / 2});
+  shape.value.set_zero();
+  texture.resize({1, 3, texture_size, texture_size / 2});
+  const Eigen::Index plane = Eigen::Index(texture_size) * (texture_size / 2);
+  for (int c = 0; c < 3; ++c) {
+    texture.value.flat().segment(c * plane, plane).setConstant(std::atanh(colour[c]));
+  }
+  pose.set(camera);
+}
+
+std::vector<nn::Parameter*> DirectVariables::parameters() {
+  std::vector<nn::Parameter*> parameters = {&shape, &texture};
+  for (nn::Parameter* p : pose.parameters()) parameters.push_back(p);
+  return parameters;
 }
 
 void copy_to_map(const nn::Parameter& parameter, PlanarMap& map) {
@@ -124,119 +150,56 @@ InversionResult DirectFitter::fit(const Image& photo, const Image& mask,
   result.timings.camera = phase.wall();
   result.cpu_timings.camera = phase.cpu();
 
+  optimise(progress, result);
+  result.timings.total = start.wall();
+  result.cpu_timings.total = start.cpu();
+  return result;
+}
+
+void DirectFitter::optimise(const ProgressCallback& progress, InversionResult& result) {
   // The variables: zero displacement, a uniform texture, the camera as the inversion holds it.
   const int size = kDirectMeshMapSize, texture_size = direct_.texture_resolution;
-  nn::Parameter shape, texture, scale, translation, quaternion;
-  shape.resize({1, 3, size, size / 2});
-  shape.value.set_zero();
-  texture.resize({1, 3, texture_size, texture_size / 2});
-  const Eigen::Vector3f colour = start_colour(direct_.texture_start, result.input);
-  const Eigen::Index plane = Eigen::Index(texture_size) * (texture_size / 2);
-  for (int c = 0; c < 3; ++c) {
-    texture.value.flat().segment(c * plane, plane).setConstant(std::atanh(colour[c]));
-  }
-  scale.resize({1, 1, 1, 1});
-  translation.resize({1, 3, 1, 1});
-  quaternion.resize({1, 4, 1, 1});
-  const auto set_pose = [&](const WeakPerspectiveCamera<float>& c) {
-    scale.value.data()[0] = c.scale;
-    translation.value.data()[0] = c.tx;
-    translation.value.data()[1] = c.ty;
-    translation.value.data()[2] = 0;
-    Eigen::Map<Eigen::Vector4f>(quaternion.value.data()) = c.quaternion;
-  };
-  const auto pose = [&] {
-    WeakPerspectiveCamera<float> c;
-    c.scale = scale.value.data()[0];
-    c.tx = translation.value.data()[0];
-    c.ty = translation.value.data()[1];
-    c.quaternion = Eigen::Map<const Eigen::Vector4f>(quaternion.value.data());
-    return c;
-  };
-  set_pose(result.initial_camera);
+  DirectVariables variables(texture_size, start_colour(direct_.texture_start, result.input),
+                            result.initial_camera);
   nn::AdamOptions map_options;
   map_options.beta1 = kDirectMapAdamBeta1;
   map_options.beta2 = kDirectMapAdamBeta2;
-  nn::Adam shape_adam({&shape}, map_options), texture_adam({&texture}, map_options);
-  nn::Adam pose_adam({&scale, &translation, &quaternion}, pose_adam_options());
+  nn::Adam shape_adam({&variables.shape}, map_options);
+  nn::Adam texture_adam({&variables.texture}, map_options);
+  nn::Adam pose_adam(variables.pose.parameters(), inversion_adam_options());
 
+  StagedProblem problem;
+  problem.variables = variables.parameters();
+  problem.adams = {{&shape_adam, direct_.shape_learning_rates},
+                   {&texture_adam, direct_.texture_learning_rates},
+                   {&pose_adam, options_.pose_learning_rates, &StageLog::pose_learning_rate}};
   PlanarMap half_map(3, size, size / 2), logits(3, texture_size, texture_size / 2);
-  const auto evaluate = [&](bool gradient) -> const DirectObjectiveValue& {
-    copy_to_map(shape, half_map);
-    copy_to_map(texture, logits);
-    return objective_.evaluate(half_map, logits, pose(), gradient);
-  };
-  struct State {
-    Eigen::VectorXf shape, texture, scale, translation, quaternion;
-  };
-  const auto save = [&] {
-    return State{shape.value.flat(), texture.value.flat(), scale.value.flat(),
-                 translation.value.flat(), quaternion.value.flat()};
-  };
-  const auto restore = [&](const State& s) {
-    shape.value.flat() = s.shape;
-    texture.value.flat() = s.texture;
-    scale.value.flat() = s.scale;
-    translation.value.flat() = s.translation;
-    quaternion.value.flat() = s.quaternion;
+  problem.evaluate = [&](bool gradient) {
+    copy_to_map(variables.shape, half_map);
+    copy_to_map(variables.texture, logits);
+    const DirectObjectiveValue& value =
+        objective_.evaluate(half_map, logits, variables.pose.camera(), gradient);
+    if (gradient && value.finite) {
+      copy_to_gradient(value.shape_gradient, variables.shape);
+      copy_to_gradient(value.texture_gradient, variables.texture);
+      variables.pose.set_gradient(value.camera_gradient);
+    }
+    return Evaluation{value.terms, value.finite};
   };
 
-  phase = Stopwatch();
-  const DirectObjectiveValue& initial = evaluate(false);
+  const Stopwatch phase;
+  const Evaluation initial = problem.evaluate(false);
   if (!initial.finite) throw Error("the objective is not finite at the template and camera");
   result.initial_losses = initial.terms;
   result.initial_vertices = objective_.vertices();
-  State last_finite = save();
-  for (size_t stage = 0; stage < options_.iterations.size(); ++stage) {
-    const Stopwatch stage_start;
-    StageLog log;
-    log.pose_learning_rate = options_.pose_learning_rates[stage];
-    shape_adam.options.learning_rate = direct_.shape_learning_rates[stage];
-    texture_adam.options.learning_rate = direct_.texture_learning_rates[stage];
-    pose_adam.options.learning_rate = log.pose_learning_rate;
-    const int iterations = options_.iterations[stage];
-    const std::string name = "stage " + std::to_string(stage + 1);
-    for (int i = 0; i < iterations; ++i) {
-      const DirectObjectiveValue& value = evaluate(true);
-      if (!value.finite) {
-        restore(last_finite);
-        log.warning = name + " stopped at iteration " + std::to_string(i + 1) +
-                      ": the objective or its gradient is not finite; the last finite state "
-                      "was restored";
-        result.warnings.push_back(log.warning);
-        break;
-      }
-      last_finite = save();
-      log.losses.push_back(value.terms);
-      copy_to_gradient(value.shape_gradient, shape);
-      copy_to_gradient(value.texture_gradient, texture);
-      scale.gradient.data()[0] = value.camera_gradient[0];
-      translation.gradient.data()[0] = value.camera_gradient[1];
-      translation.gradient.data()[1] = value.camera_gradient[2];
-      translation.gradient.data()[2] = 0;  // the translation's z has no effect (§3)
-      quaternion.gradient.flat() = value.camera_gradient.tail<4>();
-      shape_adam.step();
-      texture_adam.step();
-      pose_adam.step();
-      if (progress) progress({name, i + 1, iterations, value.terms.total});
-    }
-    log.seconds = stage_start.wall();
-    log.cpu_seconds = stage_start.cpu();
-    result.stages.push_back(std::move(log));
-  }
+  StagedOptimisation optimisation(std::move(problem));
+  result.stages = optimisation.run(options_.iterations, progress, result.warnings);
   result.timings.optimisation = phase.wall();
   result.cpu_timings.optimisation = phase.cpu();
 
   // The final state (the last iterate, as the inversion returns), rendered.
-  if (!evaluate(false).finite) {
-    restore(last_finite);
-    result.warnings.push_back("the final state is not finite; the last finite state was restored");
-  }
-  result.final_losses = evaluate(false).terms;
-  record_final_state(objective_, pose(), options_, result);
-  result.timings.total = start.wall();
-  result.cpu_timings.total = start.cpu();
-  return result;
+  result.final_losses = optimisation.final_losses(result.warnings);
+  record_final_state(objective_, variables.pose.camera(), options_, result);
 }
 
 }  // namespace meshinv::inversion

@@ -82,6 +82,10 @@ class DirectFitter {
   const Mesh& template_mesh() const { return template_; }
 
  private:
+  // The stages from the template, a uniform texture and result.initial_camera; sets the
+  // result's initial and final losses, stages and final state.
+  void optimise(const ProgressCallback& progress, InversionResult& result);
+
   InversionOptions options_;
   DirectFitOptions direct_;
   Mesh template_;

@@ -12,22 +12,6 @@
 #include "geometry/template_sphere.h"
 
 namespace meshinv::inversion {
-namespace {
-
-nn::AdamOptions adam_options() {
-  nn::AdamOptions options;
-  options.beta1 = kAdamBeta1;
-  options.beta2 = kAdamBeta2;
-  return options;
-}
-
-}  // namespace
-
-// The optimised variables at a point whose objective was finite, to go back to (§ issue: NaN
-// during optimisation restores the last finite state).
-struct FiniteState {
-  Eigen::VectorXf z, scale, translation, quaternion;
-};
 
 Inverter::Inverter(std::unique_ptr<prior::Generator> generator, const InversionOptions& options)
     : options_(options),
@@ -37,29 +21,6 @@ Inverter::Inverter(std::unique_ptr<prior::Generator> generator, const InversionO
   generator_->set_training(false);  // eval mode: BN running statistics (method-reference §6)
   z_.name = "z";
   z_.resize({1, generator_->config().latent_dim, 1, 1});
-  scale_.name = "scale";
-  scale_.resize({1, 1, 1, 1});
-  translation_.name = "translation";
-  translation_.resize({1, 3, 1, 1});
-  quaternion_.name = "rotation";
-  quaternion_.resize({1, 4, 1, 1});
-}
-
-WeakPerspectiveCamera<float> Inverter::pose() const {
-  WeakPerspectiveCamera<float> camera;
-  camera.scale = scale_.value.data()[0];
-  camera.tx = translation_.value.data()[0];
-  camera.ty = translation_.value.data()[1];
-  camera.quaternion = Eigen::Map<const Eigen::Vector4f>(quaternion_.value.data());
-  return camera;
-}
-
-void Inverter::set_pose(const WeakPerspectiveCamera<float>& camera) {
-  scale_.value.data()[0] = camera.scale;
-  translation_.value.data()[0] = camera.tx;
-  translation_.value.data()[1] = camera.ty;
-  translation_.value.data()[2] = 0;
-  Eigen::Map<Eigen::Vector4f>(quaternion_.value.data()) = camera.quaternion;
 }
 
 InversionResult Inverter::invert(const Image& photo, const Image& mask,
@@ -115,76 +76,7 @@ InversionResult Inverter::invert(const Image& photo, const Image& mask,
   result.timings.initialisation = phase.wall();
   result.cpu_timings.initialisation = phase.cpu();
 
-  // Optimisation: two Adams, fresh per photo unless the reference's carry-over is asked for.
-  phase = Stopwatch();
-  z_.value.flat() = z.flat();
-  set_pose(result.initial_camera);
-  if (!options_.carry_optimizer_state || !latent_adam_) {
-    latent_adam_.emplace(std::vector<nn::Parameter*>{&z_}, adam_options());
-    pose_adam_.emplace(std::vector<nn::Parameter*>{&scale_, &translation_, &quaternion_},
-                       adam_options());
-  }
-  const ObjectiveValue& initial = objective_.evaluate(z_.value, classes, pose(), false);
-  if (!initial.finite) throw Error("the objective is not finite at the initial z and camera");
-  result.initial_losses = initial.terms;
-  result.initial_vertices = objective_.vertices();
-  FiniteState last_finite{z_.value.flat(), scale_.value.flat(), translation_.value.flat(),
-                          quaternion_.value.flat()};
-  for (size_t stage = 0; stage < options_.iterations.size(); ++stage) {
-    const Stopwatch stage_start;
-    StageLog log;
-    log.latent_learning_rate = options_.latent_learning_rates[stage];
-    log.pose_learning_rate = options_.pose_learning_rates[stage];
-    latent_adam_->options.learning_rate = log.latent_learning_rate;
-    pose_adam_->options.learning_rate = log.pose_learning_rate;
-    const int iterations = options_.iterations[stage];
-    const std::string name = "stage " + std::to_string(stage + 1);
-    for (int i = 0; i < iterations; ++i) {
-      const ObjectiveValue& value = objective_.evaluate(z_.value, classes, pose(), true);
-      if (!value.finite) {
-        z_.value.flat() = last_finite.z;
-        scale_.value.flat() = last_finite.scale;
-        translation_.value.flat() = last_finite.translation;
-        quaternion_.value.flat() = last_finite.quaternion;
-        log.warning = name + " stopped at iteration " + std::to_string(i + 1) +
-                      ": the objective or its gradient is not finite; the last finite state "
-                      "was restored";
-        result.warnings.push_back(log.warning);
-        break;
-      }
-      last_finite = {z_.value.flat(), scale_.value.flat(), translation_.value.flat(),
-                     quaternion_.value.flat()};
-      log.losses.push_back(value.terms);
-      z_.gradient.flat() = value.z_gradient;
-      scale_.gradient.data()[0] = value.camera_gradient[0];
-      translation_.gradient.data()[0] = value.camera_gradient[1];
-      translation_.gradient.data()[1] = value.camera_gradient[2];
-      translation_.gradient.data()[2] = 0;  // the translation's z has no effect (§3)
-      quaternion_.gradient.flat() = value.camera_gradient.tail<4>();
-      latent_adam_->step();
-      if (options_.fine_tune_camera) pose_adam_->step();
-      if (progress) progress({name, i + 1, iterations, value.terms.total});
-    }
-    log.seconds = stage_start.wall();
-    log.cpu_seconds = stage_start.cpu();
-    result.stages.push_back(std::move(log));
-  }
-  result.timings.optimisation = phase.wall();
-  result.cpu_timings.optimisation = phase.cpu();
-
-  // The final state, rendered (the reference returns the last iterate).
-  const ObjectiveValue& final_value = objective_.evaluate(z_.value, classes, pose(), false);
-  if (!final_value.finite) {
-    z_.value.flat() = last_finite.z;
-    scale_.value.flat() = last_finite.scale;
-    translation_.value.flat() = last_finite.translation;
-    quaternion_.value.flat() = last_finite.quaternion;
-    result.warnings.push_back("the final state is not finite; the last finite state was restored");
-    objective_.evaluate(z_.value, classes, pose(), false);
-  }
-  result.final_losses = objective_.evaluate(z_.value, classes, pose(), false).terms;
-  result.z = z_.value;
-  record_final_state(objective_, pose(), options_, result);
+  optimise(classes, z, progress, result);
   result.timings.total = start.wall();
   result.cpu_timings.total = start.cpu();
   return result;
@@ -235,6 +127,50 @@ void Inverter::choose_initial_latent(const std::vector<std::int64_t>& classes,
     if (progress) progress({"init", steps - finalists + i + 1, steps, best});
   }
   result.init_finalists = finalists;
+}
+
+void Inverter::optimise(const std::vector<std::int64_t>& classes, const nn::Tensor& z,
+                        const ProgressCallback& progress, InversionResult& result) {
+  // Two Adams, fresh per photo unless the reference's carry-over is asked for.
+  const Stopwatch phase;
+  z_.value.flat() = z.flat();
+  pose_.set(result.initial_camera);
+  if (!options_.carry_optimizer_state || !latent_adam_) {
+    latent_adam_.emplace(std::vector<nn::Parameter*>{&z_}, inversion_adam_options());
+    pose_adam_.emplace(pose_.parameters(), inversion_adam_options());
+  }
+  const ObjectiveValue& initial = objective_.evaluate(z_.value, classes, pose_.camera(), false);
+  if (!initial.finite) throw Error("the objective is not finite at the initial z and camera");
+  result.initial_losses = initial.terms;
+  result.initial_vertices = objective_.vertices();
+  StagedOptimisation optimisation(staged_problem(classes));
+  result.stages = optimisation.run(options_.iterations, progress, result.warnings);
+  result.timings.optimisation = phase.wall();
+  result.cpu_timings.optimisation = phase.cpu();
+
+  // The final state, rendered (the reference returns the last iterate).
+  result.final_losses = optimisation.final_losses(result.warnings);
+  result.z = z_.value;
+  record_final_state(objective_, pose_.camera(), options_, result);
+}
+
+StagedProblem Inverter::staged_problem(const std::vector<std::int64_t>& classes) {
+  StagedProblem problem;
+  problem.variables = pose_.parameters();
+  problem.variables.insert(problem.variables.begin(), &z_);
+  problem.adams = {
+      {&*latent_adam_, options_.latent_learning_rates, &StageLog::latent_learning_rate},
+      {&*pose_adam_, options_.pose_learning_rates, &StageLog::pose_learning_rate,
+       options_.fine_tune_camera}};
+  problem.evaluate = [this, &classes](bool gradient) {
+    const ObjectiveValue& value = objective_.evaluate(z_.value, classes, pose_.camera(), gradient);
+    if (gradient && value.finite) {
+      z_.gradient.flat() = value.z_gradient;
+      pose_.set_gradient(value.camera_gradient);
+    }
+    return Evaluation{value.terms, value.finite};
+  };
+  return problem;
 }
 
 InversionResult reconstruct(const std::string& model_path, const Image& photo, const Image& mask,

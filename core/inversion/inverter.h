@@ -8,7 +8,6 @@
 //
 // `Inverter` keeps the model, the renderer and every buffer for a batch of photos (building it
 // costs a model load); `reconstruct()` is the one-off form.
-#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,18 +17,14 @@
 #include "core/inversion/inversion_options.h"
 #include "core/inversion/objective.h"
 #include "core/inversion/phase_profile.h"
+#include "core/inversion/pose_variables.h"
 #include "core/inversion/prepare_photo.h"
+#include "core/inversion/progress.h"
+#include "core/inversion/staged_optimisation.h"
 #include "core/nn/adam.h"
 #include "core/prior/generator.h"
 
 namespace meshinv::inversion {
-
-struct StageLog {
-  float latent_learning_rate = 0, pose_learning_rate = 0;
-  std::vector<LossTerms> losses;  // one per iteration, before its update
-  std::string warning;            // set when the stage stopped on a non-finite value
-  double seconds = 0, cpu_seconds = 0;  // wall clock; process CPU, all threads
-};
 
 // Seconds per phase of one photo.
 struct Timings {
@@ -67,14 +62,6 @@ struct InversionResult {
   Timings cpu_timings;  // process CPU, all threads
 };
 
-// What the inversion is doing, for progress displays.
-struct Progress {
-  std::string phase;  // "camera", "init", "stage 1", …
-  int step = 0, steps = 0;
-  double loss = 0;
-};
-using ProgressCallback = std::function<void(const Progress&)>;
-
 class Inverter {
  public:
   // Takes the model; builds the 16-ring template and the objective. Throws meshinv::Error for
@@ -95,23 +82,24 @@ class Inverter {
   const PhaseProfile& iteration_profile() { return objective_.profile(); }
 
  private:
-  WeakPerspectiveCamera<float> pose() const;
-  void set_pose(const WeakPerspectiveCamera<float>& camera);
   // The initial z: the best of options_.init_samples draws (zero for none).
   void choose_initial_latent(const std::vector<std::int64_t>& classes,
                              const WeakPerspectiveCamera<float>& camera,
                              const ProgressCallback& progress, nn::Tensor& z,
                              InversionResult& result);
-  LossTerms optimise_stage(int stage, const std::vector<std::int64_t>& classes,
-                           const ProgressCallback& progress, StageLog& log);
+  // The stages from z and result.initial_camera; sets the result's initial and final losses,
+  // stages, z and final state.
+  void optimise(const std::vector<std::int64_t>& classes, const nn::Tensor& z,
+                const ProgressCallback& progress, InversionResult& result);
+  StagedProblem staged_problem(const std::vector<std::int64_t>& classes);
 
   InversionOptions options_;
   std::unique_ptr<prior::Generator> generator_;
   Mesh template_;
   InversionObjective objective_;
-  // Optimised variables, shaped as the reference's (z 1 × D, scale 1, translation 3 whose z has no
-  // effect, quaternion 4).
-  nn::Parameter z_, scale_, translation_, quaternion_;
+  // Optimised variables, shaped as the reference's (z 1 × D; the pose).
+  nn::Parameter z_;
+  PoseVariables pose_;
   std::optional<nn::Adam> latent_adam_, pose_adam_;
 };
 
