@@ -34,6 +34,21 @@ void resize_crop(const Image& source, const CropBox& crop, float outside, Image&
   }
 }
 
+// Photo NDC → crop NDC: x' = a·x + bx, y' = a·y + by (pixel centres map to pixel centres).
+struct CropMap {
+  double a = 1, bx = 0, by = 0;
+};
+
+CropMap crop_map(const PreparedPhoto& prepared) {
+  if (prepared.photo_width != prepared.photo_height) {
+    throw Error("a camera of the whole photo needs a square photo (this one is " +
+                std::to_string(prepared.photo_width) + "x" + std::to_string(prepared.photo_height) +
+                ")");
+  }
+  const double w = prepared.photo_width, s = prepared.crop.side;
+  return {w / s, (w - 2 * prepared.crop.x0) / s - 1, 1 - (w - 2 * prepared.crop.y0) / s};
+}
+
 }  // namespace
 
 PreparedPhoto prepare_photo(const Image& photo, const Image& mask, int size) {
@@ -94,20 +109,21 @@ PreparedPhoto prepare_photo(const Image& photo, const Image& mask, int size) {
 
 WeakPerspectiveCamera<float> camera_in_crop(const WeakPerspectiveCamera<float>& photo_camera,
                                             const PreparedPhoto& prepared) {
-  if (prepared.photo_width != prepared.photo_height) {
-    throw Error("a camera of the whole photo needs a square photo (this one is " +
-                std::to_string(prepared.photo_width) + "x" + std::to_string(prepared.photo_height) +
-                ")");
-  }
-  // Photo NDC → crop NDC is x' = a·x + bx, y' = a·y + by (pixel centres map to pixel centres).
-  const double w = prepared.photo_width, s = prepared.crop.side;
-  const double a = w / s;
-  const double bx = (w - 2 * prepared.crop.x0) / s - 1;
-  const double by = 1 - (w - 2 * prepared.crop.y0) / s;
+  const CropMap map = crop_map(prepared);
   WeakPerspectiveCamera<float> camera = photo_camera;
-  camera.scale = float(a * photo_camera.scale);
-  camera.tx = float(a * photo_camera.tx + bx);
-  camera.ty = float(a * photo_camera.ty - by);  // NDC y = −(y_cam + ty)
+  camera.scale = float(map.a * photo_camera.scale);
+  camera.tx = float(map.a * photo_camera.tx + map.bx);
+  camera.ty = float(map.a * photo_camera.ty - map.by);  // NDC y = −(y_cam + ty)
+  return camera;
+}
+
+WeakPerspectiveCamera<float> camera_in_photo(const WeakPerspectiveCamera<float>& crop_camera,
+                                             const PreparedPhoto& prepared) {
+  const CropMap map = crop_map(prepared);
+  WeakPerspectiveCamera<float> camera = crop_camera;
+  camera.scale = float(crop_camera.scale / map.a);
+  camera.tx = float((crop_camera.tx - map.bx) / map.a);
+  camera.ty = float((crop_camera.ty + map.by) / map.a);
   return camera;
 }
 

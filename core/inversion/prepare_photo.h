@@ -34,5 +34,9 @@ PreparedPhoto prepare_photo(const Image& photo, const Image& mask, int size = kI
 // photos keep a weak-perspective camera isotropic: throws meshinv::Error for others.
 WeakPerspectiveCamera<float> camera_in_crop(const WeakPerspectiveCamera<float>& photo_camera,
                                             const PreparedPhoto& prepared);
+// The inverse of camera_in_crop: a camera of the crop (its NDC, as the inversion returns it) as
+// the camera of the whole photo. Throws meshinv::Error for a photo that is not square.
+WeakPerspectiveCamera<float> camera_in_photo(const WeakPerspectiveCamera<float>& crop_camera,
+                                             const PreparedPhoto& prepared);
 
 }  // namespace meshinv::inversion

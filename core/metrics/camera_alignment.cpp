@@ -32,23 +32,4 @@ MatrixX3fR align_by_cameras(const MatrixX3fR& vertices,
   return aligned;
 }
 
-WeakPerspectiveCamera<float> camera_in_photo(const WeakPerspectiveCamera<float>& crop_camera,
-                                             const inversion::PreparedPhoto& prepared) {
-  if (prepared.photo_width != prepared.photo_height) {
-    throw Error("a camera of the whole photo needs a square photo (this one is " +
-                std::to_string(prepared.photo_width) + "x" + std::to_string(prepared.photo_height) +
-                ")");
-  }
-  // camera_in_crop: s' = a·s, tx' = a·tx + bx, ty' = a·ty − by.
-  const double w = prepared.photo_width, side = prepared.crop.side;
-  const double a = w / side;
-  const double bx = (w - 2 * prepared.crop.x0) / side - 1;
-  const double by = 1 - (w - 2 * prepared.crop.y0) / side;
-  WeakPerspectiveCamera<float> camera = crop_camera;
-  camera.scale = float(crop_camera.scale / a);
-  camera.tx = float((crop_camera.tx - bx) / a);
-  camera.ty = float((crop_camera.ty + by) / a);
-  return camera;
-}
-
 }  // namespace meshinv::metrics

@@ -22,9 +22,7 @@ MatrixX3fR align_by_cameras(const MatrixX3fR& vertices,
                             QuaternionMode reconstruction_mode,
                             const WeakPerspectiveCamera<float>& reference_camera);
 
-// The inverse of inversion::camera_in_crop: a camera of the pre-processed crop as a camera of the
-// whole (square) photo. Throws meshinv::Error for a photo that is not square.
-WeakPerspectiveCamera<float> camera_in_photo(const WeakPerspectiveCamera<float>& crop_camera,
-                                             const inversion::PreparedPhoto& prepared);
+// The crop camera as a camera of the whole photo: one function, beside camera_in_crop.
+using inversion::camera_in_photo;
 
 }  // namespace meshinv::metrics

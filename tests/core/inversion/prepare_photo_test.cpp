@@ -2,7 +2,10 @@
 
 #include <doctest/doctest.h>
 
+#include "geometry/camera_json.h"
 #include "geometry/error.h"
+#include "geometry/image_io.h"
+#include "tests/test_support.h"
 
 using namespace meshinv;
 using namespace meshinv::inversion;
@@ -78,6 +81,43 @@ TEST_CASE("camera_in_crop maps photo NDC to crop NDC") {
   const Input wide = rectangle(100, 50, 10, 10, 20, 20);
   CHECK_THROWS_WITH_AS(camera_in_crop(camera, prepare_photo(wide.photo, wide.mask)),
                        doctest::Contains("square photo"), Error);
+}
+
+TEST_CASE("camera_in_photo maps a crop camera back to the photo: known values") {
+  // A 100 × 100 photo cropped at (10, 20), side 50: photo NDC → crop NDC is x' = 2x + 0.6,
+  // y' = 2y − 0.2 (camera_in_crop's a = 2, bx = 0.6, by = −0.2).
+  PreparedPhoto prepared;
+  prepared.photo_width = prepared.photo_height = 100;
+  prepared.crop = {10, 20, 50};
+  WeakPerspectiveCamera<float> crop;
+  crop.scale = 1.0f;
+  crop.tx = 1.0f;
+  crop.ty = 0.0f;
+  crop.quaternion = {0.5f, 0.5f, -0.5f, 0.5f};
+  const WeakPerspectiveCamera<float> photo = camera_in_photo(crop, prepared);
+  CHECK(photo.scale == doctest::Approx(0.5));
+  CHECK(photo.tx == doctest::Approx(0.2));     // (1 − 0.6) / 2
+  CHECK(photo.ty == doctest::Approx(-0.1));    // (0 + (−0.2)) / 2
+  CHECK(photo.quaternion == crop.quaternion);  // the rotation is the same in both frames
+  prepared.photo_width = 120;
+  CHECK_THROWS_WITH_AS(camera_in_photo(crop, prepared), doctest::Contains("square photo"), Error);
+}
+
+TEST_CASE("camera_in_photo undoes camera_in_crop on a sample photo and its dataset camera") {
+  const std::string photos = test::data_path("../../samples/photos/");
+  const PreparedPhoto prepared =
+      prepare_photo(read_image(photos + "torcs-car4-trb1_0006.png"),
+                    read_image(photos + "torcs-car4-trb1_0006_mask.png"));
+  const WeakPerspectiveCamera<float> camera =
+      read_camera_json(photos + "torcs-car4-trb1_0006_camera.json");
+  const WeakPerspectiveCamera<float> crop = camera_in_crop(camera, prepared);
+  CHECK(std::abs(crop.scale - camera.scale) > 0.05f);  // the crop is a real zoom
+  const WeakPerspectiveCamera<float> back = camera_in_photo(crop, prepared);
+  CHECK((back.to_vector() - camera.to_vector()).cwiseAbs().maxCoeff() < 1e-6f);
+  // And the other way: a crop camera through the photo and back.
+  CHECK((camera_in_crop(camera_in_photo(crop, prepared), prepared).to_vector() - crop.to_vector())
+            .cwiseAbs()
+            .maxCoeff() < 1e-6f);
 }
 
 TEST_CASE("prepare_photo rejects empty and full-frame masks and mismatched sizes") {
