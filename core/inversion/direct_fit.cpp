@@ -172,7 +172,8 @@ void DirectFitter::optimise(const ProgressCallback& progress, InversionResult& r
   problem.variables = variables.parameters();
   problem.adams = {{&shape_adam, direct_.shape_learning_rates},
                    {&texture_adam, direct_.texture_learning_rates},
-                   {&pose_adam, options_.pose_learning_rates, &StageLog::pose_learning_rate}};
+                   {&pose_adam, options_.pose_learning_rates, &StageLog::pose_learning_rate,
+                    options_.fine_tune_camera}};
   PlanarMap half_map(3, size, size / 2), logits(3, texture_size, texture_size / 2);
   problem.evaluate = [&](bool gradient) {
     copy_to_map(variables.shape, half_map);

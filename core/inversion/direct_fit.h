@@ -67,9 +67,9 @@ void validate(const DirectFitOptions& options, size_t stages);
 
 class DirectFitter {
  public:
-  // Builds the template and the objective. `options`: the stages, pose learning rates, losses
-  // (the latent term does not apply), camera search, seed, threads. Throws meshinv::Error for
-  // invalid options.
+  // Builds the template and the objective. `options`: the stages, pose learning rates, whether
+  // the camera is fine-tuned, losses (the latent term does not apply), camera search, seed,
+  // threads. Throws meshinv::Error for invalid options.
   DirectFitter(const InversionOptions& options, const DirectFitOptions& direct);
   // Fits one photo (any size, RGB) with its mask (same size, one channel). `camera`: the 7-vector
   // camera of the pre-processed crop (§3, §9); estimated from the mask when absent. Throws

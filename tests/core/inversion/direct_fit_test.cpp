@@ -275,6 +275,51 @@ TEST_CASE("no-prior fit estimates the camera from the mask when none is given") 
   CHECK(result.mask_iou > 0.5);
 }
 
+TEST_CASE("no-prior fit with the camera fixed keeps the given camera and still moves the mesh") {
+  const KnownPhoto known = known_photo(16);
+  InversionOptions options = small_options();
+  options.iterations = {6};
+  options.fine_tune_camera = false;
+  DirectFitOptions direct;
+  direct.texture_resolution = 16;
+  direct.template_rings = 16;
+  DirectFitter fitter(options, direct);
+  const WeakPerspectiveCamera<float> camera =
+      camera_in_crop(known.camera, prepare_photo(known.photo, known.mask, kSize));
+  const InversionResult result = fitter.fit(known.photo, known.mask, camera);
+  CHECK(result.camera.scale == camera.scale);
+  CHECK(result.camera.tx == camera.tx);
+  CHECK(result.camera.ty == camera.ty);
+  CHECK((result.camera.quaternion - camera.quaternion.normalized()).cwiseAbs().maxCoeff() == 0);
+  CHECK((result.vertices - result.initial_vertices).cwiseAbs().maxCoeff() > 1e-3f);
+  REQUIRE(result.stages.size() == 1);
+  CHECK(result.stages[0].pose_learning_rate == options.pose_learning_rates[0]);
+}
+
+TEST_CASE("a non-finite no-prior step stops its stage and restores the last finite state") {
+  const KnownPhoto known = known_photo(16);
+  InversionOptions options = small_options();
+  options.iterations = {3, 3};
+  DirectFitOptions direct;
+  direct.texture_resolution = 16;
+  direct.template_rings = 16;
+  direct.shape_learning_rates = {1e-2f, 3e38f};  // the second stage overflows the mesh map
+  DirectFitter fitter(options, direct);
+  const WeakPerspectiveCamera<float> camera =
+      camera_in_crop(known.camera, prepare_photo(known.photo, known.mask, kSize));
+  const InversionResult result = fitter.fit(known.photo, known.mask, camera);
+  REQUIRE(result.stages.size() == 2);
+  CHECK(result.stages[0].warning.empty());
+  CHECK(result.stages[1].warning ==
+        "stage 2 stopped at iteration 2: the objective or its gradient is not finite; the last "
+        "finite state was restored");
+  CHECK(result.stages[1].losses.size() == 1);
+  REQUIRE(!result.warnings.empty());
+  CHECK(result.warnings[0] == result.stages[1].warning);
+  CHECK(result.vertices.allFinite());
+  CHECK(std::isfinite(result.final_losses.total));
+}
+
 TEST_CASE("no-prior options and input are checked") {
   DirectFitOptions direct;
   direct.texture_resolution = 30;
