@@ -50,8 +50,10 @@ int main(int argc, char** argv) {
   Inverter inverter(std::move(generator), options);
   // The figures are the second photo's of a batch: the first call's buffers are page-faulted
   // into place once (~15 µs per 4 KiB page here, build-notes §7), a cost MESHINV_ONE_RUN=1 shows.
-  if (!std::getenv("MESHINV_ONE_RUN")) inverter.invert(photo.photo, photo.mask, 1, std::nullopt);
-  const InversionResult r = inverter.invert(photo.photo, photo.mask, 1, std::nullopt);
+  if (!std::getenv("MESHINV_ONE_RUN"))
+    inverter.invert(prepare_photo(photo.photo, photo.mask), 1, std::nullopt);
+  const InversionResult r =
+      inverter.invert(prepare_photo(photo.photo, photo.mask), 1, std::nullopt);
   // Extrapolation: every candidate screened (or fully scored without screening), then the
   // finalists by the full objective.
   const int screened = r.init_finalists < options.init_samples ? options.init_samples : 0;

@@ -106,8 +106,8 @@ int main(int argc, char** argv) {
         truth.evaluate(z, {class_index}, camera_in_crop(camera, prepared), false).terms.total;
     const double truth_iou = mask_iou(prepared.mask, truth.render_result().hard_mask);
     Inverter inverter(std::move(generator), options);
-    const InversionResult r = inverter.invert(sample.photo, sample.mask, class_index,
-                                              estimate ? std::nullopt : std::optional(start));
+    const InversionResult r =
+        inverter.invert(prepared, class_index, estimate ? std::nullopt : std::optional(start));
     const double extent =
         (sample.vertices.colwise().maxCoeff() - sample.vertices.colwise().minCoeff()).norm();
     auto error_of = [&](const MatrixX3fR& v) {

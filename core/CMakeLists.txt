@@ -49,6 +49,7 @@ add_library(meshinv_core STATIC
   nn/tensor.cpp
   nn/upsample.cpp
   nn/winograd3x3.cpp
+  prior/class_rule.cpp
   prior/generator.cpp
   prior/generator_config.cpp
   prior/generator_file.cpp

@@ -12,6 +12,7 @@ add_library(meshinv_geometry STATIC
   local_frames.cpp
   map_sampling.cpp
   mesh_arrays.cpp
+  mesh_from_arrays.cpp
   mesh_io.cpp
   mesh_map_decoder.cpp
   npy.cpp

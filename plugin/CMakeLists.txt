@@ -4,7 +4,7 @@
 # libraries. filter_meshinv (a MeshLab module, gnu++14 like Debian's MeshLab): the adapter, built
 # when MESHINV_BUILD_PLUGIN is ON, or AUTO and MeshLab, its headers
 # (scripts/fetch-meshlab-sdk.sh) and Qt 5 are found.
-add_library(meshinv_plugin_facade STATIC meshinv_facade.cpp)
+add_library(meshinv_plugin_facade STATIC meshinv_facade.cpp facade_mesh.cpp)
 meshinv_target_warnings(meshinv_plugin_facade)
 # PUBLIC: only the source root, for plugin/meshinv_facade.h. The product libraries are PRIVATE, so
 # their compile options (-march=native, Eigen) stay out of the MeshLab translation unit.

@@ -11,7 +11,6 @@ add_executable(meshinv
   pseudogt_command.cpp
   pseudogt_shapes.cpp
   reconstruct_command.cpp
-  reconstruction_method.cpp
   shard.cpp
   render_command.cpp
   template_command.cpp

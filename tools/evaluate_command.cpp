@@ -29,6 +29,7 @@
 #include "core/reconstruction/default_model.h"
 #include "core/reconstruction/file_hash.h"
 #include "core/reconstruction/reconstruction_files.h"
+#include "core/reconstruction/reconstruction_method.h"
 #include "geometry/atomic_output.h"
 #include "geometry/camera_json.h"
 #include "geometry/contact_sheet.h"
@@ -40,7 +41,6 @@
 #include "tools/commands.h"
 #include "tools/inversion_arguments.h"
 #include "tools/progress_bar.h"
-#include "tools/reconstruction_method.h"
 #include "tools/shard.h"
 
 namespace meshinv::cli {
@@ -206,14 +206,14 @@ ItemInput read_item(const fs::path& root, const dataset::DatasetRow& row) {
 
 // Inverts the row's photo, writes the reconstruction and the metric files into `folder`
 // (item.json last: it marks the item done) and returns the item's record.
-Json evaluate_item(ReconstructionMethod& method, const MeshArrays& template_arrays,
+Json evaluate_item(reconstruction::ReconstructionMethod& method, const MeshArrays& template_arrays,
                    const dataset::DatasetRow& row, const fs::path& root, const fs::path& folder,
                    Settings& settings, const reconstruction::ModelIdentity& model) {
   const auto start = Clock::now();
   const ItemInput input = read_item(root, row);
   const inversion::InversionOptions& options = method.options();
   std::optional<std::int64_t> class_index;
-  if (method.inverter && model.config.class_count > 0) {
+  if (method.kind() == inversion::InversionMethod::gan_inversion && model.config.class_count > 0) {
     if (row.class_index < 0 || row.class_index >= model.config.class_count) {
       throw Error("class " + std::to_string(row.class_index) + " is outside the model's [0, " +
                   std::to_string(model.config.class_count) + ")");
@@ -221,9 +221,9 @@ Json evaluate_item(ReconstructionMethod& method, const MeshArrays& template_arra
     class_index = row.class_index;
   }
   std::optional<WeakPerspectiveCamera<float>> camera;
+  inversion::PreparedPhoto prepared;
   try {
-    const inversion::PreparedPhoto prepared =
-        inversion::prepare_photo(input.photo.photo, input.photo.mask, options.image_size);
+    prepared = inversion::prepare_photo(input.photo.photo, input.photo.mask, options.image_size);
     if (settings.dataset_camera) camera = inversion::camera_in_crop(input.truth.camera, prepared);
   } catch (const Error& error) {
     throw file_error((root / row.mask).string(), error.what());
@@ -231,11 +231,12 @@ Json evaluate_item(ReconstructionMethod& method, const MeshArrays& template_arra
   const double read_seconds = seconds_since(start);
 
   reconstruction::StagingFolder staging(folder);
-  const inversion::InversionResult result = method.run(input.photo, class_index, camera);
+  const inversion::InversionResult result = method.run(prepared, class_index, camera);
   auto stage_start = Clock::now();
   reconstruction::write_reconstruction(staging, method.template_mesh(), result, options,
                                        (root / row.photo).string(), model, settings.output,
                                        method.direct_options());
+  staging.commit();
   const double write_seconds = seconds_since(stage_start);
 
   const metrics::ReconstructionMetrics scores = metrics::evaluate_reconstruction(
@@ -463,17 +464,12 @@ int run_evaluation(const Arguments& args) {
       no_prior ? inversion::InversionMethod::no_prior : inversion::InversionMethod::gan_inversion);
   const fs::path items_folder = output / "items";
   check_one_method(items_folder, method_name);
-  reconstruction::ModelIdentity model;
-  ReconstructionMethod method;
-  if (no_prior) {
-    method.direct.emplace(options, direct);
-  } else {
-    model.path = args.has("model") ? *args.get("model") : reconstruction::default_model_path();
-    model.hash = reconstruction::file_hash(model.path);
-    auto generator = prior::load_generator(model.path);
-    model.config = generator->config();
-    method.inverter.emplace(std::move(generator), options);
+  std::optional<std::string> model_path;
+  if (!no_prior) {
+    model_path = args.has("model") ? *args.get("model") : reconstruction::default_model_path();
   }
+  reconstruction::ReconstructionMethod method(model_path, options, direct);
+  const reconstruction::ModelIdentity& model = method.model();
   const MeshArrays template_arrays = extract_mesh_arrays(method.template_mesh());
   fs::create_directories(items_folder);
 

@@ -139,4 +139,25 @@ inversion::InversionOptions read_inversion_options(const Arguments& args,
   return options;
 }
 
+// The no-prior baseline's options (--rings, --texture-size, --texture-start, the rates).
+inversion::DirectFitOptions read_direct_fit_options(const Arguments& args, size_t stages) {
+  inversion::DirectFitOptions direct;
+  direct.template_rings = args.get_int("rings", inversion::kDirectTemplateRings);
+  direct.texture_resolution = args.get_int("texture-size", inversion::kDirectTextureResolution);
+  if (args.has("texture-start")) {
+    direct.texture_start = inversion::parse_texture_start(*args.get("texture-start"));
+  }
+  const auto scale_rates = [&](const char* option, std::vector<float>& rates) {
+    if (!args.has(option)) return;
+    const double first = *args.get_number(option);
+    if (!(first > 0)) throw Error(std::string("option --") + option + " must be > 0");
+    const float factor = float(first / rates[0]);
+    for (float& rate : rates) rate *= factor;
+  };
+  scale_rates("shape-rate", direct.shape_learning_rates);
+  scale_rates("texture-rate", direct.texture_learning_rates);
+  inversion::validate(direct, stages);
+  return direct;
+}
+
 }  // namespace meshinv::cli

@@ -4,6 +4,7 @@
 // evaluate): the option table and its reading into InversionOptions.
 #include <vector>
 
+#include "core/inversion/direct_fit.h"
 #include "core/inversion/inversion_options.h"
 #include "tools/arguments.h"
 
@@ -28,5 +29,10 @@ void refuse_ablations_with_no_prior(const Arguments& args, bool no_prior);
 // top of the IoU mask loss, a spatial threshold without the Chamfer texture loss).
 inversion::InversionOptions read_inversion_options(
     const Arguments& args, inversion::InversionOptions defaults = inversion::InversionOptions());
+
+// The no-prior baseline's options given in `args` (--rings, --texture-size, --texture-start,
+// --shape-rate, --texture-rate: the first stage's rate, the others scaled alike) for `stages`
+// stages. Throws meshinv::Error naming the option for an invalid value.
+inversion::DirectFitOptions read_direct_fit_options(const Arguments& args, size_t stages);
 
 }  // namespace meshinv::cli

@@ -2,11 +2,6 @@
 // §9), or with --no-prior the baseline that fits the mesh and texture maps directly under the
 // same losses (core/inversion/direct_fit.h), with a report, pictures and loss curves. Every
 // output appears together or not at all.
-#include <unistd.h>
-
-#include <chrono>
-#include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -14,20 +9,14 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <tuple>
-#include <utility>
 
-#include "core/inversion/direct_fit.h"
-#include "core/inversion/inverter.h"
-#include "core/prior/generator_file.h"
 #include "core/reconstruction/default_model.h"
-#include "core/reconstruction/file_hash.h"
-#include "core/reconstruction/reconstruction_files.h"
-#include "geometry/camera_json.h"
+#include "core/reconstruction/reconstruction_job.h"
 #include "geometry/error.h"
-#include "geometry/postprocess/postprocess.h"
 #include "tools/arguments.h"
 #include "tools/commands.h"
 #include "tools/inversion_arguments.h"
+#include "tools/progress_bar.h"
 #include "tools/shard.h"
 
 namespace meshinv::cli {
@@ -35,6 +24,11 @@ namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
+using reconstruction::CameraFrame;
+using reconstruction::JobCamera;
+using reconstruction::ReconstructionJob;
+using reconstruction::ReconstructionMethod;
+using OutputOptions = reconstruction::ReconstructionOutputOptions;
 
 // The inversion's options (tools/inversion_arguments.h) come after these.
 const std::vector<OptionSpec> kCommandOptions = {
@@ -86,115 +80,16 @@ constexpr char kUsage[] =
     "out/\n"
     "       meshinv reconstruct --batch list.csv [--shard i/N] [--model MODEL] [...] -o outdir/\n";
 
-class ProgressDisplay {
- public:
-  ProgressDisplay(bool quiet, bool json) : quiet_(quiet), json_(json), tty_(::isatty(2) != 0) {}
-  void operator()(const inversion::Progress& p) {
-    if (quiet_) return;
-    if (json_) {
-      std::cout
-          << Json{{"phase", p.phase}, {"step", p.step}, {"steps", p.steps}, {"loss", p.loss}}.dump()
-          << "\n"
-          << std::flush;
-      return;
-    }
-    const bool done = p.step == p.steps;
-    if (!tty_ && !done) return;  // logs get one line per phase
-    const auto now = std::chrono::steady_clock::now();
-    if (tty_ && !done && now - last_ < std::chrono::milliseconds(100)) return;
-    last_ = now;
-    constexpr int kBar = 30;
-    const int filled = p.steps > 0 ? kBar * p.step / p.steps : kBar;
-    std::fprintf(stderr, "\r%-8s [%s%s] %4d/%-4d loss %.5g%s", p.phase.c_str(),
-                 std::string(size_t(filled), '#').c_str(),
-                 std::string(size_t(kBar - filled), '.').c_str(), p.step, p.steps, p.loss,
-                 done ? "\n" : "");
-    std::fflush(stderr);
-  }
-
- private:
-  bool quiet_, json_, tty_;
-  std::chrono::steady_clock::time_point last_{};
-};
-
-// One photo to reconstruct into `output`.
-struct Job {
-  std::string photo;
-  std::optional<std::string> mask, camera, photo_camera;
-  std::optional<std::int64_t> class_index;
-  fs::path output;
-};
-
-// The method that turns a photo into an InversionResult: the GAN inversion or the no-prior
-// baseline, each built once for all jobs.
-struct Method {
-  std::optional<inversion::Inverter> inverter;
-  std::optional<inversion::DirectFitter> direct;
-
-  const inversion::InversionOptions& options() const {
-    return inverter ? inverter->options() : direct->options();
-  }
-  const Mesh& template_mesh() const {
-    return inverter ? inverter->template_mesh() : direct->template_mesh();
-  }
-  inversion::InversionResult run(const PhotoAndMask& input, std::optional<std::int64_t> class_index,
-                                 const std::optional<WeakPerspectiveCamera<float>>& camera,
-                                 const inversion::ProgressCallback& progress) {
-    if (inverter) return inverter->invert(input.photo, input.mask, class_index, camera, progress);
-    return direct->fit(input.photo, input.mask, camera, progress);
-  }
-};
-
-// Reads and checks the job's input (before the long inversion), inverts, writes every output.
-inversion::InversionResult reconstruct_one(
-    Method& method, const Job& job, const reconstruction::ModelIdentity& model,
-    const reconstruction::ReconstructionOutputOptions& output, ProgressDisplay& display) {
-  const inversion::InversionOptions& options = method.options();
-  const PhotoAndMask input = read_photo_and_mask(job.photo, job.mask);
-  std::optional<WeakPerspectiveCamera<float>> camera;
-  if (job.camera) camera = read_camera_json(*job.camera);
-  inversion::PreparedPhoto prepared;
-  try {
-    prepared = inversion::prepare_photo(input.photo, input.mask, options.image_size);
-  } catch (const Error& error) {
-    throw file_error(job.mask.value_or(job.photo), error.what());
-  }
-  if (job.photo_camera) {
-    try {
-      camera = inversion::camera_in_crop(read_camera_json(*job.photo_camera), prepared);
-    } catch (const Error& error) {
-      throw file_error(*job.photo_camera, error.what());
-    }
-  }
-  if (method.inverter && model.config.class_count > 0 && !job.class_index) {
-    throw Error("the model is class-conditional: give --class in [0, " +
-                std::to_string(model.config.class_count) + ")");
-  }
-  reconstruction::StagingFolder staging(job.output);
-  const inversion::InversionResult result =
-      method.run(input, job.class_index, camera, std::ref(display));
-  const reconstruction::ReconstructionOutput written = reconstruction::write_reconstruction(
-      staging, method.template_mesh(), result, options, job.photo, model, output,
-      method.direct ? &method.direct->direct_options() : nullptr);
-  for (const std::string& warning : result.warnings) {
-    std::cerr << "meshinv reconstruct: warning: " << warning << "\n";
-  }
-  for (const std::string& warning : written.mesh_checks.warnings) {
-    std::cerr << "meshinv reconstruct: warning: output mesh: " << warning << "\n";
-  }
-  return result;
-}
-
 // CSV rows `photo,mask,class,camera` (a header line first; mask, class and camera may be empty;
 // relative paths are relative to the list's folder). Each item goes to output/<photo stem>/.
-std::vector<Job> read_batch(const std::string& path, const fs::path& output) {
+std::vector<ReconstructionJob> read_batch(const std::string& path, const fs::path& output) {
   std::ifstream in(path);
   if (!in) throw file_error(path, "cannot read the batch list");
   const fs::path folder = fs::path(path).parent_path();
   auto resolve = [&](const std::string& p) {
     return fs::path(p).is_absolute() || folder.empty() ? p : (folder / p).string();
   };
-  std::vector<Job> jobs;
+  std::vector<ReconstructionJob> jobs;
   std::string line;
   std::getline(in, line);  // header
   for (int row = 2; std::getline(in, line); ++row) {
@@ -205,7 +100,8 @@ std::vector<Job> read_batch(const std::string& path, const fs::path& output) {
     for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
     fields.resize(4);
     if (fields[0].empty()) throw file_error(path, "row " + std::to_string(row) + " has no photo");
-    Job job;
+    ReconstructionJob job;
+    job.class_source = "the class column";
     job.photo = resolve(fields[0]);
     if (!fields[1].empty()) job.mask = resolve(fields[1]);
     if (!fields[2].empty()) {
@@ -220,28 +116,21 @@ std::vector<Job> read_batch(const std::string& path, const fs::path& output) {
             path, "row " + std::to_string(row) + ": class '" + fields[2] + "' is not an integer");
       }
     }
-    if (!fields[3].empty()) job.camera = resolve(fields[3]);
+    if (!fields[3].empty()) {
+      job.camera = JobCamera::from_file(CameraFrame::crop, resolve(fields[3]));
+    }
     job.output = output / fs::path(fields[0]).stem();
     jobs.push_back(job);
   }
   return jobs;
 }
 
-}  // namespace
-
-int run_reconstruct_command(int argc, char** argv) {
-  const std::vector<OptionSpec> options_table = with_inversion_options(kCommandOptions);
-  const Arguments args(argc, argv, 2, options_table);
-  if (args.has("help")) {
-    std::cout << kUsage << usage_lines(options_table);
-    return 0;
-  }
-  const bool batch = args.has("batch");
+// Refuses options that do not go together, before anything is read.
+void check_combinations(const Arguments& args, bool batch, bool no_prior) {
   if (batch == (args.positionals().size() == 1) || args.positionals().size() > 1) {
     throw Error(std::string("give one PHOTO or --batch LIST\n") + kUsage);
   }
   if (!batch && args.has("shard")) throw Error("--shard goes with --batch");
-  const bool no_prior = args.has("no-prior");
   for (const char* option :
        {"model", "class", "init-samples", "init-finalists", "raw-quaternion"}) {
     if (no_prior && args.has(option)) {
@@ -257,107 +146,85 @@ int run_reconstruct_command(int argc, char** argv) {
   if (args.has("camera") && args.has("photo-camera")) {
     throw Error("give at most one of --camera and --photo-camera");
   }
-  reconstruction::ModelIdentity model;
-  if (!no_prior) {
-    model.path = args.has("model") ? *args.get("model") : reconstruction::default_model_path();
-  }
-  const fs::path output(args.require("output"));
   if (args.has("quiet") && args.has("json-progress")) {
     throw Error("give at most one of --quiet and --json-progress");
   }
-  const inversion::InversionOptions options = read_inversion_options(
-      args, no_prior ? inversion::direct_fit_inversion_options() : inversion::InversionOptions());
-  reconstruction::ReconstructionOutputOptions output_options;
-  output_options.mesh.subdivision_levels = args.get_int("subdivide", 0);
-  if (output_options.mesh.subdivision_levels < 0 ||
-      output_options.mesh.subdivision_levels > postprocess::kMaxSubdivisionLevels) {
-    throw Error("option --subdivide must be in [0, " +
-                std::to_string(postprocess::kMaxSubdivisionLevels) + "]");
+  if (batch &&
+      (args.has("class") || args.has("mask") || args.has("camera") || args.has("photo-camera"))) {
+    throw Error("with --batch, the mask, class and camera come from the list's columns");
   }
+}
+
+// --subdivide, --scheme and (for the GAN inversion) --texture-size, checked by
+// reconstruction::validate() one option at a time, so that its message can name the option.
+OutputOptions read_output_options(const Arguments& args, bool no_prior) {
+  OutputOptions output;
+  const auto validate = [&output](const char* option) {
+    try {
+      reconstruction::validate(output);
+    } catch (const Error& error) {
+      throw Error(std::string("option --") + option + ": " + error.what());
+    }
+  };
+  output.mesh.subdivision_levels = args.get_int("subdivide", 0);
+  validate("subdivide");
   if (args.has("scheme")) {
-    output_options.mesh.scheme = postprocess::parse_subdivision_scheme(*args.get("scheme"));
+    output.mesh.scheme = postprocess::parse_subdivision_scheme(*args.get("scheme"));
   }
-  inversion::DirectFitOptions direct;
-  if (no_prior) {
-    direct.template_rings = args.get_int("rings", inversion::kDirectTemplateRings);
-    direct.texture_resolution = args.get_int("texture-size", inversion::kDirectTextureResolution);
-    if (args.has("texture-start")) {
-      direct.texture_start = inversion::parse_texture_start(*args.get("texture-start"));
-    }
-    const auto scale_rates = [&](const char* option, std::vector<float>& rates) {
-      if (!args.has(option)) return;
-      const double first = *args.get_number(option);
-      if (!(first > 0)) throw Error(std::string("option --") + option + " must be > 0");
-      const float factor = float(first / rates[0]);
-      for (float& rate : rates) rate *= factor;
-    };
-    scale_rates("shape-rate", direct.shape_learning_rates);
-    scale_rates("texture-rate", direct.texture_learning_rates);
-    inversion::validate(direct, options.iterations.size());
-  } else {
-    output_options.texture_size = args.get_int("texture-size", 0);
-  }
-  if (output_options.texture_size < 0 ||
-      output_options.texture_size > reconstruction::kMaxTextureSize) {
-    throw Error("option --texture-size must be in [0, " +
-                std::to_string(reconstruction::kMaxTextureSize) + "]");
-  }
+  if (!no_prior) output.texture_size = args.get_int("texture-size", 0);
+  validate("texture-size");
+  return output;
+}
 
-  std::vector<Job> jobs;
-  int shard = 0, shards = 1;
-  if (batch) {
-    if (args.has("class") || args.has("mask") || args.has("camera") || args.has("photo-camera")) {
-      throw Error("with --batch, the mask, class and camera come from the list's columns");
-    }
-    if (args.has("shard")) std::tie(shard, shards) = parse_shard(*args.get("shard"));
-    jobs = read_batch(*args.get("batch"), output);
-  } else {
-    Job job{args.positionals()[0],    args.get("mask"), args.get("camera"),
-            args.get("photo-camera"), std::nullopt,     output};
-    if (args.has("class")) job.class_index = args.get_int("class", 0);
-    jobs.push_back(job);
+ReconstructionJob single_job(const Arguments& args, const fs::path& output) {
+  ReconstructionJob job;
+  job.photo = args.positionals()[0];
+  job.mask = args.get("mask");
+  if (const auto camera = args.get("camera")) {
+    job.camera = JobCamera::from_file(CameraFrame::crop, *camera);
+  } else if (const auto photo_camera = args.get("photo-camera")) {
+    job.camera = JobCamera::from_file(CameraFrame::photo, *photo_camera);
   }
+  if (args.has("class")) job.class_index = args.get_int("class", 0);
+  job.class_source = "--class";
+  job.output = output;
+  return job;
+}
 
-  Method method;
-  if (no_prior) {
-    method.direct.emplace(options, direct);
-  } else {
-    model.hash = reconstruction::file_hash(model.path);
-    auto generator = prior::load_generator(model.path);
-    model.config = generator->config();
-    method.inverter.emplace(std::move(generator), options);
+inversion::InversionResult reconstruct_one(ReconstructionMethod& method,
+                                           const ReconstructionJob& job,
+                                           const OutputOptions& output, ProgressBar& progress) {
+  const reconstruction::JobControl control{std::ref(progress), {}};
+  reconstruction::JobOutcome outcome =
+      reconstruction::run_reconstruction_job(method, job, output, control);
+  for (const std::string& warning : outcome.warnings) {
+    std::cerr << "meshinv reconstruct: warning: " << warning << "\n";
   }
-  ProgressDisplay display(args.has("quiet"), args.has("json-progress"));
-  if (!batch) {
-    const inversion::InversionResult result =
-        reconstruct_one(method, jobs[0], model, output_options, display);
-    if (args.has("json-progress")) {
-      std::cout
-          << Json{{"done", true}, {"output", output.string()}, {"mask_iou", result.mask_iou}}.dump()
-          << "\n";
-    } else if (!args.has("quiet")) {
-      std::cout << "wrote " << output.string() << "/mesh.obj (mask IoU " << result.mask_iou << ", "
-                << result.timings.total << " s)\n";
-    }
-    return 0;
-  }
-  // Resumable: an item whose report.json exists is done. Items fail one by one.
+  return std::move(outcome.result);
+}
+
+// Every item of this shard not done yet; an item's failure, whatever its kind, is reported with
+// its photo and the batch goes on. Resumable: an item whose report.json exists is done.
+int run_batch(ReconstructionMethod& method, const std::vector<ReconstructionJob>& jobs,
+              const OutputOptions& output, int shard, int shards, bool quiet,
+              ProgressBar& progress) {
   int done = 0, skipped = 0, failed = 0;
   for (size_t k = size_t(shard); k < jobs.size(); k += size_t(shards)) {
-    const Job& job = jobs[k];
+    const ReconstructionJob& job = jobs[k];
     if (fs::exists(job.output / "report.json")) {
       ++skipped;
       continue;
     }
     try {
-      const inversion::InversionResult result =
-          reconstruct_one(method, job, model, output_options, display);
+      const inversion::InversionResult result = reconstruct_one(method, job, output, progress);
       ++done;
-      if (!args.has("quiet")) {
+      if (!quiet) {
         std::cout << "item " << k << ": wrote " << job.output.string() << " (mask IoU "
                   << result.mask_iou << ")\n";
       }
-    } catch (const Error& error) {
+    } catch (const Cancelled&) {
+      throw;
+    } catch (const std::exception& error) {
       ++failed;
       std::cerr << "meshinv reconstruct: error: item " << k << " (" << job.photo
                 << "): " << error.what() << "\n";
@@ -366,6 +233,56 @@ int run_reconstruct_command(int argc, char** argv) {
   std::cout << "batch shard " << shard << "/" << shards << ": " << done << " reconstructed, "
             << skipped << " already done, " << failed << " failed\n";
   return failed > 0 ? 1 : 0;
+}
+
+}  // namespace
+
+int run_reconstruct_command(int argc, char** argv) {
+  const std::vector<OptionSpec> options_table = with_inversion_options(kCommandOptions);
+  const Arguments args(argc, argv, 2, options_table);
+  if (args.has("help")) {
+    std::cout << kUsage << usage_lines(options_table);
+    return 0;
+  }
+  const bool batch = args.has("batch"), no_prior = args.has("no-prior");
+  check_combinations(args, batch, no_prior);
+  std::optional<std::string> model_path;
+  if (!no_prior) {
+    model_path = args.has("model") ? *args.get("model") : reconstruction::default_model_path();
+  }
+  const fs::path output(args.require("output"));
+  const inversion::InversionOptions options = read_inversion_options(
+      args, no_prior ? inversion::direct_fit_inversion_options() : inversion::InversionOptions());
+  const OutputOptions output_options = read_output_options(args, no_prior);
+  const inversion::DirectFitOptions direct =
+      no_prior ? read_direct_fit_options(args, options.iterations.size())
+               : inversion::DirectFitOptions();
+
+  std::vector<ReconstructionJob> jobs;
+  int shard = 0, shards = 1;
+  if (batch) {
+    if (args.has("shard")) std::tie(shard, shards) = parse_shard(*args.get("shard"));
+    jobs = read_batch(*args.get("batch"), output);
+  } else {
+    jobs.push_back(single_job(args, output));
+  }
+
+  ReconstructionMethod method(model_path, options, direct);
+  ProgressBar progress = ProgressBar::for_phases(args.has("quiet"), args.has("json-progress"));
+  if (batch) {
+    return run_batch(method, jobs, output_options, shard, shards, args.has("quiet"), progress);
+  }
+  const inversion::InversionResult result =
+      reconstruct_one(method, jobs[0], output_options, progress);
+  if (args.has("json-progress")) {
+    std::cout
+        << Json{{"done", true}, {"output", output.string()}, {"mask_iou", result.mask_iou}}.dump()
+        << "\n";
+  } else if (!args.has("quiet")) {
+    std::cout << "wrote " << output.string() << "/mesh.obj (mask IoU " << result.mask_iou << ", "
+              << result.timings.total << " s)\n";
+  }
+  return 0;
 }
 
 }  // namespace meshinv::cli

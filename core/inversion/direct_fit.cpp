@@ -97,14 +97,14 @@ DirectFitter::DirectFitter(const InversionOptions& options, const DirectFitOptio
   options_.losses.latent.enabled = false;  // there is no z (the report then says so)
 }
 
-InversionResult DirectFitter::fit(const Image& photo, const Image& mask,
+InversionResult DirectFitter::fit(const PreparedPhoto& photo,
                                   const std::optional<WeakPerspectiveCamera<float>>& camera,
                                   const ProgressCallback& progress) {
   const Stopwatch start;
   if (camera && !camera->to_vector().allFinite()) throw Error("the given camera is not finite");
   InversionResult result;
   result.method = InversionMethod::no_prior;
-  result.input = prepare_photo(photo, mask, options_.image_size);
+  result.input = photo;
   objective_.set_target(result.input);
   result.timings.prepare = start.wall();
   result.cpu_timings.prepare = start.cpu();

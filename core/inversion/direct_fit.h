@@ -71,10 +71,10 @@ class DirectFitter {
   // (the latent term does not apply), camera search, seed, threads. Throws meshinv::Error for
   // invalid options.
   DirectFitter(const InversionOptions& options, const DirectFitOptions& direct);
-  // Fits one photo (any size, RGB) with its mask (same size, one channel). `camera`: the 7-vector
-  // camera of the pre-processed crop (§3, §9); estimated from the mask when absent. Throws
-  // meshinv::Error for bad input (see prepare_photo).
-  InversionResult fit(const Image& photo, const Image& mask,
+  // Fits one pre-processed photo (prepare_photo). `camera`: the 7-vector camera of the
+  // pre-processed crop (§3, §9); estimated from the mask when absent. Throws meshinv::Error for a
+  // non-finite camera.
+  InversionResult fit(const PreparedPhoto& photo,
                       const std::optional<WeakPerspectiveCamera<float>>& camera,
                       const ProgressCallback& progress = {});
   const InversionOptions& options() const { return options_; }

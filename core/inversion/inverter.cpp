@@ -6,7 +6,7 @@
 #include <numeric>
 
 #include "core/inversion/final_state.h"
-#include "core/prior/generator_file.h"
+#include "core/prior/class_rule.h"
 #include "core/prior/latent_sampling.h"
 #include "geometry/error.h"
 #include "geometry/template_sphere.h"
@@ -62,31 +62,20 @@ void Inverter::set_pose(const WeakPerspectiveCamera<float>& camera) {
   Eigen::Map<Eigen::Vector4f>(quaternion_.value.data()) = camera.quaternion;
 }
 
-InversionResult Inverter::invert(const Image& photo, const Image& mask,
+InversionResult Inverter::invert(const PreparedPhoto& photo,
                                  std::optional<std::int64_t> class_index,
                                  const std::optional<WeakPerspectiveCamera<float>>& camera,
                                  const ProgressCallback& progress) {
   const Stopwatch start;
   const prior::GeneratorConfig& config = generator_->config();
+  class_index = prior::resolve_class(config.class_count, class_index, "the class");
   std::vector<std::int64_t> classes;
-  if (config.class_count > 0) {
-    if (!class_index) {
-      throw Error("the model is class-conditional: a class in [0, " +
-                  std::to_string(config.class_count) + ") is needed");
-    }
-    if (*class_index < 0 || *class_index >= config.class_count) {
-      throw Error("class " + std::to_string(*class_index) + " is out of range [0, " +
-                  std::to_string(config.class_count) + ")");
-    }
-    classes.push_back(*class_index);
-  } else if (class_index) {
-    throw Error("the model is unconditional: a class does not apply");
-  }
+  if (class_index) classes.push_back(*class_index);
   if (camera && !camera->to_vector().allFinite()) throw Error("the given camera is not finite");
 
   InversionResult result;
   result.class_index = class_index.value_or(-1);
-  result.input = prepare_photo(photo, mask, options_.image_size);
+  result.input = photo;
   objective_.set_target(result.input);
   objective_.profile().reset();
   result.timings.prepare = start.wall();
@@ -235,14 +224,6 @@ void Inverter::choose_initial_latent(const std::vector<std::int64_t>& classes,
     if (progress) progress({"init", steps - finalists + i + 1, steps, best});
   }
   result.init_finalists = finalists;
-}
-
-InversionResult reconstruct(const std::string& model_path, const Image& photo, const Image& mask,
-                            std::optional<std::int64_t> class_index,
-                            const std::optional<WeakPerspectiveCamera<float>>& camera,
-                            const InversionOptions& options, const ProgressCallback& progress) {
-  Inverter inverter(prior::load_generator(model_path), options);
-  return inverter.invert(photo, mask, class_index, camera, progress);
 }
 
 double mask_iou(const Image& input_mask, const Image& predicted_mask) {

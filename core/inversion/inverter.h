@@ -7,7 +7,7 @@
 // the reference.
 //
 // `Inverter` keeps the model, the renderer and every buffer for a batch of photos (building it
-// costs a model load); `reconstruct()` is the one-off form.
+// costs a model load).
 #include <functional>
 #include <memory>
 #include <optional>
@@ -80,12 +80,11 @@ class Inverter {
   // Takes the model; builds the 16-ring template and the objective. Throws meshinv::Error for
   // invalid options.
   Inverter(std::unique_ptr<prior::Generator> generator, const InversionOptions& options);
-  // Inverts one photo (any size, RGB) with its mask (same size, one channel). `class_index` is
-  // required for a class-conditional model and must be absent for an unconditional one.
-  // `camera`: the reference's 7-vector camera of the pre-processed crop (§3, §9); estimated from
-  // the mask when absent. Throws meshinv::Error for bad input (see prepare_photo).
-  InversionResult invert(const Image& photo, const Image& mask,
-                         std::optional<std::int64_t> class_index,
+  // Inverts one pre-processed photo (prepare_photo). `class_index` follows the class rule
+  // (core/prior/class_rule.h). `camera`: the reference's 7-vector camera of the pre-processed crop
+  // (§3, §9); estimated from the mask when absent. Throws meshinv::Error for a class the rule
+  // refuses or a non-finite camera.
+  InversionResult invert(const PreparedPhoto& photo, std::optional<std::int64_t> class_index,
                          const std::optional<WeakPerspectiveCamera<float>>& camera,
                          const ProgressCallback& progress = {});
   const prior::Generator& generator() const { return *generator_; }
@@ -114,13 +113,6 @@ class Inverter {
   nn::Parameter z_, scale_, translation_, quaternion_;
   std::optional<nn::Adam> latent_adam_, pose_adam_;
 };
-
-// One photo with a model file: load, invert, return.
-InversionResult reconstruct(const std::string& model_path, const Image& photo, const Image& mask,
-                            std::optional<std::int64_t> class_index,
-                            const std::optional<WeakPerspectiveCamera<float>>& camera,
-                            const InversionOptions& options = InversionOptions(),
-                            const ProgressCallback& progress = {});
 
 // Σ(Mi·Mp) / Σ(Mi + Mp − Mi·Mp) over the first channels (method-reference §8). Throws
 // meshinv::Error when the sizes differ.

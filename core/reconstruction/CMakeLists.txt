@@ -6,10 +6,15 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(meshinv_reconstruction STATIC
   default_model.cpp
   file_hash.cpp
+  job_progress.cpp
   loss_curves_svg.cpp
+  photo_projection.cpp
   reconstruction_files.cpp
+  reconstruction_job.cpp
+  reconstruction_method.cpp
   reconstruction_report.cpp
   resize_image.cpp
+  result_summary.cpp
   staging_folder.cpp
 )
 add_library(meshinv::reconstruction ALIAS meshinv_reconstruction)

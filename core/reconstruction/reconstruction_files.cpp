@@ -91,7 +91,6 @@ ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& te
                                          output_options.mesh, no_prior);
     if (!svg || !report) throw file_error(staging.output().string(), "cannot write the report");
   }
-  staging.commit();
   output.mesh_path = (staging.output() / "mesh.obj").string();
   output.texture_path = (staging.output() / "mesh.png").string();
   output.report_path = (staging.output() / "report.json").string();

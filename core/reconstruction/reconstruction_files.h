@@ -32,10 +32,10 @@ struct ReconstructionOutput {
 void validate(const ReconstructionOutputOptions& options);
 
 // Builds the output mesh of `result` on `template_mesh` (the inverter's or the direct fitter's),
-// writes every file into `staging` and commits it (report.json is written last; z.npy only for a
-// result with a z). `no_prior`: the baseline's options for a no-prior result (the report has no
-// model then). Throws meshinv::Error naming the file that could not be written, or from
-// post-processing; nothing is committed then.
+// writes every file into `staging` (report.json last; z.npy only for a result with a z) without
+// committing it: the caller commits, after adding files of its own if it has any. `no_prior`: the
+// baseline's options for a no-prior result (the report has no model then). Throws meshinv::Error
+// naming the file that could not be written, or from post-processing.
 ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& template_mesh,
                                           const inversion::InversionResult& result,
                                           const inversion::InversionOptions& options,

@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "core/render/renderer.h"
@@ -230,7 +231,7 @@ TEST_CASE("no-prior fit deforms the template towards a known shape's silhouette 
   DirectFitter fitter(options, direct);
   const PreparedPhoto prepared = prepare_photo(known.photo, known.mask, kSize);
   const WeakPerspectiveCamera<float> camera = camera_in_crop(known.camera, prepared);
-  const InversionResult result = fitter.fit(known.photo, known.mask, camera);
+  const InversionResult result = fitter.fit(prepare_photo(known.photo, known.mask, kSize), camera);
   CHECK(result.method == InversionMethod::no_prior);
   CHECK(result.z.size() == 0);
   REQUIRE(result.stages.size() == 2);
@@ -254,7 +255,7 @@ TEST_CASE("no-prior fit deforms the template towards a known shape's silhouette 
   // The photo's mean colour is where the texture started; the fit moved the texels it sees.
   CHECK(result.texture.values.maxCoeff() - result.texture.values.minCoeff() > 0.2f);
 
-  const InversionResult again = fitter.fit(known.photo, known.mask, camera);
+  const InversionResult again = fitter.fit(prepare_photo(known.photo, known.mask, kSize), camera);
   CHECK(again.vertices == result.vertices);
   CHECK(again.texture.values == result.texture.values);
 }
@@ -269,7 +270,8 @@ TEST_CASE("no-prior fit estimates the camera from the mask when none is given") 
   direct.template_rings = 16;
   direct.texture_start = TextureStart::grey;
   DirectFitter fitter(options, direct);
-  const InversionResult result = fitter.fit(known.photo, known.mask, std::nullopt);
+  const InversionResult result =
+      fitter.fit(prepare_photo(known.photo, known.mask, kSize), std::nullopt);
   REQUIRE(result.camera_estimate.has_value());
   CHECK(result.camera_estimate->hypotheses > 0);
   CHECK(result.mask_iou > 0.5);
@@ -292,6 +294,9 @@ TEST_CASE("no-prior options and input are checked") {
   CHECK(parse_texture_start("grey") == TextureStart::grey);
 
   DirectFitter fitter(small_options(), DirectFitOptions());
-  const Image photo(kSize, kSize, 3), empty(kSize, kSize, 1);
-  CHECK_THROWS_AS(fitter.fit(photo, empty, std::nullopt), Error);
+  const KnownPhoto known = known_photo(kRings);
+  WeakPerspectiveCamera<float> camera = known.camera;
+  camera.scale = std::numeric_limits<float>::quiet_NaN();
+  CHECK_THROWS_WITH_AS(fitter.fit(prepare_photo(known.photo, known.mask, kSize), camera),
+                       doctest::Contains("not finite"), Error);
 }

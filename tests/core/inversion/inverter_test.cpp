@@ -78,7 +78,8 @@ TEST_CASE("inversion of a generator sample from a perturbed camera and random z 
   const WeakPerspectiveCamera<float> start = perturbed(camera_in_crop(sample.camera, prepared));
 
   Inverter inverter(std::move(generator), fast_options());
-  const InversionResult result = inverter.invert(sample.photo, sample.mask, kClass, start);
+  const InversionResult result = inverter.invert(
+      prepare_photo(sample.photo, sample.mask, inverter.options().image_size), kClass, start);
   const double extent =
       (sample.vertices.colwise().maxCoeff() - sample.vertices.colwise().minCoeff()).norm();
   const double error = mean_vertex_error(result.vertices, sample.vertices) / extent;
@@ -102,17 +103,23 @@ TEST_CASE("inversion is bit-identical for the same seed and differs for another"
   InversionOptions options = fast_options();
   options.iterations = {5, 5};
   Inverter inverter(std::move(generator), options);
-  const InversionResult a = inverter.invert(sample.photo, sample.mask, kClass, sample.camera);
-  const InversionResult b = inverter.invert(sample.photo, sample.mask, kClass, sample.camera);
+  const InversionResult a =
+      inverter.invert(prepare_photo(sample.photo, sample.mask, inverter.options().image_size),
+                      kClass, sample.camera);
+  const InversionResult b =
+      inverter.invert(prepare_photo(sample.photo, sample.mask, inverter.options().image_size),
+                      kClass, sample.camera);
   Inverter fresh(test::small_inversion_generator(6), options);
-  const InversionResult c = fresh.invert(sample.photo, sample.mask, kClass, sample.camera);
+  const InversionResult c = fresh.invert(
+      prepare_photo(sample.photo, sample.mask, fresh.options().image_size), kClass, sample.camera);
   CHECK(a.vertices == b.vertices);
   CHECK(a.vertices == c.vertices);
   CHECK(a.texture.values == c.texture.values);
   CHECK(a.camera.to_vector() == c.camera.to_vector());
   options.seed = 99;
   Inverter other(test::small_inversion_generator(6), options);
-  const InversionResult d = other.invert(sample.photo, sample.mask, kClass, sample.camera);
+  const InversionResult d = other.invert(
+      prepare_photo(sample.photo, sample.mask, other.options().image_size), kClass, sample.camera);
   CHECK(a.vertices != d.vertices);
 }
 
@@ -153,7 +160,8 @@ TEST_CASE(
     CAPTURE(finalists);
     options.init_finalists = finalists;
     Inverter inverter(test::small_inversion_generator(9), options);
-    const InversionResult r = inverter.invert(sample.photo, sample.mask, kClass, camera);
+    const InversionResult r = inverter.invert(
+        prepare_photo(sample.photo, sample.mask, inverter.options().image_size), kClass, camera);
     CHECK(r.init_finalists == (finalists == 0 ? 12 : 2));
     CHECK(r.z.flat() == best_of(r.init_finalists));
   }
@@ -169,7 +177,9 @@ TEST_CASE("camera estimated from the mask alone fits the silhouette") {
   options.init_samples = 4;
   options.iterations = {10, 10};
   Inverter inverter(std::move(generator), options);
-  const InversionResult result = inverter.invert(sample.photo, sample.mask, kClass, std::nullopt);
+  const InversionResult result =
+      inverter.invert(prepare_photo(sample.photo, sample.mask, inverter.options().image_size),
+                      kClass, std::nullopt);
   REQUIRE(result.camera_estimate);
   MESSAGE("estimated camera: " << result.camera_estimate->hypotheses << " hypotheses, mask loss "
                                << result.camera_estimate->search_loss << " -> "
@@ -188,7 +198,9 @@ TEST_CASE("a non-finite step stops its stage and restores the last finite state"
   options.iterations = {3, 3};
   options.latent_learning_rates = {1e-2f, 3e38f};  // the second stage overflows z
   Inverter inverter(std::move(generator), options);
-  const InversionResult result = inverter.invert(sample.photo, sample.mask, kClass, sample.camera);
+  const InversionResult result =
+      inverter.invert(prepare_photo(sample.photo, sample.mask, inverter.options().image_size),
+                      kClass, sample.camera);
   REQUIRE(result.stages.size() == 2);
   CHECK(result.stages[0].warning.empty());
   CHECK(result.stages[1].warning.find("not finite") != std::string::npos);
@@ -201,10 +213,14 @@ TEST_CASE("inversion rejects a missing or out-of-range class and bad options") {
   auto generator = test::small_inversion_generator(9);
   const Sample sample = render_sample(*generator, prior::sample_latent(1, 8, 81, std::nullopt));
   Inverter inverter(std::move(generator), fast_options());
-  CHECK_THROWS_WITH_AS(inverter.invert(sample.photo, sample.mask, std::nullopt, std::nullopt),
-                       doctest::Contains("class-conditional"), Error);
-  CHECK_THROWS_WITH_AS(inverter.invert(sample.photo, sample.mask, 5, std::nullopt),
-                       doctest::Contains("out of range"), Error);
+  CHECK_THROWS_WITH_AS(
+      inverter.invert(prepare_photo(sample.photo, sample.mask, inverter.options().image_size),
+                      std::nullopt, std::nullopt),
+      doctest::Contains("class-conditional"), Error);
+  CHECK_THROWS_WITH_AS(
+      inverter.invert(prepare_photo(sample.photo, sample.mask, inverter.options().image_size), 5,
+                      std::nullopt),
+      doctest::Contains("out of range"), Error);
   InversionOptions options;
   options.iterations = {1, 1, 1, 1, 1};
   CHECK_THROWS_WITH_AS(Inverter(test::small_inversion_generator(9), options),
@@ -235,7 +251,8 @@ TEST_CASE("inversion with the camera fixed keeps the given camera and still move
   options.fine_tune_camera = false;
   options.losses.iou_mask = {true, 5.0};  // the silhouette term goes through the loop too
   Inverter inverter(std::move(generator), options);
-  const InversionResult result = inverter.invert(sample.photo, sample.mask, kClass, start);
+  const InversionResult result = inverter.invert(
+      prepare_photo(sample.photo, sample.mask, inverter.options().image_size), kClass, start);
   Eigen::Vector4f rotation = start.quaternion;
   rotation.normalize();
   CHECK(result.camera.scale == start.scale);

@@ -1,0 +1,33 @@
+#pragma once
+// How far a reconstruction job is, as one never-decreasing fraction of its work, for front ends
+// that show a single percentage (the MeshLab facade): each phase of the inversion ("camera",
+// "init", "stage k") weighted by its cost in objective evaluations (a stage iteration is a forward
+// and a backward pass, a z candidate a forward pass, a camera refinement step about one).
+#include <string>
+#include <vector>
+
+#include "core/inversion/inversion_options.h"
+#include "core/inversion/inverter.h"
+
+namespace meshinv::reconstruction {
+
+class JobProgress {
+ public:
+  JobProgress(const inversion::InversionOptions& options, bool estimates_camera);
+  // The fraction of the inversion done at `progress`, in [0, 1].
+  double fraction(const inversion::Progress& progress) const;
+  // What the phase of `progress` does, for a user.
+  static std::string describe(const inversion::Progress& progress);
+  // Whether `progress` ends the last phase (what follows is writing the files).
+  bool ends_inversion(const inversion::Progress& progress) const;
+
+ private:
+  struct Phase {
+    std::string name;
+    double weight;
+  };
+  std::vector<Phase> phases_;
+  double total_ = 0;
+};
+
+}  // namespace meshinv::reconstruction

@@ -1,0 +1,118 @@
+#include "core/reconstruction/reconstruction_job.h"
+
+#include "core/inversion/phase_profile.h"
+#include "core/inversion/prepare_photo.h"
+#include "geometry/camera_json.h"
+#include "geometry/error.h"
+#include "geometry/image_io.h"
+
+namespace meshinv::reconstruction {
+namespace {
+
+// The job's input as the method takes it. Errors name the user's files.
+struct PreparedJob {
+  inversion::PreparedPhoto photo;
+  std::optional<std::int64_t> class_index;
+  std::optional<WeakPerspectiveCamera<float>> camera;  // of the crop
+  double prepare_seconds = 0, prepare_cpu_seconds = 0;
+};
+
+WeakPerspectiveCamera<float> read_job_camera(const JobCamera& camera) {
+  return camera.file.empty() ? camera.camera : read_camera_json(camera.file);
+}
+
+// Reads and checks everything before the long inversion: photo, mask, camera, class.
+PreparedJob prepare_job(const ReconstructionMethod& method, const ReconstructionJob& job) {
+  const PhotoAndMask input = read_photo_and_mask(job.photo, job.mask);
+  std::optional<WeakPerspectiveCamera<float>> given;
+  if (job.camera) given = read_job_camera(*job.camera);
+  PreparedJob prepared;
+  const inversion::Stopwatch watch;
+  try {
+    prepared.photo = inversion::prepare_photo(input.photo, input.mask, method.options().image_size);
+  } catch (const Error& error) {
+    throw file_error(job.mask.value_or(job.photo), error.what());
+  }
+  prepared.prepare_seconds = watch.wall();
+  prepared.prepare_cpu_seconds = watch.cpu();
+  if (job.camera && job.camera->frame == CameraFrame::photo) {
+    try {
+      given = inversion::camera_in_crop(*given, prepared.photo);
+    } catch (const Error& error) {
+      if (job.camera->file.empty()) throw;
+      throw file_error(job.camera->file, error.what());
+    }
+  }
+  prepared.camera = given;
+  prepared.class_index = method.resolve_class(job.class_index, job.class_source);
+  return prepared;
+}
+
+// Runs the method on the prepared job and writes its files into `staging`.
+JobOutcome reconstruct_prepared(ReconstructionMethod& method, const ReconstructionJob& job,
+                                const PreparedJob& prepared,
+                                const ReconstructionOutputOptions& output, StagingFolder& staging,
+                                const JobControl& control) {
+  const inversion::ProgressCallback progress = [&control](const inversion::Progress& p) {
+    control.cancellation.throw_if_requested();
+    if (control.progress) control.progress(p);
+    control.cancellation.throw_if_requested();
+  };
+  JobOutcome outcome;
+  outcome.result = method.run(prepared.photo, prepared.class_index, prepared.camera, progress);
+  // The photo was prepared here, not in the method: its time counts as the method's would.
+  outcome.result.timings.prepare += prepared.prepare_seconds;
+  outcome.result.timings.total += prepared.prepare_seconds;
+  outcome.result.cpu_timings.prepare += prepared.prepare_cpu_seconds;
+  outcome.result.cpu_timings.total += prepared.prepare_cpu_seconds;
+  control.cancellation.throw_if_requested();
+  outcome.written =
+      write_reconstruction(staging, method.template_mesh(), outcome.result, method.options(),
+                           job.photo, method.model(), output, method.direct_options());
+  outcome.warnings = outcome.result.warnings;
+  for (const std::string& warning : outcome.written.mesh_checks.warnings) {
+    outcome.warnings.push_back("output mesh: " + warning);
+  }
+  return outcome;
+}
+
+}  // namespace
+
+JobCamera JobCamera::from_file(CameraFrame frame, const std::string& path) {
+  JobCamera camera;
+  camera.frame = frame;
+  camera.file = path;
+  return camera;
+}
+
+JobCamera JobCamera::in_memory(CameraFrame frame, const WeakPerspectiveCamera<float>& value) {
+  JobCamera camera;
+  camera.frame = frame;
+  camera.camera = value;
+  return camera;
+}
+
+JobOutcome stage_reconstruction_job(ReconstructionMethod& method, const ReconstructionJob& job,
+                                    const ReconstructionOutputOptions& output,
+                                    StagingFolder& staging, const JobControl& control) {
+  validate(output);
+  control.cancellation.throw_if_requested();
+  const PreparedJob prepared = prepare_job(method, job);
+  return reconstruct_prepared(method, job, prepared, output, staging, control);
+}
+
+JobOutcome run_reconstruction_job(ReconstructionMethod& method, const ReconstructionJob& job,
+                                  const ReconstructionOutputOptions& output,
+                                  const JobControl& control) {
+  validate(output);
+  control.cancellation.throw_if_requested();
+  // The input is checked before the output folder is made, so bad input leaves nothing behind.
+  const PreparedJob prepared = prepare_job(method, job);
+  StagingFolder staging(job.output);
+  JobOutcome outcome = reconstruct_prepared(method, job, prepared, output, staging, control);
+  control.cancellation.throw_if_requested();
+  staging.commit();
+  return outcome;
+}
+
+}  // namespace meshinv::reconstruction

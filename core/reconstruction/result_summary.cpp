@@ -1,0 +1,59 @@
+#include "core/reconstruction/result_summary.h"
+
+#include <cstdarg>
+#include <cstdio>
+
+namespace meshinv::reconstruction {
+namespace {
+
+__attribute__((format(printf, 1, 2))) std::string format(const char* pattern, ...) {
+  char text[256];
+  va_list values;
+  va_start(values, pattern);
+  std::vsnprintf(text, sizeof text, pattern, values);
+  va_end(values);
+  return text;
+}
+
+}  // namespace
+
+std::vector<std::string> reconstruction_summary(const JobOutcome& outcome,
+                                                const std::string& folder) {
+  const inversion::InversionResult& r = outcome.result;
+  const postprocess::MeshChecks& m = outcome.written.mesh_checks.output;
+  const inversion::LossTerms& loss = r.final_losses;
+  std::vector<std::string> lines = {
+      format("mask IoU %.4f (render vs the pre-processed mask)", r.mask_iou),
+      format("final loss %.5g: Chamfer mask %.5g, Chamfer texture %.5g, latent %.5g", loss.total,
+             loss.chamfer_mask, loss.chamfer_texture_pixel, loss.latent),
+      std::string("camera ") + (r.camera_estimate ? "estimated from the mask" : "given") +
+          format(": scale %.4f, translation (%.4f, %.4f)", r.camera.scale, r.camera.tx,
+                 r.camera.ty),
+      format("z: best of %d candidates", r.init_samples) +
+          (r.class_index >= 0 ? format(", class %lld", static_cast<long long>(r.class_index))
+                              : std::string()),
+      format("time %.1f s (camera %.1f s, z candidates %.1f s, optimisation %.1f s)",
+             r.timings.total, r.timings.camera, r.timings.initialisation, r.timings.optimisation),
+      format("mesh: %d vertices, %d faces", m.vertices, m.faces) +
+          (m.closed ? ", closed" : ", not closed") +
+          (m.two_manifold ? ", 2-manifold" : ", not 2-manifold") +
+          (m.self_intersecting ? format(", %d self-intersections", m.self_intersections)
+                               : ", no self-intersection"),
+      "files in " + folder + " (report.json, turntable.png, overlay.png, loss.svg, mesh.obj)",
+  };
+  for (const std::string& warning : outcome.warnings) lines.push_back("warning: " + warning);
+  return lines;
+}
+
+std::vector<std::string> projection_summary(const ProjectedTexture& projected, int texture_size,
+                                            const std::string& path) {
+  return {
+      format("visible fraction %.4f: %d of the %d texels inside the UV atlas take the photo's "
+             "colour (%d seen, the rest outside the mask)",
+             projected.visible_fraction(), projected.filled_texels, projected.covered_texels,
+             projected.visible_texels),
+      format("texture %dx%d RGBA (alpha 255 = seen): ", texture_size, texture_size) + path,
+  };
+}
+
+}  // namespace meshinv::reconstruction
