@@ -43,10 +43,12 @@ add_executable(meshinv_tests
   core/nn/safetensors_test.cpp
   core/nn/spectral_norm_test.cpp
   core/nn/winograd3x3_test.cpp
+  core/prior/class_rule_test.cpp
   core/prior/generator_test.cpp
   core/prior/res_block_up_test.cpp
   core/pseudogt/gradient_visibility_test.cpp
   core/pseudogt/mesh_fit_test.cpp
+  core/reconstruction/reconstruction_job_test.cpp
   core/render/renderer_test.cpp
   core/render/span_kernels_test.cpp
   core/render/texture_splats_test.cpp
@@ -67,6 +69,7 @@ add_executable(meshinv_tests
   geometry/local_frames_test.cpp
   geometry/map_sampling_test.cpp
   geometry/mesh_io_test.cpp
+  geometry/mesh_from_arrays_test.cpp
   geometry/half_mesh_map_decoder_test.cpp
   geometry/mesh_map_decoder_test.cpp
   geometry/metrics/image_metrics_test.cpp
@@ -87,6 +90,10 @@ add_executable(meshinv_tests
   plugin/meshinv_facade_test.cpp
 )
 meshinv_target_warnings(meshinv_tests)
+# The facade test runs the command line too (the same answer from both front ends).
+add_dependencies(meshinv_tests meshinv)
+set_source_files_properties(plugin/meshinv_facade_test.cpp PROPERTIES COMPILE_DEFINITIONS
+  "MESHINV_CLI=\"$<TARGET_FILE:meshinv>\"")
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::assets meshinv::postprocess
   meshinv::reconstruction meshinv::evaluation meshinv_plugin_facade doctest::doctest nlohmann_json::nlohmann_json)
@@ -286,6 +293,11 @@ add_test(NAME "cli: reconstruct --no-prior" COMMAND bash
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct_no_prior.sh $<TARGET_FILE:meshinv>
   ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors ${PROJECT_SOURCE_DIR}/samples/photos)
 set_tests_properties("cli: reconstruct --no-prior" PROPERTIES FIXTURES_REQUIRED generator_model
+  ENVIRONMENT OMP_WAIT_POLICY=passive)
+add_test(NAME "faults: F1 reconstruct --batch goes on after bad rows" COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/faults/f01_reconstruct_batch_bad_row.sh $<TARGET_FILE:meshinv>
+  ${MESHINV_TEST_SCRATCH_DIR} ${PROJECT_SOURCE_DIR}/samples/photos)
+set_tests_properties("faults: F1 reconstruct --batch goes on after bad rows" PROPERTIES
   ENVIRONMENT OMP_WAIT_POLICY=passive)
 add_test(NAME "cli: bundled prior reconstructs a held-out car" COMMAND bash
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/bundled_prior.sh $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR}

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <new>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <tuple>
@@ -226,8 +227,9 @@ int run_batch(ReconstructionMethod& method, const std::vector<ReconstructionJob>
       throw;
     } catch (const std::exception& error) {
       ++failed;
+      const bool memory = dynamic_cast<const std::bad_alloc*>(&error) != nullptr;
       std::cerr << "meshinv reconstruct: error: item " << k << " (" << job.photo
-                << "): " << error.what() << "\n";
+                << "): " << (memory ? "out of memory" : error.what()) << "\n";
     }
   }
   std::cout << "batch shard " << shard << "/" << shards << ": " << done << " reconstructed, "

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
 
 #include "core/inversion/synthetic_photo.h"
 #include "core/prior/generator_file.h"
@@ -199,4 +201,48 @@ TEST_CASE("facade projects a photo onto a mesh's texture atlas") {
   bad.mesh.faces[4] = 100000;
   CHECK(facade::project_photo_onto_mesh(bad).error.find("names vertex 100000") !=
         std::string::npos);
+}
+
+namespace {
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// report.json without the figures that measure time.
+nlohmann::json report_without_timings(const std::string& path) {
+  std::ifstream in(path);
+  nlohmann::json report = nlohmann::json::parse(in);
+  report.erase("timings_seconds");
+  report.erase("cpu_seconds");
+  for (nlohmann::json& stage : report["stages"]) {
+    stage.erase("seconds");
+    stage.erase("cpu_seconds");
+  }
+  return report;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "the facade and `meshinv reconstruct` give the same answer for the same model and class") {
+  const test::ScratchFolder folder;
+  const Inputs inputs = write_inputs(folder);
+  const facade::ReconstructResult result =
+      facade::reconstruct_textured_mesh(fast_request(inputs, folder.file("facade")));
+  REQUIRE_MESSAGE(result.ok(), result.error);
+  const std::string command = std::string(MESHINV_CLI) + " reconstruct " + inputs.photo +
+                              " --mask " + inputs.mask + " --model " + inputs.model + " --class " +
+                              std::to_string(kClass) + " --camera " + inputs.camera +
+                              " --iterations 2,1 --init-samples 2 --seed 1234" + " --quiet -o " +
+                              folder.file("cli");
+  REQUIRE(std::system(command.c_str()) == 0);
+  for (const char* file : {"mesh.obj", "mesh.png", "mesh.ply", "camera.json", "z.npy"}) {
+    CHECK_MESSAGE(file_text(folder.file(std::string("facade/") + file)) ==
+                      file_text(folder.file(std::string("cli/") + file)),
+                  file);
+  }
+  CHECK(report_without_timings(folder.file("facade/report.json")) ==
+        report_without_timings(folder.file("cli/report.json")));
 }

@@ -1,0 +1,286 @@
+#include "core/reconstruction/reconstruction_job.h"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/inversion/synthetic_photo.h"
+#include "core/prior/generator_file.h"
+#include "core/prior/latent_sampling.h"
+#include "core/reconstruction/default_model.h"
+#include "core/render/turntable.h"
+#include "geometry/camera_json.h"
+#include "geometry/error.h"
+#include "geometry/image_io.h"
+#include "tests/core/inversion/small_generator.h"
+#include "tests/test_support.h"
+
+using namespace meshinv;
+using namespace meshinv::reconstruction;
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+namespace {
+
+constexpr int kSize = 128;
+
+// A model file of the small test generator with `classes` classes (0: unconditional), a photo of
+// one of its samples (class 0) with its mask, and the camera of that photo, in `folder`.
+struct Inputs {
+  std::string model, photo, mask, camera;
+  WeakPerspectiveCamera<float> photo_camera;
+};
+
+Inputs write_inputs(const test::ScratchFolder& folder, int classes) {
+  Inputs inputs{folder.file("model.safetensors"),
+                folder.file("photo.png"),
+                folder.file("mask.png"),
+                folder.file("camera.json"),
+                {}};
+  prior::GeneratorConfig config = test::small_inversion_config();
+  config.class_count = classes;
+  prior::Generator generator(config);
+  generator.initialize_weights(7);
+  prior::save_generator(inputs.model, generator);
+  inputs.photo_camera = render::turntable_views(12)[1].camera;
+  inputs.photo_camera.scale = 0.55f;
+  const nn::Tensor z = prior::sample_latent(1, config.latent_dim, 3, std::nullopt);
+  const std::vector<std::int64_t> sample_classes =
+      classes > 0 ? std::vector<std::int64_t>{0} : std::vector<std::int64_t>{};
+  const inversion::SyntheticPhoto sample =
+      inversion::render_generator_sample(generator, z, sample_classes, inputs.photo_camera, kSize);
+  write_image(inputs.photo, sample.photo);
+  write_image(inputs.mask, sample.mask);
+  write_camera_json(inputs.camera, inputs.photo_camera);
+  return inputs;
+}
+
+inversion::InversionOptions tiny_options() {
+  inversion::InversionOptions options;
+  options.image_size = kSize;
+  options.init_samples = 2;
+  options.init_finalists = 1;
+  options.iterations = {2, 1};
+  options.threads = 1;
+  return options;
+}
+
+ReconstructionJob job_for(const Inputs& inputs, const fs::path& output) {
+  ReconstructionJob job;
+  job.photo = inputs.photo;
+  job.mask = inputs.mask;
+  job.camera = JobCamera::from_file(CameraFrame::photo, inputs.camera);
+  job.class_source = "--class";
+  job.output = output;
+  return job;
+}
+
+std::vector<std::string> entries(const fs::path& folder) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    names.push_back(entry.path().filename().string());
+  }
+  return names;
+}
+
+Json read_json(const fs::path& path) {
+  std::ifstream in(path);
+  return Json::parse(in);
+}
+
+std::string error_of(ReconstructionMethod& method, const ReconstructionJob& job) {
+  try {
+    run_reconstruction_job(method, job, {});
+  } catch (const Error& error) {
+    return error.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("a job writes every file of the reconstruction and a report naming its inputs") {
+  const test::ScratchFolder folder;
+  const Inputs inputs = write_inputs(folder, 5);
+  ReconstructionMethod method(inputs.model, tiny_options());
+  ReconstructionJob job = job_for(inputs, folder.file("out"));
+  job.class_index = 2;
+  std::vector<std::string> phases;
+  JobControl control;
+  control.progress = [&](const inversion::Progress& p) {
+    if (phases.empty() || phases.back() != p.phase) phases.push_back(p.phase);
+  };
+  const JobOutcome outcome = run_reconstruction_job(method, job, {}, control);
+  for (const char* name : {"mesh.obj", "mesh.mtl", "mesh.png", "mesh.ply", "report.json",
+                           "turntable.png", "overlay.png", "loss.svg", "camera.json", "z.npy"}) {
+    CHECK_MESSAGE(fs::file_size(folder.file(std::string("out/") + name)) > 0, name);
+  }
+  CHECK(entries(folder.file("out")).size() == 10);  // nothing staged left
+  CHECK(outcome.written.mesh_path == folder.file("out/mesh.obj"));
+  CHECK(phases == std::vector<std::string>{"init", "stage 1", "stage 2"});
+  const Json report = read_json(folder.file("out/report.json"));
+  CHECK(report["method"] == "gan_inversion");
+  CHECK(report["photo"] == inputs.photo);
+  CHECK(report["model"]["path"] == inputs.model);
+  CHECK(report["class"] == 2);
+  CHECK(report["camera_source"] == "given");
+  CHECK(report["mask_iou"].get<double>() == doctest::Approx(outcome.result.mask_iou));
+  CHECK(outcome.result.timings.prepare > 0);  // the photo's preparation, done by the job
+}
+
+TEST_CASE("a job on the bundled prior reconstructs the README's sample car") {
+  const test::ScratchFolder folder;
+  const fs::path samples = fs::path(MESHINV_TEST_DATA_DIR) / ".." / ".." / "samples" / "photos";
+  inversion::InversionOptions options = tiny_options();
+  options.image_size = inversion::kInversionImageSize;
+  options.camera_search.refine_iterations = 5;
+  ReconstructionMethod method(default_model_path(), options);
+  CHECK(method.model().config.class_count == 0);
+  ReconstructionJob job;
+  job.photo = (samples / "torcs-car4-trb1_0006.png").string();
+  job.mask = (samples / "torcs-car4-trb1_0006_mask.png").string();
+  job.output = folder.file("car");
+  const JobOutcome outcome = run_reconstruction_job(method, job, {});
+  CHECK(outcome.written.mesh.n_vertices() == 962);  // the 31-ring car template
+  CHECK(outcome.result.camera_estimate.has_value());
+  CHECK(outcome.result.mask_iou > 0.3);
+  const Json report = read_json(folder.file("car/report.json"));
+  CHECK(report["class"] == -1);
+  CHECK(report["camera_source"] == "estimated from the mask");
+  CHECK(report["model"]["path"] == default_model_path());
+}
+
+TEST_CASE("the class rule on real model files: conditional, one-class, unconditional") {
+  const test::ScratchFolder folder;
+  SUBCASE("a class-conditional model needs the class, in range") {
+    const Inputs inputs = write_inputs(folder, 5);
+    ReconstructionMethod method(inputs.model, tiny_options());
+    ReconstructionJob job = job_for(inputs, folder.file("out"));
+    CHECK(error_of(method, job) == "the model is class-conditional: give --class in [0, 5)");
+    job.class_index = 7;
+    CHECK(error_of(method, job) == "class 7 (--class) is out of range [0, 5)");
+    CHECK(!fs::exists(folder.file("out")));
+  }
+  SUBCASE("a one-class model uses its class without being told") {
+    const Inputs inputs = write_inputs(folder, 1);
+    ReconstructionMethod method(inputs.model, tiny_options());
+    ReconstructionJob job = job_for(inputs, folder.file("out"));
+    job.class_index = 1;
+    CHECK(error_of(method, job).find("one class: --class must be 0") != std::string::npos);
+    CHECK(!fs::exists(folder.file("out")));
+    job.class_index.reset();
+    CHECK(run_reconstruction_job(method, job, {}).result.class_index == 0);
+    CHECK(read_json(folder.file("out/report.json"))["class"] == 0);
+  }
+  SUBCASE("an unconditional model refuses a class") {
+    const Inputs inputs = write_inputs(folder, 0);
+    ReconstructionMethod method(inputs.model, tiny_options());
+    ReconstructionJob job = job_for(inputs, folder.file("out"));
+    job.class_index = 0;
+    job.class_source = "the class column";
+    CHECK(error_of(method, job) == "the model is unconditional: the class column does not apply");
+    job.class_index.reset();
+    CHECK(run_reconstruction_job(method, job, {}).result.class_index == -1);
+  }
+}
+
+TEST_CASE("the staging form writes nothing visible until the caller commits") {
+  const test::ScratchFolder folder;
+  const Inputs inputs = write_inputs(folder, 5);
+  ReconstructionMethod method(inputs.model, tiny_options());
+  ReconstructionJob job = job_for(inputs, folder.file("ignored"));
+  job.class_index = 1;
+  {
+    StagingFolder staging(folder.file("item"));
+    const JobOutcome outcome = stage_reconstruction_job(method, job, {}, staging);
+    const std::vector<std::string> before = entries(folder.file("item"));
+    REQUIRE(before.size() == 1);  // only the hidden staging folder
+    CHECK(before[0].front() == '.');
+    CHECK(!fs::exists(folder.file("item/report.json")));
+    CHECK(fs::exists(staging.file("report.json")));
+    std::ofstream(staging.file("extra.json")) << "{}\n";  // the caller's own file
+    staging.commit();
+    CHECK(outcome.written.report_path == folder.file("item/report.json"));
+  }
+  CHECK(fs::exists(folder.file("item/report.json")));
+  CHECK(fs::exists(folder.file("item/mesh.obj")));
+  CHECK(fs::exists(folder.file("item/extra.json")));
+  CHECK(!fs::exists(folder.file("ignored")));
+}
+
+TEST_CASE("a cancelled job throws Cancelled and leaves nothing in the output folder") {
+  const test::ScratchFolder folder;
+  const Inputs inputs = write_inputs(folder, 5);
+  ReconstructionMethod method(inputs.model, tiny_options());
+  ReconstructionJob job = job_for(inputs, folder.file("out"));
+  job.class_index = 0;
+  std::atomic<bool> stop{true};
+  JobControl control{{}, Cancellation(stop)};
+  CHECK_THROWS_AS(run_reconstruction_job(method, job, {}, control), Cancelled);
+  CHECK(!fs::exists(folder.file("out")));
+
+  stop = false;
+  int reports = 0;
+  control.progress = [&](const inversion::Progress& p) {
+    ++reports;
+    if (p.phase == "stage 1") stop = true;  // the host says stop in the middle
+  };
+  CHECK_THROWS_AS(run_reconstruction_job(method, job, {}, control), Cancelled);
+  CHECK(reports > 1);
+  CHECK(!fs::exists(folder.file("out")));
+}
+
+TEST_CASE("a camera in the photo's frame, from a file or in memory, is the crop's converted") {
+  const test::ScratchFolder folder;
+  const Inputs inputs = write_inputs(folder, 5);
+  ReconstructionMethod method(inputs.model, tiny_options());
+  ReconstructionJob job = job_for(inputs, folder.file("file"));
+  job.class_index = 1;
+  const JobOutcome from_file = run_reconstruction_job(method, job, {});
+  job.camera = JobCamera::in_memory(CameraFrame::photo, inputs.photo_camera);
+  job.output = folder.file("memory");
+  const JobOutcome in_memory = run_reconstruction_job(method, job, {});
+  const inversion::PreparedPhoto prepared =
+      inversion::prepare_photo(read_image(inputs.photo), read_image(inputs.mask), kSize);
+  job.camera = JobCamera::in_memory(CameraFrame::crop,
+                                    inversion::camera_in_crop(inputs.photo_camera, prepared));
+  job.output = folder.file("crop");
+  const JobOutcome in_crop = run_reconstruction_job(method, job, {});
+  CHECK(from_file.result.vertices == in_memory.result.vertices);
+  CHECK(in_crop.result.vertices == in_memory.result.vertices);
+  CHECK(in_crop.result.initial_camera.scale == from_file.result.initial_camera.scale);
+}
+
+TEST_CASE("a job's errors name the user's file") {
+  const test::ScratchFolder folder;
+  const Inputs inputs = write_inputs(folder, 5);
+  ReconstructionMethod method(inputs.model, tiny_options());
+  ReconstructionJob job = job_for(inputs, folder.file("out"));
+  job.class_index = 1;
+  // A photo that is not square: its camera cannot become the crop's.
+  const Image photo = read_image(inputs.photo), mask = read_image(inputs.mask);
+  Image wide_photo(kSize + 32, kSize, 3), wide_mask(kSize + 32, kSize, 1);
+  std::fill(wide_photo.pixels.begin(), wide_photo.pixels.end(), 1.0f);  // white beside the car
+  for (int y = 0; y < kSize; ++y) {
+    for (int x = 0; x < kSize; ++x) {
+      for (int c = 0; c < 3; ++c) wide_photo.at(x, y, c) = photo.at(x, y, c);
+      wide_mask.at(x, y, 0) = mask.at(x, y, 0);
+    }
+  }
+  job.photo = folder.file("wide.png");
+  job.mask = folder.file("wide_mask.png");
+  write_image(*job.mask, wide_mask);
+  write_image(job.photo, wide_photo);
+  CHECK(error_of(method, job).rfind(inputs.camera + ": ", 0) == 0);
+  // An empty mask.
+  write_image(*job.mask, Image(kSize, kSize, 1));
+  job.photo = inputs.photo;
+  CHECK(error_of(method, job).rfind(*job.mask + ": ", 0) == 0);
+  job.mask = folder.file("missing_mask.png");
+  CHECK(error_of(method, job).find("missing_mask.png") != std::string::npos);
+  CHECK(!fs::exists(folder.file("out")));
+}
