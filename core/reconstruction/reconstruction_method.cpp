@@ -3,7 +3,6 @@
 #include "core/prior/class_rule.h"
 #include "core/prior/generator_file.h"
 #include "core/reconstruction/file_hash.h"
-#include "geometry/error.h"
 
 namespace meshinv::reconstruction {
 
@@ -41,8 +40,7 @@ const inversion::DirectFitOptions* ReconstructionMethod::direct_options() const 
 std::optional<std::int64_t> ReconstructionMethod::resolve_class(
     std::optional<std::int64_t> requested, const std::string& source) const {
   if (inverter_) return prior::resolve_class(model_.config.class_count, requested, source);
-  if (requested) throw Error("the no-prior baseline has no classes: " + source + " does not apply");
-  return std::nullopt;
+  return std::nullopt;  // the baseline has no model, so nothing a class could select
 }
 
 inversion::InversionResult ReconstructionMethod::run(

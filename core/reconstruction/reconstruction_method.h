@@ -33,7 +33,8 @@ class ReconstructionMethod {
   const inversion::DirectFitOptions* direct_options() const;
 
   // The class to run with (core/prior/class_rule.h; `source` names where `requested` came from,
-  // for the error). The baseline has no classes: it refuses one.
+  // for the error). The baseline has no classes: none, whatever was requested (a batch list or a
+  // dataset may have a class column for the GAN inversion; reconstruct refuses --class itself).
   std::optional<std::int64_t> resolve_class(std::optional<std::int64_t> requested,
                                             const std::string& source) const;
   // `class_index`: as resolve_class() returns it. `camera`: of the pre-processed crop; estimated

@@ -188,6 +188,18 @@ TEST_CASE("the class rule on real model files: conditional, one-class, unconditi
   }
 }
 
+TEST_CASE("the no-prior baseline runs without a class, whatever a list's column says") {
+  inversion::InversionOptions options = tiny_options();
+  inversion::DirectFitOptions direct;
+  direct.template_rings = 16;
+  direct.texture_resolution = 32;
+  const ReconstructionMethod method(std::nullopt, options, direct);
+  CHECK(method.kind() == inversion::InversionMethod::no_prior);
+  CHECK(method.model().path.empty());
+  CHECK(method.resolve_class(3, "the class column") == std::nullopt);
+  CHECK(method.resolve_class(std::nullopt, "the class column") == std::nullopt);
+}
+
 TEST_CASE("the staging form writes nothing visible until the caller commits") {
   const test::ScratchFolder folder;
   const Inputs inputs = write_inputs(folder, 5);
