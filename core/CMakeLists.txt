@@ -7,6 +7,7 @@ add_library(meshinv_core STATIC
   dataset/dataset_manifest.cpp
   dataset/dataset_view.cpp
   dataset/random_view.cpp
+  dataset/split.cpp
   inversion/camera_estimation.cpp
   inversion/chamfer_terms.cpp
   inversion/direct_fit.cpp

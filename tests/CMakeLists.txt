@@ -9,6 +9,7 @@ add_executable(meshinv_tests
   test_support.cpp
   support/naive_rasterizer.cpp
   core/dataset/dataset_test.cpp
+  core/dataset/split_test.cpp
   support/tiny_pseudogt.cpp
   core/inversion/direct_fit_test.cpp
   core/inversion/inverter_test.cpp

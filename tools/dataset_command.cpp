@@ -18,6 +18,7 @@
 #include "core/dataset/dataset_manifest.h"
 #include "core/dataset/dataset_view.h"
 #include "core/dataset/random_view.h"
+#include "core/dataset/split.h"
 #include "core/render/turntable.h"
 #include "geometry/assets/canonical_asset.h"
 #include "geometry/atomic_output.h"
@@ -190,10 +191,7 @@ int run_dataset_command(int argc, char** argv) {
   const uint32_t seed = uint32_t(args.get_int("seed", 0));
   const dataset::BackgroundKind kind =
       dataset::parse_background_kind(args.get("backgrounds").value_or("mixed"));
-  const std::string split = args.get("split").value_or("all");
-  if (split != "train" && split != "val" && split != "all") {
-    throw Error("option --split: choose train, val or all, not '" + split + "'");
-  }
+  const dataset::Split split = dataset::parse_split(args.get("split").value_or("all"));
   const int threads =
       args.get_int("threads", int(std::max(1u, std::thread::hardware_concurrency())));
   if (threads < 1 || threads > 256) throw Error("option --threads must be in [1, 256]");
@@ -211,7 +209,7 @@ int run_dataset_command(int argc, char** argv) {
   // Assets, in table order.
   std::vector<PreparedAsset> prepared;
   for (const AssetEntry& entry : table) {
-    if (split != "all" && entry.split != split) continue;
+    if (!dataset::in_split(split, entry.split)) continue;
     prepared.push_back(prepare(entry, assets, out));
     if (!prepared.back().reason.empty()) {
       std::cerr << "meshinv dataset: skipping asset " << entry.id << ": " << prepared.back().reason
@@ -343,7 +341,7 @@ int run_dataset_command(int argc, char** argv) {
         {"seed", seed},
         {"backgrounds", args.get("backgrounds").value_or("mixed")},
         {"background_photos", backgrounds.photo_count()},
-        {"split", split},
+        {"split", dataset::split_name(split)},
         {"threads", threads}}},
       {"counts",
        {{"items", items.size()},

@@ -19,6 +19,7 @@
 #include <optional>
 
 #include "core/dataset/dataset_manifest.h"
+#include "core/dataset/split.h"
 #include "core/pseudogt/gradient_visibility.h"
 #include "core/pseudogt/mesh_fit.h"
 #include "core/pseudogt/visibility_agreement.h"
@@ -104,7 +105,7 @@ std::string format_number(double x) {
 }
 
 // Dataset manifest rows of `split` (core/dataset/dataset_manifest.h), paths resolved.
-std::vector<Item> read_dataset(const std::string& path, const std::string& split) {
+std::vector<Item> read_dataset(const std::string& path, dataset::Split split) {
   const fs::path folder = fs::path(path).parent_path();
   auto resolve = [&](const std::string& p) {
     return p.empty() || fs::path(p).is_absolute() ? p : (folder / p).string();
@@ -113,7 +114,7 @@ std::vector<Item> read_dataset(const std::string& path, const std::string& split
   std::vector<Item> items;
   for (size_t r = 0; r < rows.size(); ++r) {
     const dataset::DatasetRow& row = rows[r];
-    if (split != "all" && row.split != split) continue;
+    if (!dataset::in_split(split, row.split)) continue;
     Item item;
     item.row = int(r) + 1;
     item.id = row.id;
@@ -490,10 +491,7 @@ int run_pseudogt_command(int argc, char** argv) {
   s.output = args.require("output");
   s.resolution = args.get_int("resolution", 512);
   if (s.resolution < 8 || s.resolution > 4096) throw Error("--resolution must be in 8..4096");
-  const std::string split = args.get("split").value_or("train");
-  if (split != "train" && split != "val" && split != "all") {
-    throw Error("--split must be train, val or all, got '" + split + "'");
-  }
+  const dataset::Split split = dataset::parse_split(args.get("split").value_or("train"));
   const std::string shape_fit = args.get("shape-fit").value_or("per-asset");
   if (shape_fit != "per-asset" && shape_fit != "per-view") {
     throw Error("--shape-fit must be per-asset or per-view, got '" + shape_fit + "'");
@@ -681,7 +679,7 @@ int run_pseudogt_command(int argc, char** argv) {
     sheet.push_back(read_image((item_folder(s, item) / "preview.png").string()));
   }
   Json report = {{"manifest", manifest_path},
-                 {"split", split},
+                 {"split", dataset::split_name(split)},
                  {"resolution", s.resolution},
                  {"template_rings", rings},
                  {"fit",
