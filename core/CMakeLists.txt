@@ -57,6 +57,8 @@ add_library(meshinv_core STATIC
   prior/res_block_up.cpp
   pseudogt/gradient_visibility.cpp
   pseudogt/mesh_fit.cpp
+  pseudogt/mesh_map_file.cpp
+  pseudogt/pseudogt_set.cpp
   pseudogt/visibility_agreement.cpp
   render/renderer.cpp
   render/texture_splats.cpp

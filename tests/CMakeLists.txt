@@ -320,6 +320,12 @@ add_test(NAME "cli: pseudogt per-asset shapes" COMMAND bash
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/pseudogt_per_asset.sh $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties("cli: pseudogt per-asset shapes" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
+# Fault campaign 2026-12-18, pseudogt's findings (tests/faults/): each fails before its fix.
+foreach(fault f02_pseudogt_bad_camera f11_pseudogt_option_bounds f16_pseudogt_skip_reasons)
+  add_test(NAME "faults: ${fault}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults/${fault}.sh
+    $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR})
+  set_tests_properties("faults: ${fault}" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
+endforeach()
 
 # The MeshLab plugin through the real meshlabserver under Xvfb (tests/plugin/meshlab_plugin.sh);
 # skipped, saying why, where the plugin is not built.

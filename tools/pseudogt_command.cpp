@@ -22,6 +22,8 @@
 #include "core/dataset/split.h"
 #include "core/pseudogt/gradient_visibility.h"
 #include "core/pseudogt/mesh_fit.h"
+#include "core/pseudogt/mesh_map_file.h"
+#include "core/pseudogt/pseudogt_set.h"
 #include "core/pseudogt/visibility_agreement.h"
 #include "core/render/renderer.h"
 #include "geometry/atomic_output.h"
@@ -75,18 +77,20 @@ constexpr char kUsage[] =
     "       [--shape-fit per-asset|per-view] [--fit-iterations N] [--threads N]\n"
     "       [--compare-visibility] [--shape-metrics]\n";
 
-const std::vector<std::string> kManifestHeader = {
-    "id",    "asset", "class",   "texture",          "mesh_map", "camera",
-    "photo", "mask",  "fit_iou", "visible_fraction", "status",   "reason"};
 constexpr int kSheetCell = 160;  // pixels per contact-sheet picture
 constexpr int kShapeCell = 96;   // pixels per view on shapes.png
 // Per-asset fits draw fit-views views per step, so one iteration costs that many per-view ones;
 // more iterations than a per-view fit settle the shared outline (docs/pseudogt.md).
 constexpr int kPerAssetIterations = 300;
+// The fit renders fit-size² pictures per view and step: beyond this it runs out of memory
+// instead of fitting better.
+constexpr int kMaxFitSize = 1024;
+constexpr int kMaxThreads = 256;
 
 struct Item {
   int row = 0;  // in the manifest, 1 = the first after the header
-  std::string id, asset, class_text, photo, mask, camera, gt_mesh;  // dataset paths resolved
+  std::string id, asset, photo, mask, camera, gt_mesh;  // dataset paths resolved
+  int class_index = 0;
   std::string dataset_status, dataset_reason;
 };
 
@@ -119,7 +123,7 @@ std::vector<Item> read_dataset(const std::string& path, dataset::Split split) {
     item.row = int(r) + 1;
     item.id = row.id;
     item.asset = row.asset;
-    item.class_text = std::to_string(row.class_index);
+    item.class_index = row.class_index;
     item.photo = resolve(row.photo);
     item.mask = resolve(row.mask);
     item.camera = resolve(row.camera);
@@ -227,6 +231,8 @@ struct ViewInput {
 };
 
 ViewInput read_view(const Item& item) {
+  if (item.photo.empty()) throw Error("the row has no photo");
+  if (item.camera.empty()) throw Error("the row has no camera");
   ViewInput input{
       read_photo_and_mask(item.photo,
                           item.mask.empty() ? std::nullopt : std::optional<std::string>(item.mask)),
@@ -237,6 +243,19 @@ ViewInput read_view(const Item& item) {
                                      ": the mesh fit needs square photos");
   }
   return input;
+}
+
+// The view's part in a fit; a refusal names the file at fault (the mask, or the photo whose
+// alpha is the mask, or the camera).
+pseudogt::FitView prepare_fit_view(const pseudogt::MeshFitter& fitter, const Item& item,
+                                   const ViewInput& input) {
+  try {
+    return fitter.prepare_view(input.photo.mask, input.camera);
+  } catch (const pseudogt::RefusedView& refused) {
+    const bool mask = refused.cause == pseudogt::RefusedView::Cause::mask;
+    throw file_error(mask ? (item.mask.empty() ? item.photo : item.mask) : item.camera,
+                     refused.what());
+  }
 }
 
 // What a fit gives one item: its mesh (shared by the asset's items in a per-asset fit).
@@ -283,11 +302,7 @@ Outcome write_item(const Settings& s, const Item& item, const ViewInput& input,
   fs::create_directories(folder);
   StagedOutput staged;
   write_image(staged.stage((folder / "texture.png").string()), texture.texture);
-  NpyArray<float> map;
-  map.shape = {3, size_t(pseudogt::kMeshMapSize), size_t(pseudogt::kMeshMapSize)};
-  map.values.assign(shape.mesh_map->values.data(),
-                    shape.mesh_map->values.data() + shape.mesh_map->values.size());
-  write_npy(staged.stage((folder / "mesh_map.npy").string()), map);
+  pseudogt::write_mesh_map(staged.stage((folder / "mesh_map.npy").string()), *shape.mesh_map);
   write_camera_json(staged.stage((folder / "camera.json").string()), camera);
   write_image(staged.stage((folder / "photo.png").string()), pm.photo);
   Image mask(pm.mask.width, pm.mask.height, 1);
@@ -340,7 +355,7 @@ Workers& thread_workers(const Settings& s, std::vector<Workers>& workers,
 Outcome process_view(const Settings& s, const Item& item, Workers& w) {
   const auto start = Clock::now();
   const ViewInput input = read_view(item);
-  const pseudogt::MeshFit fit = w.fitter->fit(input.photo.mask, input.camera);
+  const pseudogt::MeshFit fit = w.fitter->fit({prepare_fit_view(*w.fitter, item, input)});
   ItemShape shape{&fit.vertices, &fit.mesh_map, fit.mask_iou,
                   fit.losses.empty() ? 0.0 : fit.losses.back(), seconds_since(start)};
   return write_item(s, item, input, shape, w);
@@ -402,7 +417,7 @@ void process_asset(const Settings& s, const std::vector<Item>& items,
   for (const size_t i : indices) {
     try {
       const ViewInput input = read_view(items[i]);
-      views.push_back(w.fitter->prepare_view(input.photo.mask, input.camera));
+      views.push_back(prepare_fit_view(*w.fitter, items[i], input));
       fitted.push_back(i);
     } catch (const std::exception& error) {
       outcomes[i].reason = error.what();
@@ -501,6 +516,10 @@ int run_pseudogt_command(int argc, char** argv) {
       args.get_int("fit-iterations",
                    s.shape_fit == ShapeFit::per_asset ? kPerAssetIterations : s.fit.iterations);
   s.fit.fit_size = args.get_int("fit-size", s.fit.fit_size);
+  if (s.fit.fit_size > kMaxFitSize) {
+    throw Error("--fit-size must be at most " + std::to_string(kMaxFitSize) + ", got " +
+                std::to_string(s.fit.fit_size));
+  }
   s.fit.learning_rate = float(args.get_number("fit-rate").value_or(s.fit.learning_rate));
   if (!(s.fit.learning_rate > 0)) throw Error("--fit-rate must be positive");
   s.fit.smoothness_weight = args.get_number("fit-smoothness").value_or(s.fit.smoothness_weight);
@@ -519,7 +538,11 @@ int run_pseudogt_command(int argc, char** argv) {
   s.template_mesh = make_template_sphere(rings);
   s.compare_visibility = args.has("compare-visibility");
   const bool shape_metrics = args.has("shape-metrics");
-  const int threads = std::max(1, args.get_int("threads", omp_get_max_threads()));
+  const int threads = args.get_int("threads", std::min(kMaxThreads, omp_get_max_threads()));
+  if (threads < 1 || threads > kMaxThreads) {
+    throw Error("--threads must be in 1.." + std::to_string(kMaxThreads) + ", got " +
+                std::to_string(threads));
+  }
   const int sheet_items = std::max(0, args.get_int("sheet-items", 16));
 
   const std::vector<Item> items = read_dataset(manifest_path, split);
@@ -626,22 +649,16 @@ int run_pseudogt_command(int argc, char** argv) {
   // Manifest, report and contact sheet: all or nothing.
   StagedOutput staged;
   {
-    std::ofstream out(staged.stage((s.output / "manifest.csv").string()));
-    out << csv_line(kManifestHeader);
+    std::vector<pseudogt::PseudoGtRow> rows;
     for (size_t i = 0; i < items.size(); ++i) {
       const Item& item = items[i];
       const Outcome& o = outcomes[i];
-      const std::string f = "items/" + item.id + "/";
-      if (o.ok) {
-        out << csv_line({item.id, item.asset, item.class_text, f + "texture.png",
-                         f + "mesh_map.npy", f + "camera.json", f + "photo.png", f + "mask.png",
-                         format_number(o.fit_iou), format_number(o.visible_fraction), "ok", ""});
-      } else {
-        out << csv_line({item.id, item.asset, item.class_text, "", "", "", "", "", "", "",
-                         "skipped", o.reason});
-      }
+      rows.push_back(o.ok ? pseudogt::finished_row(item.id, item.asset, item.class_index, o.fit_iou,
+                                                   o.visible_fraction)
+                          : pseudogt::skipped_row(item.id, item.asset, item.class_index, o.reason));
     }
-    if (!out) throw file_error((s.output / "manifest.csv").string(), "cannot write");
+    const std::string path = (s.output / "manifest.csv").string();
+    pseudogt::write_pseudogt_manifest(staged.stage(path), path, rows);
   }
   Json report_items = Json::array();
   double iou_sum = 0, visible_sum = 0, item_seconds = 0;
@@ -755,6 +772,12 @@ int run_pseudogt_command(int argc, char** argv) {
   std::cout << "pseudogt: " << ok << " ok (" << resumed << " kept from an earlier run), " << skipped
             << " skipped; mean fit IoU " << format_number(ok ? iou_sum / ok : 0.0) << "; "
             << format_number(wall) << " s\n";
+  // Something was attempted and nothing came of it: a failure (a rerun of a finished set keeps
+  // its items as ok).
+  if (ok == 0 && !items.empty()) {
+    std::cerr << "meshinv pseudogt: error: no item could be made (see the skipped reasons)\n";
+    return 1;
+  }
   return 0;
 }
 

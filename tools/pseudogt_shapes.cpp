@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "core/dataset/random_view.h"
+#include "core/pseudogt/mesh_map_file.h"
 #include "core/render/renderer.h"
 #include "geometry/contact_sheet.h"
 #include "geometry/error.h"
@@ -20,18 +21,6 @@ namespace meshinv::cli {
 namespace {
 
 using Json = nlohmann::json;
-
-constexpr int kMeshMapSize = 32;  // method-reference §2.1 (mesh_resolution)
-
-PlanarMap read_mesh_map(const std::string& path) {
-  const NpyArray<float> array = read_npy_float32(path);
-  if (array.shape != std::vector<size_t>{3, size_t(kMeshMapSize), size_t(kMeshMapSize)}) {
-    throw file_error(path, "is not a 3 × 32 × 32 mesh map");
-  }
-  PlanarMap map(3, kMeshMapSize, kMeshMapSize);
-  std::copy(array.values.begin(), array.values.end(), map.values.data());
-  return map;
-}
 
 // AssetShapeMetrics::texture_spread of RGBA textures of one size (Welford's running variance).
 void measure_texture_spread(const std::vector<std::string>& paths, AssetShapeMetrics& result) {
@@ -108,14 +97,14 @@ AssetShapeMetrics compare_one(const Mesh& template_mesh, const MeshArrays& templ
     const Eigen::MatrixX3d truth_samples =
         metrics::sample_surface(truth.vertices, truth.faces, options.samples, options.seed + 1);
     const metrics::SurfaceDistance to_truth(truth.vertices, truth.faces);
-    const MeshMapDecoder decoder(template_mesh, kMeshMapSize, kMeshMapSize);
+    const MeshMapDecoder decoder(template_mesh, pseudogt::kMeshMapSize, pseudogt::kMeshMapSize);
 
     std::vector<float> last_map;
     metrics::SurfaceComparison last;
     MatrixX3fR first_vertices, last_vertices;
     result.fscores.assign(options.thresholds.size(), metrics::FscoreAt());
     for (const std::string& path : asset.mesh_maps) {
-      const PlanarMap map = read_mesh_map(path);
+      const PlanarMap map = pseudogt::read_mesh_map(path);
       const std::vector<float> values(map.values.data(), map.values.data() + map.values.size());
       if (values != last_map) {  // a per-asset set shares one map: measure it once
         last_vertices = decoder.vertices(map);

@@ -68,7 +68,9 @@ MeshFitter::MeshFitter(const Mesh& template_mesh, const MeshFitOptions& options)
     : options_(options),
       template_(template_mesh),
       mesh_(extract_mesh_arrays(template_mesh)),
-      decoder_(template_mesh, kMeshMapSize) {
+      decoder_(template_mesh, kMeshMapSize),
+      texture_(blank_texture()),
+      zero_image_gradient_(options.fit_size, options.fit_size, 3) {
   if (options_.iterations < 0 || options_.fit_size < 16) {
     throw Error("mesh fit: needs iterations ≥ 0 and a fit size ≥ 16");
   }
@@ -81,7 +83,13 @@ MatrixX3fR MeshFitter::vertices_of_half_map(const PlanarMap& half_map, PlanarMap
 FitView MeshFitter::prepare_view(const Image& mask,
                                  const WeakPerspectiveCamera<float>& camera) const {
   // prepare_photo wants a photo: the mask stands in (only the mask crop is used).
-  const inversion::PreparedPhoto prepared = inversion::prepare_photo(mask, mask, options_.fit_size);
+  const inversion::PreparedPhoto prepared = [&] {
+    try {
+      return inversion::prepare_photo(mask, mask, options_.fit_size);
+    } catch (const Error& error) {
+      throw RefusedView(RefusedView::Cause::mask, error.what());
+    }
+  }();
   FitView view;
   view.camera = camera;
   view.crop_camera = inversion::camera_in_crop(camera, prepared);
@@ -90,7 +98,7 @@ FitView MeshFitter::prepare_view(const Image& mask,
     const MatrixX3fR ndc = project(camera, decoder_.template_vertices(), options_.quaternion_mode);
     const Eigen::Vector3f lo = ndc.colwise().minCoeff(), hi = ndc.colwise().maxCoeff();
     if (!ndc.allFinite() || lo.x() > 1 || lo.y() > 1 || hi.x() < -1 || hi.y() < -1) {
-      throw Error("the camera puts the object off-screen");
+      throw RefusedView(RefusedView::Cause::camera, "the camera puts the object off-screen");
     }
   }
   view.mask = Image(mask.width, mask.height, 1);
@@ -99,7 +107,43 @@ FitView MeshFitter::prepare_view(const Image& mask,
       view.mask.at(x, y, 0) = mask.at(x, y, 0) > kMaskThreshold ? 1.0f : 0.0f;
     }
   }
+  check_first_step(view);
   return view;
+}
+
+MeshFitter::ViewStep MeshFitter::view_step(const FitView& view, loss::ChamferMask& chamfer,
+                                           render::Renderer& renderer, const MatrixX3fR& vertices,
+                                           double chamfer_weight, float view_share) const {
+  const MatrixX3fR ndc = project(view.crop_camera, vertices, options_.quaternion_mode);
+  const loss::ChamferMaskValue& mask_term = chamfer.evaluate(ndc);
+  const render::RenderResult& r = renderer.render(ndc, mesh_, texture_);
+  const loss::ImageLossValue silhouette = loss::iou_mask_loss(r.soft_mask, view.target);
+  ViewStep step;
+  step.loss = chamfer_weight * mask_term.value + options_.silhouette_weight * silhouette.value;
+
+  Image soft_gradient = silhouette.gradient;
+  for (float& g : soft_gradient.pixels) g *= float(options_.silhouette_weight) * view_share;
+  const render::RenderGradient& rg = renderer.backward(zero_image_gradient_, &soft_gradient);
+  const MatrixX3fR ndc_gradient = rg.ndc + float(chamfer_weight) * view_share * mask_term.gradient;
+  step.vertex_gradient =
+      project_backward(view.crop_camera, vertices, ndc_gradient, options_.quaternion_mode).vertices;
+  return step;
+}
+
+void MeshFitter::check_first_step(const FitView& view) const {
+  loss::ChamferMask chamfer(view.target, options_.threads);
+  render::Renderer renderer(fit_render_settings(options_.fit_size, options_.threads));
+  const PlanarMap zero_half(3, kMeshMapSize, kMeshMapSize / 2);
+  try {
+    const ViewStep step = view_step(view, chamfer, renderer, vertices_of_half_map(zero_half),
+                                    options_.chamfer_mask_weight, 1.0f);
+    if (std::isfinite(step.loss) && step.vertex_gradient.allFinite()) return;
+  } catch (const Error&) {
+    // The Chamfer term refuses non-finite positions: the same verdict.
+  }
+  throw RefusedView(RefusedView::Cause::camera,
+                    "the mesh fit is not finite under this camera (its scale is " +
+                        std::to_string(view.camera.scale) + ")");
 }
 
 MeshFit MeshFitter::fit(const Image& mask, const WeakPerspectiveCamera<float>& camera) {
@@ -117,8 +161,6 @@ MeshFit MeshFitter::fit(const std::vector<FitView>& views) {
   }
   const loss::Smoothness smoothness(template_);
   render::Renderer renderer(fit_render_settings(options_.fit_size, options_.threads));
-  const PlanarMap texture = blank_texture();
-  const Image zero_image_gradient(options_.fit_size, options_.fit_size, 3);
 
   nn::Parameter half;
   half.name = "half_mesh_map";
@@ -153,22 +195,10 @@ MeshFit MeshFitter::fit(const std::vector<FitView>& views) {
     MatrixX3fR vertex_gradient = MatrixX3fR::Zero(vertices.rows(), 3);
     for (int b = 0; b < batch; ++b) {
       const int v = order[size_t(b)];
-      const FitView& view = views[size_t(v)];
-      const MatrixX3fR ndc = project(view.crop_camera, vertices, options_.quaternion_mode);
-      const loss::ChamferMaskValue& mask_term = chamfers[size_t(v)]->evaluate(ndc);
-      const render::RenderResult& r = renderer.render(ndc, mesh_, texture);
-      const loss::ImageLossValue silhouette = loss::iou_mask_loss(r.soft_mask, view.target);
-      loss += (chamfer_weight * mask_term.value + options_.silhouette_weight * silhouette.value) /
-              batch;
-
-      Image soft_gradient = silhouette.gradient;
-      for (float& g : soft_gradient.pixels) g *= float(options_.silhouette_weight) * view_share;
-      const render::RenderGradient& rg = renderer.backward(zero_image_gradient, &soft_gradient);
-      const MatrixX3fR ndc_gradient =
-          rg.ndc + float(chamfer_weight) * view_share * mask_term.gradient;
-      vertex_gradient +=
-          project_backward(view.crop_camera, vertices, ndc_gradient, options_.quaternion_mode)
-              .vertices;
+      const ViewStep step = view_step(views[size_t(v)], *chamfers[size_t(v)], renderer, vertices,
+                                      chamfer_weight, view_share);
+      loss += step.loss / batch;
+      vertex_gradient += step.vertex_gradient;
     }
     const loss::SmoothnessValue flat = smoothness.evaluate(vertices);
     result.losses.push_back(loss + options_.smoothness_weight * flat.value);
@@ -191,7 +221,7 @@ MeshFit MeshFitter::fit(const std::vector<FitView>& views) {
     full.soft_silhouette = false;
     render::Renderer full_renderer(full);
     const render::RenderResult& final_render = full_renderer.render(
-        project(view.camera, result.vertices, options_.quaternion_mode), mesh_, texture);
+        project(view.camera, result.vertices, options_.quaternion_mode), mesh_, texture_);
     result.view_mask_ious.push_back(inversion::mask_iou(view.mask, final_render.hard_mask));
   }
   result.mask_iou =

@@ -12,10 +12,14 @@
 // a single silhouette leaves depth and the hidden side free, the views together pin them
 // (docs/pseudogt.md, "Per-asset shapes").
 #include <cstdint>
+#include <string>
 #include <vector>
 
+#include "core/loss/chamfer_mask.h"
+#include "core/pseudogt/mesh_map_file.h"
 #include "core/render/renderer.h"
 #include "geometry/camera.h"
+#include "geometry/error.h"
 #include "geometry/half_mesh_map_decoder.h"
 #include "geometry/image_io.h"
 #include "geometry/mesh.h"
@@ -23,9 +27,6 @@
 #include "geometry/planar_map.h"
 
 namespace meshinv::pseudogt {
-
-// The generator's mesh map size (method-reference §2.1: mesh_resolution 32).
-inline constexpr int kMeshMapSize = 32;
 
 // Schedule (docs/pseudogt.md): Adam at `learning_rate` for the first half of the iterations, then
 // the rate falls linearly to a tenth, so the last steps settle instead of jittering around the
@@ -49,6 +50,15 @@ struct MeshFitOptions {
   std::uint64_t seed = 1;
   QuaternionMode quaternion_mode = QuaternionMode::raw;
   int threads = 1;  // renderer and Chamfer threads (callers run items in parallel)
+};
+
+// Why MeshFitter::prepare_view refuses a view, so that callers name the file at fault: its mask
+// (no silhouette to fit) or its camera (the template off-screen, or a fit that is not finite).
+class RefusedView : public Error {
+ public:
+  enum class Cause { mask, camera };
+  RefusedView(Cause at_fault, const std::string& problem) : Error(problem), cause(at_fault) {}
+  Cause cause;
 };
 
 // One photo's part in a fit, checked and prepared by MeshFitter::prepare_view.
@@ -79,8 +89,9 @@ class MeshFitter {
   // Fits one mesh to every view (at least one) under its camera.
   MeshFit fit(const std::vector<FitView>& views);
 
-  // Throws meshinv::Error for an empty or full mask, a non-square photo, or a camera under which
-  // the template does not reach the image.
+  // Throws RefusedView for an empty or full mask, or a camera under which the template does not
+  // reach the image or the first step of the fit is not finite (a finite but absurd camera, such
+  // as scale 1e30, would otherwise turn every view fitted with it into NaN).
   FitView prepare_view(const Image& mask, const WeakPerspectiveCamera<float>& camera) const;
 
   // Vertices of a half mesh map (3 × 32 × 16): adjust_poles, symmetrize, decode.
@@ -90,10 +101,23 @@ class MeshFitter {
   const MeshFitOptions& options() const { return options_; }
 
  private:
+  // One view's part of an Adam step: its weighted mask terms (before the mean over the step's
+  // views) and their gradient on the vertices, scaled by `view_share`.
+  struct ViewStep {
+    double loss = 0;
+    MatrixX3fR vertex_gradient;
+  };
+  ViewStep view_step(const FitView& view, loss::ChamferMask& chamfer, render::Renderer& renderer,
+                     const MatrixX3fR& vertices, double chamfer_weight, float view_share) const;
+  // Throws RefusedView (camera) when the view's first step from the template is not finite.
+  void check_first_step(const FitView& view) const;
+
   MeshFitOptions options_;
   Mesh template_;
   MeshArrays mesh_;
   HalfMeshMapDecoder decoder_;
+  PlanarMap texture_;  // the renderer needs one; the fit only uses silhouettes
+  Image zero_image_gradient_;
 };
 
 }  // namespace meshinv::pseudogt

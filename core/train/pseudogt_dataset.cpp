@@ -6,17 +6,16 @@
 #include <numeric>
 #include <random>
 
+#include "core/pseudogt/mesh_map_file.h"
+#include "core/pseudogt/pseudogt_set.h"
 #include "core/train/seeding.h"
 #include "geometry/camera_json.h"
-#include "geometry/csv.h"
 #include "geometry/error.h"
 #include "geometry/image_io.h"
-#include "geometry/npy.h"
 
 namespace meshinv::train {
 namespace {
 
-constexpr int kMeshChannels = 3;
 constexpr float kAlphaTolerance = 1e-3f;  // 8-bit alpha: exactly 0 or 1 after scaling
 
 std::vector<int> epoch_permutation(int item_count, uint64_t seed, int64_t epoch) {
@@ -35,52 +34,24 @@ std::vector<int> epoch_permutation(int item_count, uint64_t seed, int64_t epoch)
 
 PseudoGtDataset::PseudoGtDataset(const std::string& folder) : folder_(folder) {
   const std::string path = (std::filesystem::path(folder) / "manifest.csv").string();
-  const CsvTable table = read_csv(path);
-  std::string header;
-  for (const std::string& name : table.header) header += (header.empty() ? "" : ",") + name;
-  if (header != kPseudoGtHeader) {
-    throw file_error(
-        path, std::string("header must be \"") + kPseudoGtHeader + "\", got \"" + header + "\"");
-  }
-  const auto resolve = [&](const std::string& relative, const std::string& column, int number) {
-    if (relative.empty()) {
-      throw file_error(path, "line " + std::to_string(number) + ": empty " + column + " path");
-    }
+  const auto resolve = [&](const std::string& relative, const std::string& column, int line) {
     const std::string full = (std::filesystem::path(folder) / relative).string();
     if (!std::filesystem::is_regular_file(full)) {
-      throw file_error(path, "line " + std::to_string(number) + ": " + column + " file " + full +
+      throw file_error(path, "line " + std::to_string(line) + ": " + column + " file " + full +
                                  " does not exist");
     }
     return full;
   };
-  for (size_t r = 0; r < table.rows.size(); ++r) {
-    const int number = int(r) + 2;  // its line in the file when no field spans lines
-    const std::vector<std::string>& f = table.rows[r];
-    const std::string& status = f[10];
-    if (status == "skipped") continue;
-    if (status != "ok") {
-      throw file_error(path, "line " + std::to_string(number) +
-                                 ": status must be ok or skipped, "
-                                 "got \"" +
-                                 status + "\"");
-    }
+  for (const pseudogt::PseudoGtRow& row : pseudogt::read_pseudogt_manifest(path)) {
+    if (!row.ok) continue;
     Item item;
-    item.id = f[0];
-    size_t used = 0;
-    try {
-      item.class_index = std::stoll(f[2], &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != f[2].size() || item.class_index < 0) {
-      throw file_error(path, "line " + std::to_string(number) + ": class \"" + f[2] +
-                                 "\" is not a non-negative integer");
-    }
-    item.texture = resolve(f[3], "texture", number);
-    item.mesh_map = resolve(f[4], "mesh_map", number);
-    item.camera = resolve(f[5], "camera", number);
-    item.photo = resolve(f[6], "photo", number);
-    item.mask = resolve(f[7], "mask", number);
+    item.id = row.id;
+    item.class_index = row.class_index;
+    item.texture = resolve(row.texture, "texture", row.line);
+    item.mesh_map = resolve(row.mesh_map, "mesh_map", row.line);
+    item.camera = resolve(row.camera, "camera", row.line);
+    item.photo = resolve(row.photo, "photo", row.line);
+    item.mask = resolve(row.mask, "mask", row.line);
     class_count_ = std::max<int>(class_count_, int(item.class_index) + 1);
     items_.push_back(std::move(item));
   }
@@ -127,17 +98,7 @@ PseudoGtSample PseudoGtDataset::load(int index, int image_size) const {
     }
   }
 
-  const NpyArray<float> mesh = read_npy_float32(item.mesh_map);
-  const std::vector<size_t> expected = {kMeshChannels, kPseudoGtMeshResolution,
-                                        kPseudoGtMeshResolution};
-  if (mesh.shape != expected) {
-    throw file_error(item.mesh_map, "mesh map must have shape (3, 32, 32)");
-  }
-  sample.mesh_map = PlanarMap(kMeshChannels, kPseudoGtMeshResolution, kPseudoGtMeshResolution);
-  for (size_t i = 0; i < mesh.values.size(); ++i) {
-    if (!std::isfinite(mesh.values[i])) throw file_error(item.mesh_map, "mesh map is not finite");
-    sample.mesh_map.values[Eigen::Index(i)] = mesh.values[i];
-  }
+  sample.mesh_map = pseudogt::read_mesh_map(item.mesh_map);
 
   sample.camera = read_camera_json(item.camera);
   if (!sample.camera.to_vector().allFinite()) {

@@ -1,10 +1,8 @@
 #pragma once
-// A pseudo-ground-truth set as `meshinv pseudogt` writes it (the lead's shared format): PGT/
-// manifest.csv with header
-//   id,asset,class,texture,mesh_map,camera,photo,mask,fit_iou,visible_fraction,status,reason
-// (paths relative to PGT; rows with status `skipped` are not used), per item an RGBA texture PNG
-// in the generator's full UV layout (RGB = photo colour, A = 255 visible / 0 not), a float32
-// 3×32×32 mesh map .npy, a 7-vector camera JSON, and the photo and mask (for the PatchGAN).
+// A pseudo-ground-truth set as `meshinv pseudogt` writes it (core/pseudogt/pseudogt_set.h: the
+// manifest, its rows with status `skipped` not used, and per item an RGBA texture in the
+// generator's full UV layout, a 3×32×32 mesh map, a camera, and the photo and mask for the
+// PatchGAN), loaded for training.
 // Every problem is a meshinv::Error naming the file and what is wrong.
 //
 // Batches draw consecutive entries of a stream of per-epoch permutations of the items, each
@@ -18,10 +16,6 @@
 #include "geometry/planar_map.h"
 
 namespace meshinv::train {
-
-inline constexpr int kPseudoGtMeshResolution = 32;  // method-reference §1.5, §7
-inline constexpr char kPseudoGtHeader[] =
-    "id,asset,class,texture,mesh_map,camera,photo,mask,fit_iou,visible_fraction,status,reason";
 
 struct PseudoGtSample {
   std::string id;

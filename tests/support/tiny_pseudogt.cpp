@@ -3,24 +3,24 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <random>
 
 #include "core/prior/generator.h"
+#include "core/pseudogt/mesh_map_file.h"
+#include "core/pseudogt/pseudogt_set.h"
 #include "core/render/renderer.h"
 #include "geometry/camera_json.h"
 #include "geometry/error.h"
 #include "geometry/image_io.h"
 #include "geometry/mesh_arrays.h"
 #include "geometry/mesh_map_decoder.h"
-#include "geometry/npy.h"
 #include "geometry/template_sphere.h"
 #include "geometry/texture_image.h"
 
 namespace meshinv::test {
 namespace {
 
-constexpr int kMeshResolution = 32;
+constexpr int kMeshResolution = pseudogt::kMeshMapSize;
 
 PlanarMap resized_texture(const Image& photo, int size) {
   PlanarMap texture(3, size, size);
@@ -66,9 +66,7 @@ void write_tiny_pseudogt(const std::string& folder, const TinyPseudoGtOptions& o
   settings.width = settings.height = options.photo_size;
   settings.soft_silhouette = false;
   render::Renderer renderer(settings);
-  std::ofstream manifest(fs::path(folder) / "manifest.csv");
-  manifest << "id,asset,class,texture,mesh_map,camera,photo,mask,fit_iou,visible_fraction,status,"
-              "reason\n";
+  std::vector<pseudogt::PseudoGtRow> rows;
   std::uniform_real_distribution<float> angle(-3.14159f, 3.14159f);
   for (int i = 0; i < options.items; ++i) {
     nn::Tensor z(1, config.latent_dim);
@@ -116,18 +114,26 @@ void write_tiny_pseudogt(const std::string& folder, const TinyPseudoGtOptions& o
     const std::string id = "item" + std::to_string(i);
     const std::string base = "items/" + id;
     write_image(folder + "/" + base + "_texture.png", rgba);
-    write_npy(folder + "/" + base + "_mesh_map.npy",
-              {{3, size_t(kMeshResolution), size_t(kMeshResolution)},
-               std::vector<float>(mesh_map.values.data(),
-                                  mesh_map.values.data() + mesh_map.values.size())});
+    pseudogt::write_mesh_map(folder + "/" + base + "_mesh_map.npy", mesh_map);
     write_camera_json(folder + "/" + base + "_camera.json", camera);
     write_image(folder + "/" + base + "_photo.png", photo);
     write_image(folder + "/" + base + "_mask.png", mask);
-    manifest << id << ",asset" << i << "," << i % options.class_count << "," << base
-             << "_texture.png," << base << "_mesh_map.npy," << base << "_camera.json," << base
-             << "_photo.png," << base << "_mask.png,1.0,0.4,ok,\n";
+    pseudogt::PseudoGtRow row;
+    row.id = id;
+    row.asset = "asset" + std::to_string(i);
+    row.class_index = i % options.class_count;
+    row.texture = base + "_texture.png";
+    row.mesh_map = base + "_mesh_map.npy";
+    row.camera = base + "_camera.json";
+    row.photo = base + "_photo.png";
+    row.mask = base + "_mask.png";
+    row.fit_iou = 1.0;
+    row.visible_fraction = 0.4;
+    rows.push_back(row);
   }
-  manifest << "broken,asset_x,0,,,,,,0,0,skipped,\"no mask, fit failed\"\n";
+  rows.push_back(pseudogt::skipped_row("broken", "asset_x", 0, "no mask, fit failed"));
+  const std::string manifest = folder + "/manifest.csv";
+  pseudogt::write_pseudogt_manifest(manifest, manifest, rows);
 }
 
 }  // namespace meshinv::test
