@@ -6,6 +6,7 @@ add_library(meshinv_core STATIC
   dataset/backgrounds.cpp
   dataset/dataset_manifest.cpp
   dataset/dataset_view.cpp
+  dataset/item_seed.cpp
   dataset/random_view.cpp
   dataset/split.cpp
   inversion/camera_estimation.cpp
@@ -108,3 +109,14 @@ add_subdirectory(reconstruction)
 
 # Evaluation metrics, report and the sensitivity study (links CGAL through geometry/metrics).
 add_subdirectory(metrics)
+
+# Rendering a dataset from real assets (`meshinv dataset render`, docs/datasets.md): apart from
+# meshinv::core because it imports the assets (meshinv::assets, assimp).
+add_library(meshinv_dataset_render STATIC
+  dataset/dataset_render.cpp
+  dataset/prepared_asset.cpp
+)
+add_library(meshinv::dataset_render ALIAS meshinv_dataset_render)
+meshinv_target_warnings(meshinv_dataset_render)
+target_link_libraries(meshinv_dataset_render
+  PUBLIC meshinv::core meshinv::assets nlohmann_json::nlohmann_json)

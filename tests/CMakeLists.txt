@@ -9,6 +9,7 @@ add_executable(meshinv_tests
   test_support.cpp
   support/naive_rasterizer.cpp
   core/dataset/dataset_test.cpp
+  core/dataset/item_seed_test.cpp
   core/dataset/split_test.cpp
   support/tiny_pseudogt.cpp
   core/inversion/direct_fit_test.cpp
@@ -320,8 +321,10 @@ add_test(NAME "cli: pseudogt per-asset shapes" COMMAND bash
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/pseudogt_per_asset.sh $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties("cli: pseudogt per-asset shapes" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
-# Fault campaign 2026-12-18, pseudogt's findings (tests/faults/): each fails before its fix.
-foreach(fault f02_pseudogt_bad_camera f11_pseudogt_option_bounds f16_pseudogt_skip_reasons)
+# Fault campaign 2026-12-18, the findings and notes of pseudogt and dataset render (tests/faults/):
+# each fails before its fix.
+foreach(fault f02_pseudogt_bad_camera f11_pseudogt_option_bounds f16_pseudogt_skip_reasons
+    notes_dataset_seed)
   add_test(NAME "faults: ${fault}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults/${fault}.sh
     $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR})
   set_tests_properties("faults: ${fault}" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)

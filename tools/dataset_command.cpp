@@ -4,7 +4,6 @@
 // camera per view, a manifest, a contact sheet and a JSON report. Threads render whole items
 // (one renderer each); an item's randomness depends only on the seed, the asset and the view
 // index, so reruns, resumed runs and any thread count give the same files.
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -16,16 +15,12 @@
 
 #include "core/dataset/backgrounds.h"
 #include "core/dataset/dataset_manifest.h"
-#include "core/dataset/dataset_view.h"
-#include "core/dataset/random_view.h"
+#include "core/dataset/dataset_render.h"
+#include "core/dataset/prepared_asset.h"
 #include "core/dataset/split.h"
-#include "core/render/turntable.h"
-#include "geometry/assets/canonical_asset.h"
 #include "geometry/atomic_output.h"
-#include "geometry/camera_json.h"
 #include "geometry/contact_sheet.h"
 #include "geometry/error.h"
-#include "geometry/mesh_io.h"
 #include "tools/arguments.h"
 #include "tools/commands.h"
 #include "tools/progress_bar.h"
@@ -64,104 +59,192 @@ constexpr char kUsage[] =
 constexpr int kSheetItems = 24;  // pictures on the sample contact sheet
 constexpr int kSheetColumns = 6;
 
-struct PreparedAsset {
-  AssetEntry entry;
-  std::string reason;  // empty when usable
-  MeshArrays mesh;     // two-sided, canonical frame
-  PlanarMap texture;   // [0, 1]
-  Json info;
-};
-
 std::string default_table(const std::string& assets) {
   const fs::path beside = fs::path(assets) / "cars.csv";
   if (fs::exists(beside)) return beside.string();
   return (fs::path(MESHINV_SAMPLES_DIR) / "datasets" / "cars.csv").string();
 }
 
-// FNV-1a of the asset id: part of each item's seed, so items do not depend on the table order.
-uint32_t id_hash(const std::string& id) {
-  uint32_t h = 2166136261u;
-  for (const unsigned char c : id) h = (h ^ c) * 16777619u;
-  return h;
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-std::mt19937 item_rng(uint32_t seed, const std::string& asset, int view) {
-  std::seed_seq sequence{seed, id_hash(asset), uint32_t(view)};
-  return std::mt19937(sequence);
+struct Options {
+  std::string assets, table, photos, backgrounds;
+  std::vector<AssetEntry> entries;  // the table's rows
+  fs::path out;
+  int views = 0, size = 256, threads = 1;
+  uint32_t seed = 0;
+  dataset::Split split = dataset::Split::all;
+};
+
+Options read_options(const Arguments& args) {
+  if (args.positionals().size() != 1)
+    throw Error(std::string("expected one ASSETS_DIR\n") + kUsage);
+  Options o;
+  o.assets = args.positionals()[0];
+  if (!fs::is_directory(o.assets)) throw file_error(o.assets, "assets folder does not exist");
+  o.out = args.require("output");
+  o.views = args.get_int("views", 0);
+  if (o.views < 1 || o.views > 9999) throw Error("option --views must be in [1, 9999]");
+  o.size = args.get_int("size", 256);
+  if (o.size < 16 || o.size > 4096) throw Error("option --size must be in [16, 4096]");
+  const int seed = args.get_int("seed", 0);
+  // A negative seed used to wrap around to another uint32 seed (campaign 2026-12-18's note).
+  if (seed < 0) throw Error("option --seed must be ≥ 0, got " + std::to_string(seed));
+  o.seed = uint32_t(seed);
+  o.backgrounds = args.get("backgrounds").value_or("mixed");
+  o.split = dataset::parse_split(args.get("split").value_or("all"));
+  o.threads = args.get_int("threads", int(std::max(1u, std::thread::hardware_concurrency())));
+  if (o.threads < 1 || o.threads > 256) throw Error("option --threads must be in [1, 256]");
+  o.table = args.get("table").value_or(default_table(o.assets));
+  o.entries = read_asset_table(o.table);
+  o.photos = args.get("photos").value_or((fs::path(o.assets) / "backgrounds").string());
+  return o;
 }
 
-// The canonical asset as a mesh file under OUT/assets/<id>/ (written once; a later run reads it
-// back instead of importing again), and its render arrays.
-PreparedAsset prepare(const AssetEntry& entry, const std::string& assets, const fs::path& out) {
-  PreparedAsset p;
-  p.entry = entry;
-  const auto start = Clock::now();
-  const fs::path folder = out / "assets" / entry.id;
-  const fs::path mesh_path = folder / "mesh.obj";
-  try {
-    Mesh mesh;
-    Image texture;
-    if (fs::exists(mesh_path) && fs::exists(folder / "mesh.png")) {
-      MeshFile file = read_mesh(mesh_path.string());
-      if (!file.has_wedge_uvs) throw file_error(mesh_path.string(), "has no UVs");
-      mesh = std::move(file.mesh);
-      texture = read_image((folder / "mesh.png").string());
-      p.info["reused"] = true;
+// The table's assets of the split, in table order, each prepared (or skipped, saying why).
+std::vector<dataset::PreparedAsset> prepare_assets(const Options& o) {
+  std::vector<dataset::PreparedAsset> prepared;
+  for (const AssetEntry& entry : o.entries) {
+    if (!dataset::in_split(o.split, entry.split)) continue;
+    prepared.push_back(dataset::prepare_dataset_asset(entry, o.assets, o.out.string()));
+    if (!prepared.back().reason.empty()) {
+      std::cerr << "meshinv dataset: skipping asset " << entry.id << ": " << prepared.back().reason
+                << "\n";
+    }
+  }
+  return prepared;
+}
+
+// The manifest, the sample contact sheet and the canonical views; the rows' counts per split.
+std::map<std::string, int> write_outputs(const Options& o,
+                                         const std::vector<dataset::PreparedAsset>& prepared,
+                                         const std::vector<dataset::DatasetRow>& rows,
+                                         Json& skipped) {
+  std::map<std::string, int> counts{{"train", 0}, {"val", 0}};
+  std::vector<Image> sheet;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const dataset::DatasetRow& row = rows[i];
+    if (row.status == "ok") {
+      ++counts[row.split];
+      if (int(sheet.size()) < kSheetItems && i % size_t(std::max(1, o.views / 2)) == 0) {
+        sheet.push_back(read_image((o.out / row.photo).string()));
+      }
     } else {
-      CanonicalAsset asset = prepare_canonical_asset(entry, assets);
-      fs::create_directories(folder);
-      write_textured_mesh(mesh_path.string(), asset.imported.mesh, asset.imported.texture);
-      mesh = std::move(asset.imported.mesh);
-      texture = std::move(asset.imported.texture);
-      p.info["materials"] = asset.imported.materials;
-      p.info["textured_materials"] = asset.imported.textured_materials;
-      p.info["isolated_faces"] = asset.imported.isolated_faces;
-      p.info["notes"] = asset.imported.notes;
-      p.info["scale"] = asset.placement.scale;
-      p.info["centre"] = {asset.placement.centre.x(), asset.placement.centre.y(),
-                          asset.placement.centre.z()};
-      p.info["symmetry_error_mean"] = asset.symmetry.mean;
-      p.info["symmetry_error_max"] = asset.symmetry.max;
-      p.info["surface_area"] = asset.surface_area;
-      p.info["reused"] = false;
+      skipped.push_back({{"id", row.id}, {"reason", row.reason}});
     }
-    p.info["vertices"] = mesh.n_vertices();
-    p.info["faces"] = mesh.n_faces();
-    p.info["texture_size"] = {texture.width, texture.height};
-    p.mesh = dataset::two_sided(extract_mesh_arrays(mesh));
-    p.texture = dataset::unit_texture(texture);
-  } catch (const Error& error) {
-    p.reason = error.what();
   }
-  p.info["id"] = entry.id;
-  p.info["source"] = entry.source;
-  p.info["split"] = entry.split;
-  p.info["seconds"] = std::chrono::duration<double>(Clock::now() - start).count();
-  if (!p.reason.empty()) p.info["skipped"] = p.reason;
-  return p;
+  dataset::write_dataset_manifest((o.out / "manifest.csv").string(), rows);
+  if (!sheet.empty())
+    write_image((o.out / "contact_sheet.png").string(), contact_sheet(sheet, kSheetColumns));
+  if (std::any_of(prepared.begin(), prepared.end(),
+                  [](const dataset::PreparedAsset& p) { return p.reason.empty(); })) {
+    write_image((o.out / "assets" / "canonical_views.png").string(),
+                dataset::canonical_views_sheet(prepared, 96));
+  }
+  return counts;
 }
 
-// Pictures of every usable asset at fixed views, four each: side (the canonical pose without
-// its roll), front, three-quarter from above, and the evaluation turntable's canonical pose R0.
-Image canonical_sheet(const std::vector<PreparedAsset>& assets, int size) {
-  render::Renderer renderer(dataset::dataset_render_settings(size));
-  Image white(size, size, 3);
-  std::fill(white.pixels.begin(), white.pixels.end(), 1.0f);
-  std::vector<Image> pictures;
-  for (const PreparedAsset& a : assets) {
-    if (!a.reason.empty()) continue;
-    std::vector<WeakPerspectiveCamera<float>> cameras(4);
-    cameras[0].quaternion = dataset::view_quaternion(0, 0);
-    cameras[1].quaternion = dataset::view_quaternion(270, 0);
-    cameras[2].quaternion = dataset::view_quaternion(45, 25);
-    cameras[3].quaternion = render::turntable_canonical_quaternion();
-    for (auto& camera : cameras) {
-      camera.scale = render::kTurntableScale;
-      pictures.push_back(
-          dataset::render_dataset_view(renderer, a.mesh, a.texture, camera, white).photo);
-    }
+struct Counts {
+  size_t items = 0;
+  int rendered = 0, resumed = 0;
+  std::map<std::string, int> splits;
+};
+
+struct Timings {
+  double assets = 0, render = 0, total = 0;
+};
+
+void write_report(const Options& o, size_t photo_count,
+                  const std::vector<dataset::PreparedAsset>& prepared, const Counts& c,
+                  const Json& skipped, const Timings& t) {
+  Json asset_info = Json::array();
+  for (const dataset::PreparedAsset& p : prepared) asset_info.push_back(p.info);
+  std::map<std::string, int> splits = c.splits;
+  Json report = {
+      {"command", "dataset render"},
+      {"assets_folder", o.assets},
+      {"table", o.table},
+      {"options",
+       {{"views", o.views},
+        {"size", o.size},
+        {"seed", o.seed},
+        {"backgrounds", o.backgrounds},
+        {"background_photos", photo_count},
+        {"split", dataset::split_name(o.split)},
+        {"threads", o.threads}}},
+      {"counts",
+       {{"items", c.items},
+        {"ok", splits["train"] + splits["val"]},
+        {"train", splits["train"]},
+        {"val", splits["val"]},
+        {"rendered", c.rendered},
+        {"resumed", c.resumed},
+        {"skipped", skipped.size()}}},
+      {"timings",
+       {{"assets_seconds", t.assets},
+        {"render_seconds", t.render},
+        {"images_per_second", c.rendered > 0 ? c.rendered / std::max(t.render, 1e-9) : 0.0},
+        {"total_seconds", t.total}}},
+      {"assets", asset_info},
+      {"skipped", skipped},
+  };
+  StagedOutput staged;
+  std::ofstream(staged.stage((o.out / "report.json").string())) << report.dump(2) << "\n";
+  staged.commit();
+}
+
+int render_dataset(const Options& o, bool quiet) {
+  const dataset::Backgrounds backgrounds(dataset::parse_background_kind(o.backgrounds),
+                                         dataset::find_background_photos(o.photos));
+  const auto start = Clock::now();
+  for (const char* sub : {"", "photos", "masks", "cameras", "assets"}) {
+    fs::create_directories(o.out / sub);
   }
-  return contact_sheet(pictures, 8);  // two assets per row
+  const std::vector<dataset::PreparedAsset> prepared = prepare_assets(o);
+  Timings t;
+  t.assets = seconds_since(start);
+
+  std::vector<dataset::DatasetItem> items =
+      dataset::plan_dataset_items(prepared, o.views, o.out.string());
+  Counts c;
+  c.items = items.size();
+  int pending = 0;
+  for (const dataset::DatasetItem& item : items) {
+    if (item.done) ++c.resumed;
+    if (!item.done && item.row.status == "ok") ++pending;
+  }
+  const auto render_start = Clock::now();
+  ProgressBar bar("render", pending, quiet);
+  dataset::render_dataset_items(
+      items, prepared, backgrounds, {o.out.string(), o.size, o.seed, o.threads}, [&](int count) {
+        char note[48];
+        std::snprintf(note, sizeof note, "%.1f images/s",
+                      count / std::max(seconds_since(render_start), 1e-9));
+        bar.update(count, note);
+      });
+  t.render = seconds_since(render_start);
+  int failed = 0;
+  for (const dataset::DatasetItem& item : items) {
+    if (item.failure.empty()) continue;
+    ++failed;
+    std::cerr << "meshinv dataset: skipping " << item.row.id << ": " << item.failure << "\n";
+  }
+  c.rendered = pending - failed;
+
+  Json skipped = Json::array();
+  c.splits = write_outputs(o, prepared, dataset::dataset_rows(items), skipped);
+  t.total = seconds_since(start);
+  write_report(o, backgrounds.photo_count(), prepared, c, skipped, t);
+  std::cout << "wrote " << (o.out / "manifest.csv").string() << ": " << c.splits["train"]
+            << " train + " << c.splits["val"] << " val items (" << c.rendered << " rendered, "
+            << c.resumed << " kept), " << skipped.size() << " skipped\n";
+  if (c.splits["train"] + c.splits["val"] == 0) {
+    std::cerr << "meshinv dataset: error: no item could be rendered (see the skipped reasons)\n";
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -179,199 +262,7 @@ int run_dataset_command(int argc, char** argv) {
     std::cout << kUsage << usage_lines(kOptions);
     return 0;
   }
-  if (args.positionals().size() != 1)
-    throw Error(std::string("expected one ASSETS_DIR\n") + kUsage);
-  const std::string assets = args.positionals()[0];
-  if (!fs::is_directory(assets)) throw file_error(assets, "assets folder does not exist");
-  const fs::path out = args.require("output");
-  const int views = args.get_int("views", 0);
-  if (views < 1 || views > 9999) throw Error("option --views must be in [1, 9999]");
-  const int size = args.get_int("size", 256);
-  if (size < 16 || size > 4096) throw Error("option --size must be in [16, 4096]");
-  const uint32_t seed = uint32_t(args.get_int("seed", 0));
-  const dataset::BackgroundKind kind =
-      dataset::parse_background_kind(args.get("backgrounds").value_or("mixed"));
-  const dataset::Split split = dataset::parse_split(args.get("split").value_or("all"));
-  const int threads =
-      args.get_int("threads", int(std::max(1u, std::thread::hardware_concurrency())));
-  if (threads < 1 || threads > 256) throw Error("option --threads must be in [1, 256]");
-  const std::string table_path = args.get("table").value_or(default_table(assets));
-  const std::vector<AssetEntry> table = read_asset_table(table_path);
-  const std::string photo_folder =
-      args.get("photos").value_or((fs::path(assets) / "backgrounds").string());
-  const dataset::Backgrounds backgrounds(kind, dataset::find_background_photos(photo_folder));
-
-  const auto start = Clock::now();
-  for (const char* sub : {"", "photos", "masks", "cameras", "assets"}) {
-    fs::create_directories(out / sub);
-  }
-
-  // Assets, in table order.
-  std::vector<PreparedAsset> prepared;
-  for (const AssetEntry& entry : table) {
-    if (!dataset::in_split(split, entry.split)) continue;
-    prepared.push_back(prepare(entry, assets, out));
-    if (!prepared.back().reason.empty()) {
-      std::cerr << "meshinv dataset: skipping asset " << entry.id << ": " << prepared.back().reason
-                << "\n";
-    }
-  }
-  const double asset_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-
-  // Items: an item whose photo, mask and camera exist is finished (the camera is written last).
-  struct Item {
-    size_t asset;
-    int view;
-    dataset::DatasetRow row;
-    bool done = false;
-  };
-  std::vector<Item> items;
-  std::vector<size_t> pending;
-  for (size_t a = 0; a < prepared.size(); ++a) {
-    const PreparedAsset& p = prepared[a];
-    for (int k = 0; k < views; ++k) {
-      char suffix[8];
-      std::snprintf(suffix, sizeof suffix, "_%04d", k);
-      Item item{a, k, {}, false};
-      dataset::DatasetRow& row = item.row;
-      row.id = p.entry.id + suffix;
-      row.split = p.entry.split;
-      row.asset = p.entry.id;
-      row.class_index = 0;
-      if (!p.reason.empty()) {
-        row.status = "skipped";
-        row.reason = "asset: " + p.reason;
-      } else {
-        row.photo = "photos/" + row.id + ".png";
-        row.mask = "masks/" + row.id + ".png";
-        row.camera = "cameras/" + row.id + ".json";
-        row.gt_mesh = "assets/" + p.entry.id + "/mesh.obj";
-        item.done = fs::exists(out / row.photo) && fs::exists(out / row.mask) &&
-                    fs::exists(out / row.camera);
-        if (!item.done) pending.push_back(items.size());
-      }
-      items.push_back(item);
-    }
-  }
-  const int resumed =
-      int(std::count_if(items.begin(), items.end(), [](const Item& i) { return i.done; }));
-
-  // Rendering: each thread takes the next pending item.
-  const auto render_start = Clock::now();
-  std::atomic<size_t> next{0};
-  std::atomic<int> finished{0};
-  std::vector<std::string> failures(items.size());
-  std::vector<std::string> background_of(items.size());
-  ProgressBar bar("render", int(pending.size()), args.has("quiet"));
-  auto worker = [&] {
-    render::Renderer renderer(dataset::dataset_render_settings(size));
-    for (size_t n = next++; n < pending.size(); n = next++) {
-      Item& item = items[pending[n]];
-      const PreparedAsset& asset = prepared[item.asset];
-      try {
-        std::mt19937 rng = item_rng(seed, asset.entry.id, item.view);
-        const dataset::View view = dataset::sample_view(asset.mesh.vertices, {}, rng);
-        const Image background = backgrounds.draw(size, rng, &background_of[pending[n]]);
-        const dataset::ViewImages images = dataset::render_dataset_view(
-            renderer, asset.mesh, asset.texture, view.camera, background);
-        if (images.covered_pixels == 0) throw Error("the object covers no pixel");
-        write_image((out / item.row.photo).string(), images.photo);
-        write_image((out / item.row.mask).string(), images.mask);
-        write_camera_json((out / item.row.camera).string(), view.camera);
-      } catch (const Error& error) {
-        failures[pending[n]] = error.what();
-      }
-      const int count = ++finished;
-      const double seconds = std::chrono::duration<double>(Clock::now() - render_start).count();
-      char note[48];
-      std::snprintf(note, sizeof note, "%.1f images/s", count / std::max(seconds, 1e-9));
-      bar.update(count, note);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::min<int>(threads, int(std::max<size_t>(1, pending.size()))); ++t) {
-    pool.emplace_back(worker);
-  }
-  for (std::thread& t : pool) t.join();
-  const double render_seconds = std::chrono::duration<double>(Clock::now() - render_start).count();
-
-  // Manifest, report, sample sheet.
-  std::vector<dataset::DatasetRow> rows;
-  Json skipped = Json::array();
-  std::map<std::string, int> counts{{"train", 0}, {"val", 0}};
-  std::vector<Image> sheet;
-  for (size_t i = 0; i < items.size(); ++i) {
-    dataset::DatasetRow row = items[i].row;
-    if (!failures[i].empty()) {
-      row.status = "skipped";
-      row.reason = failures[i];
-      row.photo = row.mask = row.camera = "";
-      std::cerr << "meshinv dataset: skipping " << row.id << ": " << failures[i] << "\n";
-    }
-    if (row.status == "ok") {
-      ++counts[row.split];
-      if (int(sheet.size()) < kSheetItems && i % size_t(std::max(1, views / 2)) == 0) {
-        sheet.push_back(read_image((out / row.photo).string()));
-      }
-    } else {
-      skipped.push_back({{"id", row.id}, {"reason", row.reason}});
-    }
-    rows.push_back(row);
-  }
-  dataset::write_dataset_manifest((out / "manifest.csv").string(), rows);
-  if (!sheet.empty())
-    write_image((out / "contact_sheet.png").string(), contact_sheet(sheet, kSheetColumns));
-  if (std::any_of(prepared.begin(), prepared.end(),
-                  [](const PreparedAsset& p) { return p.reason.empty(); })) {
-    write_image((out / "assets" / "canonical_views.png").string(), canonical_sheet(prepared, 96));
-  }
-
-  const int rendered =
-      int(pending.size()) - int(std::count_if(failures.begin(), failures.end(),
-                                              [](const std::string& f) { return !f.empty(); }));
-  Json asset_info = Json::array();
-  for (const PreparedAsset& p : prepared) asset_info.push_back(p.info);
-  Json report = {
-      {"command", "dataset render"},
-      {"assets_folder", assets},
-      {"table", table_path},
-      {"options",
-       {{"views", views},
-        {"size", size},
-        {"seed", seed},
-        {"backgrounds", args.get("backgrounds").value_or("mixed")},
-        {"background_photos", backgrounds.photo_count()},
-        {"split", dataset::split_name(split)},
-        {"threads", threads}}},
-      {"counts",
-       {{"items", items.size()},
-        {"ok", counts["train"] + counts["val"]},
-        {"train", counts["train"]},
-        {"val", counts["val"]},
-        {"rendered", rendered},
-        {"resumed", resumed},
-        {"skipped", skipped.size()}}},
-      {"timings",
-       {{"assets_seconds", asset_seconds},
-        {"render_seconds", render_seconds},
-        {"images_per_second", rendered > 0 ? rendered / std::max(render_seconds, 1e-9) : 0.0},
-        {"total_seconds", std::chrono::duration<double>(Clock::now() - start).count()}}},
-      {"assets", asset_info},
-      {"skipped", skipped},
-  };
-  {
-    StagedOutput staged;
-    std::ofstream(staged.stage((out / "report.json").string())) << report.dump(2) << "\n";
-    staged.commit();
-  }
-  std::cout << "wrote " << (out / "manifest.csv").string() << ": " << counts["train"] << " train + "
-            << counts["val"] << " val items (" << rendered << " rendered, " << resumed << " kept), "
-            << skipped.size() << " skipped\n";
-  if (counts["train"] + counts["val"] == 0) {
-    std::cerr << "meshinv dataset: error: no item could be rendered (see the skipped reasons)\n";
-    return 1;
-  }
-  return 0;
+  return render_dataset(read_options(args), args.has("quiet"));
 }
 
 }  // namespace meshinv::cli
