@@ -120,3 +120,19 @@ add_library(meshinv::dataset_render ALIAS meshinv_dataset_render)
 meshinv_target_warnings(meshinv_dataset_render)
 target_link_libraries(meshinv_dataset_render
   PUBLIC meshinv::core meshinv::assets nlohmann_json::nlohmann_json)
+
+# Building a pseudo-GT set (`meshinv pseudogt`, docs/pseudogt.md): the inputs, the per-view and
+# per-asset fits, the items and the set's summary. Apart from meshinv::core because the shape
+# metrics use the CGAL metrics of geometry/metrics.
+add_library(meshinv_pseudogt STATIC
+  pseudogt/asset_shapes.cpp
+  pseudogt/pseudogt_builder.cpp
+  pseudogt/pseudogt_inputs.cpp
+  pseudogt/pseudogt_item.cpp
+  pseudogt/pseudogt_summary.cpp
+  pseudogt/shape_fits.cpp
+)
+add_library(meshinv::pseudogt ALIAS meshinv_pseudogt)
+meshinv_target_warnings(meshinv_pseudogt)
+target_link_libraries(meshinv_pseudogt
+  PUBLIC meshinv::core meshinv::metrics nlohmann_json::nlohmann_json PRIVATE OpenMP::OpenMP_CXX)

@@ -9,7 +9,6 @@ add_executable(meshinv
   postprocess_command.cpp
   progress_bar.cpp
   pseudogt_command.cpp
-  pseudogt_shapes.cpp
   reconstruct_command.cpp
   reconstruction_method.cpp
   shard.cpp
@@ -23,6 +22,6 @@ find_package(nlohmann_json 3 REQUIRED)
 # The committed asset tables (samples/datasets/), the default of `meshinv dataset render --table`.
 target_compile_definitions(meshinv PRIVATE MESHINV_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 find_package(OpenMP REQUIRED)
-target_link_libraries(meshinv PRIVATE meshinv::core meshinv::assets meshinv::dataset_render meshinv::postprocess meshinv::reconstruction meshinv::evaluation
+target_link_libraries(meshinv PRIVATE meshinv::core meshinv::assets meshinv::dataset_render meshinv::pseudogt meshinv::postprocess meshinv::reconstruction meshinv::evaluation
   nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 install(TARGETS meshinv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

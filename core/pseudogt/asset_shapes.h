@@ -1,5 +1,5 @@
 #pragma once
-// How close the pseudo-GT meshes of `meshinv pseudogt --shape-metrics` come to each asset's true
+// How close the pseudo-GT meshes (`meshinv pseudogt --shape-metrics`) come to each asset's true
 // shape: the template decoded from an item's mesh map (in the dataset camera's object frame, which
 // is the asset's canonical frame: the fit used the dataset's camera, so no alignment is needed)
 // against the asset's gt_mesh, by Chamfer-L2 and F-score@τ of the surfaces
@@ -18,7 +18,7 @@
 #include "geometry/mesh_arrays.h"
 #include "geometry/metrics/surface_chamfer.h"
 
-namespace meshinv::cli {
+namespace meshinv::pseudogt {
 
 // One asset's pseudo-GT items (their mesh_map.npy files) and its ground-truth mesh file.
 struct AssetShapes {
@@ -60,4 +60,4 @@ std::vector<AssetShapeMetrics> compare_asset_shapes(
 // Per asset and the mean over the assets with figures.
 nlohmann::json asset_shapes_json(const std::vector<AssetShapeMetrics>& shapes);
 
-}  // namespace meshinv::cli
+}  // namespace meshinv::pseudogt

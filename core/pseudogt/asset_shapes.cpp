@@ -1,4 +1,4 @@
-#include "tools/pseudogt_shapes.h"
+#include "core/pseudogt/asset_shapes.h"
 
 #include <omp.h>
 
@@ -17,7 +17,7 @@
 #include "geometry/metrics/surface_samples.h"
 #include "geometry/npy.h"
 
-namespace meshinv::cli {
+namespace meshinv::pseudogt {
 namespace {
 
 using Json = nlohmann::json;
@@ -97,14 +97,14 @@ AssetShapeMetrics compare_one(const Mesh& template_mesh, const MeshArrays& templ
     const Eigen::MatrixX3d truth_samples =
         metrics::sample_surface(truth.vertices, truth.faces, options.samples, options.seed + 1);
     const metrics::SurfaceDistance to_truth(truth.vertices, truth.faces);
-    const MeshMapDecoder decoder(template_mesh, pseudogt::kMeshMapSize, pseudogt::kMeshMapSize);
+    const MeshMapDecoder decoder(template_mesh, kMeshMapSize, kMeshMapSize);
 
     std::vector<float> last_map;
     metrics::SurfaceComparison last;
     MatrixX3fR first_vertices, last_vertices;
     result.fscores.assign(options.thresholds.size(), metrics::FscoreAt());
     for (const std::string& path : asset.mesh_maps) {
-      const PlanarMap map = pseudogt::read_mesh_map(path);
+      const PlanarMap map = read_mesh_map(path);
       const std::vector<float> values(map.values.data(), map.values.data() + map.values.size());
       if (values != last_map) {  // a per-asset set shares one map: measure it once
         last_vertices = decoder.vertices(map);
@@ -222,4 +222,4 @@ Json asset_shapes_json(const std::vector<AssetShapeMetrics>& shapes) {
   return {{"mean_over_assets", mean}, {"assets", per_asset}};
 }
 
-}  // namespace meshinv::cli
+}  // namespace meshinv::pseudogt
