@@ -49,6 +49,8 @@ add_executable(meshinv_tests
   core/prior/res_block_up_test.cpp
   core/pseudogt/gradient_visibility_test.cpp
   core/pseudogt/mesh_fit_test.cpp
+  core/pseudogt/pseudogt_builder_test.cpp
+  core/pseudogt/pseudogt_set_test.cpp
   core/render/renderer_test.cpp
   core/render/span_kernels_test.cpp
   core/render/texture_splats_test.cpp
@@ -90,7 +92,7 @@ add_executable(meshinv_tests
 )
 meshinv_target_warnings(meshinv_tests)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::assets meshinv::postprocess
+target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::assets meshinv::postprocess meshinv::pseudogt
   meshinv::reconstruction meshinv::evaluation meshinv_plugin_facade doctest::doctest nlohmann_json::nlohmann_json)
 # Only the renderer test opens parallel regions of its own (a backward nested in one); the other
 # files keep their flags (and their ccache entries).

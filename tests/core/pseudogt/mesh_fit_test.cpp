@@ -115,6 +115,37 @@ TEST_CASE("mesh fit rejects an empty mask and an off-screen camera") {
   CHECK_THROWS_AS(fitter.fit(mask, away), Error);
 }
 
+TEST_CASE("mesh fit refuses views saying whether the mask or the camera is at fault") {
+  const Mesh sphere = make_template_sphere(16);
+  MeshFitOptions options;
+  options.iterations = 2;
+  options.fit_size = 32;
+  MeshFitter fitter(sphere, options);
+  const Image mask = render_mask(fitter.mesh(), fitter.vertices_of_half_map(elongating_half_map()),
+                                 oblique_camera(), 64);
+  const auto cause_of = [&](const Image& m, const WeakPerspectiveCamera<float>& camera) {
+    try {
+      fitter.prepare_view(m, camera);
+    } catch (const RefusedView& refused) {
+      return std::make_pair(refused.cause, std::string(refused.what()));
+    }
+    FAIL("the view was accepted");
+    return std::make_pair(RefusedView::Cause::mask, std::string());
+  };
+  Image full(64, 64, 1);
+  std::fill(full.pixels.begin(), full.pixels.end(), 1.0f);
+  CHECK(cause_of(full, oblique_camera()).first == RefusedView::Cause::mask);
+  // Finding F2: scale 1e30 keeps the NDC finite but overflows the fit's gradient.
+  WeakPerspectiveCamera<float> absurd = oblique_camera();
+  absurd.scale = 1e30f;
+  const auto [cause, message] = cause_of(mask, absurd);
+  CHECK(cause == RefusedView::Cause::camera);
+  CHECK(message.find("not finite") != std::string::npos);
+  // The good view still fits, and finitely.
+  const MeshFit fit = fitter.fit(mask, oblique_camera());
+  CHECK(fit.vertices.allFinite());
+}
+
 TEST_CASE(
     "mesh fit: one mesh fitted to several views recovers the shape better than any one view") {
   // The deformed template rendered from six cameras round it, masks written to and read back from
