@@ -9,6 +9,7 @@ add_executable(meshinv_tests
   test_support.cpp
   support/naive_rasterizer.cpp
   core/dataset/dataset_test.cpp
+  core/dataset/dataset_render_test.cpp
   core/dataset/item_seed_test.cpp
   core/dataset/split_test.cpp
   support/tiny_pseudogt.cpp
@@ -92,7 +93,7 @@ add_executable(meshinv_tests
 )
 meshinv_target_warnings(meshinv_tests)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::assets meshinv::postprocess meshinv::pseudogt
+target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::assets meshinv::postprocess meshinv::pseudogt meshinv::dataset_render
   meshinv::reconstruction meshinv::evaluation meshinv_plugin_facade doctest::doctest nlohmann_json::nlohmann_json)
 # Only the renderer test opens parallel regions of its own (a backward nested in one); the other
 # files keep their flags (and their ccache entries).
