@@ -52,6 +52,7 @@ add_executable(meshinv_tests
   core/pseudogt/mesh_fit_test.cpp
   core/pseudogt/pseudogt_builder_test.cpp
   core/pseudogt/pseudogt_set_test.cpp
+  core/pseudogt/shape_fits_test.cpp
   core/render/renderer_test.cpp
   core/render/span_kernels_test.cpp
   core/render/texture_splats_test.cpp

@@ -3,7 +3,9 @@
 // views of it are rendered with Lambert shading over plain or photo backgrounds: photo, mask,
 // camera per view, a manifest, a contact sheet and a JSON report. Threads render whole items
 // (one renderer each); an item's randomness depends only on the seed, the asset and the view
-// index, so reruns, resumed runs and any thread count give the same files.
+// index, so reruns, resumed runs and any thread count give the same files. The stages are
+// core/dataset's (prepared_asset.h, dataset_render.h); this file parses options, shows progress,
+// writes the report and prints.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>

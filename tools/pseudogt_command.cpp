@@ -3,7 +3,8 @@
 // (one mesh per asset fitted to all its pictures, or one per picture), project each photo onto the
 // template's UV layout (the generator's full texture layout) with Embree visibility, write
 // texture, mesh map, camera, photo and mask. Assets (or items) run in parallel, finished ones are
-// kept on a rerun, bad items are skipped with their reason.
+// kept on a rerun, bad items are skipped with their reason. The stages are core/pseudogt's
+// (pseudogt_builder.h, pseudogt_summary.h); this file parses options, shows progress and prints.
 #include <omp.h>
 
 #include <cstdio>

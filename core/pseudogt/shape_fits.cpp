@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstddef>
 #include <fstream>
 #include <optional>
 
@@ -43,7 +44,37 @@ void write_asset_record(const PseudoGtSettings& s, const std::vector<PseudoGtInp
   fit.done = true;
 }
 
+// Whether the fit of `views` ends finite (`fit` then holds it).
+bool finite_fit(MeshFitter& fitter, const std::vector<FitView>& views, MeshFit& fit) {
+  try {
+    fit = fitter.fit(views);
+  } catch (const Error&) {
+    return false;  // the Chamfer term refuses non-finite positions
+  }
+  return fit.vertices.allFinite();
+}
+
 }  // namespace
+
+MeshFit fit_shared_mesh(MeshFitter& fitter, const std::vector<FitView>& views,
+                        std::vector<size_t>& dropped) {
+  MeshFit shared;
+  if (finite_fit(fitter, views, shared)) return shared;
+  std::vector<FitView> kept;
+  for (size_t k = 0; k < views.size(); ++k) {
+    MeshFit alone;
+    if (finite_fit(fitter, {views[k]}, alone)) {
+      kept.push_back(views[k]);
+    } else {
+      dropped.push_back(k);
+    }
+  }
+  if (dropped.empty() || kept.empty() || !finite_fit(fitter, kept, shared)) {
+    dropped.clear();
+    throw Error("the shared mesh fit of the asset's views is not finite");
+  }
+  return shared;
+}
 
 ItemOutcome process_view(const PseudoGtSettings& s, const PseudoGtInput& input, Workers& w) {
   const auto start = Clock::now();
@@ -104,12 +135,26 @@ void process_asset(const PseudoGtSettings& s, const std::vector<PseudoGtInput>& 
       outcomes[i].reason = error.what();
     }
   }
+  std::optional<MeshFit> fitted_mesh;
+  if (!views.empty()) {
+    std::vector<size_t> dropped;
+    fitted_mesh = fit_shared_mesh(*w.fitter, views, dropped);
+    for (auto k = dropped.rbegin(); k != dropped.rend(); ++k) {
+      const size_t i = fitted[*k];
+      outcomes[i].reason = file_error(inputs[i].camera,
+                                      "the mesh fit is not finite with this view; the asset was "
+                                      "fitted without it")
+                               .what();
+      views.erase(views.begin() + std::ptrdiff_t(*k));
+      fitted.erase(fitted.begin() + std::ptrdiff_t(*k));
+    }
+  }
   Json record = {{"asset", fit.asset},
                  {"resolution", s.resolution},
                  {"shape_fit", shape_fit_name(s.shape_fit)},
                  {"views", views.size()}};
-  if (!views.empty()) {
-    const MeshFit shared = w.fitter->fit(views);
+  if (fitted_mesh) {
+    const MeshFit& shared = *fitted_mesh;
     const double fit_seconds = seconds_since(start);
     const double final_loss = shared.losses.empty() ? 0.0 : shared.losses.back();
     for (size_t k = 0; k < fitted.size(); ++k) {

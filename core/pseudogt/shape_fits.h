@@ -29,8 +29,16 @@ bool resume_asset(const PseudoGtSettings& s, const std::vector<PseudoGtInput>& i
                   const std::vector<size_t>& indices, std::vector<ItemOutcome>& outcomes,
                   AssetFit& fit);
 
-// Per-asset shape fit of `indices`' items. Items that cannot be read are skipped (their reason
-// naming the file); the asset is skipped when none is left.
+// One mesh fitted to every view. A view that makes the fit non-finite despite
+// MeshFitter::prepare_view's check is found by fitting each view alone: those views are left out
+// (`dropped`: their positions in `views`, ascending) and the rest fitted again. Throws
+// meshinv::Error when the fit is not finite and no single view is to blame, or none is left.
+MeshFit fit_shared_mesh(MeshFitter& fitter, const std::vector<FitView>& views,
+                        std::vector<size_t>& dropped);
+
+// Per-asset shape fit of `indices`' items. Items that cannot be read, or whose view alone makes
+// the fit non-finite, are skipped (their reason naming the file); the asset is skipped when none
+// is left.
 void process_asset(const PseudoGtSettings& s, const std::vector<PseudoGtInput>& inputs,
                    const std::vector<size_t>& indices, std::vector<ItemOutcome>& outcomes,
                    AssetFit& fit, Workers& w);
