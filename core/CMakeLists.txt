@@ -6,7 +6,9 @@ add_library(meshinv_core STATIC
   dataset/backgrounds.cpp
   dataset/dataset_manifest.cpp
   dataset/dataset_view.cpp
+  dataset/item_seed.cpp
   dataset/random_view.cpp
+  dataset/split.cpp
   inversion/camera_estimation.cpp
   inversion/chamfer_terms.cpp
   inversion/direct_fit.cpp
@@ -59,6 +61,8 @@ add_library(meshinv_core STATIC
   prior/res_block_up.cpp
   pseudogt/gradient_visibility.cpp
   pseudogt/mesh_fit.cpp
+  pseudogt/mesh_map_file.cpp
+  pseudogt/pseudogt_set.cpp
   pseudogt/visibility_agreement.cpp
   render/renderer.cpp
   render/texture_splats.cpp
@@ -112,3 +116,30 @@ add_subdirectory(reconstruction)
 
 # Evaluation metrics, report and the sensitivity study (links CGAL through geometry/metrics).
 add_subdirectory(metrics)
+
+# Rendering a dataset from real assets (`meshinv dataset render`, docs/datasets.md): apart from
+# meshinv::core because it imports the assets (meshinv::assets, assimp).
+add_library(meshinv_dataset_render STATIC
+  dataset/dataset_render.cpp
+  dataset/prepared_asset.cpp
+)
+add_library(meshinv::dataset_render ALIAS meshinv_dataset_render)
+meshinv_target_warnings(meshinv_dataset_render)
+target_link_libraries(meshinv_dataset_render
+  PUBLIC meshinv::core meshinv::assets nlohmann_json::nlohmann_json)
+
+# Building a pseudo-GT set (`meshinv pseudogt`, docs/pseudogt.md): the inputs, the per-view and
+# per-asset fits, the items and the set's summary. Apart from meshinv::core because the shape
+# metrics use the CGAL metrics of geometry/metrics.
+add_library(meshinv_pseudogt STATIC
+  pseudogt/asset_shapes.cpp
+  pseudogt/pseudogt_builder.cpp
+  pseudogt/pseudogt_inputs.cpp
+  pseudogt/pseudogt_item.cpp
+  pseudogt/pseudogt_summary.cpp
+  pseudogt/shape_fits.cpp
+)
+add_library(meshinv::pseudogt ALIAS meshinv_pseudogt)
+meshinv_target_warnings(meshinv_pseudogt)
+target_link_libraries(meshinv_pseudogt
+  PUBLIC meshinv::core meshinv::metrics nlohmann_json::nlohmann_json PRIVATE OpenMP::OpenMP_CXX)

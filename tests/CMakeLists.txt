@@ -6,6 +6,9 @@ file(MAKE_DIRECTORY ${MESHINV_TEST_SCRATCH_DIR})
 add_executable(meshinv_tests
   test_main.cpp
   core/dataset/dataset_test.cpp
+  core/dataset/dataset_render_test.cpp
+  core/dataset/item_seed_test.cpp
+  core/dataset/split_test.cpp
   core/inversion/direct_fit_test.cpp
   core/inversion/inverter_test.cpp
   core/metrics/camera_alignment_test.cpp
@@ -50,6 +53,9 @@ add_executable(meshinv_tests
   core/pseudogt/gradient_visibility_test.cpp
   core/pseudogt/mesh_fit_test.cpp
   core/reconstruction/reconstruction_job_test.cpp
+  core/pseudogt/pseudogt_builder_test.cpp
+  core/pseudogt/pseudogt_set_test.cpp
+  core/pseudogt/shape_fits_test.cpp
   core/render/renderer_test.cpp
   core/render/span_kernels_test.cpp
   core/render/texture_splats_test.cpp
@@ -98,7 +104,7 @@ add_dependencies(meshinv_tests meshinv)
 set_source_files_properties(plugin/meshinv_facade_test.cpp PROPERTIES COMPILE_DEFINITIONS
   "MESHINV_CLI=\"$<TARGET_FILE:meshinv>\"")
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::assets meshinv::postprocess
+target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::assets meshinv::postprocess meshinv::pseudogt meshinv::dataset_render
   meshinv::reconstruction meshinv::evaluation meshinv_plugin_facade doctest::doctest nlohmann_json::nlohmann_json)
 # Only the renderer test opens parallel regions of its own (a backward nested in one); the other
 # files keep their flags (and their ccache entries).
@@ -336,6 +342,14 @@ add_test(NAME "cli: pseudogt per-asset shapes" COMMAND bash
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/pseudogt_per_asset.sh $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties("cli: pseudogt per-asset shapes" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
+# Fault campaign 2026-12-18, the findings and notes of pseudogt and dataset render (tests/faults/):
+# each fails before its fix.
+foreach(fault f02_pseudogt_bad_camera f11_pseudogt_option_bounds f16_pseudogt_skip_reasons
+    notes_dataset_seed)
+  add_test(NAME "faults: ${fault}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults/${fault}.sh
+    $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR})
+  set_tests_properties("faults: ${fault}" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
+endforeach()
 
 # The MeshLab plugin through the real meshlabserver under Xvfb (tests/plugin/meshlab_plugin.sh);
 # skipped, saying why, where the plugin is not built.

@@ -1,4 +1,4 @@
-#include "tools/pseudogt_shapes.h"
+#include "core/pseudogt/asset_shapes.h"
 
 #include <omp.h>
 
@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "core/dataset/random_view.h"
+#include "core/pseudogt/mesh_map_file.h"
 #include "core/render/renderer.h"
 #include "geometry/contact_sheet.h"
 #include "geometry/error.h"
@@ -16,22 +17,10 @@
 #include "geometry/metrics/surface_samples.h"
 #include "geometry/npy.h"
 
-namespace meshinv::cli {
+namespace meshinv::pseudogt {
 namespace {
 
 using Json = nlohmann::json;
-
-constexpr int kMeshMapSize = 32;  // method-reference §2.1 (mesh_resolution)
-
-PlanarMap read_mesh_map(const std::string& path) {
-  const NpyArray<float> array = read_npy_float32(path);
-  if (array.shape != std::vector<size_t>{3, size_t(kMeshMapSize), size_t(kMeshMapSize)}) {
-    throw file_error(path, "is not a 3 × 32 × 32 mesh map");
-  }
-  PlanarMap map(3, kMeshMapSize, kMeshMapSize);
-  std::copy(array.values.begin(), array.values.end(), map.values.data());
-  return map;
-}
 
 // AssetShapeMetrics::texture_spread of RGBA textures of one size (Welford's running variance).
 void measure_texture_spread(const std::vector<std::string>& paths, AssetShapeMetrics& result) {
@@ -233,4 +222,4 @@ Json asset_shapes_json(const std::vector<AssetShapeMetrics>& shapes) {
   return {{"mean_over_assets", mean}, {"assets", per_asset}};
 }
 
-}  // namespace meshinv::cli
+}  // namespace meshinv::pseudogt
