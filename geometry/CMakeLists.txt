@@ -15,6 +15,7 @@ add_library(meshinv_geometry STATIC
   mesh_io.cpp
   mesh_map_decoder.cpp
   npy.cpp
+  process_tag.cpp
   ply_io.cpp
   surface_visibility.cpp
   symmetry.cpp

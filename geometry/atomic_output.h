@@ -1,6 +1,9 @@
 #pragma once
 // Output files that appear all together or not at all: each is written to a temporary file beside
-// its destination and renamed into place by commit(); files not committed are removed.
+// its destination, `.<stem>-<n>.partial-<host>-<pid><extension>` (geometry/process_tag.h), and
+// renamed into place by commit(); files not committed are removed. The first stage() into a
+// folder removes the temporary files that dead processes of this host left there (never another
+// host's or a live process's).
 #include <string>
 #include <vector>
 

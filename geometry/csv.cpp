@@ -14,7 +14,7 @@ size_t CsvTable::column(const std::string& name, const std::string& file) const 
   throw file_error(file, "has no column '" + name + "'");
 }
 
-CsvTable read_csv(const std::string& path) {
+std::vector<std::vector<std::string>> read_csv_records(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw file_error(path, "cannot open the CSV file");
   std::stringstream buffer;
@@ -65,6 +65,11 @@ CsvTable read_csv(const std::string& path) {
     throw file_error(path, "unterminated quote at the end (line " + std::to_string(line) + ")");
   end_record();
   if (records.empty()) throw file_error(path, "is empty (no CSV header)");
+  return records;
+}
+
+CsvTable read_csv(const std::string& path) {
+  const std::vector<std::vector<std::string>> records = read_csv_records(path);
   CsvTable table;
   table.header = records.front();
   for (size_t r = 1; r < records.size(); ++r) {

@@ -15,6 +15,11 @@ struct CsvTable {
   size_t column(const std::string& name, const std::string& file) const;
 };
 
+// Every record of the file, the header first, each with as many fields as it has (for lists
+// where a row of the wrong length fails alone). Throws meshinv::Error naming `path` if it is
+// missing, empty or has an unterminated quote. Blank lines are skipped.
+std::vector<std::vector<std::string>> read_csv_records(const std::string& path);
+
 // Throws meshinv::Error naming `path` if it is missing, has no header, an unterminated quote or a
 // row whose field count differs from the header's. Blank lines are skipped.
 CsvTable read_csv(const std::string& path);

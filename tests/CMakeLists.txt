@@ -47,6 +47,8 @@ add_executable(meshinv_tests
   core/prior/res_block_up_test.cpp
   core/pseudogt/gradient_visibility_test.cpp
   core/pseudogt/mesh_fit_test.cpp
+  core/reconstruction/batch_list_test.cpp
+  core/reconstruction/staging_folder_test.cpp
   core/render/renderer_test.cpp
   core/render/span_kernels_test.cpp
   core/render/texture_splats_test.cpp
@@ -74,6 +76,7 @@ add_executable(meshinv_tests
   geometry/metrics/surface_chamfer_test.cpp
   geometry/metrics/voxel_iou_test.cpp
   geometry/npy_test.cpp
+  geometry/process_tag_test.cpp
   geometry/postprocess/mesh_checks_test.cpp
   geometry/postprocess/postprocess_test.cpp
   geometry/postprocess/subdivide_test.cpp
@@ -292,6 +295,18 @@ add_test(NAME "cli: bundled prior reconstructs a held-out car" COMMAND bash
   ${PROJECT_SOURCE_DIR})
 set_tests_properties("cli: bundled prior reconstructs a held-out car" PROPERTIES
   ENVIRONMENT OMP_WAIT_POLICY=passive)
+
+# Issue 22's fault campaign: one script per finding, each failing on the code before its fix.
+foreach(finding f04_signals f05_atomic_commit f14_created_folders f15_batch_list)
+  add_test(NAME "faults: ${finding}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults/${finding}.sh
+    $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors)
+  set_tests_properties("faults: ${finding}" PROPERTIES FIXTURES_REQUIRED generator_model
+    ENVIRONMENT OMP_WAIT_POLICY=passive)
+endforeach()
+add_test(NAME "faults: f12_user_errors" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults/f12_user_errors.sh
+  $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors
+  $<TARGET_FILE:make_tiny_pseudogt>)
+set_tests_properties("faults: f12_user_errors" PROPERTIES FIXTURES_REQUIRED generator_model)
 
 # Real 3D assets (scripts/fetch-assets.sh; scripts/test.sh fetches the small packages) through
 # assimp, the canonical frame, and `meshinv dataset render` end to end. Skipped (exit 77) when the

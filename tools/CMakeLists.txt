@@ -1,6 +1,7 @@
 # The `meshinv` command line.
 add_executable(meshinv
   arguments.cpp
+  cancellation_signals.cpp
   dataset_command.cpp
   evaluate_command.cpp
   generate_command.cpp

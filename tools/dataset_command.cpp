@@ -26,6 +26,7 @@
 #include "geometry/error.h"
 #include "geometry/mesh_io.h"
 #include "tools/arguments.h"
+#include "tools/cancellation_signals.h"
 #include "tools/commands.h"
 #include "tools/progress_bar.h"
 
@@ -268,6 +269,7 @@ int run_dataset_command(int argc, char** argv) {
   auto worker = [&] {
     render::Renderer renderer(dataset::dataset_render_settings(size));
     for (size_t n = next++; n < pending.size(); n = next++) {
+      if (cli_cancellation().requested()) break;  // no throw out of a worker thread
       Item& item = items[pending[n]];
       const PreparedAsset& asset = prepared[item.asset];
       try {
@@ -295,6 +297,7 @@ int run_dataset_command(int argc, char** argv) {
     pool.emplace_back(worker);
   }
   for (std::thread& t : pool) t.join();
+  cli_cancellation().throw_if_requested();
   const double render_seconds = std::chrono::duration<double>(Clock::now() - render_start).count();
 
   // Manifest, report, sample sheet.

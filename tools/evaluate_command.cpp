@@ -37,6 +37,7 @@
 #include "geometry/npy.h"
 #include "geometry/texture_image.h"
 #include "tools/arguments.h"
+#include "tools/cancellation_signals.h"
 #include "tools/commands.h"
 #include "tools/inversion_arguments.h"
 #include "tools/progress_bar.h"
@@ -489,6 +490,7 @@ int run_evaluation(const Arguments& args) {
   const auto start = Clock::now();
   int evaluated = 0;
   for (const size_t k : todo) {
+    cli_cancellation().throw_if_requested();
     const dataset::DatasetRow& row = rows[k];
     try {
       const Json record =

@@ -1,10 +1,14 @@
 // The `meshinv` command line: one binary, one subcommand per job.
 #include <malloc.h>
 
+#include <filesystem>
 #include <iostream>
+#include <new>
 #include <string>
 
+#include "geometry/cancellation.h"
 #include "geometry/error.h"
+#include "tools/cancellation_signals.h"
 #include "tools/commands.h"
 
 namespace {
@@ -25,6 +29,20 @@ constexpr char kUsage[] =
     "  evaluate    score reconstructions of a dataset split against its 3D ground truth; "
     "sensitivity study\n";
 
+// "path: problem" like meshinv::file_error, from e.g. "filesystem error: cannot create
+// directories: Not a directory [a/file/x]".
+std::string filesystem_message(const std::filesystem::filesystem_error& error) {
+  std::string problem = error.what();
+  const std::string prefix = "filesystem error: ";
+  if (problem.compare(0, prefix.size(), prefix) == 0) problem.erase(0, prefix.size());
+  const size_t paths = problem.find(" [");
+  if (paths != std::string::npos) problem.erase(paths);
+  if (error.path1().empty()) return problem;
+  std::string message = error.path1().string() + ": " + problem;
+  if (!error.path2().empty()) message += " (with " + error.path2().string() + ")";
+  return message;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -39,6 +57,7 @@ int main(int argc, char** argv) {
     return argc < 2 ? 2 : 0;
   }
   const std::string command = argv[1];
+  meshinv::cli::install_cancellation_signals();
   try {
     if (command == "template") return meshinv::cli::run_template_command(argc, argv);
     if (command == "render") return meshinv::cli::run_render_command(argc, argv);
@@ -51,8 +70,20 @@ int main(int argc, char** argv) {
     if (command == "evaluate") return meshinv::cli::run_evaluate_command(argc, argv);
     std::cerr << "meshinv: unknown command '" << command << "'\n" << kUsage;
     return 2;
+  } catch (const meshinv::Cancelled&) {
+    std::cerr << "meshinv " << command << ": cancelled\n";
+    return 128 + meshinv::cli::cancellation_signal();
   } catch (const meshinv::Error& error) {
     std::cerr << "meshinv " << command << ": error: " << error.what() << "\n";
+    return 1;
+  } catch (const std::filesystem::filesystem_error& error) {
+    // A folder that cannot be made or read: the user's path, not a bug.
+    std::cerr << "meshinv " << command << ": error: " << filesystem_message(error) << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "meshinv " << command
+              << ": error: out of memory (an input or an option asks for more than this machine "
+                 "has)\n";
     return 1;
   } catch (const std::exception& error) {
     std::cerr << "meshinv " << command << ": internal error: " << error.what() << "\n";

@@ -33,6 +33,7 @@
 #include "geometry/template_sphere.h"
 #include "geometry/texture_projection.h"
 #include "tools/arguments.h"
+#include "tools/cancellation_signals.h"
 #include "tools/commands.h"
 #include "tools/pseudogt_shapes.h"
 
@@ -590,6 +591,7 @@ int run_pseudogt_command(int argc, char** argv) {
   if (s.shape_fit == ShapeFit::per_view) {
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (size_t k = 0; k < work.size(); ++k) {
+      if (cli_cancellation().requested()) continue;  // no throw out of a parallel loop
       const size_t i = work[k];
       Outcome& o = outcomes[i];
       try {
@@ -607,6 +609,7 @@ int run_pseudogt_command(int argc, char** argv) {
   } else {
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (size_t a = 0; a < asset_fits.size(); ++a) {
+      if (cli_cancellation().requested()) continue;  // no throw out of a parallel loop
       const std::vector<size_t>& indices = asset_items[a];
       try {
         if (!resume_asset(s, items, indices, outcomes, asset_fits[a])) {
@@ -623,6 +626,7 @@ int run_pseudogt_command(int argc, char** argv) {
       report_progress(indices);
     }
   }
+  cli_cancellation().throw_if_requested();
   const double wall = seconds_since(start);
 
   // Manifest, report and contact sheet: all or nothing.

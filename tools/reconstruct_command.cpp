@@ -8,17 +8,17 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <iostream>
+#include <new>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <tuple>
 #include <utility>
 
 #include "core/inversion/direct_fit.h"
 #include "core/inversion/inverter.h"
 #include "core/prior/generator_file.h"
+#include "core/reconstruction/batch_list.h"
 #include "core/reconstruction/default_model.h"
 #include "core/reconstruction/file_hash.h"
 #include "core/reconstruction/reconstruction_files.h"
@@ -26,6 +26,7 @@
 #include "geometry/error.h"
 #include "geometry/postprocess/postprocess.h"
 #include "tools/arguments.h"
+#include "tools/cancellation_signals.h"
 #include "tools/commands.h"
 #include "tools/inversion_arguments.h"
 #include "tools/shard.h"
@@ -90,6 +91,7 @@ class ProgressDisplay {
  public:
   ProgressDisplay(bool quiet, bool json) : quiet_(quiet), json_(json), tty_(::isatty(2) != 0) {}
   void operator()(const inversion::Progress& p) {
+    cli_cancellation().throw_if_requested();  // SIGINT/SIGTERM: unwind, leaving nothing
     if (quiet_) return;
     if (json_) {
       std::cout
@@ -170,7 +172,8 @@ inversion::InversionResult reconstruct_one(
     throw Error("the model is class-conditional: give --class in [0, " +
                 std::to_string(model.config.class_count) + ")");
   }
-  reconstruction::StagingFolder staging(job.output);
+  reconstruction::StagingFolder staging(job.output,
+                                        reconstruction::reconstruction_folder_contents());
   const inversion::InversionResult result =
       method.run(input, job.class_index, camera, std::ref(display));
   const reconstruction::ReconstructionOutput written = reconstruction::write_reconstruction(
@@ -183,48 +186,6 @@ inversion::InversionResult reconstruct_one(
     std::cerr << "meshinv reconstruct: warning: output mesh: " << warning << "\n";
   }
   return result;
-}
-
-// CSV rows `photo,mask,class,camera` (a header line first; mask, class and camera may be empty;
-// relative paths are relative to the list's folder). Each item goes to output/<photo stem>/.
-std::vector<Job> read_batch(const std::string& path, const fs::path& output) {
-  std::ifstream in(path);
-  if (!in) throw file_error(path, "cannot read the batch list");
-  const fs::path folder = fs::path(path).parent_path();
-  auto resolve = [&](const std::string& p) {
-    return fs::path(p).is_absolute() || folder.empty() ? p : (folder / p).string();
-  };
-  std::vector<Job> jobs;
-  std::string line;
-  std::getline(in, line);  // header
-  for (int row = 2; std::getline(in, line); ++row) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    std::vector<std::string> fields;
-    std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
-    fields.resize(4);
-    if (fields[0].empty()) throw file_error(path, "row " + std::to_string(row) + " has no photo");
-    Job job;
-    job.photo = resolve(fields[0]);
-    if (!fields[1].empty()) job.mask = resolve(fields[1]);
-    if (!fields[2].empty()) {
-      size_t used = 0;
-      try {
-        job.class_index = std::stoll(fields[2], &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != fields[2].size()) {
-        throw file_error(
-            path, "row " + std::to_string(row) + ": class '" + fields[2] + "' is not an integer");
-      }
-    }
-    if (!fields[3].empty()) job.camera = resolve(fields[3]);
-    job.output = output / fs::path(fields[0]).stem();
-    jobs.push_back(job);
-  }
-  return jobs;
 }
 
 }  // namespace
@@ -304,13 +265,14 @@ int run_reconstruct_command(int argc, char** argv) {
   }
 
   std::vector<Job> jobs;
+  std::vector<reconstruction::BatchRow> rows;  // core/reconstruction/batch_list.h
   int shard = 0, shards = 1;
   if (batch) {
     if (args.has("class") || args.has("mask") || args.has("camera") || args.has("photo-camera")) {
       throw Error("with --batch, the mask, class and camera come from the list's columns");
     }
     if (args.has("shard")) std::tie(shard, shards) = parse_shard(*args.get("shard"));
-    jobs = read_batch(*args.get("batch"), output);
+    rows = reconstruction::read_batch_list(*args.get("batch"), output);
   } else {
     Job job{args.positionals()[0],    args.get("mask"), args.get("camera"),
             args.get("photo-camera"), std::nullopt,     output};
@@ -341,14 +303,23 @@ int run_reconstruct_command(int argc, char** argv) {
     }
     return 0;
   }
-  // Resumable: an item whose report.json exists is done. Items fail one by one.
+  // Resumable: an item whose done marker (report.json) exists is done. Items fail one by one.
+  const reconstruction::FolderContents contents = reconstruction::reconstruction_folder_contents();
   int done = 0, skipped = 0, failed = 0;
-  for (size_t k = size_t(shard); k < jobs.size(); k += size_t(shards)) {
-    const Job& job = jobs[k];
-    if (fs::exists(job.output / "report.json")) {
+  for (size_t k = size_t(shard); k < rows.size(); k += size_t(shards)) {
+    cli_cancellation().throw_if_requested();
+    const reconstruction::BatchRow& row = rows[k];
+    if (!row.error.empty()) {
+      ++failed;
+      std::cerr << "meshinv reconstruct: error: item " << k << " (" << *args.get("batch") << " row "
+                << row.row << "): " << row.error << "\n";
+      continue;
+    }
+    if (reconstruction::holds_finished_output(row.output, contents)) {
       ++skipped;
       continue;
     }
+    const Job job{row.photo, row.mask, row.camera, std::nullopt, row.class_index, row.output};
     try {
       const inversion::InversionResult result =
           reconstruct_one(method, job, model, output_options, display);
@@ -357,10 +328,13 @@ int run_reconstruct_command(int argc, char** argv) {
         std::cout << "item " << k << ": wrote " << job.output.string() << " (mask IoU "
                   << result.mask_iou << ")\n";
       }
-    } catch (const Error& error) {
+    } catch (const Cancelled&) {
+      throw;
+    } catch (const std::exception& error) {  // any failure, bad_alloc included, is the item's
       ++failed;
+      const bool memory = dynamic_cast<const std::bad_alloc*>(&error) != nullptr;
       std::cerr << "meshinv reconstruct: error: item " << k << " (" << job.photo
-                << "): " << error.what() << "\n";
+                << "): " << (memory ? "out of memory" : error.what()) << "\n";
     }
   }
   std::cout << "batch shard " << shard << "/" << shards << ": " << done << " reconstructed, "

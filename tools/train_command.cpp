@@ -18,6 +18,7 @@
 #include "geometry/error.h"
 #include "geometry/template_sphere.h"
 #include "tools/arguments.h"
+#include "tools/cancellation_signals.h"
 #include "tools/commands.h"
 
 namespace meshinv::cli {
@@ -253,6 +254,7 @@ int run_train_command(int argc, char** argv) {
 
   ProgressBar progress(args.has("quiet"), iterations);
   while (trainer.iteration() < iterations) {
+    cli_cancellation().throw_if_requested();
     const train::IterationLog l = trainer.step();
     for (double v : {l.uv_real, l.uv_fake, l.patch_real, l.patch_fake, l.generator_uv,
                      l.generator_patch, l.flatness}) {

@@ -4,6 +4,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(meshinv_reconstruction STATIC
+  batch_list.cpp
   default_model.cpp
   file_hash.cpp
   loss_curves_svg.cpp

@@ -37,6 +37,12 @@ Image overlay_picture(const inversion::InversionResult& r) {
 
 }  // namespace
 
+FolderContents reconstruction_folder_contents() {
+  return {{"mesh.obj", "mesh.mtl", "mesh.png", "mesh.ply", "turntable.png", "overlay.png",
+           "camera.json", "z.npy", "loss.svg", "report.json"},
+          "report.json"};
+}
+
 void validate(const ReconstructionOutputOptions& options) {
   if (options.texture_size < 0 || options.texture_size > kMaxTextureSize) {
     throw Error("texture size must be in [0, " + std::to_string(kMaxTextureSize) +

@@ -27,6 +27,10 @@ struct ReconstructionOutput {
   std::string mesh_path, texture_path, report_path;  // in the output folder, once committed
 };
 
+// The files write_reconstruction may write, report.json the done marker: the StagingFolder of a
+// reconstruction replaces an earlier one's files, z.npy included when the new run has no z.
+FolderContents reconstruction_folder_contents();
+
 // Throws meshinv::Error naming the option: texture size outside [0, kMaxTextureSize],
 // subdivision levels outside [0, postprocess::kMaxSubdivisionLevels].
 void validate(const ReconstructionOutputOptions& options);
