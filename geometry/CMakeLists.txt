@@ -22,6 +22,7 @@ add_library(meshinv_geometry STATIC
   template_sphere.cpp
   texture_image.cpp
   texture_projection.cpp
+  user_paths.cpp
   uv_atlas.cpp
 )
 add_library(meshinv::geometry ALIAS meshinv_geometry)

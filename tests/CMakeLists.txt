@@ -86,6 +86,7 @@ add_executable(meshinv_tests
   geometry/symmetry_test.cpp
   geometry/template_sphere_test.cpp
   geometry/texture_projection_test.cpp
+  geometry/user_paths_test.cpp
   geometry/embree_scene_test.cpp
   plugin/meshinv_facade_test.cpp
 )
@@ -307,6 +308,8 @@ add_test(NAME "faults: f12_user_errors" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors
   $<TARGET_FILE:make_tiny_pseudogt>)
 set_tests_properties("faults: f12_user_errors" PROPERTIES FIXTURES_REQUIRED generator_model)
+add_test(NAME "faults: f16_temporary_names" COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/faults/f16_temporary_names.sh $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR})
 
 # Real 3D assets (scripts/fetch-assets.sh; scripts/test.sh fetches the small packages) through
 # assimp, the canonical frame, and `meshinv dataset render` end to end. Skipped (exit 77) when the

@@ -8,6 +8,7 @@
 
 #include "geometry/cancellation.h"
 #include "geometry/error.h"
+#include "geometry/user_paths.h"
 #include "tools/cancellation_signals.h"
 #include "tools/commands.h"
 
@@ -38,8 +39,10 @@ std::string filesystem_message(const std::filesystem::filesystem_error& error) {
   const size_t paths = problem.find(" [");
   if (paths != std::string::npos) problem.erase(paths);
   if (error.path1().empty()) return problem;
-  std::string message = error.path1().string() + ": " + problem;
-  if (!error.path2().empty()) message += " (with " + error.path2().string() + ")";
+  std::string message = meshinv::with_user_paths(error.path1().string()) + ": " + problem;
+  if (!error.path2().empty()) {
+    message += " (with " + meshinv::with_user_paths(error.path2().string()) + ")";
+  }
   return message;
 }
 
@@ -74,7 +77,8 @@ int main(int argc, char** argv) {
     std::cerr << "meshinv " << command << ": cancelled\n";
     return 128 + meshinv::cli::cancellation_signal();
   } catch (const meshinv::Error& error) {
-    std::cerr << "meshinv " << command << ": error: " << error.what() << "\n";
+    std::cerr << "meshinv " << command << ": error: " << meshinv::with_user_paths(error.what())
+              << "\n";
     return 1;
   } catch (const std::filesystem::filesystem_error& error) {
     // A folder that cannot be made or read: the user's path, not a bug.

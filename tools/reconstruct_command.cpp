@@ -25,6 +25,7 @@
 #include "geometry/camera_json.h"
 #include "geometry/error.h"
 #include "geometry/postprocess/postprocess.h"
+#include "geometry/user_paths.h"
 #include "tools/arguments.h"
 #include "tools/cancellation_signals.h"
 #include "tools/commands.h"
@@ -334,7 +335,7 @@ int run_reconstruct_command(int argc, char** argv) {
       ++failed;
       const bool memory = dynamic_cast<const std::bad_alloc*>(&error) != nullptr;
       std::cerr << "meshinv reconstruct: error: item " << k << " (" << job.photo
-                << "): " << (memory ? "out of memory" : error.what()) << "\n";
+                << "): " << (memory ? "out of memory" : with_user_paths(error.what())) << "\n";
     }
   }
   std::cout << "batch shard " << shard << "/" << shards << ": " << done << " reconstructed, "

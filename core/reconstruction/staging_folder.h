@@ -8,7 +8,8 @@
 // is renamed aside first and put back if the second rename fails), after which the earlier
 // folder is removed whole. A reader sees the earlier run or the new one, never a mix, and an
 // earlier run's file the new one does not write (z.npy of a GAN run under a no-prior report)
-// does not survive.
+// does not survive. The new folder is a new directory (default permissions; a shell whose working
+// directory was the earlier one must cd into it again).
 //
 // A folder that holds anything other than the files an output of this kind may hold
 // (FolderContents::files: a user's own files, a subfolder, `-o .`), that is a symbolic link or the
