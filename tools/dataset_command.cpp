@@ -24,6 +24,7 @@
 #include "geometry/contact_sheet.h"
 #include "geometry/error.h"
 #include "tools/arguments.h"
+#include "tools/cancellation_signals.h"
 #include "tools/commands.h"
 #include "tools/progress_bar.h"
 
@@ -220,7 +221,8 @@ int render_dataset(const Options& o, bool quiet) {
   const auto render_start = Clock::now();
   ProgressBar bar("render", pending, quiet);
   dataset::render_dataset_items(
-      items, prepared, backgrounds, {o.out.string(), o.size, o.seed, o.threads}, [&](int count) {
+      items, prepared, backgrounds, {o.out.string(), o.size, o.seed, o.threads, cli_cancellation()},
+      [&](int count) {
         char note[48];
         std::snprintf(note, sizeof note, "%.1f images/s",
                       count / std::max(seconds_since(render_start), 1e-9));

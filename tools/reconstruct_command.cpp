@@ -3,18 +3,19 @@
 // same losses (core/inversion/direct_fit.h), with a report, pictures and loss curves. Every
 // output appears together or not at all.
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <new>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <tuple>
 
+#include "core/reconstruction/batch_list.h"
 #include "core/reconstruction/default_model.h"
 #include "core/reconstruction/reconstruction_job.h"
 #include "geometry/error.h"
+#include "geometry/user_paths.h"
 #include "tools/arguments.h"
+#include "tools/cancellation_signals.h"
 #include "tools/commands.h"
 #include "tools/inversion_arguments.h"
 #include "tools/progress_bar.h"
@@ -80,51 +81,6 @@ constexpr char kUsage[] =
     "       meshinv reconstruct PHOTO --no-prior [--rings 31|16] [--texture-size 128] [...] -o "
     "out/\n"
     "       meshinv reconstruct --batch list.csv [--shard i/N] [--model MODEL] [...] -o outdir/\n";
-
-// CSV rows `photo,mask,class,camera` (a header line first; mask, class and camera may be empty;
-// relative paths are relative to the list's folder). Each item goes to output/<photo stem>/.
-std::vector<ReconstructionJob> read_batch(const std::string& path, const fs::path& output) {
-  std::ifstream in(path);
-  if (!in) throw file_error(path, "cannot read the batch list");
-  const fs::path folder = fs::path(path).parent_path();
-  auto resolve = [&](const std::string& p) {
-    return fs::path(p).is_absolute() || folder.empty() ? p : (folder / p).string();
-  };
-  std::vector<ReconstructionJob> jobs;
-  std::string line;
-  std::getline(in, line);  // header
-  for (int row = 2; std::getline(in, line); ++row) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    std::vector<std::string> fields;
-    std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
-    fields.resize(4);
-    if (fields[0].empty()) throw file_error(path, "row " + std::to_string(row) + " has no photo");
-    ReconstructionJob job;
-    job.class_source = "the class column";
-    job.photo = resolve(fields[0]);
-    if (!fields[1].empty()) job.mask = resolve(fields[1]);
-    if (!fields[2].empty()) {
-      size_t used = 0;
-      try {
-        job.class_index = std::stoll(fields[2], &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != fields[2].size()) {
-        throw file_error(
-            path, "row " + std::to_string(row) + ": class '" + fields[2] + "' is not an integer");
-      }
-    }
-    if (!fields[3].empty()) {
-      job.camera = JobCamera::from_file(CameraFrame::crop, resolve(fields[3]));
-    }
-    job.output = output / fs::path(fields[0]).stem();
-    jobs.push_back(job);
-  }
-  return jobs;
-}
 
 // Refuses options that do not go together, before anything is read.
 void check_combinations(const Arguments& args, bool batch, bool no_prior) {
@@ -195,7 +151,7 @@ ReconstructionJob single_job(const Arguments& args, const fs::path& output) {
 inversion::InversionResult reconstruct_one(ReconstructionMethod& method,
                                            const ReconstructionJob& job,
                                            const OutputOptions& output, ProgressBar& progress) {
-  const reconstruction::JobControl control{std::ref(progress), {}};
+  const reconstruction::JobControl control{std::ref(progress), cli_cancellation()};
   reconstruction::JobOutcome outcome =
       reconstruction::run_reconstruction_job(method, job, output, control);
   for (const std::string& warning : outcome.warnings) {
@@ -204,23 +160,45 @@ inversion::InversionResult reconstruct_one(ReconstructionMethod& method,
   return std::move(outcome.result);
 }
 
-// Every item of this shard not done yet; an item's failure, whatever its kind, is reported with
-// its photo and the batch goes on. Resumable: an item whose report.json exists is done.
-int run_batch(ReconstructionMethod& method, const std::vector<ReconstructionJob>& jobs,
-              const OutputOptions& output, int shard, int shards, bool quiet,
-              ProgressBar& progress) {
+// The batch job of a list row (core/reconstruction/batch_list.h).
+ReconstructionJob batch_job(const reconstruction::BatchRow& row) {
+  ReconstructionJob job;
+  job.photo = row.photo;
+  job.mask = row.mask;
+  if (row.camera) job.camera = JobCamera::from_file(CameraFrame::crop, *row.camera);
+  job.class_index = row.class_index;
+  job.class_source = "the class column";
+  job.output = row.output;
+  return job;
+}
+
+// Every item of this shard not done yet; an item's failure, whatever its kind, and a bad row are
+// reported and the batch goes on. Resumable: an item whose done marker (report.json) exists is
+// done.
+int run_batch(ReconstructionMethod& method, const std::string& list,
+              const std::vector<reconstruction::BatchRow>& rows, const OutputOptions& output,
+              int shard, int shards, bool quiet, ProgressBar& progress) {
+  const reconstruction::FolderContents contents = reconstruction::reconstruction_folder_contents();
   int done = 0, skipped = 0, failed = 0;
-  for (size_t k = size_t(shard); k < jobs.size(); k += size_t(shards)) {
-    const ReconstructionJob& job = jobs[k];
-    if (fs::exists(job.output / "report.json")) {
+  for (size_t k = size_t(shard); k < rows.size(); k += size_t(shards)) {
+    cli_cancellation().throw_if_requested();
+    const reconstruction::BatchRow& row = rows[k];
+    if (!row.error.empty()) {
+      ++failed;
+      std::cerr << "meshinv reconstruct: error: item " << k << " (" << list << " row " << row.row
+                << "): " << row.error << "\n";
+      continue;
+    }
+    if (reconstruction::holds_finished_output(row.output, contents)) {
       ++skipped;
       continue;
     }
     try {
-      const inversion::InversionResult result = reconstruct_one(method, job, output, progress);
+      const inversion::InversionResult result =
+          reconstruct_one(method, batch_job(row), output, progress);
       ++done;
       if (!quiet) {
-        std::cout << "item " << k << ": wrote " << job.output.string() << " (mask IoU "
+        std::cout << "item " << k << ": wrote " << row.output.string() << " (mask IoU "
                   << result.mask_iou << ")\n";
       }
     } catch (const Cancelled&) {
@@ -228,8 +206,8 @@ int run_batch(ReconstructionMethod& method, const std::vector<ReconstructionJob>
     } catch (const std::exception& error) {
       ++failed;
       const bool memory = dynamic_cast<const std::bad_alloc*>(&error) != nullptr;
-      std::cerr << "meshinv reconstruct: error: item " << k << " (" << job.photo
-                << "): " << (memory ? "out of memory" : error.what()) << "\n";
+      std::cerr << "meshinv reconstruct: error: item " << k << " (" << row.photo
+                << "): " << (memory ? "out of memory" : with_user_paths(error.what())) << "\n";
     }
   }
   std::cout << "batch shard " << shard << "/" << shards << ": " << done << " reconstructed, "
@@ -260,22 +238,21 @@ int run_reconstruct_command(int argc, char** argv) {
       no_prior ? read_direct_fit_options(args, options.iterations.size())
                : inversion::DirectFitOptions();
 
-  std::vector<ReconstructionJob> jobs;
   int shard = 0, shards = 1;
+  std::vector<reconstruction::BatchRow> rows;
   if (batch) {
     if (args.has("shard")) std::tie(shard, shards) = parse_shard(*args.get("shard"));
-    jobs = read_batch(*args.get("batch"), output);
-  } else {
-    jobs.push_back(single_job(args, output));
+    rows = reconstruction::read_batch_list(*args.get("batch"), output);
   }
 
   ReconstructionMethod method(model_path, options, direct);
   ProgressBar progress = ProgressBar::for_phases(args.has("quiet"), args.has("json-progress"));
   if (batch) {
-    return run_batch(method, jobs, output_options, shard, shards, args.has("quiet"), progress);
+    return run_batch(method, *args.get("batch"), rows, output_options, shard, shards,
+                     args.has("quiet"), progress);
   }
   const inversion::InversionResult result =
-      reconstruct_one(method, jobs[0], output_options, progress);
+      reconstruct_one(method, single_job(args, output), output_options, progress);
   if (args.has("json-progress")) {
     std::cout
         << Json{{"done", true}, {"output", output.string()}, {"mask_iou", result.mask_iou}}.dump()

@@ -77,7 +77,7 @@ void render_dataset_items(std::vector<DatasetItem>& items, const std::vector<Pre
   std::atomic<int> finished{0};
   auto worker = [&] {
     render::Renderer renderer(dataset_render_settings(settings.size));
-    for (size_t n = next++; n < pending.size(); n = next++) {
+    for (size_t n = next++; n < pending.size() && !settings.cancellation.requested(); n = next++) {
       DatasetItem& item = items[pending[n]];
       try {
         render_item(renderer, item, assets[item.asset], backgrounds, settings);
@@ -91,6 +91,7 @@ void render_dataset_items(std::vector<DatasetItem>& items, const std::vector<Pre
   const int threads = std::min<int>(settings.threads, int(std::max<size_t>(1, pending.size())));
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
+  settings.cancellation.throw_if_requested();
 }
 
 std::vector<DatasetRow> dataset_rows(const std::vector<DatasetItem>& items) {

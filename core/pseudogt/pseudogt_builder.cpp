@@ -51,6 +51,7 @@ struct Loop {
   void per_view(const std::vector<size_t>& work) {
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (size_t k = 0; k < work.size(); ++k) {
+      if (s.cancellation.requested()) continue;
       const size_t i = work[k];
       ItemOutcome& o = outcomes[i];
       try {
@@ -70,6 +71,7 @@ struct Loop {
   void per_asset(std::vector<AssetFit>& assets, const std::vector<std::vector<size_t>>& items) {
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (size_t a = 0; a < assets.size(); ++a) {
+      if (s.cancellation.requested()) continue;
       const std::vector<size_t>& indices = items[a];
       try {
         if (!resume_asset(s, inputs, indices, outcomes, assets[a])) {
@@ -115,6 +117,7 @@ PseudoGtBuild build_pseudogt_items(const PseudoGtSettings& s,
   } else {
     loop.per_asset(build.assets, asset_items);
   }
+  s.cancellation.throw_if_requested();
   build.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return build;
 }

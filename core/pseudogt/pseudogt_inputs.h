@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/cancellation.h"
 #include "core/dataset/split.h"
 #include "core/pseudogt/mesh_fit.h"
 #include "geometry/mesh.h"
@@ -24,6 +25,9 @@ struct PseudoGtSettings {
   ShapeFit shape_fit = ShapeFit::per_asset;
   Mesh template_mesh;
   MeshFitOptions fit;
+  // Polled before each item or asset; a request stops the build with Cancelled after the
+  // running fits end (throwing inside the OpenMP loop would end the process).
+  Cancellation cancellation;
 };
 
 // A dataset manifest row, its paths resolved against the manifest's folder.
