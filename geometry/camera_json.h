@@ -9,7 +9,10 @@
 
 namespace meshinv {
 
-// Throws meshinv::Error naming `path` if it is missing, not JSON, or lacks or mistypes a field.
+// Throws meshinv::Error naming `path` if it is missing or not a file, not JSON, or lacks or
+// mistypes a field, and naming the field for a value no camera has: a non-finite one, a scale
+// outside [1e-4, 1e4], a translation outside [-1e4, 1e4], a quaternion of length outside
+// [1e-4, 1e4] (zero among them).
 WeakPerspectiveCamera<float> read_camera_json(const std::string& path);
 
 // Writes the first form, atomically.

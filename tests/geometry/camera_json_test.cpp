@@ -2,6 +2,7 @@
 
 #include <doctest/doctest.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "geometry/error.h"
@@ -45,4 +46,39 @@ TEST_CASE("bad camera files name the file and the field") {
             .find("\"scale\"") != std::string::npos);
   CHECK(message(R"({"camera": [1, 2, 3]})").find("7") != std::string::npos);
   CHECK(message("{").find("c.json: not valid JSON") != std::string::npos);
+}
+
+TEST_CASE("camera values no camera has are refused naming the file and the field (F9, F12)") {
+  const test::ScratchFolder folder;
+  auto message = [&](const std::string& scale, const std::string& translation,
+                     const std::string& rotation) {
+    std::ofstream(folder.file("c.json")) << R"({"scale": )" << scale << R"(, "translation": )"
+                                         << translation << R"(, "rotation": )" << rotation << "}";
+    try {
+      read_camera_json(folder.file("c.json"));
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string q = "[0.6124, 0.3536, -0.6124, 0.3536]";
+  CHECK(message("0.7", "[0.05, -0.03]", q).empty());
+  CHECK(message("0.3", "[-1, 1]", "[1, 0, 0, 0]").empty());
+  for (const char* scale : {"0", "-0.9", "1e-30", "1e30"}) {
+    INFO(scale);
+    CHECK(message(scale, "[0, 0]", q).find("c.json: camera \"scale\" must be in") !=
+          std::string::npos);
+  }
+  CHECK(message("0.7", "[1e30, 0]", q).find("c.json: camera \"translation\"") != std::string::npos);
+  CHECK(message("0.7", "[0, 0]", "[0, 0, 0, 0]").find("c.json: camera \"rotation\"") !=
+        std::string::npos);
+  CHECK(message("0.7", "[0, 0]", "[1e-30, 0, 0, 0]").find("c.json: camera \"rotation\"") !=
+        std::string::npos);
+  CHECK(message("1e39", "[0, 0]", q).find("c.json: camera \"scale\" must be in") !=
+        std::string::npos);
+
+  // A folder given as the camera (F12) is a user error naming it, not a stream failure.
+  const std::string path = folder.file("cameras");
+  std::filesystem::create_directory(path);
+  CHECK_THROWS_WITH_AS(read_camera_json(path), (path + ": is not a file").c_str(), Error);
 }
