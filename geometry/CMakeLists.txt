@@ -15,6 +15,8 @@ add_library(meshinv_geometry STATIC
   mesh_io.cpp
   mesh_map_decoder.cpp
   npy.cpp
+  obj_scan.cpp
+  output_folder.cpp
   ply_io.cpp
   surface_visibility.cpp
   symmetry.cpp

@@ -1,5 +1,6 @@
 #include "geometry/npy.h"
 
+#include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <numeric>
@@ -50,13 +51,26 @@ NpyArray<T> read_npy(const std::string& path, const std::string& dtype) {
   NpyArray<T> array;
   const std::string dims = match[1];
   const std::regex number("[0-9]+");
+  // The header's shape is checked against the bytes the file holds before anything is allocated.
+  const std::streamoff data_start = in.tellg();
+  in.seekg(0, std::ios::end);
+  const uint64_t data_bytes = uint64_t(in.tellg() - data_start);
+  in.seekg(data_start);
+  const uint64_t max_count = data_bytes / sizeof(T);
+  uint64_t count = 1;
   for (auto it = std::sregex_iterator(dims.begin(), dims.end(), number);
        it != std::sregex_iterator(); ++it) {
-    array.shape.push_back(std::stoul(it->str()));
+    const std::string digits = it->str();
+    const uint64_t dim = digits.size() > 18 ? UINT64_MAX : std::stoull(digits);
+    if (dim != 0 && count > max_count / dim) {
+      throw file_error(path, "truncated: the header's shape (" + dims +
+                                 ") needs more than the file's " + std::to_string(data_bytes) +
+                                 " bytes of data");
+    }
+    count *= dim;
+    array.shape.push_back(size_t(dim));
   }
-  const size_t count =
-      std::accumulate(array.shape.begin(), array.shape.end(), size_t(1), std::multiplies<>());
-  array.values.resize(count);
+  array.values.resize(size_t(count));
   in.read(reinterpret_cast<char*>(array.values.data()), std::streamsize(count * sizeof(T)));
   if (!in) throw file_error(path, "truncated .npy data");
   return array;
@@ -67,7 +81,7 @@ NpyArray<T> read_npy(const std::string& path, const std::string& dtype) {
 NpyArray<float> read_npy_float32(const std::string& path) { return read_npy<float>(path, "<f4"); }
 NpyArray<int64_t> read_npy_int64(const std::string& path) { return read_npy<int64_t>(path, "<i8"); }
 
-void write_npy(const std::string& path, const NpyArray<float>& array) {
+void write_npy(StagedOutput& output, const std::string& path, const NpyArray<float>& array) {
   const size_t count =
       std::accumulate(array.shape.begin(), array.shape.end(), size_t(1), std::multiplies<>());
   if (count != array.values.size()) throw file_error(path, "array shape does not match its data");
@@ -80,7 +94,6 @@ void write_npy(const std::string& path, const NpyArray<float>& array) {
   header.append((64 - total % 64) % 64, ' ');
   header.push_back('\n');
 
-  StagedOutput output;
   const std::string temporary = output.stage(path);
   {
     std::ofstream out(temporary, std::ios::binary);
@@ -93,8 +106,14 @@ void write_npy(const std::string& path, const NpyArray<float>& array) {
     out << header;
     out.write(reinterpret_cast<const char*>(array.values.data()),
               std::streamsize(count * sizeof(float)));
-    if (!out) throw file_error(path, "cannot write");
+    out.close();  // the last flush is where a full disk shows
+    if (!out) throw file_error(path, std::string("cannot write (") + std::strerror(errno) + ")");
   }
+}
+
+void write_npy(const std::string& path, const NpyArray<float>& array) {
+  StagedOutput output;
+  write_npy(output, path, array);
   output.commit();
 }
 

@@ -1,6 +1,9 @@
 #include "geometry/ply_io.h"
 
+#include <cerrno>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -64,8 +67,15 @@ class ValueReader {
 
   double read(PlyType type) {
     if (!binary_) {
-      double value;
-      if (!(in_ >> value)) throw file_error(path_, "truncated or malformed PLY data");
+      // Through strtod, so that "nan" and "inf" are read as such and refused as coordinates by
+      // name rather than as malformed data.
+      std::string word;
+      if (!(in_ >> word)) throw file_error(path_, "truncated PLY data");
+      char* end = nullptr;
+      const double value = std::strtod(word.c_str(), &end);
+      if (end == word.c_str() || *end != '\0') {
+        throw file_error(path_, "malformed PLY data: '" + word + "' is not a number");
+      }
       return value;
     }
     unsigned char bytes[8];
@@ -107,6 +117,17 @@ class ValueReader {
 template <class T>
 void put(std::ofstream& out, T value) {
   out.write(reinterpret_cast<const char*>(&value), sizeof(T));
+}
+
+void check_coordinates(const double xyz[3], size_t vertex, const std::string& path) {
+  for (int k = 0; k < 3; ++k) {
+    if (!std::isfinite(xyz[k]) || std::abs(xyz[k]) > kMaxVertexCoordinate) {
+      std::ostringstream value;
+      value << xyz[k];
+      throw file_error(path, "vertex " + std::to_string(vertex) + " has coordinate " + value.str() +
+                                 "; coordinates must be finite numbers within ±1e18");
+    }
+  }
 }
 
 }  // namespace
@@ -200,6 +221,7 @@ MeshFile read_ply(const std::string& path) {
         }
       }
       if (is_vertex) {
+        check_coordinates(xyz, vertices.size(), path);
         vertices.push_back(
             mesh.add_vertex(Mesh::Point(float(xyz[0]), float(xyz[1]), float(xyz[2]))));
       } else if (is_face) {
@@ -217,7 +239,13 @@ MeshFile read_ply(const std::string& path) {
             }
             handles.push_back(vertices[size_t(indices[c])]);
           }
+          ++result.file_triangles;
+          if (handles[0] == handles[1] || handles[1] == handles[2] || handles[0] == handles[2]) {
+            ++result.degenerate_triangles;
+            continue;
+          }
           const Mesh::FaceHandle face = mesh.add_face(handles);
+          if (!face.is_valid()) ++result.non_manifold_triangles;
           if (!face.is_valid() || !face_has_uvs) continue;
           for (const Mesh::HalfedgeHandle h : mesh.fh_range(face)) {
             for (const size_t c : corners) {
@@ -235,8 +263,9 @@ MeshFile read_ply(const std::string& path) {
   return result;
 }
 
-void write_ply(const std::string& path, const Mesh& mesh, const std::string& texture_file) {
-  std::ofstream out(path, std::ios::binary);
+void write_ply(const std::string& temporary, const std::string& path, const Mesh& mesh,
+               const std::string& texture_file) {
+  std::ofstream out(temporary, std::ios::binary);
   out << "ply\nformat binary_little_endian 1.0\ncomment TextureFile " << texture_file
       << "\nelement vertex " << mesh.n_vertices()
       << "\nproperty float x\nproperty float y\nproperty float z\nelement face " << mesh.n_faces()
@@ -257,7 +286,8 @@ void write_ply(const std::string& path, const Mesh& mesh, const std::string& tex
       put<float>(out, mesh.texcoord2D(h)[1]);
     }
   }
-  if (!out) throw file_error(path, "cannot write");
+  out.close();  // the last flush is where a full disk shows
+  if (!out) throw file_error(path, std::string("cannot write (") + std::strerror(errno) + ")");
 }
 
 }  // namespace meshinv

@@ -11,11 +11,15 @@ namespace meshinv {
 
 // Reads ASCII or binary little-endian PLY; other elements and properties are skipped, polygons
 // are split into triangle fans. Throws meshinv::Error naming `path` when it is missing, not PLY,
-// truncated, big-endian, or lacks vertex positions or faces.
+// truncated, big-endian, or lacks vertex positions or faces, and naming the vertex for a
+// coordinate that is not finite or beyond ±kMaxVertexCoordinate. Faces the mesh cannot keep are
+// counted in the MeshFile, not dropped silently.
 MeshFile read_ply(const std::string& path);
 
-// Writes binary little-endian PLY with wedge UVs and the texture reference to `path` (not staged:
-// callers stage it with the files that belong to it).
-void write_ply(const std::string& path, const Mesh& mesh, const std::string& texture_file);
+// Writes binary little-endian PLY with wedge UVs and the texture reference to `temporary` (not
+// staged: callers stage it with the files that belong to it); errors name `path`, the
+// destination the user gave.
+void write_ply(const std::string& temporary, const std::string& path, const Mesh& mesh,
+               const std::string& texture_file);
 
 }  // namespace meshinv

@@ -112,3 +112,20 @@ TEST_CASE("a failed image write leaves no file behind") {
                   Error);
   CHECK(folder.entries().empty());
 }
+
+TEST_CASE("a mask of fewer than kMinMaskPixels foreground pixels is refused naming the file") {
+  const test::ScratchFolder folder;
+  write_image(folder.file("photo.png"), gradient_image(16, 12, 3));
+  Image mask(16, 12, 1);
+  mask.at(7, 5, 0) = 1.0f;  // R20: a 1-pixel mask
+  write_image(folder.file("dot_mask.png"), mask);
+  CHECK(error_of([&] {
+          read_photo_and_mask(folder.file("photo.png"), folder.file("dot_mask.png"));
+        }).find("dot_mask.png: mask has only 1 foreground pixels") != std::string::npos);
+  for (int x = 0; x < 4; ++x) {
+    for (int y = 0; y < 4; ++y) mask.at(x + 2, y + 2, 0) = 1.0f;
+  }
+  write_image(folder.file("blob_mask.png"), mask);
+  CHECK(read_photo_and_mask(folder.file("photo.png"), folder.file("blob_mask.png")).mask.width ==
+        16);
+}

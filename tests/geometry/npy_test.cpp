@@ -37,3 +37,22 @@ TEST_CASE("npy arrays round-trip and bad files are rejected by name") {
     CHECK(std::string(e.what()).find("truncated") != std::string::npos);
   }
 }
+
+TEST_CASE("a .npy header claiming more elements than the file holds is refused before allocating") {
+  const test::ScratchFolder folder;
+  // GZ_z_shape_lie: a 64-value latent code whose header claims 10^12 (and 2^64 x 2) elements.
+  for (const std::string shape : {"(1000000, 1000000)", "(18446744073709551615, 2)"}) {
+    std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': " + shape + ", }";
+    header.append(64 - (10 + header.size() + 1) % 64, ' ');
+    header.push_back('\n');
+    std::ofstream out(folder.file("z.npy"), std::ios::binary);
+    out.write("\x93NUMPY\x01\x00", 8);
+    out.put(char(header.size() & 0xff));
+    out.put(char(header.size() >> 8));
+    out << header << std::string(64 * 4, '\0');
+    out.close();
+    INFO(shape);
+    CHECK_THROWS_WITH_AS(read_npy_float32(folder.file("z.npy")),
+                         doctest::Contains("z.npy: truncated: the header's shape"), Error);
+  }
+}
