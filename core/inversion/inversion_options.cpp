@@ -18,7 +18,10 @@ void validate(const InversionOptions& options) {
                 std::to_string(options.iterations.size()));
   }
   for (const int n : options.iterations) {
-    if (n < 0) throw Error("inversion option iterations must not be negative");
+    if (n < 0 || n > kMaxStageIterations) {
+      throw Error("inversion option iterations must be in [0, " +
+                  std::to_string(kMaxStageIterations) + "] per stage, got " + std::to_string(n));
+    }
   }
   for (const auto* rates : {&options.latent_learning_rates, &options.pose_learning_rates}) {
     if (rates->size() < options.iterations.size()) {
@@ -31,9 +34,18 @@ void validate(const InversionOptions& options) {
       }
     }
   }
-  if (options.init_samples < 0) throw Error("inversion option init_samples must not be negative");
-  if (options.init_finalists < 0) {
-    throw Error("inversion option init_finalists must not be negative");
+  if (options.init_samples < 0 || options.init_samples > kMaxInitSamples) {
+    throw Error("inversion option init_samples must be in [0, " + std::to_string(kMaxInitSamples) +
+                "], got " + std::to_string(options.init_samples));
+  }
+  if (options.init_finalists < 0 || options.init_finalists > kMaxInitSamples) {
+    throw Error("inversion option init_finalists must be in [0, " +
+                std::to_string(kMaxInitSamples) + "], got " +
+                std::to_string(options.init_finalists));
+  }
+  if (options.threads < 0 || options.threads > kMaxThreads) {
+    throw Error("inversion option threads must be in [0, " + std::to_string(kMaxThreads) +
+                "] (0: all), got " + std::to_string(options.threads));
   }
   const CameraSearchOptions& search = options.camera_search;
   if (search.azimuths < 1 || search.elevations_degrees.empty() || search.scale_factors.empty() ||

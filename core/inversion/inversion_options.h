@@ -22,6 +22,13 @@ inline constexpr float kAdamBeta1 = 0.0f, kAdamBeta2 = 0.99f;
 // (mask, latent) from the generator's mesh branch, and only this many best go on to the full
 // objective; docs/reconstruction.md measures what it changes.
 inline constexpr int kInitFinalists = 10;
+// Upper bounds validate() puts on the counts, far above any useful setting (the reference's are
+// 500 candidates and 50 iterations per stage): a mistyped count is an error, not a run that never
+// ends or allocates gigabytes. Threads: beyond 256 the work is split finer than it helps, and
+// OpenMP runtimes may fail to create that many (libgomp then exits the process).
+inline constexpr int kMaxInitSamples = 100000;
+inline constexpr int kMaxStageIterations = 10000;
+inline constexpr int kMaxThreads = 256;
 
 // Camera estimation from the mask (ours: the reference takes a CMR-predicted camera, §3).
 struct CameraSearchOptions {

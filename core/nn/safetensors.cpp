@@ -1,5 +1,6 @@
 #include "core/nn/safetensors.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -256,7 +257,8 @@ void write_safetensors(const std::string& path, const std::map<std::string, std:
       out.write(reinterpret_cast<const char*>(t.values->data()),
                 std::streamsize(t.values->size() * 4));
     }
-    if (!out) throw file_error(path, "cannot write");
+    out.close();  // the last flush is where a full disk shows
+    if (!out) throw file_error(path, std::string("cannot write (") + std::strerror(errno) + ")");
   }
   output.commit();
 }

@@ -13,7 +13,9 @@ namespace {
 // Smaller models upsample in only the first of them.
 constexpr int kMaxTextureUpsamplings = 4;
 constexpr int kMaxWidth = 4096;
-constexpr int kMaxResolution = 4096;
+// The official model's maps are 32² (mesh) and 512² (texture); these leave ample room above.
+constexpr int kMaxMeshResolution = 1024;
+constexpr int kMaxTextureResolution = 4096;
 
 int parse_int(const std::map<std::string, std::string>& metadata, const std::string& key,
               const std::string& where) {
@@ -46,13 +48,16 @@ void GeneratorConfig::validate(const std::string& where) const {
   const auto fail = [&](const std::string& problem) { throw file_error(where, problem); };
   if (latent_dim < 1 || latent_dim > kMaxWidth) fail("latent_dim must be in [1, 4096]");
   if (class_count < 0 || class_count > 1000000) fail("class_count must be in [0, 10⁶]");
-  if (mesh_resolution < 8 || mesh_resolution % 8 != 0 || mesh_resolution > kMaxResolution) {
+  if (mesh_resolution < 8 || mesh_resolution % 8 != 0 || mesh_resolution > kMaxMeshResolution) {
     fail("mesh_resolution " + std::to_string(mesh_resolution) +
-         " is not a multiple of 8 in [8, 4096]");
+         " is not a multiple of 8 in [8, 1024]");
   }
   if (texture_upsamplings() < 1) {
     fail("texture_resolution " + std::to_string(texture_resolution) +
          " must be 2, 4, 8 or 16 × mesh_resolution (" + std::to_string(mesh_resolution) + ")");
+  }
+  if (texture_resolution > kMaxTextureResolution) {
+    fail("texture_resolution " + std::to_string(texture_resolution) + " is over 4096");
   }
   for (const int w : widths) {
     if (w < 1 || w > kMaxWidth) fail("every width must be in [1, 4096]");
@@ -60,6 +65,17 @@ void GeneratorConfig::validate(const std::string& where) const {
   if (template_rings != kCubTemplateRings && template_rings != kCarTemplateRings) {
     fail("template_rings must be 16 or 31, got " + std::to_string(template_rings));
   }
+}
+
+int64_t GeneratorConfig::minimum_weight_count() const {
+  // A block from `in` to `out` channels has 3×3 convolutions in → min and min → out.
+  const auto block = [](int64_t in, int64_t out) { return 9 * std::min(in, out) * (in + out); };
+  const std::array<int64_t, 9> w = {widths[0], widths[1], widths[2], widths[3], widths[4],
+                                    widths[5], widths[6], widths[7], widths[8]};
+  int64_t count = int64_t(code_dim()) * w[0] * base_height() * base_width();
+  count += int64_t(class_count) * latent_dim;
+  for (size_t k = 0; k + 1 < 8; ++k) count += block(w[k], w[k + 1]);  // blk1 … blk6
+  return count + block(w[2], w[8]);                                   // blk3_mesh
 }
 
 std::map<std::string, std::string> GeneratorConfig::to_metadata() const {

@@ -2,6 +2,7 @@
 // The ConvMesh generator's configuration (method-reference §2.1): what differs between the
 // official model and the smaller ones we train. Stored in the model file's metadata.
 #include <array>
+#include <cstdint>
 #include <map>
 #include <string>
 
@@ -41,8 +42,14 @@ struct GeneratorConfig {
   int texture_upsamplings() const;
 
   // Throws meshinv::Error (prefixed by `where`) unless the sizes fit the block layout: mesh
-  // resolution a multiple of 8, texture = 2, 4, 8 or 16 × mesh, positive widths and latent size.
+  // resolution a multiple of 8 in [8, 1024], texture = 2, 4, 8 or 16 × mesh and at most 4096,
+  // widths and latent size in [1, 4096], class count in [0, 10⁶].
   void validate(const std::string& where) const;
+
+  // The number of weights a network of this configuration holds at least (the fc map, the class
+  // embedding and the blocks' 3×3 convolutions), without building it: a model file's metadata is
+  // checked against the tensors it holds before anything that large is allocated.
+  int64_t minimum_weight_count() const;
 
   std::map<std::string, std::string> to_metadata() const;
 };
