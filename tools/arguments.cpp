@@ -58,6 +58,30 @@ int Arguments::get_int(const std::string& name, int fallback) const {
   return parsed;
 }
 
+int Arguments::get_int(const std::string& name, int fallback, int minimum, int maximum) const {
+  const int value = get_int(name, fallback);
+  if (has(name) && (value < minimum || value > maximum)) {
+    throw Error("option --" + name + " must be in [" + std::to_string(minimum) + ", " +
+                std::to_string(maximum) + "], got " + std::to_string(value));
+  }
+  return value;
+}
+
+uint64_t Arguments::get_seed(const std::string& name, uint64_t fallback) const {
+  const auto value = get(name);
+  if (!value) return fallback;
+  const Error invalid("option --" + name + " expects an integer in [0, 2^63), got '" + *value +
+                      "'");
+  // Digits only: stoull would accept a sign, and wrap "-3" around to 2^64 − 3.
+  if (value->empty() || value->size() > 19 ||
+      value->find_first_not_of("0123456789") != std::string::npos) {
+    throw invalid;
+  }
+  const uint64_t seed = std::stoull(*value);
+  if (seed >= (uint64_t(1) << 63)) throw invalid;
+  return seed;
+}
+
 std::optional<double> Arguments::get_number(const std::string& name) const {
   const auto value = get(name);
   if (!value) return std::nullopt;

@@ -1,6 +1,7 @@
 #pragma once
 // Command-line options of one subcommand: `--name value` pairs, `--flag`s and positionals.
 // Unknown options are an error that lists the valid ones.
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
@@ -25,6 +26,12 @@ class Arguments {
   std::optional<std::string> get(const std::string& name) const;
   std::string require(const std::string& name) const;
   int get_int(const std::string& name, int fallback) const;
+  // The same, and throws meshinv::Error naming the option unless the value is in
+  // [minimum, maximum].
+  int get_int(const std::string& name, int fallback, int minimum, int maximum) const;
+  // A random seed: one rule for every command, a decimal integer in [0, 2^63) (JSON reports
+  // and doubles keep it exactly up to 2^53; a uint64 holds every value of the range).
+  uint64_t get_seed(const std::string& name, uint64_t fallback) const;
   // The option's value as a finite number, if given; throws meshinv::Error for anything else.
   std::optional<double> get_number(const std::string& name) const;
   const std::vector<std::string>& positionals() const { return positionals_; }

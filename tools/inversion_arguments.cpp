@@ -1,6 +1,5 @@
 #include "tools/inversion_arguments.h"
 
-#include <cmath>
 #include <string>
 #include <utility>
 
@@ -70,15 +69,11 @@ void refuse_ablations_with_no_prior(const Arguments& args, bool no_prior) {
 inversion::InversionOptions read_inversion_options(const Arguments& args,
                                                    inversion::InversionOptions defaults) {
   inversion::InversionOptions options = std::move(defaults);
-  if (args.has("seed")) {
-    const double seed = *args.get_number("seed");
-    if (seed < 0 || seed != std::floor(seed)) throw Error("option --seed must be an integer ≥ 0");
-    options.seed = std::uint64_t(seed);
-  }
-  options.init_samples = args.get_int("init-samples", options.init_samples);
-  if (options.init_samples < 0) throw Error("option --init-samples must be ≥ 0");
-  options.init_finalists = args.get_int("init-finalists", options.init_finalists);
-  if (options.init_finalists < 0) throw Error("option --init-finalists must be ≥ 0");
+  options.seed = args.get_seed("seed", options.seed);
+  options.init_samples =
+      args.get_int("init-samples", options.init_samples, 0, inversion::kMaxInitSamples);
+  options.init_finalists =
+      args.get_int("init-finalists", options.init_finalists, 0, inversion::kMaxInitSamples);
   if (args.has("iterations")) {
     try {
       options.iterations = inversion::parse_stage_iterations(*args.get("iterations"));
@@ -133,8 +128,7 @@ inversion::InversionOptions read_inversion_options(const Arguments& args,
     losses.smoothness.weight = weight;
   }
   if (args.has("raw-quaternion")) options.quaternion_mode = QuaternionMode::raw;
-  options.threads = args.get_int("threads", 0);
-  if (options.threads < 0) throw Error("option --threads must be ≥ 0");
+  options.threads = args.get_int("threads", 0, 0, inversion::kMaxThreads);
   inversion::validate(options);
   return options;
 }

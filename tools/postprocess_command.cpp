@@ -54,6 +54,24 @@ void print_checks(const postprocess::PostprocessReport& report) {
   }
 }
 
+// The postprocess of a mesh read from `path`: its problems name the file, and the report tells
+// the file's faces from those kept (a face OpenMesh refuses makes the input no 2-manifold).
+postprocess::PostprocessReport checked_postprocess(MeshFile& file, const std::string& path,
+                                                   const postprocess::PostprocessOptions& options) {
+  postprocess::PostprocessReport report;
+  try {
+    report = postprocess::postprocess(file.mesh, options);
+  } catch (const Error& error) {
+    throw file_error(path, error.what());
+  }
+  const int not_kept = file.degenerate_triangles + file.non_manifold_triangles;
+  report.input_file = postprocess::InputFileFaces{file.file_triangles, not_kept};
+  if (file.non_manifold_triangles > 0) report.input.two_manifold = false;
+  if (not_kept > 0)
+    report.warnings.insert(report.warnings.begin(), dropped_faces_warning(file, path));
+  return report;
+}
+
 }  // namespace
 
 int run_postprocess_command(int argc, char** argv) {
@@ -81,7 +99,7 @@ int run_postprocess_command(int argc, char** argv) {
   MeshFile file = read_mesh(input);
   if (!file.has_wedge_uvs) throw file_error(input, "has no texture coordinates (wedge UVs)");
   const Image texture = read_image(texture_path(args, file, input));
-  const postprocess::PostprocessReport report = postprocess::postprocess(file.mesh, options);
+  const postprocess::PostprocessReport report = checked_postprocess(file, input, options);
 
   // The report is staged first so that an unwritable report path fails before the mesh appears.
   StagedOutput report_output;
@@ -90,6 +108,7 @@ int run_postprocess_command(int argc, char** argv) {
     const std::string temporary = report_output.stage(report_path);
     std::ofstream out(temporary);
     out << postprocess::postprocess_report_json(report, options) << "\n";
+    out.close();  // the last flush is where a full disk shows
     if (!out) throw file_error(report_path, "cannot write");
   }
   write_textured_mesh(output, file.mesh, texture);

@@ -7,6 +7,7 @@
 
 #include "core/render/renderer.h"
 #include "core/render/turntable.h"
+#include "geometry/atomic_output.h"
 #include "geometry/camera_json.h"
 #include "geometry/contact_sheet.h"
 #include "geometry/error.h"
@@ -94,6 +95,8 @@ int run_render_command(int argc, char** argv) {
     throw Error("option --size must be in [8, 8192], got " + std::to_string(size));
 
   const MeshFile mesh_file = read_mesh(mesh_path);
+  const std::string dropped = dropped_faces_warning(mesh_file, mesh_path);
+  if (!dropped.empty()) std::cerr << "meshinv render: warning: " << dropped << "\n";
   if (!mesh_file.has_wedge_uvs)
     throw file_error(mesh_path, "has no texture coordinates to render with");
   MeshArrays mesh = extract_mesh_arrays(mesh_file.mesh);
@@ -103,6 +106,8 @@ int run_render_command(int argc, char** argv) {
   settings.width = settings.height = size;
   settings.shading = args.has("shading");
 
+  // Every output file is staged and they appear together, or none does.
+  StagedOutput staged;
   if (args.has("views")) {
     if (args.has("mask-out") || args.has("soft-mask-out")) {
       throw Error("--mask-out and --soft-mask-out go with --camera, not with --views");
@@ -115,11 +120,12 @@ int run_render_command(int argc, char** argv) {
     for (size_t k = 0; k < pictures.size(); ++k) {
       char suffix[16];
       std::snprintf(suffix, sizeof suffix, "_%03d", cameras[k].azimuth_degrees);
-      write_image((out.parent_path() / (out.stem().string() + suffix + ".png")).string(),
+      write_image(staged, (out.parent_path() / (out.stem().string() + suffix + ".png")).string(),
                   pictures[k]);
     }
     const int columns = views >= 12 ? 4 : std::max(1, views);
-    write_image(output, contact_sheet(pictures, columns));
+    write_image(staged, output, contact_sheet(pictures, columns));
+    staged.commit();
     std::cout << "wrote " << views << " views and the contact sheet " << output << "\n";
     return 0;
   }
@@ -129,9 +135,10 @@ int run_render_command(int argc, char** argv) {
   const MatrixX3fR ndc = project(read_camera_json(*args.get("camera")), mesh.vertices);
   const render::RenderResult& result = renderer.render(ndc, mesh, texture);
   warn_degenerate(result.degenerate_faces);
-  write_image(output, rgba_picture(result));
-  if (args.has("mask-out")) write_image(*args.get("mask-out"), result.hard_mask);
-  if (args.has("soft-mask-out")) write_image(*args.get("soft-mask-out"), result.soft_mask);
+  write_image(staged, output, rgba_picture(result));
+  if (args.has("mask-out")) write_image(staged, *args.get("mask-out"), result.hard_mask);
+  if (args.has("soft-mask-out")) write_image(staged, *args.get("soft-mask-out"), result.soft_mask);
+  staged.commit();
   float covered = 0;
   for (const float m : result.hard_mask.pixels) covered += m;
   std::cout << "wrote " << output << ": " << size << "x" << size << ", " << covered

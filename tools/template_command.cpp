@@ -19,6 +19,8 @@ const std::vector<OptionSpec> kOptions = {
     {"help", false, "show this help"},
 };
 
+constexpr int kMaxTemplateSide = 1024;
+
 }  // namespace
 
 int run_template_command(int argc, char** argv) {
@@ -29,6 +31,11 @@ int run_template_command(int argc, char** argv) {
   }
   const int rings = args.get_int("rings", 16);
   const int segments = args.get_int("segments", kTemplateSegments);
+  // A million vertices at most (the models use 16 or 31 rings of 32 segments); the sphere itself
+  // refuses too few.
+  if (rings > kMaxTemplateSide || segments > kMaxTemplateSide) {
+    throw Error("options --rings and --segments must be at most 1024");
+  }
   const int texture_size = args.get_int("texture-size", 512);
   if (texture_size < 16 || texture_size > 8192) {
     throw Error("option --texture-size must be in [16, 8192], got " + std::to_string(texture_size));

@@ -10,6 +10,7 @@
 //   for (const std::string& w : report.warnings) std::cerr << "warning: " << w << "\n";
 //
 // Link meshinv::postprocess (it brings CGAL).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,10 +30,18 @@ struct PostprocessOptions {
   SubdivisionScheme scheme = SubdivisionScheme::loop;
 };
 
+// What the input file listed, when the mesh came from one (read_mesh's counts): its triangles and
+// those the mesh could not keep, so that a report does not describe a silently pruned mesh.
+struct InputFileFaces {
+  int triangles = 0;
+  int not_kept = 0;
+};
+
 struct PostprocessReport {
-  MeshChecks input;   // before anything changed
-  WeldReport weld;    // all zero when options.weld is false
-  MeshChecks output;  // of the mesh as returned
+  std::optional<InputFileFaces> input_file;  // set by the caller that read the file
+  MeshChecks input;                          // before anything changed (of the faces kept)
+  WeldReport weld;                           // all zero when options.weld is false
+  MeshChecks output;                         // of the mesh as returned
   // One sentence per problem left in the output (not closed, not a 2-manifold, inward, self-
   // intersecting, degenerate faces, vertices split by welding); empty for a clean mesh.
   std::vector<std::string> warnings;

@@ -28,19 +28,23 @@ nlohmann::json checks_json(const MeshChecks& c) {
 
 std::string postprocess_report_json(const PostprocessReport& report,
                                     const PostprocessOptions& options) {
-  const nlohmann::json json = {{"options",
-                                {{"weld", options.weld},
-                                 {"weld_tolerance", options.weld_tolerance},
-                                 {"subdivision_levels", options.subdivision_levels},
-                                 {"scheme", to_string(options.scheme)}}},
-                               {"input", checks_json(report.input)},
-                               {"weld",
-                                {{"merged_vertices", report.weld.merged_vertices},
-                                 {"collapsed_faces", report.weld.collapsed_faces},
-                                 {"reversed_faces", report.weld.reversed_faces},
-                                 {"split_vertices", report.weld.split_vertices}}},
-                               {"output", checks_json(report.output)},
-                               {"warnings", report.warnings}};
+  nlohmann::json json = {{"options",
+                          {{"weld", options.weld},
+                           {"weld_tolerance", options.weld_tolerance},
+                           {"subdivision_levels", options.subdivision_levels},
+                           {"scheme", to_string(options.scheme)}}},
+                         {"input", checks_json(report.input)},
+                         {"weld",
+                          {{"merged_vertices", report.weld.merged_vertices},
+                           {"collapsed_faces", report.weld.collapsed_faces},
+                           {"reversed_faces", report.weld.reversed_faces},
+                           {"split_vertices", report.weld.split_vertices}}},
+                         {"output", checks_json(report.output)},
+                         {"warnings", report.warnings}};
+  if (report.input_file) {
+    json["input_file"] = {{"triangles", report.input_file->triangles},
+                          {"not_kept", report.input_file->not_kept}};
+  }
   return json.dump(2);
 }
 
