@@ -352,3 +352,18 @@ add_test(NAME "cli: evaluate command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/c
   ${CMAKE_CURRENT_SOURCE_DIR}/data ${inception_dir}/inception.safetensors)
 set_tests_properties("cli: evaluate command" PROPERTIES FIXTURES_REQUIRED "generator_model;inception_model"
   ENVIRONMENT OMP_WAIT_POLICY=passive)
+
+# Issue 22's fault campaign: one script per finding, each failing on the code before its fix.
+set(faults_model ${PROJECT_SOURCE_DIR}/samples/models/cars_small.safetensors)
+foreach(fault f06_full_disk f09_camera_values f10_nonfinite_generator f11_header_sizes
+    f12_folders notes_bounds_seeds)
+  add_test(NAME "faults: ${fault}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults/${fault}.sh
+    $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${faults_model})
+  # Seconds when fixed; the old code ran some of these until killed.
+  set_tests_properties("faults: ${fault}" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+    ENVIRONMENT OMP_WAIT_POLICY=passive)
+endforeach()
+foreach(fault f08_refused_faces f13_render_all_or_nothing f16_f17_nonfinite_meshes)
+  add_test(NAME "faults: ${fault}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults/${fault}.sh
+    $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR})
+endforeach()
