@@ -91,7 +91,12 @@ int write_grid(const Arguments& args, prior::Generator& generator, const std::st
   }
   if (args.has("class")) throw Error("--grid cycles through the classes: --class does not apply");
   train::SampleGridOptions grid;
-  grid.samples = args.get_int("grid", 4, 1, kMaxGridSamples);
+  grid.samples = args.get_int("grid", 4);
+  if (grid.samples < 1) throw Error("option --grid must be at least 1");
+  if (grid.samples > kMaxGridSamples) {
+    throw Error("option --grid must be at most " + std::to_string(kMaxGridSamples) + ", got " +
+                std::to_string(grid.samples));
+  }
   grid.seed = args.get_seed("seed", 0);
   grid.truncation = truncation;
   const Mesh sphere = make_template_sphere(rings_option(args, generator.config().template_rings));
