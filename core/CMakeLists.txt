@@ -104,4 +104,4 @@ install(FILES ${prior_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/c
 add_subdirectory(reconstruction)
 
 # Evaluation metrics, report and the sensitivity study (links CGAL through geometry/metrics).
-add_subdirectory(metrics)
+add_subdirectory(evaluation)

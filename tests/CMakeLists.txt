@@ -12,14 +12,14 @@ add_executable(meshinv_tests
   support/tiny_pseudogt.cpp
   core/inversion/direct_fit_test.cpp
   core/inversion/inverter_test.cpp
-  core/metrics/camera_alignment_test.cpp
-  core/metrics/evaluation_comparison_test.cpp
-  core/metrics/evaluation_report_test.cpp
-  core/metrics/fid_protocol_test.cpp
-  core/metrics/frechet_distance_test.cpp
-  core/metrics/inception_features_test.cpp
-  core/metrics/latent_sensitivity_test.cpp
-  core/metrics/novel_views_test.cpp
+  core/evaluation/camera_alignment_test.cpp
+  core/evaluation/evaluation_comparison_test.cpp
+  core/evaluation/evaluation_report_test.cpp
+  core/evaluation/fid_protocol_test.cpp
+  core/evaluation/frechet_distance_test.cpp
+  core/evaluation/inception_features_test.cpp
+  core/evaluation/latent_sensitivity_test.cpp
+  core/evaluation/novel_views_test.cpp
   core/inversion/objective_test.cpp
   core/inversion/prepare_photo_test.cpp
   core/loss/chamfer_mask_test.cpp

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Converts the standard torchvision `inception_v3` state dict (e.g.
 `inception_v3_google-0cc3c7bd.pth`, a plain state dict or a dict holding one under "state_dict")
-into the meshinv FID feature model (core/metrics/inception_features.h): every BasicConv2d up to
+into the meshinv FID feature model (core/evaluation/inception_features.h): every BasicConv2d up to
 Mixed_7c (`<layer>.conv.weight`, `<layer>.bn.{weight,bias,running_mean,running_var}`), float32,
 safetensors, with `architecture = torchvision_inception_v3_pool3` in the metadata. The
 classifier (`fc.*`), the auxiliary head (`AuxLogits.*`) and `num_batches_tracked` are dropped;

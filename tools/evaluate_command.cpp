@@ -18,13 +18,13 @@
 #include "core/dataset/dataset_manifest.h"
 #include "core/inversion/direct_fit.h"
 #include "core/inversion/inverter.h"
-#include "core/metrics/evaluation_comparison.h"
-#include "core/metrics/evaluation_report.h"
-#include "core/metrics/fid_protocol.h"
-#include "core/metrics/inception_features.h"
-#include "core/metrics/latent_sensitivity.h"
-#include "core/metrics/log_log_plot.h"
-#include "core/metrics/reconstruction_metrics.h"
+#include "core/evaluation/evaluation_comparison.h"
+#include "core/evaluation/evaluation_report.h"
+#include "core/evaluation/fid_protocol.h"
+#include "core/evaluation/inception_features.h"
+#include "core/evaluation/latent_sensitivity.h"
+#include "core/evaluation/log_log_plot.h"
+#include "core/evaluation/reconstruction_metrics.h"
 #include "core/prior/generator_file.h"
 #include "core/reconstruction/default_model.h"
 #include "core/reconstruction/file_hash.h"
@@ -112,7 +112,7 @@ constexpr int kDefaultGridItems = 8;
 constexpr char kFidSkippedNote[] =
     "FID skipped: no --inception weights given (convert torchvision's inception_v3 state dict "
     "with tools/convert_inception.py; docs/evaluation.md)";
-// Per item: the Inception features of its FID pictures (core/metrics/fid_protocol.h).
+// Per item: the Inception features of its FID pictures (core/evaluation/fid_protocol.h).
 constexpr char kFeaturesFile[] = "inception_features.npy";
 
 double seconds_since(Clock::time_point start) {
@@ -143,7 +143,7 @@ std::vector<double> parse_numbers(const std::string& option, const std::string& 
 // The FID feature extractor of a run with --inception, and its weights' identity.
 struct FidNetwork {
   std::string path, hash;
-  metrics::InceptionFeatures network;
+  evaluation::InceptionFeatures network;
 
   // What an item's features must match to enter this run's FID.
   Json identity() const { return {{"weights_hash", hash}, {"input_size", network.input_size()}}; }
@@ -152,7 +152,7 @@ struct FidNetwork {
 struct Settings {
   inversion::InversionOptions inversion;
   bool dataset_camera = true;
-  metrics::ReconstructionMetricsOptions metrics;
+  evaluation::ReconstructionMetricsOptions metrics;
   reconstruction::ReconstructionOutputOptions output;
   std::optional<FidNetwork> fid;
 };
@@ -169,12 +169,12 @@ void write_features(const std::string& path, const Eigen::MatrixXf& features) {
 
 Eigen::MatrixXf read_features(const std::string& path) {
   const NpyArray<float> a = read_npy_float32(path);
-  if (a.shape.size() != 2 || a.shape[0] != size_t(metrics::kFidRowsPerItem) ||
-      a.shape[1] != size_t(metrics::kInceptionFeatureSize)) {
-    throw file_error(path, "is not a " + std::to_string(metrics::kFidRowsPerItem) + " × " +
-                               std::to_string(metrics::kInceptionFeatureSize) + " feature matrix");
+  if (a.shape.size() != 2 || a.shape[0] != size_t(evaluation::kFidRowsPerItem) ||
+      a.shape[1] != size_t(evaluation::kInceptionFeatureSize)) {
+    throw file_error(path, "is not a " + std::to_string(evaluation::kFidRowsPerItem) + " × " +
+                               std::to_string(evaluation::kInceptionFeatureSize) + " feature matrix");
   }
-  Eigen::MatrixXf m(metrics::kFidRowsPerItem, metrics::kInceptionFeatureSize);
+  Eigen::MatrixXf m(evaluation::kFidRowsPerItem, evaluation::kInceptionFeatureSize);
   for (Eigen::Index r = 0; r < m.rows(); ++r) {
     for (Eigen::Index c = 0; c < m.cols(); ++c) m(r, c) = a.values[size_t(r * m.cols() + c)];
   }
@@ -184,7 +184,7 @@ Eigen::MatrixXf read_features(const std::string& path) {
 // One manifest row's inputs, read and checked before the long inversion.
 struct ItemInput {
   PhotoAndMask photo;
-  metrics::GroundTruth truth;
+  evaluation::GroundTruth truth;
 };
 
 ItemInput read_item(const fs::path& root, const dataset::DatasetRow& row) {
@@ -238,7 +238,7 @@ Json evaluate_item(ReconstructionMethod& method, const MeshArrays& template_arra
                                        method.direct_options());
   const double write_seconds = seconds_since(stage_start);
 
-  const metrics::ReconstructionMetrics scores = metrics::evaluate_reconstruction(
+  const evaluation::ReconstructionMetrics scores = evaluation::evaluate_reconstruction(
       result, template_arrays, options.quaternion_mode, input.truth, settings.metrics);
   std::vector<Image> views = scores.views.reconstruction_pictures;
   views.insert(views.end(), scores.views.reference_pictures.begin(),
@@ -256,7 +256,7 @@ Json evaluate_item(ReconstructionMethod& method, const MeshArrays& template_arra
   if (settings.fid) {
     stage_start = Clock::now();
     const Eigen::MatrixXf features =
-        settings.fid->network.features(metrics::fid_pictures(result, scores.views));
+        settings.fid->network.features(evaluation::fid_pictures(result, scores.views));
     write_features(pictures.stage((folder / kFeaturesFile).string()), features);
     inception = settings.fid->identity();
     inception["features"] = kFeaturesFile;
@@ -272,10 +272,10 @@ Json evaluate_item(ReconstructionMethod& method, const MeshArrays& template_arra
   record["class"] = row.class_index;
   record["photo"] = row.photo;
   record["camera_source"] = settings.dataset_camera ? "dataset" : "estimated";
-  record["metrics"] = metrics::metrics_json(scores);
+  record["metrics"] = evaluation::metrics_json(scores);
   if (!inception.is_null()) record["inception"] = inception;
   record["warnings"] = result.warnings;
-  const metrics::MetricTimings& t = scores.seconds;
+  const evaluation::MetricTimings& t = scores.seconds;
   record["seconds"] = {{"read", read_seconds},
                        {"prepare", result.timings.prepare},
                        {"camera", result.timings.camera},
@@ -358,7 +358,7 @@ Json fid_report(const FidNetwork* fid, const std::vector<Json>& records,
                      "(items done without --inception or with other weights have none)";
     return report;
   }
-  const metrics::FidScores s = metrics::fid_scores(features);
+  const evaluation::FidScores s = evaluation::fid_scores(features);
   report["computed"] = true;
   report["fid_1"] = s.fid_1;
   report["fid_10"] = s.fid_10;
@@ -443,9 +443,9 @@ int run_evaluation(const Arguments& args) {
   }
   settings.metrics.views.threads = options.threads;
   if (const auto weights = args.get("inception")) {
-    const int size = args.get_int("inception-size", metrics::kInceptionInputSize);
+    const int size = args.get_int("inception-size", evaluation::kInceptionInputSize);
     settings.fid.emplace(FidNetwork{*weights, reconstruction::file_hash(*weights),
-                                    metrics::InceptionFeatures(*weights, size)});
+                                    evaluation::InceptionFeatures(*weights, size)});
   } else if (args.has("inception-size")) {
     throw Error("--inception-size goes with --inception");
   }
@@ -507,7 +507,7 @@ int run_evaluation(const Arguments& args) {
 
   // The report covers every done row of the selection, from this run, earlier runs or shards.
   std::vector<Json> records;
-  std::vector<metrics::SkippedItem> skipped;
+  std::vector<evaluation::SkippedItem> skipped;
   std::vector<Image> grid;
   int pending = 0;
   for (const dataset::DatasetRow& row : rows) {
@@ -569,11 +569,11 @@ int run_evaluation(const Arguments& args) {
                         {"evaluated", evaluated},
                         {"failed", failures.size()},
                         {"seconds", seconds_since(start)}};
-  const Json report = metrics::evaluation_report_json(header, records, skipped);
+  const Json report = evaluation::evaluation_report_json(header, records, skipped);
   StagedOutput files;
   std::ofstream(files.stage((output / "report.json").string())) << report.dump(2) << "\n";
   std::ofstream(files.stage((output / "report.md").string()))
-      << metrics::evaluation_report_markdown(report);
+      << evaluation::evaluation_report_markdown(report);
   if (!grid.empty())
     write_image(files.stage((output / "grid.png").string()), contact_sheet(grid, 1));
   files.commit();
@@ -588,7 +588,7 @@ int run_evaluation(const Arguments& args) {
 
 int run_sensitivity(const Arguments& args) {
   const fs::path output(args.require("output"));
-  metrics::SensitivityOptions options;
+  evaluation::SensitivityOptions options;
   options.samples = args.get_int("samples", options.samples);
   if (options.samples < 1) throw Error("option --samples must be ≥ 1");
   if (args.has("etas")) options.etas = parse_numbers("etas", *args.get("etas"));
@@ -603,8 +603,8 @@ int run_sensitivity(const Arguments& args) {
       args.has("model") ? *args.get("model") : reconstruction::default_model_path();
   auto generator = prior::load_generator(model_path);
   ProgressBar bar("sensitivity", options.samples, args.has("quiet"));
-  const metrics::SensitivityStudy study =
-      metrics::run_sensitivity_study(*generator, options, [&](int done, int) { bar.update(done); });
+  const evaluation::SensitivityStudy study =
+      evaluation::run_sensitivity_study(*generator, options, [&](int done, int) { bar.update(done); });
 
   Json json;
   json["model"] = {{"path", model_path}, {"hash", reconstruction::file_hash(model_path)}};
@@ -614,7 +614,7 @@ int run_sensitivity(const Arguments& args) {
                      {"size", options.size},
                      {"surface_samples", options.surface_samples}};
   Json fits = Json::array();
-  for (const metrics::LossFit& f : study.fits) {
+  for (const evaluation::LossFit& f : study.fits) {
     fits.push_back({{"loss", f.loss},
                     {"slope", f.slope},
                     {"intercept", f.intercept},
@@ -625,7 +625,7 @@ int run_sensitivity(const Arguments& args) {
   json["fits"] = fits;
   json["seconds"] = study.seconds;
   Json points = Json::array();
-  for (const metrics::SensitivityPoint& p : study.points) {
+  for (const evaluation::SensitivityPoint& p : study.points) {
     points.push_back({p.sample, p.eta, p.chamfer_3d, p.chamfer_mask, p.soft_iou, p.soft_l1,
                       p.hard_iou, p.hard_l1});
   }
@@ -639,11 +639,11 @@ int run_sensitivity(const Arguments& args) {
                                                                   {"soft L1", "#2ca02c"},
                                                                   {"1 - hard IoU", "#9467bd"},
                                                                   {"hard L1", "#ff7f0e"}};
-  std::vector<metrics::ScatterSeries> series;
+  std::vector<evaluation::ScatterSeries> series;
   for (size_t l = 0; l < names.size(); ++l) {
-    metrics::ScatterSeries s{names[l].first, names[l].second, {}, std::nullopt};
-    for (const metrics::SensitivityPoint& p : study.points) {
-      s.points.emplace_back(p.chamfer_3d, metrics::sensitivity_loss(p, l));
+    evaluation::ScatterSeries s{names[l].first, names[l].second, {}, std::nullopt};
+    for (const evaluation::SensitivityPoint& p : study.points) {
+      s.points.emplace_back(p.chamfer_3d, evaluation::sensitivity_loss(p, l));
     }
     if (study.fits[l].points >= 2) s.line = {study.fits[l].slope, study.fits[l].intercept};
     series.push_back(s);
@@ -656,7 +656,7 @@ int run_sensitivity(const Arguments& args) {
      << "| loss | slope of log abs(ΔL) vs log Chamfer-3D | R² | points | dropped (ΔL = 0) |\n"
      << "|---|---|---|---|---|\n";
   for (size_t l = 0; l < names.size(); ++l) {
-    const metrics::LossFit& f = study.fits[l];
+    const evaluation::LossFit& f = study.fits[l];
     md << "| " << names[l].first << " | " << f.slope << " | " << f.r_squared << " | " << f.points
        << " | " << f.dropped << " |\n";
   }
@@ -665,9 +665,9 @@ int run_sensitivity(const Arguments& args) {
   std::ofstream(files.stage((output / "sensitivity.json").string())) << json.dump(1) << "\n";
   std::ofstream(files.stage((output / "sensitivity.md").string())) << md.str();
   std::ofstream(files.stage((output / "sensitivity.svg").string()))
-      << metrics::log_log_panels_svg(series, "3D Chamfer-L2 (jittered vs original)");
+      << evaluation::log_log_panels_svg(series, "3D Chamfer-L2 (jittered vs original)");
   write_image(files.stage((output / "sensitivity.png").string()),
-              metrics::log_log_panels_image(series));
+              evaluation::log_log_panels_image(series));
   files.commit();
   if (!args.has("quiet")) std::cout << md.str();
   return 0;
@@ -678,13 +678,13 @@ int run_compare(const Arguments& args) {
   if (args.positionals().size() != 2) {
     throw Error(std::string("give two evaluation folders A/ B/\n") + kUsage);
   }
-  std::vector<metrics::LabelledReport> reports;
+  std::vector<evaluation::LabelledReport> reports;
   for (const std::string& folder : args.positionals()) {
     const fs::path path = fs::path(folder) / "report.json";
     if (!fs::exists(path)) throw file_error(path.string(), "does not exist (not an evaluation?)");
     reports.push_back({folder, read_record(path)});
   }
-  const std::string md = metrics::evaluation_comparison_markdown(reports[0], reports[1]);
+  const std::string md = evaluation::evaluation_comparison_markdown(reports[0], reports[1]);
   if (const auto output = args.get("output")) {
     StagedOutput file;
     std::ofstream(file.stage(*output)) << md;

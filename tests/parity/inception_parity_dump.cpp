@@ -9,8 +9,8 @@
 #include <iostream>
 #include <string>
 
-#include "core/metrics/frechet_distance.h"
-#include "core/metrics/inception_features.h"
+#include "core/evaluation/frechet_distance.h"
+#include "core/evaluation/inception_features.h"
 #include "geometry/npy.h"
 #include "tests/parity/npy_image.h"
 
@@ -48,9 +48,9 @@ int main(int argc, char** argv) try {
   for (int k = 0; std::filesystem::exists(folder + "/image_" + std::to_string(k) + ".npy"); ++k) {
     images.push_back(test::read_npy_image(folder + "/image_" + std::to_string(k) + ".npy"));
   }
-  metrics::InceptionFeatures reduced(argv[1], std::stoi(argv[3]));
+  evaluation::InceptionFeatures reduced(argv[1], std::stoi(argv[3]));
   write_features(folder + "/ours_features_reduced.npy", reduced.features(images, 2));
-  metrics::InceptionFeatures full(argv[1]);
+  evaluation::InceptionFeatures full(argv[1]);
   write_features(folder + "/ours_features_full.npy", full.features({images.front()}));
 
   const Eigen::MatrixXd few_a = load_features(folder + "/few_a.npy");
@@ -59,12 +59,12 @@ int main(int argc, char** argv) try {
   const Eigen::MatrixXd many_b = load_features(folder + "/many_b.npy");
   // Text with 17 digits: the comparison is tighter than float32 (write_npy's only type).
   std::ofstream fid(folder + "/ours_fid.txt");
-  fid << std::setprecision(17) << metrics::frechet_distance(few_a, few_b) << "\n"
-      << metrics::frechet_distance(metrics::feature_statistics(few_a),
-                                   metrics::feature_statistics(few_b))
+  fid << std::setprecision(17) << evaluation::frechet_distance(few_a, few_b) << "\n"
+      << evaluation::frechet_distance(evaluation::feature_statistics(few_a),
+                                      evaluation::feature_statistics(few_b))
       << "\n"
-      << metrics::frechet_distance(many_a, many_b) << "\n"
-      << metrics::frechet_distance(many_a, many_a) << "\n";
+      << evaluation::frechet_distance(many_a, many_b) << "\n"
+      << evaluation::frechet_distance(many_a, many_a) << "\n";
   return 0;
 } catch (const std::exception& error) {
   std::cerr << "inception_parity_dump: " << error.what() << "\n";

@@ -7,9 +7,9 @@
 #include <random>
 #include <string>
 
+#include "core/evaluation/camera_alignment.h"
+#include "core/evaluation/latent_sensitivity.h"
 #include "core/inversion/inverter.h"
-#include "core/metrics/camera_alignment.h"
-#include "core/metrics/latent_sensitivity.h"
 #include "geometry/error.h"
 #include "geometry/metrics/masked_psnr.h"
 #include "geometry/metrics/masked_ssim.h"
@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
       x.push_back(xf), y.push_back(yf), xy.push_back(xf), xy.push_back(yf);
     }
     write("fit_points", {60, 2}, xy);
-    const metrics::LossFit fit = metrics::fit_log_log("test", x, y);
+    const evaluation::LossFit fit = evaluation::fit_log_log("test", x, y);
     write_value("fit_slope", fit.slope);
     write_value("fit_intercept", fit.intercept);
     write_value("fit_r_squared", fit.r_squared);
@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
     truth.scale = 0.55f, truth.tx = -0.02f, truth.ty = 0.07f;
     truth.quaternion = Eigen::Vector4f(0.6124f, 0.3536f, -0.6124f, 0.3536f).normalized();
     const MatrixX3fR aligned =
-        metrics::align_by_cameras(vertices, reconstruction, QuaternionMode::raw, truth);
+        evaluation::align_by_cameras(vertices, reconstruction, QuaternionMode::raw, truth);
     write("vertices", {50, 3}, std::vector<float>(vertices.data(), vertices.data() + 150));
     const auto r = reconstruction.to_vector(), t = truth.to_vector();
     write("cameras", {2, 7},

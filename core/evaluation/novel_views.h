@@ -17,7 +17,7 @@
 #include "geometry/mesh_arrays.h"
 #include "geometry/planar_map.h"
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 
 struct ViewComparison {
   int azimuth_degrees = 0;
@@ -45,4 +45,4 @@ NovelViewComparison compare_novel_views(const MeshArrays& reconstruction,
                                         const Eigen::Vector3f& centre,
                                         const NovelViewOptions& options = {});
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation

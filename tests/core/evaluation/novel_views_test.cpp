@@ -1,4 +1,4 @@
-#include "core/metrics/novel_views.h"
+#include "core/evaluation/novel_views.h"
 
 #include <doctest/doctest.h>
 
@@ -9,7 +9,7 @@
 #include "tests/test_support.h"
 
 using namespace meshinv;
-using namespace meshinv::metrics;
+using namespace meshinv::evaluation;
 
 TEST_CASE("novel views of a mesh against itself are perfect, against a changed copy worse") {
   const MeshArrays sphere = extract_mesh_arrays(make_template_sphere(16));
@@ -21,7 +21,7 @@ TEST_CASE("novel views of a mesh against itself are perfect, against a changed c
       compare_novel_views(sphere, texture, sphere, texture, Eigen::Vector3f::Zero(), options);
   REQUIRE(same.views.size() == 12);
   CHECK(same.views[3].azimuth_degrees == 90);
-  CHECK(same.psnr == doctest::Approx(kMaximumPsnr));
+  CHECK(same.psnr == doctest::Approx(metrics::kMaximumPsnr));
   CHECK(same.ssim == doctest::Approx(1.0));
   CHECK(same.mask_iou == 1.0);
   REQUIRE(same.reconstruction_pictures.size() == 12);

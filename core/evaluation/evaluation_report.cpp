@@ -1,10 +1,10 @@
-#include "core/metrics/evaluation_report.h"
+#include "core/evaluation/evaluation_report.h"
 
 #include <algorithm>
 #include <iomanip>
 #include <sstream>
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 namespace {
 
 using Json = nlohmann::ordered_json;
@@ -179,4 +179,4 @@ std::string evaluation_report_markdown(const Json& report) {
   return md.str();
 }
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation

@@ -22,7 +22,7 @@
 
 #include "geometry/image.h"
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 
 inline constexpr int kInceptionInputSize = 299;     // method-reference §8
 inline constexpr int kInceptionFeatureSize = 2048;  // pool3 of Mixed_7c
@@ -63,4 +63,4 @@ class InceptionFeatures {
 // `planes` (3 × size × size, row-major per channel).
 void inception_input(const Image& image, int size, float* planes);
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation

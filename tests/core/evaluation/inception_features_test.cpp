@@ -1,4 +1,4 @@
-#include "core/metrics/inception_features.h"
+#include "core/evaluation/inception_features.h"
 
 #include <doctest/doctest.h>
 
@@ -8,7 +8,7 @@
 #include "tests/test_support.h"
 
 using namespace meshinv;
-using namespace meshinv::metrics;
+using namespace meshinv::evaluation;
 
 TEST_CASE(
     "unit: the Inception input is PyTorch's bilinear resize, align_corners=False, then 2x − 1") {

@@ -1,4 +1,4 @@
-#include "core/metrics/camera_alignment.h"
+#include "core/evaluation/camera_alignment.h"
 
 #include <doctest/doctest.h>
 
@@ -7,7 +7,7 @@
 #include "geometry/template_sphere.h"
 
 using namespace meshinv;
-using namespace meshinv::metrics;
+using namespace meshinv::evaluation;
 
 namespace {
 

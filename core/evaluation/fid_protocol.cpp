@@ -1,12 +1,12 @@
-#include "core/metrics/fid_protocol.h"
+#include "core/evaluation/fid_protocol.h"
 
 #include <algorithm>
 #include <string>
 
-#include "core/metrics/frechet_distance.h"
+#include "core/evaluation/frechet_distance.h"
 #include "geometry/error.h"
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 
 namespace {
 
@@ -97,4 +97,4 @@ FidScores fid_scores(const std::vector<Eigen::MatrixXf>& item_features) {
   return s;
 }
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation

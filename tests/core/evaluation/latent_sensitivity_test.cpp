@@ -1,15 +1,15 @@
-#include "core/metrics/latent_sensitivity.h"
+#include "core/evaluation/latent_sensitivity.h"
 
 #include <doctest/doctest.h>
 
 #include <cmath>
 
-#include "core/metrics/log_log_plot.h"
+#include "core/evaluation/log_log_plot.h"
 #include "geometry/error.h"
 #include "tests/core/inversion/small_generator.h"
 
 using namespace meshinv;
-using namespace meshinv::metrics;
+using namespace meshinv::evaluation;
 
 TEST_CASE("log-log fit recovers a power law and counts what it drops") {
   std::vector<double> x, y;

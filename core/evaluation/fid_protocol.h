@@ -18,10 +18,10 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/evaluation/novel_views.h"
 #include "core/inversion/inverter.h"
-#include "core/metrics/novel_views.h"
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 
 inline constexpr int kFidInputRow = 0, kFidPredictionRow = 1, kFidFirstViewRow = 2;
 inline constexpr int kFidViews = 12;  // render::kTurntableViews
@@ -43,4 +43,4 @@ struct FidScores {
 // than 2 items (a set needs 2 samples for a covariance) or a matrix of another row count.
 FidScores fid_scores(const std::vector<Eigen::MatrixXf>& item_features);
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation

@@ -12,7 +12,7 @@
 #include "geometry/camera.h"
 #include "geometry/mesh_arrays.h"
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 
 // `vertices` (#V by 3, the reconstruction's object space) in the reference camera's object frame.
 // `reconstruction_mode`: how the inversion applied its quaternion; the reference camera's
@@ -27,4 +27,4 @@ MatrixX3fR align_by_cameras(const MatrixX3fR& vertices,
 WeakPerspectiveCamera<float> camera_in_photo(const WeakPerspectiveCamera<float>& crop_camera,
                                              const inversion::PreparedPhoto& prepared);
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 
 // One evaluation: its report.json value and the label its columns get.
 struct LabelledReport {
@@ -19,4 +19,4 @@ struct LabelledReport {
 std::string evaluation_comparison_markdown(const LabelledReport& first,
                                            const LabelledReport& second);
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation

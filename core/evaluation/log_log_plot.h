@@ -9,7 +9,7 @@
 
 #include "geometry/image.h"
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 
 struct ScatterSeries {
   std::string name;
@@ -24,4 +24,4 @@ Image log_log_panels_image(const std::vector<ScatterSeries>& series, int panel =
 std::string log_log_panels_svg(const std::vector<ScatterSeries>& series,
                                const std::string& x_label);
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation

@@ -1,4 +1,4 @@
-#include "core/metrics/novel_views.h"
+#include "core/evaluation/novel_views.h"
 
 #include <algorithm>
 
@@ -10,7 +10,7 @@
 #include "geometry/metrics/masked_psnr.h"
 #include "geometry/metrics/masked_ssim.h"
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 
 NovelViewComparison compare_novel_views(const MeshArrays& reconstruction,
                                         const PlanarMap& reconstruction_texture,
@@ -49,8 +49,8 @@ NovelViewComparison compare_novel_views(const MeshArrays& reconstruction,
     }
     ViewComparison comparison;
     comparison.azimuth_degrees = view.azimuth_degrees;
-    comparison.psnr = masked_psnr(a_picture, b_picture, united);
-    comparison.ssim = masked_ssim(a_picture, b_picture, united);
+    comparison.psnr = metrics::masked_psnr(a_picture, b_picture, united);
+    comparison.ssim = metrics::masked_ssim(a_picture, b_picture, united);
     comparison.mask_iou = inversion::mask_iou(a_mask, b.hard_mask);
     result.psnr += comparison.psnr / double(options.views);
     result.ssim += comparison.ssim / double(options.views);
@@ -62,4 +62,4 @@ NovelViewComparison compare_novel_views(const MeshArrays& reconstruction,
   return result;
 }
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation

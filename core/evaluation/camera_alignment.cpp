@@ -1,4 +1,4 @@
-#include "core/metrics/camera_alignment.h"
+#include "core/evaluation/camera_alignment.h"
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "geometry/error.h"
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 
 MatrixX3fR align_by_cameras(const MatrixX3fR& vertices,
                             const WeakPerspectiveCamera<float>& reconstruction_camera,
@@ -51,4 +51,4 @@ WeakPerspectiveCamera<float> camera_in_photo(const WeakPerspectiveCamera<float>&
   return camera;
 }
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation

@@ -1,8 +1,8 @@
-#include "core/metrics/evaluation_report.h"
+#include "core/evaluation/evaluation_report.h"
 
 #include <doctest/doctest.h>
 
-using namespace meshinv::metrics;
+using namespace meshinv::evaluation;
 using Json = nlohmann::ordered_json;
 
 TEST_CASE("evaluation report: means and medians over the items that have each metric") {

@@ -1,4 +1,4 @@
-#include "core/metrics/latent_sensitivity.h"
+#include "core/evaluation/latent_sensitivity.h"
 
 #include <chrono>
 #include <cmath>
@@ -14,10 +14,10 @@
 #include "geometry/metrics/surface_chamfer.h"
 #include "geometry/template_sphere.h"
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 namespace {
 
-constexpr int kDefaultEtaCount = 11;   // two per decade over [1e-6, 1e-1]
+constexpr int kDefaultEtaCount = 11;  // two per decade over [1e-6, 1e-1]
 
 // The mask losses of one render against the target.
 struct MaskLosses {
@@ -105,7 +105,7 @@ SensitivityStudy run_sensitivity_study(prior::Generator& generator,
   PlanarMap white(1, 1, 1);
   white.values.setOnes();
   const WeakPerspectiveCamera<float> camera = render::turntable_views(1)[0].camera;
-  SurfaceComparisonOptions surface;
+  metrics::SurfaceComparisonOptions surface;
   surface.samples = options.surface_samples;
   surface.seed = options.seed;
   surface.thresholds = {};
@@ -144,7 +144,7 @@ SensitivityStudy run_sensitivity_study(prior::Generator& generator,
       point.sample = s;
       point.eta = study.etas[size_t(k - 1)];
       point.chamfer_3d =
-          compare_surfaces(shapes[size_t(k)], mesh.faces, shapes[0], mesh.faces, surface)
+          metrics::compare_surfaces(shapes[size_t(k)], mesh.faces, shapes[0], mesh.faces, surface)
               .chamfer_l2;
       point.chamfer_mask = value.chamfer_mask - floor.chamfer_mask;
       point.soft_iou = value.soft_iou - floor.soft_iou;
@@ -166,4 +166,4 @@ SensitivityStudy run_sensitivity_study(prior::Generator& generator,
   return study;
 }
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation

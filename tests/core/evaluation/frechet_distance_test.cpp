@@ -1,4 +1,4 @@
-#include "core/metrics/frechet_distance.h"
+#include "core/evaluation/frechet_distance.h"
 
 #include <doctest/doctest.h>
 
@@ -8,7 +8,7 @@
 #include "geometry/error.h"
 
 using namespace meshinv;
-using namespace meshinv::metrics;
+using namespace meshinv::evaluation;
 
 namespace {
 

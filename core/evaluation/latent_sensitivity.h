@@ -23,7 +23,7 @@
 
 #include "core/prior/generator.h"
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 
 inline constexpr double kSensitivityEtaLow = 1e-6, kSensitivityEtaHigh = 1e-1;  // Appendix C
 
@@ -81,4 +81,4 @@ SensitivityStudy run_sensitivity_study(prior::Generator& generator,
                                        const SensitivityOptions& options,
                                        const std::function<void(int, int)>& progress = {});
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation

@@ -1,4 +1,4 @@
-#include "core/metrics/inception_features.h"
+#include "core/evaluation/inception_features.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "core/nn/state_dict.h"
 #include "geometry/error.h"
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 
 namespace {
 
@@ -372,4 +372,4 @@ Eigen::MatrixXf InceptionFeatures::features(const std::vector<Image>& images, in
   return result;
 }
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation

@@ -1,4 +1,4 @@
-#include "core/metrics/log_log_plot.h"
+#include "core/evaluation/log_log_plot.h"
 
 #include <algorithm>
 #include <array>
@@ -7,7 +7,7 @@
 #include <limits>
 #include <sstream>
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 namespace {
 
 constexpr double kMargin = 0.1;  // of a panel, on every side of the plot area
@@ -146,4 +146,4 @@ std::string log_log_panels_svg(const std::vector<ScatterSeries>& series,
   return svg.str();
 }
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation

@@ -1,11 +1,11 @@
-#include "core/metrics/reconstruction_metrics.h"
+#include "core/evaluation/reconstruction_metrics.h"
 
 #include <chrono>
 
-#include "core/metrics/camera_alignment.h"
+#include "core/evaluation/camera_alignment.h"
 #include "core/render/renderer.h"
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -53,13 +53,14 @@ ReconstructionMetrics evaluate_reconstruction(const inversion::InversionResult& 
       inversion::camera_in_crop(truth.camera, result.input);
   metrics.aligned_vertices = align_by_cameras(result.vertices, result.camera, mode, truth_in_crop);
   mesh.vertices = metrics.aligned_vertices;
-  metrics.surface = compare_surfaces(mesh.vertices, mesh.faces, truth.mesh.vertices,
-                                     truth.mesh.faces, options.surface);
+  metrics.surface = metrics::compare_surfaces(mesh.vertices, mesh.faces, truth.mesh.vertices,
+                                              truth.mesh.faces, options.surface);
   metrics.seconds.surface = seconds_since(start);
 
   start = Clock::now();
-  metrics.voxels = voxel_iou(mesh.vertices, mesh.faces, "reconstruction", truth.mesh.vertices,
-                             truth.mesh.faces, "asset", options.voxel_resolution);
+  metrics.voxels =
+      metrics::voxel_iou(mesh.vertices, mesh.faces, "reconstruction", truth.mesh.vertices,
+                         truth.mesh.faces, "asset", options.voxel_resolution);
   metrics.seconds.voxels = seconds_since(start);
 
   start = Clock::now();
@@ -77,7 +78,7 @@ nlohmann::ordered_json metrics_json(const ReconstructionMetrics& metrics) {
   j["chamfer_reconstruction_to_asset"] = metrics.surface.a_to_b;
   j["chamfer_asset_to_reconstruction"] = metrics.surface.b_to_a;
   nlohmann::ordered_json fscores = nlohmann::ordered_json::array();
-  for (const FscoreAt& f : metrics.surface.fscores) {
+  for (const metrics::FscoreAt& f : metrics.surface.fscores) {
     fscores.push_back({{"threshold", f.threshold},
                        {"precision", f.precision},
                        {"recall", f.recall},
@@ -123,4 +124,4 @@ nlohmann::ordered_json metrics_json(const ReconstructionMetrics& metrics) {
   return j;
 }
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation

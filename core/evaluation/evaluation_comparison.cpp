@@ -1,14 +1,14 @@
-#include "core/metrics/evaluation_comparison.h"
+#include "core/evaluation/evaluation_comparison.h"
 
 #include <iomanip>
 #include <map>
 #include <sstream>
 #include <vector>
 
-#include "core/metrics/evaluation_report.h"
+#include "core/evaluation/evaluation_report.h"
 #include "geometry/error.h"
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 namespace {
 
 using Json = nlohmann::ordered_json;
@@ -92,4 +92,4 @@ std::string evaluation_comparison_markdown(const LabelledReport& first,
   return md.str();
 }
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation

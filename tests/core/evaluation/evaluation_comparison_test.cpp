@@ -1,10 +1,10 @@
-#include "core/metrics/evaluation_comparison.h"
+#include "core/evaluation/evaluation_comparison.h"
 
 #include <doctest/doctest.h>
 
 #include "geometry/error.h"
 
-using namespace meshinv::metrics;
+using namespace meshinv::evaluation;
 using Json = nlohmann::ordered_json;
 
 namespace {

@@ -1,14 +1,14 @@
-#include "core/metrics/fid_protocol.h"
+#include "core/evaluation/fid_protocol.h"
 
 #include <doctest/doctest.h>
 
 #include <random>
 
-#include "core/metrics/frechet_distance.h"
+#include "core/evaluation/frechet_distance.h"
 #include "geometry/error.h"
 
 using namespace meshinv;
-using namespace meshinv::metrics;
+using namespace meshinv::evaluation;
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 
 struct SkippedItem {
   std::string id, reason;
@@ -42,4 +42,4 @@ nlohmann::ordered_json evaluation_report_json(const nlohmann::ordered_json& head
 // report.md of a report_json() value: the summary table, per-item table, timings, skipped rows.
 std::string evaluation_report_markdown(const nlohmann::ordered_json& report);
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation

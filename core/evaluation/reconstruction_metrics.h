@@ -11,12 +11,12 @@
 //   canonical origin (the asset's bounding-box centre).
 #include <nlohmann/json.hpp>
 
+#include "core/evaluation/novel_views.h"
 #include "core/inversion/inverter.h"
-#include "core/metrics/novel_views.h"
 #include "geometry/metrics/surface_chamfer.h"
 #include "geometry/metrics/voxel_iou.h"
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 
 struct GroundTruth {
   MeshArrays mesh;                      // the canonical asset (wedge UVs)
@@ -26,8 +26,8 @@ struct GroundTruth {
 };
 
 struct ReconstructionMetricsOptions {
-  SurfaceComparisonOptions surface;
-  int voxel_resolution = kDefaultVoxelResolution;
+  metrics::SurfaceComparisonOptions surface;
+  int voxel_resolution = metrics::kDefaultVoxelResolution;
   NovelViewOptions views;
 };
 
@@ -37,8 +37,8 @@ struct MetricTimings {
 
 struct ReconstructionMetrics {
   double mask_iou_input = 0, mask_iou_ground_truth = 0;
-  SurfaceComparison surface;
-  VoxelIou voxels;
+  metrics::SurfaceComparison surface;
+  metrics::VoxelIou voxels;
   NovelViewComparison views;
   MatrixX3fR aligned_vertices;  // #V by 3, the reconstruction in the canonical frame
   MetricTimings seconds;
@@ -55,4 +55,4 @@ ReconstructionMetrics evaluate_reconstruction(const inversion::InversionResult& 
 // The metrics as JSON (fixed key order; timings in seconds under "seconds").
 nlohmann::ordered_json metrics_json(const ReconstructionMetrics& metrics);
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation

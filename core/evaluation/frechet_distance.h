@@ -17,7 +17,7 @@
 // feature-set overload picks that form whenever a set has fewer samples than dimensions.
 #include <Eigen/Core>
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 
 struct FeatureStatistics {
   Eigen::VectorXd mean;        // d
@@ -37,4 +37,4 @@ double frechet_distance(const FeatureStatistics& first, const FeatureStatistics&
 // sample form when min(N1, N2) < d, else the statistics form. Throws meshinv::Error as above.
 double frechet_distance(const Eigen::MatrixXd& first, const Eigen::MatrixXd& second);
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation

@@ -1,4 +1,4 @@
-#include "core/metrics/frechet_distance.h"
+#include "core/evaluation/frechet_distance.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -7,7 +7,7 @@
 
 #include "geometry/error.h"
 
-namespace meshinv::metrics {
+namespace meshinv::evaluation {
 
 namespace {
 
@@ -84,4 +84,4 @@ double frechet_distance(const Eigen::MatrixXd& first, const Eigen::MatrixXd& sec
   return std::max(distance, 0.0);
 }
 
-}  // namespace meshinv::metrics
+}  // namespace meshinv::evaluation
