@@ -115,12 +115,22 @@ VoxelIou voxel_iou(const MatrixX3fR& a_vertices, const MatrixX3iR& a_faces,
     result.reason = (a_faces.rows() == 0 ? a_name : b_name) + " has no face";
     return result;
   }
+  if (!a_vertices.allFinite() || !b_vertices.allFinite()) {
+    result.reason = (a_vertices.allFinite() ? b_name : a_name) + " has a non-finite vertex";
+    return result;
+  }
   const Eigen::RowVector3f low =
       a_vertices.colwise().minCoeff().cwiseMin(b_vertices.colwise().minCoeff());
   const Eigen::RowVector3f high =
       a_vertices.colwise().maxCoeff().cwiseMax(b_vertices.colwise().maxCoeff());
   const Eigen::Vector3d origin = low.cast<double>().transpose();
   const Eigen::Vector3d step = (high - low).cast<double>().transpose() / double(resolution);
+  // Refused before the queries: a grid whose float extent overflows has no cell centres, and
+  // CGAL's exact inside test must not be left to decide on them (finding F3).
+  if (!step.allFinite()) {
+    result.reason = "the surfaces' extent overflows: not voxelised";
+    return result;
+  }
   const std::vector<std::uint8_t> a =
       occupancy(a_vertices, a_faces, a_name, origin, step, resolution, result.a_method, result);
   const std::vector<std::uint8_t> b =

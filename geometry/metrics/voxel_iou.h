@@ -22,7 +22,8 @@ inline constexpr char kParityVoteInside[] = "parity_vote";
 
 struct VoxelIou {
   bool computed = false;
-  std::string reason;              // why not, when not computed (a surface without faces)
+  std::string reason;  // why not, when not computed: a surface without faces or with a non-finite
+                       // vertex, or an extent that overflows (refused before the inside test)
   std::string a_method, b_method;  // kExactInside or kParityVoteInside
   bool approximate = false;        // a surface was not closed: parity vote
   std::string note;                // e.g. "asset not closed: 114 boundary edges"

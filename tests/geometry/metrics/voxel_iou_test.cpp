@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include <limits>
+
 #include "geometry/error.h"
 #include "geometry/mesh_io.h"
 #include "geometry/metrics/parity_occupancy.h"
@@ -81,4 +83,31 @@ TEST_CASE("voxel IoU of open surfaces: a parity vote, marked approximate, with t
       voxel_iou(cube.vertices, cube.faces, "a", cube.vertices, MatrixX3iR(0, 3), "b", 8).computed);
   CHECK_THROWS_AS(voxel_iou(cube.vertices, cube.faces, "a", cube.vertices, cube.faces, "b", 1),
                   Error);
+}
+
+TEST_CASE("voxel IoU refuses non-finite vertices and overflowing extents before the inside test") {
+  // Finding F3/F17: such grids have no meaningful cell centres for CGAL's exact predicates.
+  const MeshArrays cube = test::unit_cube();
+  MatrixX3fR nan_vertex = cube.vertices;
+  nan_vertex(3, 1) = std::numeric_limits<float>::quiet_NaN();
+  const VoxelIou with_nan =
+      voxel_iou(cube.vertices, cube.faces, "reconstruction", nan_vertex, cube.faces, "asset", 8);
+  CHECK_FALSE(with_nan.computed);
+  CHECK(with_nan.reason == "asset has a non-finite vertex");
+  MatrixX3fR infinite = cube.vertices;
+  infinite(0, 0) = std::numeric_limits<float>::infinity();
+  CHECK(voxel_iou(infinite, cube.faces, "reconstruction", cube.vertices, cube.faces, "asset", 8)
+            .reason == "reconstruction has a non-finite vertex");
+  // ±3e38 per axis is finite in float, but the extent 6e38 is not.
+  const MatrixX3fR huge = (2.0f * cube.vertices.array() - 1.0f) * 3e38f;
+  const VoxelIou overflow =
+      voxel_iou(cube.vertices, cube.faces, "reconstruction", huge, cube.faces, "asset", 8);
+  CHECK_FALSE(overflow.computed);
+  CHECK(overflow.reason == "the surfaces' extent overflows: not voxelised");
+  // ±1e38 still voxelises (finite cells), quickly (measured: milliseconds).
+  const MatrixX3fR large = (2.0f * cube.vertices.array() - 1.0f) * 1e38f;
+  const VoxelIou big =
+      voxel_iou(cube.vertices, cube.faces, "reconstruction", large, cube.faces, "asset", 8);
+  CHECK(big.computed);
+  CHECK(big.inside_b > 0);
 }
