@@ -2,7 +2,9 @@
 
 #include <doctest/doctest.h>
 
+#include <Eigen/SVD>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "geometry/error.h"
@@ -42,8 +44,25 @@ TEST_CASE("unit: the sample form of the Fréchet distance equals the statistics 
   const double sample_form = frechet_distance(a, b);
   const double statistics_form = frechet_distance(feature_statistics(a), feature_statistics(b));
   CHECK(sample_form > 1.0);
+  // Both forms take square roots of eigenvalues that are exactly zero (centred sets of 9 and 14
+  // samples have rank 8 and 13): each such eigenvalue comes out as ± (rounding of its matrix,
+  // about n·ε·λ_max) and, where positive, adds its square root, about √(n·ε·λ_max), to the trace
+  // of the root. So the forms agree to about √ε relative, not ε, and the last digits follow
+  // the summation order of the build (Release and sanitizer builds differ): the checks allow
+  // that much.
   CHECK(sample_form == doctest::Approx(statistics_form).epsilon(1e-7));
-  CHECK(frechet_distance(b, a) == doctest::Approx(sample_form).epsilon(1e-12));
+  // Swapping the sets takes K = A2·A1ᵀ instead of A1·A2ᵀ: the same 9 × 9 product KᵀK, with its
+  // one zero eigenvalue, in another rounding; twice (d has −2·tr) √(9·ε·λ_max) bounds the change.
+  const double n = 9;
+  const double lambda_max =
+      std::pow(Eigen::JacobiSVD<Eigen::MatrixXd>((a.rowwise() - a.colwise().mean()) *
+                                                 (b.rowwise() - b.colwise().mean()).transpose() /
+                                                 std::sqrt(8.0 * 13.0))
+                   .singularValues()(0),
+               2);
+  const double rounding = 2 * std::sqrt(n * std::numeric_limits<double>::epsilon() * lambda_max);
+  CHECK(rounding < 1e-8 * sample_form);  // still tight: about 5e-9 relative
+  CHECK(std::abs(frechet_distance(b, a) - sample_form) <= rounding);
   CHECK(frechet_distance(a, a) == doctest::Approx(0.0).scale(1.0).epsilon(1e-9));
   // More samples than dimensions: the overload takes the statistics form itself.
   const Eigen::MatrixXd c = random_features(60, 8, 1.0, 0.0, 3);
