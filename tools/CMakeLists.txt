@@ -3,9 +3,12 @@ add_executable(meshinv
   arguments.cpp
   dataset_command.cpp
   evaluate_command.cpp
+  evaluate_compare_command.cpp
+  evaluate_sensitivity_command.cpp
   generate_command.cpp
   inversion_arguments.cpp
   meshinv.cpp
+  number_list.cpp
   postprocess_command.cpp
   progress_bar.cpp
   pseudogt_command.cpp

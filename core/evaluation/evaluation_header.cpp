@@ -1,0 +1,75 @@
+#include "core/evaluation/evaluation_header.h"
+
+namespace meshinv::evaluation {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// Which mask and texture terms the run optimised (the ablations of docs/results.md), as
+// weights, 0 when off; each item's report.json has the full term list.
+Json loss_weights(const loss::LossOptions& l) {
+  const auto weight_of = [](const loss::LossTerm& term) {
+    return term.enabled ? term.weight : 0.0;
+  };
+  return {{"chamfer_mask", weight_of(l.chamfer_mask)},
+          {"iou_mask", weight_of(l.iou_mask)},
+          {"l1_mask", weight_of(l.l1_mask)},
+          {"chamfer_texture_pixel", weight_of(l.chamfer_texture_pixel)},
+          {"l1_texture", weight_of(l.l1_texture)}};
+}
+
+Json options_json(const reconstruction::ReconstructionMethod& method, const RunSelection& selection,
+                  const ItemSettings& settings) {
+  const inversion::InversionOptions& options = method.options();
+  Json json = {{"split", selection.split},
+               {"limit", selection.limit},
+               {"camera", selection.camera},
+               {"seed", options.seed}};
+  if (method.kind() == inversion::InversionMethod::gan_inversion) {
+    json["init_samples"] = options.init_samples;
+    json["init_finalists"] = options.init_finalists;
+  }
+  json["iterations"] = options.iterations;
+  json["smoothness_weight"] =
+      options.losses.smoothness.enabled ? options.losses.smoothness.weight : 0.0;
+  json["loss_weights"] = loss_weights(options.losses);
+  json["spatial_threshold"] = options.losses.chamfer_texture.spatial_threshold;
+  json["fine_tune_camera"] = options.fine_tune_camera;
+  json["surface_samples"] = settings.metrics.surface.samples;
+  json["thresholds"] = settings.metrics.surface.thresholds;
+  json["voxels"] = settings.metrics.voxel_resolution;
+  return json;
+}
+
+}  // namespace
+
+Json evaluation_header(const reconstruction::ReconstructionMethod& method,
+                       const RunSelection& selection, const ItemSettings& settings, const Json& fid,
+                       const RunCounts& counts) {
+  const inversion::DirectFitOptions* direct = method.direct_options();
+  Json header;
+  header["method"] = inversion::inversion_method_name(method.kind());
+  header["manifest"] = selection.manifest;
+  header["model"] =
+      direct ? Json() : Json{{"path", method.model().path}, {"hash", method.model().hash}};
+  header["fid"] = fid;
+  header["options"] = options_json(method, selection, settings);
+  if (direct) {
+    header["no_prior"] = {{"texture_resolution", direct->texture_resolution},
+                          {"template_rings", direct->template_rings},
+                          {"texture_start", inversion::texture_start_name(direct->texture_start)},
+                          {"shape_learning_rates", direct->shape_learning_rates},
+                          {"texture_learning_rates", direct->texture_learning_rates}};
+  }
+  header["rows"] = counts.rows;
+  header["pending"] = counts.pending;
+  header["this_run"] = {
+      {"shard", std::to_string(selection.shard) + "/" + std::to_string(selection.shards)},
+      {"evaluated", counts.evaluated},
+      {"failed", counts.failed},
+      {"seconds", counts.seconds}};
+  return header;
+}
+
+}  // namespace meshinv::evaluation
