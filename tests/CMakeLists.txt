@@ -15,6 +15,7 @@ add_executable(meshinv_tests
   core/evaluation/camera_alignment_test.cpp
   core/evaluation/evaluation_comparison_test.cpp
   core/evaluation/evaluation_report_test.cpp
+  core/evaluation/evaluation_run_test.cpp
   core/evaluation/fid_protocol_test.cpp
   core/evaluation/frechet_distance_test.cpp
   core/evaluation/inception_features_test.cpp
@@ -352,3 +353,12 @@ add_test(NAME "cli: evaluate command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/c
   ${CMAKE_CURRENT_SOURCE_DIR}/data ${inception_dir}/inception.safetensors)
 set_tests_properties("cli: evaluate command" PROPERTIES FIXTURES_REQUIRED "generator_model;inception_model"
   ENVIRONMENT OMP_WAIT_POLICY=passive)
+
+# Fault tests of the evaluation (issue 22: F1's evaluate part, F3, F7, F17's evaluate part) on a
+# tiny dataset of samples/photos and the bundled prior, with the campaign's bad rows.
+foreach(fault f01_evaluate_bad_row f03_evaluate_huge_gt f07_evaluate_no_half_item
+        f17_evaluate_nonfinite_gt)
+  add_test(NAME "faults: ${fault}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults/${fault}.sh
+    $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties("faults: ${fault}" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
+endforeach()
