@@ -6,7 +6,9 @@ add_library(meshinv_core STATIC
   dataset/backgrounds.cpp
   dataset/dataset_manifest.cpp
   dataset/dataset_view.cpp
+  dataset/item_seed.cpp
   dataset/random_view.cpp
+  dataset/split.cpp
   inversion/camera_estimation.cpp
   inversion/chamfer_terms.cpp
   inversion/direct_fit.cpp
@@ -15,7 +17,9 @@ add_library(meshinv_core STATIC
   inversion/inverter.cpp
   inversion/objective.cpp
   inversion/phase_profile.cpp
+  inversion/pose_variables.cpp
   inversion/prepare_photo.cpp
+  inversion/staged_optimisation.cpp
   inversion/synthetic_photo.cpp
   loss/chamfer_mask.cpp
   loss/chamfer_texture.cpp
@@ -57,6 +61,8 @@ add_library(meshinv_core STATIC
   prior/res_block_up.cpp
   pseudogt/gradient_visibility.cpp
   pseudogt/mesh_fit.cpp
+  pseudogt/mesh_map_file.cpp
+  pseudogt/pseudogt_set.cpp
   pseudogt/visibility_agreement.cpp
   render/renderer.cpp
   render/texture_splats.cpp
@@ -72,6 +78,7 @@ add_library(meshinv_core STATIC
   train/spectral_norm_binding.cpp
   train/trainable_generator.cpp
   train/training_config.cpp
+  train/training_report.cpp
   train/uv_discriminator.cpp
   train/uv_discriminators.cpp
   train/virtual_mirroring.cpp
@@ -101,8 +108,38 @@ install(FILES ${train_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/c
 file(GLOB prior_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/prior/*.h)
 install(FILES ${prior_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/prior)
 
+# SVG curves of the inversion and of training (no CGAL).
+add_subdirectory(plot)
+
 # Reconstruction output files, shared by the CLI and the MeshLab plugin (links CGAL through postprocess).
 add_subdirectory(reconstruction)
 
 # Evaluation metrics, report and the sensitivity study (links CGAL through geometry/metrics).
 add_subdirectory(evaluation)
+
+# Rendering a dataset from real assets (`meshinv dataset render`, docs/datasets.md): apart from
+# meshinv::core because it imports the assets (meshinv::assets, assimp).
+add_library(meshinv_dataset_render STATIC
+  dataset/dataset_render.cpp
+  dataset/prepared_asset.cpp
+)
+add_library(meshinv::dataset_render ALIAS meshinv_dataset_render)
+meshinv_target_warnings(meshinv_dataset_render)
+target_link_libraries(meshinv_dataset_render
+  PUBLIC meshinv::core meshinv::assets nlohmann_json::nlohmann_json)
+
+# Building a pseudo-GT set (`meshinv pseudogt`, docs/pseudogt.md): the inputs, the per-view and
+# per-asset fits, the items and the set's summary. Apart from meshinv::core because the shape
+# metrics use the CGAL metrics of geometry/metrics.
+add_library(meshinv_pseudogt STATIC
+  pseudogt/asset_shapes.cpp
+  pseudogt/pseudogt_builder.cpp
+  pseudogt/pseudogt_inputs.cpp
+  pseudogt/pseudogt_item.cpp
+  pseudogt/pseudogt_summary.cpp
+  pseudogt/shape_fits.cpp
+)
+add_library(meshinv::pseudogt ALIAS meshinv_pseudogt)
+meshinv_target_warnings(meshinv_pseudogt)
+target_link_libraries(meshinv_pseudogt
+  PUBLIC meshinv::core meshinv::metrics nlohmann_json::nlohmann_json PRIVATE OpenMP::OpenMP_CXX)

@@ -1,15 +1,14 @@
 find_package(doctest REQUIRED)
 include(doctest)
 
-set(MESHINV_TEST_SCRATCH_DIR ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 file(MAKE_DIRECTORY ${MESHINV_TEST_SCRATCH_DIR})
 
 add_executable(meshinv_tests
   test_main.cpp
-  test_support.cpp
-  support/naive_rasterizer.cpp
   core/dataset/dataset_test.cpp
-  support/tiny_pseudogt.cpp
+  core/dataset/dataset_render_test.cpp
+  core/dataset/item_seed_test.cpp
+  core/dataset/split_test.cpp
   core/inversion/direct_fit_test.cpp
   core/inversion/inverter_test.cpp
   core/evaluation/camera_alignment_test.cpp
@@ -22,7 +21,9 @@ add_executable(meshinv_tests
   core/evaluation/latent_sensitivity_test.cpp
   core/evaluation/novel_views_test.cpp
   core/inversion/objective_test.cpp
+  core/inversion/pose_variables_test.cpp
   core/inversion/prepare_photo_test.cpp
+  core/inversion/staged_optimisation_test.cpp
   core/loss/chamfer_mask_test.cpp
   core/loss/chamfer_texture_test.cpp
   core/loss/chamfer_texture_feature_test.cpp
@@ -44,10 +45,18 @@ add_executable(meshinv_tests
   core/nn/safetensors_test.cpp
   core/nn/spectral_norm_test.cpp
   core/nn/winograd3x3_test.cpp
+  core/plot/curves_svg_test.cpp
+  core/plot/loss_curves_svg_test.cpp
+  core/plot/training_curves_svg_test.cpp
+  core/prior/class_rule_test.cpp
   core/prior/generator_test.cpp
   core/prior/res_block_up_test.cpp
   core/pseudogt/gradient_visibility_test.cpp
   core/pseudogt/mesh_fit_test.cpp
+  core/reconstruction/reconstruction_job_test.cpp
+  core/pseudogt/pseudogt_builder_test.cpp
+  core/pseudogt/pseudogt_set_test.cpp
+  core/pseudogt/shape_fits_test.cpp
   core/render/renderer_test.cpp
   core/render/span_kernels_test.cpp
   core/render/texture_splats_test.cpp
@@ -60,6 +69,7 @@ add_executable(meshinv_tests
   core/train/pseudogt_dataset_test.cpp
   core/train/sample_grid_test.cpp
   core/train/spectral_norm_binding_test.cpp
+  core/train/training_report_test.cpp
   core/train/uv_discriminator_test.cpp
   core/train/virtual_mirroring_test.cpp
   geometry/camera_json_test.cpp
@@ -68,6 +78,7 @@ add_executable(meshinv_tests
   geometry/local_frames_test.cpp
   geometry/map_sampling_test.cpp
   geometry/mesh_io_test.cpp
+  geometry/mesh_from_arrays_test.cpp
   geometry/half_mesh_map_decoder_test.cpp
   geometry/mesh_map_decoder_test.cpp
   geometry/metrics/image_metrics_test.cpp
@@ -88,8 +99,13 @@ add_executable(meshinv_tests
   plugin/meshinv_facade_test.cpp
 )
 meshinv_target_warnings(meshinv_tests)
+target_link_libraries(meshinv_tests PRIVATE meshinv::plot meshinv::test_support)
+# The facade test runs the command line too (the same answer from both front ends).
+add_dependencies(meshinv_tests meshinv)
+set_source_files_properties(plugin/meshinv_facade_test.cpp PROPERTIES COMPILE_DEFINITIONS
+  "MESHINV_CLI=\"$<TARGET_FILE:meshinv>\"")
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::assets meshinv::postprocess
+target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::assets meshinv::postprocess meshinv::pseudogt meshinv::dataset_render
   meshinv::reconstruction meshinv::evaluation meshinv_plugin_facade doctest::doctest nlohmann_json::nlohmann_json)
 # Only the renderer test opens parallel regions of its own (a backward nested in one); the other
 # files keep their flags (and their ccache entries).
@@ -116,6 +132,10 @@ else()
   message(WARNING "meshlabserver or xvfb-run not found: the MeshLab round-trip test is not built "
                   "(scripts/setup.sh installs both)")
 endif()
+
+# F18: the shipped and documented meshlabserver scripts list every parameter (no MeshLab needed).
+add_test(NAME "faults: F18 .mlx scripts list every parameter" COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/faults/f18_mlx_scripts_complete.sh ${PROJECT_SOURCE_DIR})
 
 add_test(NAME "cli: template command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/template_command.sh
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR})
@@ -260,11 +280,9 @@ set_tests_properties("parity: discriminators vs PyTorch" PROPERTIES
   FIXTURES_REQUIRED discriminator_outputs)
 
 # A tiny pseudo-GT set for the train command's test (tests/support/tiny_pseudogt.h).
-add_executable(make_tiny_pseudogt support/make_tiny_pseudogt.cpp support/tiny_pseudogt.cpp)
+add_executable(make_tiny_pseudogt support/make_tiny_pseudogt.cpp)
 meshinv_target_warnings(make_tiny_pseudogt)
-target_link_libraries(make_tiny_pseudogt PRIVATE meshinv::core)
-target_compile_definitions(make_tiny_pseudogt PRIVATE
-  MESHINV_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(make_tiny_pseudogt PRIVATE meshinv::test_support)
 add_test(NAME "cli: train command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_command.sh
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} $<TARGET_FILE:make_tiny_pseudogt>)
 set_tests_properties("cli: train command" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
@@ -288,6 +306,11 @@ add_test(NAME "cli: reconstruct --no-prior" COMMAND bash
   ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors ${PROJECT_SOURCE_DIR}/samples/photos)
 set_tests_properties("cli: reconstruct --no-prior" PROPERTIES FIXTURES_REQUIRED generator_model
   ENVIRONMENT OMP_WAIT_POLICY=passive)
+add_test(NAME "faults: F1 reconstruct --batch goes on after bad rows" COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/faults/f01_reconstruct_batch_bad_row.sh $<TARGET_FILE:meshinv>
+  ${MESHINV_TEST_SCRATCH_DIR} ${PROJECT_SOURCE_DIR}/samples/photos)
+set_tests_properties("faults: F1 reconstruct --batch goes on after bad rows" PROPERTIES
+  ENVIRONMENT OMP_WAIT_POLICY=passive)
 add_test(NAME "cli: bundled prior reconstructs a held-out car" COMMAND bash
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/bundled_prior.sh $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR}
   ${PROJECT_SOURCE_DIR})
@@ -299,9 +322,9 @@ set_tests_properties("cli: bundled prior reconstructs a held-out car" PROPERTIES
 # assets are absent.
 set(MESHINV_ASSETS_DIR ${PROJECT_SOURCE_DIR}/data/assets CACHE PATH
   "Assets fetched by scripts/fetch-assets.sh; the asset tests skip without them")
-add_executable(meshinv_asset_tests assets/asset_tests.cpp test_support.cpp)
+add_executable(meshinv_asset_tests assets/asset_tests.cpp)
 meshinv_target_warnings(meshinv_asset_tests)
-target_link_libraries(meshinv_asset_tests PRIVATE meshinv::core meshinv::assets doctest::doctest
+target_link_libraries(meshinv_asset_tests PRIVATE meshinv::test_support meshinv::core meshinv::assets doctest::doctest
   nlohmann_json::nlohmann_json)
 target_compile_definitions(meshinv_asset_tests PRIVATE
   MESHINV_ASSETS_DIR="${MESHINV_ASSETS_DIR}"
@@ -320,6 +343,14 @@ add_test(NAME "cli: pseudogt per-asset shapes" COMMAND bash
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/pseudogt_per_asset.sh $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties("cli: pseudogt per-asset shapes" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
+# Fault campaign 2026-12-18, the findings and notes of pseudogt and dataset render (tests/faults/):
+# each fails before its fix.
+foreach(fault f02_pseudogt_bad_camera f11_pseudogt_option_bounds f16_pseudogt_skip_reasons
+    notes_dataset_seed)
+  add_test(NAME "faults: ${fault}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults/${fault}.sh
+    $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR})
+  set_tests_properties("faults: ${fault}" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
+endforeach()
 
 # The MeshLab plugin through the real meshlabserver under Xvfb (tests/plugin/meshlab_plugin.sh);
 # skipped, saying why, where the plugin is not built.

@@ -7,7 +7,6 @@ add_library(meshinv_reconstruction STATIC
   default_model.cpp
   file_hash.cpp
   job_progress.cpp
-  loss_curves_svg.cpp
   photo_projection.cpp
   reconstruction_files.cpp
   reconstruction_job.cpp
@@ -21,6 +20,7 @@ add_library(meshinv::reconstruction ALIAS meshinv_reconstruction)
 meshinv_target_warnings(meshinv_reconstruction)
 target_link_libraries(meshinv_reconstruction
   PUBLIC meshinv::core meshinv::postprocess
+  PRIVATE meshinv::plot
   PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
 set_source_files_properties(default_model.cpp PROPERTIES COMPILE_DEFINITIONS
   "MESHINV_INSTALLED_MODELS_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/meshinv/models\";MESHINV_SOURCE_MODELS_DIR=\"${PROJECT_SOURCE_DIR}/samples/models\"")
