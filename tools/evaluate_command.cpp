@@ -13,6 +13,7 @@
 #include <tuple>
 
 #include "core/dataset/dataset_manifest.h"
+#include "core/dataset/split.h"
 #include "core/evaluation/evaluation_header.h"
 #include "core/evaluation/evaluation_run.h"
 #include "core/evaluation/fid_report.h"
@@ -78,10 +79,7 @@ evaluation::RunSelection read_selection(const Arguments& args) {
   if (args.positionals().size() != 1) throw Error(std::string("give one MANIFEST\n") + kUsage);
   evaluation::RunSelection selection;
   selection.manifest = args.positionals()[0];
-  selection.split = args.get("split").value_or("val");
-  if (selection.split != "val" && selection.split != "train" && selection.split != "all") {
-    throw Error("option --split must be val, train or all, got '" + selection.split + "'");
-  }
+  selection.split = dataset::parse_split(args.get("split").value_or("val"));
   selection.limit = args.get_int("limit", 0);
   if (selection.limit < 0) throw Error("option --limit must be ≥ 0");
   if (args.has("shard")) {

@@ -22,7 +22,7 @@ Json loss_weights(const loss::LossOptions& l) {
 Json options_json(const reconstruction::ReconstructionMethod& method, const RunSelection& selection,
                   const ItemSettings& settings) {
   const inversion::InversionOptions& options = method.options();
-  Json json = {{"split", selection.split},
+  Json json = {{"split", dataset::split_name(selection.split)},
                {"limit", selection.limit},
                {"camera", selection.camera},
                {"seed", options.seed}};

@@ -6,14 +6,15 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/dataset/split.h"
 #include "core/evaluation/item_evaluation.h"
 
 namespace meshinv::evaluation {
 
 // Which rows a run covers and how its cameras start.
 struct RunSelection {
-  std::string manifest;          // the manifest file as given
-  std::string split = "val";     // val, train or all
+  std::string manifest;  // the manifest file as given
+  dataset::Split split = dataset::Split::val;
   int limit = 0;                 // 0: every row of the split
   int shard = 0, shards = 1;     // this run does rows k with k mod shards = shard
   std::string camera = "given";  // given (the dataset camera) or estimate

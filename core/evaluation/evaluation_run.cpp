@@ -16,10 +16,10 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 std::vector<dataset::DatasetRow> select_rows(const std::vector<dataset::DatasetRow>& rows,
-                                             const std::string& split, int limit) {
+                                             dataset::Split split, int limit) {
   std::vector<dataset::DatasetRow> selected;
   for (const dataset::DatasetRow& row : rows) {
-    if (split == "all" || row.split == split) selected.push_back(row);
+    if (dataset::in_split(split, row.split)) selected.push_back(row);
     if (limit > 0 && int(selected.size()) == limit) break;
   }
   return selected;

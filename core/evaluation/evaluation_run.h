@@ -11,15 +11,16 @@
 #include <vector>
 
 #include "core/dataset/dataset_manifest.h"
+#include "core/dataset/split.h"
 #include "core/evaluation/evaluation_report.h"
 #include "core/evaluation/item_evaluation.h"
 #include "geometry/image.h"
 
 namespace meshinv::evaluation {
 
-// The rows of `split` (val, train or all) in manifest order, the first `limit` of them (0: all).
+// The rows of `split` in manifest order, the first `limit` of them (0: all).
 std::vector<dataset::DatasetRow> select_rows(const std::vector<dataset::DatasetRow>& rows,
-                                             const std::string& split, int limit);
+                                             dataset::Split split, int limit);
 
 // The indices into `rows` this run evaluates: those k with k mod shards = shard whose status is
 // ok and that have no items_folder/<id>/item.json yet.

@@ -65,13 +65,13 @@ TEST_CASE("evaluation rows: the split and limit in manifest order, then shard an
                                                      row("b", "val"), row("s", "val", "skipped"),
                                                      row("c", "val"), row("d", "val")};
   std::vector<std::string> ids;
-  for (const auto& r : select_rows(manifest, "val", 4)) ids.push_back(r.id);
+  for (const auto& r : select_rows(manifest, dataset::Split::val, 4)) ids.push_back(r.id);
   CHECK(ids == std::vector<std::string>{"a", "b", "s", "c"});
-  CHECK(select_rows(manifest, "all", 0).size() == 6);
-  CHECK(select_rows(manifest, "train", 0).size() == 1);
+  CHECK(select_rows(manifest, dataset::Split::all, 0).size() == 6);
+  CHECK(select_rows(manifest, dataset::Split::train, 0).size() == 1);
 
   const test::ScratchFolder scratch;
-  const std::vector<dataset::DatasetRow> rows = select_rows(manifest, "val", 0);
+  const std::vector<dataset::DatasetRow> rows = select_rows(manifest, dataset::Split::val, 0);
   // Done: b has item.json. A folder without item.json (an interrupted item) is not done.
   write_record(fs::path(scratch.file("items")) / "b", "{}");
   fs::create_directories(fs::path(scratch.file("items")) / "c");
