@@ -16,12 +16,14 @@ add_library(meshinv_geometry STATIC
   mesh_io.cpp
   mesh_map_decoder.cpp
   npy.cpp
+  process_tag.cpp
   ply_io.cpp
   surface_visibility.cpp
   symmetry.cpp
   template_sphere.cpp
   texture_image.cpp
   texture_projection.cpp
+  user_paths.cpp
   uv_atlas.cpp
 )
 add_library(meshinv::geometry ALIAS meshinv_geometry)

@@ -22,6 +22,7 @@
 #include "core/reconstruction/file_hash.h"
 #include "geometry/error.h"
 #include "tools/arguments.h"
+#include "tools/cancellation_signals.h"
 #include "tools/commands.h"
 #include "tools/evaluate_subcommands.h"
 #include "tools/inversion_arguments.h"
@@ -188,6 +189,7 @@ int run_evaluation(const Arguments& args) {
   }
   evaluation::ItemSettings settings;
   settings.dataset_camera = selection.camera == "given";
+  settings.cancellation = cli_cancellation();
   const inversion::InversionOptions options = read_inversion_options(
       args, no_prior ? inversion::direct_fit_inversion_options() : inversion::InversionOptions());
   inversion::DirectFitOptions direct;

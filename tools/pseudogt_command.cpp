@@ -18,6 +18,7 @@
 #include "geometry/error.h"
 #include "geometry/template_sphere.h"
 #include "tools/arguments.h"
+#include "tools/cancellation_signals.h"
 #include "tools/commands.h"
 #include "tools/progress_bar.h"
 
@@ -114,6 +115,7 @@ pseudogt::PseudoGtSettings read_settings(const Arguments& args, pseudogt::Summar
   }
   s.template_mesh = make_template_sphere(summary.template_rings);
   s.compare_visibility = args.has("compare-visibility");
+  s.cancellation = cli_cancellation();
   summary.shape_metrics = args.has("shape-metrics");
   summary.threads = args.get_int("threads", std::min(kMaxThreads, omp_get_max_threads()));
   if (summary.threads < 1 || summary.threads > kMaxThreads) {

@@ -17,6 +17,7 @@
 #include "geometry/error.h"
 #include "geometry/template_sphere.h"
 #include "tools/arguments.h"
+#include "tools/cancellation_signals.h"
 #include "tools/commands.h"
 #include "tools/progress_bar.h"
 
@@ -236,6 +237,7 @@ int run_train_command(int argc, char** argv) {
   ProgressBar progress("train", run.iterations, run.quiet);
   ProgressNote note;
   while (trainer.iteration() < run.iterations) {
+    cli_cancellation().throw_if_requested();
     const train::IterationLog l = trainer.step();
     check_finite(l, run.checkpoint);
     note.record(l);

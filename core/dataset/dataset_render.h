@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/cancellation.h"
 #include "core/dataset/backgrounds.h"
 #include "core/dataset/dataset_manifest.h"
 #include "core/dataset/prepared_asset.h"
@@ -34,6 +35,8 @@ struct DatasetRenderSettings {
   int size = 256;      // picture side
   uint32_t seed = 0;
   int threads = 1;
+  // Polled before each item; a request stops the workers, then throws Cancelled.
+  Cancellation cancellation;
 };
 
 // Renders every item that is neither done nor skipped; a meshinv::Error of one item becomes its

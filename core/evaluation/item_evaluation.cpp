@@ -11,7 +11,6 @@
 #include "core/evaluation/item_record.h"
 #include "core/reconstruction/reconstruction_job.h"
 #include "core/reconstruction/staging_folder.h"
-#include "geometry/atomic_output.h"
 #include "geometry/contact_sheet.h"
 #include "geometry/error.h"
 
@@ -62,6 +61,17 @@ void stage_pictures(reconstruction::StagingFolder& staging,
   write_image(staging.file("grid_row.png"), contact_sheet(grid_row, 8));
 }
 
+// Every file an item folder may hold (the reconstruction's, the metric pictures, the features,
+// item.json), item.json its done marker: a redone item replaces an earlier attempt's files.
+reconstruction::FolderContents item_folder_contents() {
+  reconstruction::FolderContents contents = reconstruction::reconstruction_folder_contents();
+  for (const char* file : {"novel_views.png", "grid_row.png", kItemFeaturesFile, kItemRecordFile}) {
+    contents.files.push_back(file);
+  }
+  contents.done_marker = kItemRecordFile;
+  return contents;
+}
+
 struct ItemTimes {
   double read = 0, write = 0, inception = 0;
 };
@@ -107,7 +117,7 @@ Json evaluate_item(reconstruction::ReconstructionMethod& method, const MeshArray
   const ItemInput input = read_item_input(root, row);
   times.read = seconds_since(start);
 
-  reconstruction::StagingFolder staging(folder);
+  reconstruction::StagingFolder staging(folder, item_folder_contents());
   const auto job_start = Clock::now();
   const reconstruction::JobOutcome outcome = reconstruction::stage_reconstruction_job(
       method, item_job(method, row, root, settings.dataset_camera), settings.output, staging,
@@ -129,12 +139,12 @@ Json evaluate_item(reconstruction::ReconstructionMethod& method, const MeshArray
     times.inception = seconds_since(inception_start);
   }
   const Json record = item_record(method, row, settings, result, scores, inception, times, start);
+  std::ofstream json(staging.file(kItemRecordFile));
+  json << record.dump(2) << "\n";
+  json.close();
+  if (!json) throw file_error((fs::path(folder) / kItemRecordFile).string(), "cannot be written");
+  // One commit: the item appears whole, item.json (its done marker) last, or not at all.
   staging.commit();
-  // item.json marks the item done, so it appears after everything else.
-  StagedOutput done;
-  std::ofstream(done.stage((fs::path(folder) / kItemRecordFile).string()))
-      << record.dump(2) << "\n";
-  done.commit();
   return record;
 }
 

@@ -29,9 +29,10 @@ struct ItemSettings {
 
 // Evaluates `row` (paths relative to `root`) into `folder`: the reconstruction's files, the
 // metric pictures (novel_views.png, grid_row.png, inception_features.npy with FID) and item.json
-// are all staged and appear together, item.json last (it marks the item done); nothing appears
-// when any step fails (finding F7). `template_arrays`: the method's template as arrays. Returns
-// the record. Throws meshinv::Error naming the file for bad input; other exceptions pass through.
+// are staged in one StagingFolder and committed once, item.json (the done marker) last; nothing
+// appears when any step fails (finding F7). `template_arrays`: the method's template as arrays.
+// Returns the record. Throws meshinv::Error naming the file for bad input (Cancelled when
+// settings.cancellation is set); other exceptions pass through.
 nlohmann::ordered_json evaluate_item(reconstruction::ReconstructionMethod& method,
                                      const MeshArrays& template_arrays,
                                      const dataset::DatasetRow& row, const std::string& root,

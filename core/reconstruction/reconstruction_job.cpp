@@ -108,7 +108,7 @@ JobOutcome run_reconstruction_job(ReconstructionMethod& method, const Reconstruc
   control.cancellation.throw_if_requested();
   // The input is checked before the output folder is made, so bad input leaves nothing behind.
   const PreparedJob prepared = prepare_job(method, job);
-  StagingFolder staging(job.output);
+  StagingFolder staging(job.output, reconstruction_folder_contents());
   JobOutcome outcome = reconstruct_prepared(method, job, prepared, output, staging, control);
   control.cancellation.throw_if_requested();
   staging.commit();
