@@ -115,7 +115,7 @@ add_subdirectory(plot)
 add_subdirectory(reconstruction)
 
 # Evaluation metrics, report and the sensitivity study (links CGAL through geometry/metrics).
-add_subdirectory(metrics)
+add_subdirectory(evaluation)
 
 # Rendering a dataset from real assets (`meshinv dataset render`, docs/datasets.md): apart from
 # meshinv::core because it imports the assets (meshinv::assets, assimp).

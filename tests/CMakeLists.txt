@@ -11,14 +11,15 @@ add_executable(meshinv_tests
   core/dataset/split_test.cpp
   core/inversion/direct_fit_test.cpp
   core/inversion/inverter_test.cpp
-  core/metrics/camera_alignment_test.cpp
-  core/metrics/evaluation_comparison_test.cpp
-  core/metrics/evaluation_report_test.cpp
-  core/metrics/fid_protocol_test.cpp
-  core/metrics/frechet_distance_test.cpp
-  core/metrics/inception_features_test.cpp
-  core/metrics/latent_sensitivity_test.cpp
-  core/metrics/novel_views_test.cpp
+  core/evaluation/camera_alignment_test.cpp
+  core/evaluation/evaluation_comparison_test.cpp
+  core/evaluation/evaluation_report_test.cpp
+  core/evaluation/evaluation_run_test.cpp
+  core/evaluation/fid_protocol_test.cpp
+  core/evaluation/frechet_distance_test.cpp
+  core/evaluation/inception_features_test.cpp
+  core/evaluation/latent_sensitivity_test.cpp
+  core/evaluation/novel_views_test.cpp
   core/inversion/objective_test.cpp
   core/inversion/pose_variables_test.cpp
   core/inversion/prepare_photo_test.cpp
@@ -415,4 +416,12 @@ endforeach()
 foreach(fault f08_refused_faces f13_render_all_or_nothing f16_f17_nonfinite_meshes)
   add_test(NAME "faults: ${fault}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults/${fault}.sh
     $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR})
+endforeach()
+# Fault tests of the evaluation (issue 22: F1's evaluate part, F3, F7, F17's evaluate part) on a
+# tiny dataset of samples/photos and the bundled prior, with the campaign's bad rows.
+foreach(fault f01_evaluate_bad_row f03_evaluate_huge_gt f07_evaluate_no_half_item
+        f17_evaluate_nonfinite_gt)
+  add_test(NAME "faults: ${fault}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults/${fault}.sh
+    $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties("faults: ${fault}" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
 endforeach()
