@@ -104,17 +104,6 @@ void refuse_other_method_options(const Arguments& args, bool no_prior) {
   }
 }
 
-inversion::DirectFitOptions read_direct_options(const Arguments& args, size_t stages) {
-  inversion::DirectFitOptions direct;
-  direct.template_rings = args.get_int("rings", inversion::kDirectTemplateRings);
-  direct.texture_resolution = args.get_int("texture-size", inversion::kDirectTextureResolution);
-  if (args.has("texture-start")) {
-    direct.texture_start = inversion::parse_texture_start(*args.get("texture-start"));
-  }
-  inversion::validate(direct, stages);
-  return direct;
-}
-
 void read_metric_options(const Arguments& args, const inversion::InversionOptions& options,
                          evaluation::ReconstructionMetricsOptions& metrics) {
   metrics.surface.samples = args.get_int("surface-samples", metrics::kDefaultSurfaceSamples);
@@ -194,7 +183,7 @@ int run_evaluation(const Arguments& args) {
       args, no_prior ? inversion::direct_fit_inversion_options() : inversion::InversionOptions());
   inversion::DirectFitOptions direct;
   if (no_prior) {
-    direct = read_direct_options(args, options.iterations.size());
+    direct = read_direct_fit_options(args, options.iterations.size());
   } else {
     settings.output.texture_size = args.get_int("texture-size", 0);
     reconstruction::validate(settings.output);

@@ -38,8 +38,8 @@ CSV
 status=$?
 [ "$status" = 1 ] || fail "exit status $status, not 1: $(cat err.txt)"
 grep -q "2 reconstructed, 0 already done, 2 failed" out.txt || fail "summary: $(cat out.txt)"
-grep -q "error: item 1 (list/huge.png): out of memory" err.txt || fail "huge.png's row not named: $(cat err.txt)"
-grep -q "error: item 2 (list/c.png)" err.txt || fail "the camera folder's row not named: $(cat err.txt)"
+grep -q "error: item 1 (list/huge.png): list/huge.png: image header says 100000x100000" err.txt || fail "huge.png's row not named: $(cat err.txt)"
+grep -q "error: item 2 (list/c.png): list/cameras: is not a file" err.txt || fail "the camera folder's row not named: $(cat err.txt)"
 grep -q "internal error" err.txt && fail "a row's failure ended the batch: $(cat err.txt)"
 for item in a b; do
   [ -s "out/$item/report.json" ] || fail "good row $item did not finish"

@@ -40,7 +40,7 @@ mode = sys.argv[1]
 rows = {r['id']: r for r in csv.DictReader(open(mode + '/manifest.csv'))}
 assert rows['good1']['status'] == 'ok' and rows['good2']['status'] == 'ok', rows
 assert rows['bad']['status'] == 'skipped', rows['bad']
-assert 'huge.json' in rows['bad']['reason'] and 'not finite' in rows['bad']['reason'], rows['bad']
+assert rows['bad']['reason'].startswith('ds/huge.json: camera "scale" must be in'), rows['bad']
 PY
   grep -q "skipped bad (row 2): .*huge.json" err.txt || fail "$mode: no log line naming huge.json"
 done

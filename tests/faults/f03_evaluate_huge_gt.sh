@@ -21,7 +21,7 @@ row good car.png car_mask.png car.json gt/sample.obj
 timeout 120 "$meshinv" evaluate ds/manifest.csv "${fast[@]}" -o eval 2> err.txt
 rc=$?
 [ "$rc" = 0 ] || fail "evaluate exited $rc (124: it ran away): $(cat err.txt)"
-grep -q "skipped huge: ds/gt/huge.obj: vertex 0 has x = 1e+38, beyond ±1e6" err.txt ||
+grep -q "skipped huge: ds/gt/huge.obj: line 3: vertex 0 has coordinate '1e38'" err.txt ||
   fail "huge.obj not refused with its vertex: $(cat err.txt)"
 grep -q "skipped far: ds/gt/far.obj: vertex 3 has z = 2e+06, beyond ±1e6" err.txt ||
   fail "far.obj not refused with its vertex: $(cat err.txt)"

@@ -37,9 +37,9 @@ row good car.png car_mask.png car.json gt/sample.obj
 "$meshinv" evaluate ds/manifest.csv "${fast[@]}" -o eval 2> err.txt
 rc=$?
 [ "$rc" = 0 ] || fail "evaluate exited $rc: $(cat err.txt)"
-grep -q "skipped nan: ds/gt/nan.ply: vertex 2 has y = nan: the coordinates must be finite" err.txt ||
+grep -q "skipped nan: ds/gt/nan.ply: vertex 2 has coordinate nan" err.txt ||
   fail "nan.ply not refused with its vertex: $(cat err.txt)"
-grep -q "skipped inf: ds/gt/inf.ply: vertex 2 has y = inf: the coordinates must be finite" err.txt ||
+grep -q "skipped inf: ds/gt/inf.ply: vertex 2 has coordinate inf" err.txt ||
   fail "inf.ply not refused with its vertex: $(cat err.txt)"
 [ -s eval/items/good/item.json ] || fail "the good row was not evaluated: $(cat err.txt)"
 for id in nan inf; do [ ! -e "eval/items/$id" ] || fail "refused row $id left eval/items/$id"; done

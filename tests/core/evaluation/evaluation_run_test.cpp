@@ -114,7 +114,7 @@ TEST_CASE("evaluation item input: real files read, bad ones named with the probl
   dataset::DatasetRow folder_camera = good;
   folder_camera.camera = "chicken";
   CHECK_THROWS_WITH_AS(read_item_input(scratch.file(""), folder_camera),
-                       doctest::Contains((scratch.file("chicken") + ": cannot be read").c_str()),
+                       doctest::Contains((scratch.file("chicken") + ": is not a file").c_str()),
                        Error);
 
   // The chicken with one coordinate beyond ±1e6 (finding F3).

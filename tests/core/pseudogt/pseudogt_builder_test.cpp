@@ -126,7 +126,7 @@ TEST_CASE("pseudo-GT builder: a per-asset set training reads, kept whole by a re
   CHECK(first.summary.computed == 3);
   const ItemOutcome& bad = first.build.outcomes[1];
   CHECK_FALSE(bad.ok);
-  CHECK(bad.reason.find(ds + "/absurd.json: the mesh fit is not finite") == 0);
+  CHECK(bad.reason.find(ds + "/absurd.json: camera \"scale\" must be in") == 0);
   REQUIRE(first.build.assets.size() == 1);
   CHECK(first.build.assets[0].record["views"] == 3);
 

@@ -209,10 +209,9 @@ TEST_CASE("the staging form writes nothing visible until the caller commits") {
   {
     StagingFolder staging(folder.file("item"));
     const JobOutcome outcome = stage_reconstruction_job(method, job, {}, staging);
-    const std::vector<std::string> before = entries(folder.file("item"));
-    REQUIRE(before.size() == 1);  // only the hidden staging folder
-    CHECK(before[0].front() == '.');
-    CHECK(!fs::exists(folder.file("item/report.json")));
+    // Staged beside the output folder, which appears only at the commit.
+    CHECK(!fs::exists(folder.file("item")));
+    CHECK(fs::path(staging.file("report.json")).parent_path().filename().string().front() == '.');
     CHECK(fs::exists(staging.file("report.json")));
     std::ofstream(staging.file("extra.json")) << "{}\n";  // the caller's own file
     staging.commit();
