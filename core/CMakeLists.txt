@@ -69,6 +69,7 @@ add_library(meshinv_core STATIC
   render/tile_bins.cpp
   render/turntable.cpp
   train/batch_renderer.cpp
+  train/fitted_template.cpp
   train/gan_losses.cpp
   train/gan_trainer.cpp
   train/generator_average.cpp
@@ -110,6 +111,13 @@ install(FILES ${prior_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/c
 
 # SVG curves of the inversion and of training (no CGAL).
 add_subdirectory(plot)
+
+# The run of `meshinv train` (start or resume, the loop, the checkpoints and products): apart from
+# meshinv::core because it draws the loss curves through meshinv::plot.
+add_library(meshinv_training_run STATIC train/training_run.cpp)
+add_library(meshinv::training_run ALIAS meshinv_training_run)
+meshinv_target_warnings(meshinv_training_run)
+target_link_libraries(meshinv_training_run PUBLIC meshinv::plot)
 
 # Reconstruction output files, shared by the CLI and the MeshLab plugin (links CGAL through postprocess).
 add_subdirectory(reconstruction)

@@ -71,7 +71,9 @@ add_executable(meshinv_tests
   core/train/pseudogt_dataset_test.cpp
   core/train/sample_grid_test.cpp
   core/train/spectral_norm_binding_test.cpp
+  core/train/fitted_template_test.cpp
   core/train/training_report_test.cpp
+  core/train/training_run_test.cpp
   core/train/uv_discriminator_test.cpp
   core/train/virtual_mirroring_test.cpp
   geometry/camera_json_test.cpp
@@ -103,7 +105,7 @@ add_executable(meshinv_tests
   plugin/meshinv_facade_test.cpp
 )
 meshinv_target_warnings(meshinv_tests)
-target_link_libraries(meshinv_tests PRIVATE meshinv::plot meshinv::test_support)
+target_link_libraries(meshinv_tests PRIVATE meshinv::plot meshinv::training_run meshinv::test_support)
 # The facade test runs the command line too (the same answer from both front ends).
 add_dependencies(meshinv_tests meshinv)
 set_source_files_properties(plugin/meshinv_facade_test.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -29,4 +29,4 @@ target_link_libraries(meshinv PRIVATE meshinv::core meshinv::assets meshinv::dat
   nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 install(TARGETS meshinv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # train draws its loss curves through meshinv::plot (no CGAL of its own).
-target_link_libraries(meshinv PRIVATE meshinv::plot)
+target_link_libraries(meshinv PRIVATE meshinv::plot meshinv::training_run)

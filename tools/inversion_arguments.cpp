@@ -14,6 +14,18 @@ double weight_option(const Arguments& args, const std::string& name, double fall
   return weight;
 }
 
+// The option's value read by `parse`, whose error then names the option; `fallback` without it.
+template <typename Value>
+Value parsed_option(const Arguments& args, const std::string& name,
+                    Value (*parse)(const std::string&), Value fallback) {
+  if (!args.has(name)) return fallback;
+  try {
+    return parse(*args.get(name));
+  } catch (const Error& error) {
+    throw Error("option --" + name + ": " + error.what());
+  }
+}
+
 }  // namespace
 
 const std::vector<OptionSpec>& inversion_option_specs() {
@@ -74,33 +86,16 @@ inversion::InversionOptions read_inversion_options(const Arguments& args,
       args.get_int("init-samples", options.init_samples, 0, inversion::kMaxInitSamples);
   options.init_finalists =
       args.get_int("init-finalists", options.init_finalists, 0, inversion::kMaxInitSamples);
-  if (args.has("iterations")) {
-    try {
-      options.iterations = inversion::parse_stage_iterations(*args.get("iterations"));
-    } catch (const Error& error) {
-      throw Error(std::string("option --iterations: ") + error.what());
-    }
-  }
+  options.iterations =
+      parsed_option(args, "iterations", inversion::parse_stage_iterations, options.iterations);
 
   loss::LossOptions& losses = options.losses;
-  loss::MaskLoss mask_loss = loss::MaskLoss::chamfer;
-  if (args.has("mask-loss")) {
-    try {
-      mask_loss = loss::parse_mask_loss(*args.get("mask-loss"));
-    } catch (const Error& error) {
-      throw Error(std::string("option --mask-loss: ") + error.what());
-    }
-  }
+  const loss::MaskLoss mask_loss =
+      parsed_option(args, "mask-loss", loss::parse_mask_loss, loss::MaskLoss::chamfer);
   loss::select_mask_loss(losses, mask_loss,
                          weight_option(args, "mask-weight", loss::kChamferMaskWeight));
-  loss::TextureLoss texture_loss = loss::TextureLoss::chamfer;
-  if (args.has("texture-loss")) {
-    try {
-      texture_loss = loss::parse_texture_loss(*args.get("texture-loss"));
-    } catch (const Error& error) {
-      throw Error(std::string("option --texture-loss: ") + error.what());
-    }
-  }
+  const loss::TextureLoss texture_loss =
+      parsed_option(args, "texture-loss", loss::parse_texture_loss, loss::TextureLoss::chamfer);
   loss::select_texture_loss(
       losses, texture_loss,
       weight_option(args, "texture-weight", loss::kChamferTexturePixelWeight));

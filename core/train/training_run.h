@@ -1,0 +1,47 @@
+#pragma once
+// The run of `meshinv train`: start fresh or resume from the work folder's checkpoint, step the
+// trainer to the requested iteration, stop at the first non-finite loss, and at every checkpoint
+// (and at the end) write the checkpoint with, beside it, the loss log, the loss curves, the
+// iteration's sample grid and the report; finally the averaged generator as the model. Apart from
+// meshinv::core because it draws the curves through meshinv::plot.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/plot/training_curves_svg.h"
+#include "core/train/gan_trainer.h"
+#include "geometry/cancellation.h"
+
+namespace meshinv::train {
+
+struct TrainingRunSettings {
+  std::string pseudogt;  // the set's folder, as given (for the report)
+  std::string output;    // the model file
+  std::string work;      // checkpoint, log, curves, samples and report
+  int iterations = 0;    // train until this many iterations in total
+  int checkpoint_every = 0;
+  int seed = 0;
+  bool resume = false;
+  Cancellation cancellation;  // polled before every iteration
+};
+
+// The checkpoint in `work`.
+std::string checkpoint_path(const std::string& work);
+
+// The log's losses as plain series per step kind, for the plot library.
+plot::TrainingLosses training_losses(const std::vector<IterationLog>& log);
+
+// Loads the work folder's checkpoint with `settings.resume`, else makes sure a fresh run
+// overwrites none; creates the work folder. Throws meshinv::Error naming the checkpoint when
+// there is none to resume, one not to overwrite, or one past `settings.iterations`.
+void start_or_resume(GanTrainer& trainer, const TrainingRunSettings& settings);
+
+// Steps `trainer` to `settings.iterations`, calling `on_iteration` after each step (for the
+// progress), writes the products at every checkpoint and at the end, then the model. `items` is
+// the set's size (for the report). Throws meshinv::Error naming the last checkpoint when a loss
+// is not finite, meshinv::Cancelled when cancelled.
+void run_training(GanTrainer& trainer, const TrainingRunSettings& settings, int items,
+                  const Mesh& template_mesh,
+                  const std::function<void(const IterationLog&)>& on_iteration);
+
+}  // namespace meshinv::train
