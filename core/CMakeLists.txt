@@ -54,20 +54,26 @@ add_library(meshinv_core STATIC
   nn/upsample.cpp
   nn/winograd3x3.cpp
   prior/class_rule.cpp
+  prior/generated_sample.cpp
   prior/generator.cpp
   prior/generator_config.cpp
   prior/generator_file.cpp
+  prior/latent_file.cpp
   prior/latent_sampling.cpp
   prior/res_block_up.cpp
+  prior/template_rings.cpp
   pseudogt/gradient_visibility.cpp
   pseudogt/mesh_fit.cpp
   pseudogt/mesh_map_file.cpp
   pseudogt/pseudogt_set.cpp
   pseudogt/visibility_agreement.cpp
   render/renderer.cpp
+  render/render_files.cpp
+  render/render_input.cpp
   render/texture_splats.cpp
   render/tile_bins.cpp
   render/turntable.cpp
+  render/turntable_files.cpp
   train/batch_renderer.cpp
   train/gan_losses.cpp
   train/gan_trainer.cpp
@@ -75,6 +81,7 @@ add_library(meshinv_core STATIC
   train/patch_discriminator.cpp
   train/pseudogt_dataset.cpp
   train/sample_grid.cpp
+  train/sample_grid_file.cpp
   train/spectral_norm_binding.cpp
   train/trainable_generator.cpp
   train/training_config.cpp

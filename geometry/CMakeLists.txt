@@ -15,6 +15,7 @@ add_library(meshinv_geometry STATIC
   mesh_from_arrays.cpp
   mesh_io.cpp
   mesh_map_decoder.cpp
+  mesh_texture_path.cpp
   npy.cpp
   obj_scan.cpp
   output_folder.cpp
@@ -25,6 +26,7 @@ add_library(meshinv_geometry STATIC
   template_sphere.cpp
   texture_image.cpp
   texture_projection.cpp
+  unit_ball_fit.cpp
   user_paths.cpp
   uv_atlas.cpp
 )

@@ -49,8 +49,11 @@ add_executable(meshinv_tests
   core/plot/loss_curves_svg_test.cpp
   core/plot/training_curves_svg_test.cpp
   core/prior/class_rule_test.cpp
+  core/prior/generated_sample_test.cpp
   core/prior/generator_test.cpp
+  core/prior/latent_file_test.cpp
   core/prior/res_block_up_test.cpp
+  core/prior/template_rings_test.cpp
   core/pseudogt/gradient_visibility_test.cpp
   core/pseudogt/mesh_fit_test.cpp
   core/reconstruction/reconstruction_job_test.cpp
@@ -60,9 +63,12 @@ add_executable(meshinv_tests
   core/reconstruction/batch_list_test.cpp
   core/reconstruction/staging_folder_test.cpp
   core/render/renderer_test.cpp
+  core/render/render_files_test.cpp
+  core/render/render_input_test.cpp
   core/render/span_kernels_test.cpp
   core/render/texture_splats_test.cpp
   core/render/turntable_test.cpp
+  core/render/turntable_files_test.cpp
   geometry/assets/canonical_frame_test.cpp
   geometry/assets/texture_atlas_test.cpp
   core/train/gan_losses_test.cpp
@@ -70,6 +76,7 @@ add_executable(meshinv_tests
   core/train/patch_discriminator_test.cpp
   core/train/pseudogt_dataset_test.cpp
   core/train/sample_grid_test.cpp
+  core/train/sample_grid_file_test.cpp
   core/train/spectral_norm_binding_test.cpp
   core/train/training_report_test.cpp
   core/train/uv_discriminator_test.cpp
@@ -83,6 +90,7 @@ add_executable(meshinv_tests
   geometry/mesh_from_arrays_test.cpp
   geometry/half_mesh_map_decoder_test.cpp
   geometry/mesh_map_decoder_test.cpp
+  geometry/mesh_texture_path_test.cpp
   geometry/metrics/image_metrics_test.cpp
   geometry/metrics/metric_meshes.cpp
   geometry/metrics/surface_chamfer_test.cpp
@@ -91,6 +99,8 @@ add_executable(meshinv_tests
   geometry/process_tag_test.cpp
   geometry/postprocess/mesh_checks_test.cpp
   geometry/postprocess/postprocess_test.cpp
+  geometry/postprocess/postprocess_file_test.cpp
+  geometry/postprocess/postprocess_summary_test.cpp
   geometry/postprocess/subdivide_test.cpp
   geometry/postprocess/surface_mesh_conversion_test.cpp
   geometry/postprocess/test_meshes.cpp
@@ -98,6 +108,7 @@ add_executable(meshinv_tests
   geometry/symmetry_test.cpp
   geometry/template_sphere_test.cpp
   geometry/texture_projection_test.cpp
+  geometry/unit_ball_fit_test.cpp
   geometry/user_paths_test.cpp
   geometry/embree_scene_test.cpp
   plugin/meshinv_facade_test.cpp

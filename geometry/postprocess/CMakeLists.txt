@@ -8,7 +8,9 @@ find_package(CGAL REQUIRED)
 add_library(meshinv_postprocess STATIC
   mesh_checks.cpp
   postprocess.cpp
+  postprocess_file.cpp
   postprocess_report_json.cpp
+  postprocess_summary.cpp
   subdivide.cpp
   surface_mesh_conversion.cpp
   weld_seams.cpp
