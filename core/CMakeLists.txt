@@ -121,6 +121,7 @@ add_subdirectory(evaluation)
 # meshinv::core because it imports the assets (meshinv::assets, assimp).
 add_library(meshinv_dataset_render STATIC
   dataset/dataset_render.cpp
+  dataset/dataset_run.cpp
   dataset/prepared_asset.cpp
 )
 add_library(meshinv::dataset_render ALIAS meshinv_dataset_render)

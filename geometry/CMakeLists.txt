@@ -27,6 +27,7 @@ add_library(meshinv_geometry STATIC
   texture_projection.cpp
   user_paths.cpp
   uv_atlas.cpp
+  uv_checker.cpp
 )
 add_library(meshinv::geometry ALIAS meshinv_geometry)
 set_target_properties(meshinv_geometry PROPERTIES EXPORT_NAME geometry)

@@ -7,6 +7,7 @@ add_executable(meshinv_tests
   test_main.cpp
   core/dataset/dataset_test.cpp
   core/dataset/dataset_render_test.cpp
+  core/dataset/dataset_run_test.cpp
   core/dataset/item_seed_test.cpp
   core/dataset/split_test.cpp
   core/inversion/direct_fit_test.cpp
@@ -55,6 +56,7 @@ add_executable(meshinv_tests
   core/pseudogt/mesh_fit_test.cpp
   core/reconstruction/reconstruction_job_test.cpp
   core/pseudogt/pseudogt_builder_test.cpp
+  core/pseudogt/pseudogt_inputs_test.cpp
   core/pseudogt/pseudogt_set_test.cpp
   core/pseudogt/shape_fits_test.cpp
   core/reconstruction/batch_list_test.cpp
@@ -97,6 +99,7 @@ add_executable(meshinv_tests
   geometry/postprocess/weld_seams_test.cpp
   geometry/symmetry_test.cpp
   geometry/template_sphere_test.cpp
+  geometry/uv_checker_test.cpp
   geometry/texture_projection_test.cpp
   geometry/user_paths_test.cpp
   geometry/embree_scene_test.cpp

@@ -18,7 +18,6 @@ add_executable(meshinv
   render_command.cpp
   template_command.cpp
   train_command.cpp
-  uv_checker.cpp
 )
 meshinv_target_warnings(meshinv)
 find_package(nlohmann_json 3 REQUIRED)

@@ -102,12 +102,7 @@ pseudogt::PseudoGtSettings read_settings(const Arguments& args, pseudogt::Summar
   s.resolution = args.get_int("resolution", 512);
   if (s.resolution < 8 || s.resolution > 4096) throw Error("--resolution must be in 8..4096");
   summary.split = dataset::parse_split(args.get("split").value_or("train"));
-  const std::string shape_fit = args.get("shape-fit").value_or("per-asset");
-  if (shape_fit != "per-asset" && shape_fit != "per-view") {
-    throw Error("--shape-fit must be per-asset or per-view, got '" + shape_fit + "'");
-  }
-  s.shape_fit =
-      shape_fit == "per-asset" ? pseudogt::ShapeFit::per_asset : pseudogt::ShapeFit::per_view;
+  s.shape_fit = pseudogt::parse_shape_fit(args.get("shape-fit").value_or("per-asset"));
   s.fit = read_fit_options(args, s.shape_fit);
   summary.template_rings = args.get_int("template-rings", 16);
   if (summary.template_rings != 16 && summary.template_rings != 31) {

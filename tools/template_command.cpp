@@ -4,9 +4,9 @@
 #include "geometry/error.h"
 #include "geometry/mesh_io.h"
 #include "geometry/template_sphere.h"
+#include "geometry/uv_checker.h"
 #include "tools/arguments.h"
 #include "tools/commands.h"
-#include "tools/uv_checker.h"
 
 namespace meshinv::cli {
 namespace {

@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include "core/dataset/dataset_manifest.h"
+#include "geometry/error.h"
 
 namespace meshinv::pseudogt {
 namespace {
@@ -24,6 +25,12 @@ bool usable_id(const std::string& id) {
 
 const char* shape_fit_name(ShapeFit fit) {
   return fit == ShapeFit::per_asset ? "per-asset" : "per-view";
+}
+
+ShapeFit parse_shape_fit(const std::string& text) {
+  if (text == "per-asset") return ShapeFit::per_asset;
+  if (text == "per-view") return ShapeFit::per_view;
+  throw Error("--shape-fit must be per-asset or per-view, got '" + text + "'");
 }
 
 std::vector<PseudoGtInput> read_pseudogt_inputs(const std::string& manifest, dataset::Split split) {

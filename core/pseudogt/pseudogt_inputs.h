@@ -17,6 +17,8 @@ enum class ShapeFit { per_asset, per_view };
 
 // "per-asset" or "per-view".
 const char* shape_fit_name(ShapeFit fit);
+// The word shape_fit_name writes; anything else is a meshinv::Error naming the option --shape-fit.
+ShapeFit parse_shape_fit(const std::string& text);
 
 struct PseudoGtSettings {
   std::filesystem::path output;  // the set's folder

@@ -4,8 +4,8 @@
 // (dark south, light north), so orientation, seam and poles can be read off any render.
 #include "geometry/image_io.h"
 
-namespace meshinv::cli {
+namespace meshinv {
 
 Image make_uv_checker(int size);
 
-}  // namespace meshinv::cli
+}  // namespace meshinv

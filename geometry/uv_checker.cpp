@@ -1,8 +1,8 @@
-#include "tools/uv_checker.h"
+#include "geometry/uv_checker.h"
 
 #include <cmath>
 
-namespace meshinv::cli {
+namespace meshinv {
 namespace {
 
 constexpr int kCells = 16;
@@ -33,4 +33,4 @@ Image make_uv_checker(int size) {
   return image;
 }
 
-}  // namespace meshinv::cli
+}  // namespace meshinv
