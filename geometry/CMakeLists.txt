@@ -29,6 +29,7 @@ add_library(meshinv_geometry STATIC
   unit_ball_fit.cpp
   user_paths.cpp
   uv_atlas.cpp
+  uv_checker.cpp
 )
 add_library(meshinv::geometry ALIAS meshinv_geometry)
 set_target_properties(meshinv_geometry PROPERTIES EXPORT_NAME geometry)
