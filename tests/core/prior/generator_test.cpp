@@ -9,6 +9,7 @@
 #include "core/prior/generator_file.h"
 #include "geometry/error.h"
 #include "tests/core/nn/gradient_check.h"
+#include "tests/core/prior/small_generator_config.h"
 #include "tests/test_support.h"
 
 using namespace meshinv;
@@ -16,16 +17,7 @@ using namespace meshinv::prior;
 
 namespace {
 
-// 8² mesh map, 128² texture, a few channels per block: milliseconds per forward.
-GeneratorConfig small_config() {
-  GeneratorConfig config;
-  config.latent_dim = 6;
-  config.class_count = 4;
-  config.mesh_resolution = 8;
-  config.texture_resolution = 128;
-  config.widths = {8, 8, 6, 6, 4, 4, 4, 3, 5};
-  return config;
-}
+GeneratorConfig small_config() { return test::small_generator_config(4); }
 
 // Random weights everywhere, the mesh head included (it is zero after initialisation), and
 // running statistics away from (0, 1).
