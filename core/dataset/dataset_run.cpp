@@ -11,6 +11,7 @@
 #include "core/dataset/prepared_asset.h"
 #include "geometry/atomic_output.h"
 #include "geometry/contact_sheet.h"
+#include "geometry/elapsed.h"
 
 namespace meshinv::dataset {
 namespace {
@@ -21,10 +22,6 @@ using Clock = std::chrono::steady_clock;
 
 constexpr int kSheetItems = 24;  // pictures on the sample contact sheet
 constexpr int kSheetColumns = 6;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 struct Timings {
   double assets = 0, render = 0, total = 0;

@@ -12,6 +12,7 @@
 #include "core/reconstruction/reconstruction_job.h"
 #include "core/reconstruction/staging_folder.h"
 #include "geometry/contact_sheet.h"
+#include "geometry/elapsed.h"
 #include "geometry/error.h"
 
 namespace meshinv::evaluation {
@@ -21,10 +22,6 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // The job of a row: its photo and mask, the dataset camera (of the whole photo) unless the run
 // estimates it, the row's class for a model that has classes (the manifest gives 0 for a

@@ -4,15 +4,12 @@
 
 #include "core/evaluation/camera_alignment.h"
 #include "core/render/renderer.h"
+#include "geometry/elapsed.h"
 
 namespace meshinv::evaluation {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 // The dataset mask as 0/1 (8-bit PNG masks read as [0, 1]).
 Image binary_mask(const Image& mask) {

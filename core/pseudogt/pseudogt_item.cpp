@@ -11,6 +11,7 @@
 #include "geometry/atomic_output.h"
 #include "geometry/camera_json.h"
 #include "geometry/contact_sheet.h"
+#include "geometry/elapsed.h"
 #include "geometry/error.h"
 
 namespace meshinv::pseudogt {
@@ -21,10 +22,6 @@ using Json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
 constexpr int kSheetCell = 160;  // pixels per preview picture
-
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 // Nearest-neighbour picture of `image` at size × size with its RGB (alpha composited over a grey
 // checkerboard, so that empty texels read as empty).

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "geometry/atomic_output.h"
+#include "geometry/elapsed.h"
 #include "geometry/error.h"
 
 namespace meshinv::pseudogt {
@@ -15,10 +16,6 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 // Lists every item's status in the asset's record and writes it (after the asset's items).
 void write_asset_record(const PseudoGtSettings& s, const std::vector<PseudoGtInput>& inputs,
