@@ -143,6 +143,9 @@ add_library(meshinv::dataset_render ALIAS meshinv_dataset_render)
 meshinv_target_warnings(meshinv_dataset_render)
 target_link_libraries(meshinv_dataset_render
   PUBLIC meshinv::core meshinv::assets nlohmann_json::nlohmann_json)
+# The committed asset tables (samples/datasets/), the default of `meshinv dataset render --table`.
+target_compile_definitions(meshinv_dataset_render PRIVATE
+  MESHINV_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 
 # Building a pseudo-GT set (`meshinv pseudogt`, docs/pseudogt.md): the inputs, the per-view and
 # per-asset fits, the items and the set's summary. Apart from meshinv::core because the shape

@@ -29,8 +29,9 @@ void add_textured_face(Mesh& mesh, const std::array<Corner, 3>& corners) {
 }  // namespace
 
 Mesh make_template_sphere(int rings, int segments) {
-  if (rings < 2 || segments < 3) {
-    throw Error("template sphere: needs at least 2 rings and 3 segments (got rings = " +
+  if (rings < 2 || segments < 3 || rings > kMaxTemplateSide || segments > kMaxTemplateSide) {
+    throw Error("template sphere: needs 2 to " + std::to_string(kMaxTemplateSide) +
+                " rings and 3 to " + std::to_string(kMaxTemplateSide) + " segments (got rings = " +
                 std::to_string(rings) + ", segments = " + std::to_string(segments) + ")");
   }
   const double pi = std::acos(-1.0);

@@ -19,7 +19,9 @@ inline constexpr int kTemplateSegments = 32;
 //   other way round for an odd one (as Blender exported the 16- and 31-ring templates), so the
 //   triangulation is mirror-symmetric about x = 0.
 // Vertex order: south pole, rings from south to north (each from u = 0), north pole.
-// Throws meshinv::Error for rings < 2 or segments < 3.
+// Throws meshinv::Error for rings < 2 or segments < 3, or either above kMaxTemplateSide (a
+// million vertices at most; the models use 16 or 31 rings of 32 segments).
+inline constexpr int kMaxTemplateSide = 1024;
 Mesh make_template_sphere(int rings, int segments = kTemplateSegments);
 
 }  // namespace meshinv

@@ -21,4 +21,18 @@ std::string with_user_paths(const std::string& text) {
   return result;
 }
 
+std::string filesystem_error_message(const std::filesystem::filesystem_error& error) {
+  std::string problem = error.what();
+  const std::string prefix = "filesystem error: ";
+  if (problem.compare(0, prefix.size(), prefix) == 0) problem.erase(0, prefix.size());
+  const size_t paths = problem.find(" [");
+  if (paths != std::string::npos) problem.erase(paths);
+  if (error.path1().empty()) return problem;
+  std::string message = with_user_paths(error.path1().string()) + ": " + problem;
+  if (!error.path2().empty()) {
+    message += " (with " + with_user_paths(error.path2().string()) + ")";
+  }
+  return message;
+}
+
 }  // namespace meshinv

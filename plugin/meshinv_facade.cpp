@@ -16,6 +16,7 @@
 #include "core/reconstruction/result_summary.h"
 #include "geometry/error.h"
 #include "geometry/mesh_from_arrays.h"
+#include "geometry/user_paths.h"
 #include "plugin/facade_mesh.h"
 
 namespace meshinv::facade {
@@ -144,6 +145,8 @@ Result guarded(Work&& work) noexcept {
     return result;
   } catch (const std::bad_alloc&) {
     error = "out of memory";
+  } catch (const std::filesystem::filesystem_error& e) {
+    error = filesystem_error_message(e);
   } catch (const std::exception& e) {
     error = e.what();
   } catch (...) {

@@ -9,20 +9,16 @@ add_executable(meshinv
   generate_command.cpp
   inversion_arguments.cpp
   meshinv.cpp
-  number_list.cpp
   postprocess_command.cpp
   progress_bar.cpp
   pseudogt_command.cpp
   reconstruct_command.cpp
-  shard.cpp
   render_command.cpp
   template_command.cpp
   train_command.cpp
 )
 meshinv_target_warnings(meshinv)
 find_package(nlohmann_json 3 REQUIRED)
-# The committed asset tables (samples/datasets/), the default of `meshinv dataset render --table`.
-target_compile_definitions(meshinv PRIVATE MESHINV_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 find_package(OpenMP REQUIRED)
 target_link_libraries(meshinv PRIVATE meshinv::core meshinv::assets meshinv::dataset_render meshinv::pseudogt meshinv::postprocess meshinv::reconstruction meshinv::evaluation
   nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <sstream>
 
 #include "geometry/error.h"
 
@@ -42,20 +44,38 @@ std::string Arguments::require(const std::string& name) const {
   return *value;
 }
 
+namespace {
+
+// `text` read whole as a decimal integer, or nothing.
+std::optional<int> whole_int(const std::string& text) {
+  size_t used = 0;
+  try {
+    const int value = std::stoi(text, &used);
+    if (used > 0 && used == text.size()) return value;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+// `text` read whole as a finite number, or nothing.
+std::optional<double> whole_number(const std::string& text) {
+  size_t used = 0;
+  try {
+    const double value = std::stod(text, &used);
+    if (used > 0 && used == text.size() && std::isfinite(value)) return value;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 int Arguments::get_int(const std::string& name, int fallback) const {
   const auto value = get(name);
   if (!value) return fallback;
-  size_t used = 0;
-  int parsed = 0;
-  try {
-    parsed = std::stoi(*value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != value->size()) {
-    throw Error("option --" + name + " expects an integer, got '" + *value + "'");
-  }
-  return parsed;
+  const auto parsed = whole_int(*value);
+  if (!parsed) throw Error("option --" + name + " expects an integer, got '" + *value + "'");
+  return *parsed;
 }
 
 int Arguments::get_int(const std::string& name, int fallback, int minimum, int maximum) const {
@@ -85,17 +105,48 @@ uint64_t Arguments::get_seed(const std::string& name, uint64_t fallback) const {
 std::optional<double> Arguments::get_number(const std::string& name) const {
   const auto value = get(name);
   if (!value) return std::nullopt;
-  size_t used = 0;
-  double parsed = 0;
-  try {
-    parsed = std::stod(*value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != value->size() || !std::isfinite(parsed)) {
-    throw Error("option --" + name + " expects a number, got '" + *value + "'");
-  }
+  const auto parsed = whole_number(*value);
+  if (!parsed) throw Error("option --" + name + " expects a number, got '" + *value + "'");
   return parsed;
+}
+
+double Arguments::get_number(const std::string& name, double fallback, double minimum,
+                             double maximum) const {
+  const double value = get_number(name).value_or(fallback);
+  if (has(name) && !(value >= minimum && value <= maximum)) {
+    std::ostringstream range;
+    range << "[" << minimum << ", " << maximum << "]";
+    throw Error("option --" + name + " must be in " + range.str() + ", got " + *get(name));
+  }
+  return value;
+}
+
+std::optional<std::vector<double>> Arguments::get_positive_numbers(const std::string& name) const {
+  const auto text = get(name);
+  if (!text) return std::nullopt;
+  std::vector<double> values;
+  std::stringstream cells(*text);
+  for (std::string cell; std::getline(cells, cell, ',');) {
+    const auto v = whole_number(cell);
+    if (!v || *v <= 0) {
+      throw Error("option --" + name + " expects positive numbers separated by commas, got '" +
+                  *text + "'");
+    }
+    values.push_back(*v);
+  }
+  if (values.empty()) throw Error("option --" + name + " is empty");
+  return values;
+}
+
+std::pair<int, int> Arguments::get_shard() const {
+  const auto text = get("shard");
+  if (!text) return {0, 1};
+  const size_t slash = text->find('/');
+  if (slash != std::string::npos) {
+    const auto i = whole_int(text->substr(0, slash)), n = whole_int(text->substr(slash + 1));
+    if (i && n && *n >= 1 && *i >= 0 && *i < *n) return {*i, *n};
+  }
+  throw Error("option --shard expects i/N with 0 <= i < N, got '" + *text + "'");
 }
 
 std::string usage_lines(const std::vector<OptionSpec>& options) {
@@ -106,6 +157,13 @@ std::string usage_lines(const std::vector<OptionSpec>& options) {
     text += left + o.help + "\n";
   }
   return text;
+}
+
+bool printed_help(const Arguments& args, const std::string& usage,
+                  const std::vector<OptionSpec>& options) {
+  if (!args.has("help")) return false;
+  std::cout << usage << usage_lines(options);
+  return true;
 }
 
 }  // namespace meshinv::cli

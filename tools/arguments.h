@@ -1,11 +1,14 @@
 #pragma once
-// Command-line options of one subcommand: `--name value` pairs, `--flag`s and positionals.
-// Unknown options are an error that lists the valid ones.
+// Command-line options of one subcommand: `--name value` pairs, `--flag`s and positionals, and
+// the typed readings of their values. Unknown options are an error that lists the valid ones;
+// every reading's error names its option.
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace meshinv::cli {
@@ -28,12 +31,20 @@ class Arguments {
   int get_int(const std::string& name, int fallback) const;
   // The same, and throws meshinv::Error naming the option unless the value is in
   // [minimum, maximum].
-  int get_int(const std::string& name, int fallback, int minimum, int maximum) const;
+  int get_int(const std::string& name, int fallback, int minimum,
+              int maximum = std::numeric_limits<int>::max()) const;
   // A random seed: one rule for every command, a decimal integer in [0, 2^63) (JSON reports
   // and doubles keep it exactly up to 2^53; a uint64 holds every value of the range).
   uint64_t get_seed(const std::string& name, uint64_t fallback) const;
   // The option's value as a finite number, if given; throws meshinv::Error for anything else.
   std::optional<double> get_number(const std::string& name) const;
+  // The same with a fallback, and an error unless the value is in [minimum, maximum].
+  double get_number(const std::string& name, double fallback, double minimum, double maximum) const;
+  // One or more finite positive numbers separated by commas (--thresholds, --etas).
+  std::optional<std::vector<double>> get_positive_numbers(const std::string& name) const;
+  // `--shard i/N` of the batch commands (this process runs the items k with k mod N = i): (i, N)
+  // with 0 ≤ i < N; (0, 1) without the option.
+  std::pair<int, int> get_shard() const;
   const std::vector<std::string>& positionals() const { return positionals_; }
 
  private:
@@ -42,5 +53,9 @@ class Arguments {
 };
 
 std::string usage_lines(const std::vector<OptionSpec>& options);
+
+// With --help: prints `usage` and the option table, and returns true (the command then ends).
+bool printed_help(const Arguments& args, const std::string& usage,
+                  const std::vector<OptionSpec>& options);
 
 }  // namespace meshinv::cli

@@ -11,5 +11,8 @@ int run_dataset_command(int argc, char** argv);
 int run_pseudogt_command(int argc, char** argv);
 int run_train_command(int argc, char** argv);
 int run_evaluate_command(int argc, char** argv);
+// evaluate's subcommands (`usage`: evaluate's usage text): the Appendix C study, and compare A/ B/.
+int run_evaluate_sensitivity(int argc, char** argv, const char* usage);
+int run_evaluate_compare(int argc, char** argv, const char* usage);
 
 }  // namespace meshinv::cli

@@ -1,7 +1,5 @@
-// meshinv dataset render: a category dataset from real 3D assets (docs/datasets.md): N random
-// views of each asset of the table over plain or photo backgrounds, resumable, the same files for
-// any thread count. The run is core/dataset's (dataset_run.h); this file parses the options,
-// shows progress and prints.
+// meshinv dataset render: a category dataset from real 3D assets (docs/datasets.md), run by
+// core/dataset/dataset_run.h; this file parses the options, shows progress and prints.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -17,10 +15,6 @@
 #include "tools/commands.h"
 #include "tools/progress_bar.h"
 
-#ifndef MESHINV_SAMPLES_DIR
-#define MESHINV_SAMPLES_DIR ""
-#endif
-
 namespace meshinv::cli {
 namespace {
 
@@ -34,8 +28,7 @@ const std::vector<OptionSpec> kOptions = {
     {"backgrounds", true, "plain | photos | mixed (default mixed)"},
     {"split", true, "train | val | all (default all)"},
     {"table", true,
-     "asset table CSV (default: ASSETS_DIR/cars.csv, else the source tree's "
-     "samples/datasets/cars.csv)"},
+     "asset table CSV (default: ASSETS_DIR/cars.csv, else samples/datasets/cars.csv)"},
     {"photos", true, "folder of background photos (default ASSETS_DIR/backgrounds)"},
     {"threads", true, "render threads (default: all cores)"},
     {"quiet", false, "no progress bar"},
@@ -46,12 +39,6 @@ constexpr char kUsage[] =
     "usage: meshinv dataset render ASSETS_DIR -o OUT --views N [--size 256] [--seed S]\n"
     "       [--backgrounds plain|photos|mixed] [--split train|val|all] [--table cars.csv]\n";
 
-std::string default_table(const std::string& assets) {
-  const fs::path beside = fs::path(assets) / "cars.csv";
-  if (fs::exists(beside)) return beside.string();
-  return (fs::path(MESHINV_SAMPLES_DIR) / "datasets" / "cars.csv").string();
-}
-
 dataset::DatasetRunSettings read_options(const Arguments& args) {
   if (args.positionals().size() != 1)
     throw Error(std::string("expected one ASSETS_DIR\n") + kUsage);
@@ -59,19 +46,16 @@ dataset::DatasetRunSettings read_options(const Arguments& args) {
   o.assets = args.positionals()[0];
   if (!fs::is_directory(o.assets)) throw file_error(o.assets, "assets folder does not exist");
   o.out = args.require("output");
-  o.views = args.get_int("views", 0);
-  if (o.views < 1 || o.views > 9999) throw Error("option --views must be in [1, 9999]");
-  o.size = args.get_int("size", 256);
-  if (o.size < 16 || o.size > 4096) throw Error("option --size must be in [16, 4096]");
-  const int seed = args.get_int("seed", 0);
-  // A negative seed used to wrap around to another uint32 seed (campaign 2026-12-18's note).
-  if (seed < 0) throw Error("option --seed must be ≥ 0, got " + std::to_string(seed));
-  o.seed = uint32_t(seed);
+  if (!args.has("views")) throw Error("missing required option --views");
+  o.views = args.get_int("views", 0, 1, 9999);
+  o.size = args.get_int("size", 256, 16, 4096);
+  // In range: a negative seed used to wrap around to another uint32 (campaign 2026-12-18).
+  o.seed = uint32_t(args.get_int("seed", 0, 0));
   o.backgrounds = args.get("backgrounds").value_or("mixed");
   o.split = dataset::parse_split(args.get("split").value_or("all"));
-  o.threads = args.get_int("threads", int(std::max(1u, std::thread::hardware_concurrency())));
-  if (o.threads < 1 || o.threads > 256) throw Error("option --threads must be in [1, 256]");
-  o.table = args.get("table").value_or(default_table(o.assets));
+  o.threads =
+      args.get_int("threads", int(std::max(1u, std::thread::hardware_concurrency())), 1, 256);
+  o.table = args.get("table").value_or(dataset::default_asset_table(o.assets));
   o.entries = read_asset_table(o.table);
   o.photos = args.get("photos").value_or((fs::path(o.assets) / "backgrounds").string());
   o.cancellation = cli_cancellation();
@@ -104,18 +88,15 @@ int render_dataset(const dataset::DatasetRunSettings& settings, bool quiet) {
 }  // namespace
 
 int run_dataset_command(int argc, char** argv) {
-  if (argc < 3 || std::string(argv[2]) != "render") {
-    if (argc >= 3 && (std::string(argv[2]) == "--help" || std::string(argv[2]) == "-h")) {
-      std::cout << kUsage << usage_lines(kOptions);
-      return 0;
-    }
-    throw Error(std::string("expected a subcommand: dataset render\n") + kUsage);
-  }
-  const Arguments args(argc, argv, 3, kOptions);
-  if (args.has("help")) {
+  if (argc >= 3 && (std::string(argv[2]) == "--help" || std::string(argv[2]) == "-h")) {
     std::cout << kUsage << usage_lines(kOptions);
     return 0;
   }
+  if (argc < 3 || std::string(argv[2]) != "render") {
+    throw Error(std::string("expected a subcommand: dataset render\n") + kUsage);
+  }
+  const Arguments args(argc, argv, 3, kOptions);
+  if (printed_help(args, kUsage, kOptions)) return 0;
   return render_dataset(read_options(args), args.has("quiet"));
 }
 

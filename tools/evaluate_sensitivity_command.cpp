@@ -1,6 +1,5 @@
-// `meshinv evaluate sensitivity`: the Appendix C study of the mask losses against the 3D error
-// (core/evaluation/latent_sensitivity.h), its files written by
-// core/evaluation/sensitivity_report.h.
+// `meshinv evaluate sensitivity`: the Appendix C study (core/evaluation/latent_sensitivity.h,
+// sensitivity_report.h).
 #include <iostream>
 
 #include "core/evaluation/latent_sensitivity.h"
@@ -9,8 +8,7 @@
 #include "core/reconstruction/default_model.h"
 #include "geometry/error.h"
 #include "tools/arguments.h"
-#include "tools/evaluate_subcommands.h"
-#include "tools/number_list.h"
+#include "tools/commands.h"
 #include "tools/progress_bar.h"
 
 namespace meshinv::cli {
@@ -32,15 +30,12 @@ const std::vector<OptionSpec> kSensitivityOptions = {
 
 evaluation::SensitivityOptions read_sensitivity_options(const Arguments& args) {
   evaluation::SensitivityOptions options;
-  options.samples = args.get_int("samples", options.samples);
-  if (options.samples < 1) throw Error("option --samples must be ≥ 1");
-  if (args.has("etas")) options.etas = parse_positive_numbers("etas", *args.get("etas"));
-  if (args.has("seed")) options.seed = std::uint64_t(args.get_int("seed", 0));
+  options.samples = args.get_int("samples", options.samples, 1);
+  options.etas = args.get_positive_numbers("etas").value_or(options.etas);
+  options.seed = args.get_seed("seed", options.seed);
   if (const auto sigma = args.get_number("truncation")) options.truncation = float(*sigma);
-  options.size = args.get_int("size", options.size);
-  if (options.size < 16) throw Error("option --size must be ≥ 16");
-  options.surface_samples = args.get_int("surface-samples", options.surface_samples);
-  if (options.surface_samples < 1) throw Error("option --surface-samples must be ≥ 1");
+  options.size = args.get_int("size", options.size, 16);
+  options.surface_samples = args.get_int("surface-samples", options.surface_samples, 1);
   options.threads = args.get_int("threads", 0);
   return options;
 }
@@ -49,10 +44,7 @@ evaluation::SensitivityOptions read_sensitivity_options(const Arguments& args) {
 
 int run_evaluate_sensitivity(int argc, char** argv, const char* usage) {
   const Arguments args(argc, argv, 3, kSensitivityOptions);
-  if (args.has("help")) {
-    std::cout << usage << usage_lines(kSensitivityOptions);
-    return 0;
-  }
+  if (printed_help(args, usage, kSensitivityOptions)) return 0;
   if (!args.positionals().empty()) throw Error(std::string("unexpected arguments\n") + usage);
   const std::string output = args.require("output");
   const evaluation::SensitivityOptions options = read_sensitivity_options(args);

@@ -2,6 +2,7 @@
 // a sample grid of several codes (the picture `meshinv train` writes at its checkpoints).
 #include <iostream>
 
+#include "core/prior/class_rule.h"
 #include "core/prior/generated_sample.h"
 #include "core/prior/generator_file.h"
 #include "core/prior/latent_file.h"
@@ -21,15 +22,15 @@ const std::vector<OptionSpec> kOptions = {
     {"seed", true, "sample z ~ N(0, I) with this seed instead of --z"},
     {"truncation", true, "with --seed: redraw components with |z_i| > σ (CUB class models: 0.25)"},
     {"class", true, "class index (required for a class-conditional model)"},
-    {"grid", true,
-     "with --seed: a sample grid of N codes instead of one mesh (grid.png: texture and four "
-     "upright views per code; classes cycle); train's grids are --seed 2022 --truncation 0.75"},
+    {"grid", true, "with --seed: grid.png of N codes (texture + 4 views each; classes cycle)"},
     {"rings", true, "template rings for the mesh: 16 (CUB) or 31 (cars); default: the model's"},
-    {"output", true,
-     "output folder: sample.obj/.mtl/.png (mesh + texture), mesh_map.npy, z.npy; with --grid: "
-     "grid.png"},
+    {"output", true, "output folder: sample.obj/.mtl/.png, mesh_map.npy, z.npy (or grid.png)"},
     {"help", false, "show this help"},
 };
+
+constexpr char kUsage[] =
+    "usage: meshinv generate --model M (--z z.npy | --seed S [--truncation σ]) [--class K] -o D\n"
+    "       meshinv generate --model M --seed S --grid N [--truncation σ] -o out/\n";
 
 int write_grid(const Arguments& args, prior::Generator& generator, const std::string& output,
                std::optional<float> truncation) {
@@ -38,12 +39,7 @@ int write_grid(const Arguments& args, prior::Generator& generator, const std::st
   }
   if (args.has("class")) throw Error("--grid cycles through the classes: --class does not apply");
   train::SampleGridOptions grid;
-  grid.samples = args.get_int("grid", 4);
-  if (grid.samples < 1) throw Error("option --grid must be at least 1");
-  if (grid.samples > train::kMaxGridSamples) {
-    throw Error("option --grid must be at most " + std::to_string(train::kMaxGridSamples) +
-                ", got " + std::to_string(grid.samples));
-  }
+  grid.samples = args.get_int("grid", 4, 1, train::kMaxGridSamples);
   grid.seed = args.get_seed("seed", 0);
   grid.truncation = truncation;
   const int rings = args.get_int("rings", generator.config().template_rings);
@@ -53,34 +49,20 @@ int write_grid(const Arguments& args, prior::Generator& generator, const std::st
   return 0;
 }
 
+// The class rule of every front end (core/prior/class_rule.h).
 std::vector<int64_t> class_option(const Arguments& args, const prior::GeneratorConfig& config) {
-  if (config.class_count == 0) {
-    if (args.has("class")) throw Error("the model is unconditional: --class does not apply");
-    return {};
-  }
-  if (!args.has("class")) {
-    throw Error("the model is class-conditional: give --class in [0, " +
-                std::to_string(config.class_count) + ")");
-  }
-  const int k = args.get_int("class", 0);
-  if (k < 0 || k >= config.class_count) {
-    throw Error("option --class must be in [0, " + std::to_string(config.class_count) + "), got " +
-                std::to_string(k));
-  }
-  return {k};
+  std::optional<std::int64_t> requested;
+  if (args.has("class")) requested = args.get_int("class", 0);
+  const std::optional<std::int64_t> k =
+      prior::resolve_class(config.class_count, requested, "--class");
+  return k ? std::vector<int64_t>{*k} : std::vector<int64_t>{};
 }
 
 }  // namespace
 
 int run_generate_command(int argc, char** argv) {
   const Arguments args(argc, argv, 2, kOptions);
-  if (args.has("help")) {
-    std::cout << "usage: meshinv generate --model M (--z z.npy | --seed S [--truncation σ]) "
-                 "[--class K] -o out/\n"
-                 "       meshinv generate --model M --seed S --grid N [--truncation σ] -o out/\n"
-              << usage_lines(kOptions);
-    return 0;
-  }
+  if (printed_help(args, kUsage, kOptions)) return 0;
   const std::string model_path = args.require("model");
   const std::string output = args.require("output");
   if (args.has("truncation") && !args.has("seed")) throw Error("--truncation needs --seed");

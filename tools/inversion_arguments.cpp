@@ -1,8 +1,11 @@
 #include "tools/inversion_arguments.h"
 
+#include <initializer_list>
 #include <string>
 #include <utility>
 
+#include "core/reconstruction/default_model.h"
+#include "core/reconstruction/reconstruction_files.h"
 #include "geometry/error.h"
 
 namespace meshinv::cli {
@@ -26,37 +29,72 @@ Value parsed_option(const Arguments& args, const std::string& name,
   }
 }
 
+// The no-prior baseline's options (--rings, --texture-size, --texture-start, --shape-rate and
+// --texture-rate: the first stage's rate, the others scaled alike) for `stages` stages.
+inversion::DirectFitOptions read_direct_fit_options(const Arguments& args, size_t stages) {
+  inversion::DirectFitOptions direct;
+  direct.template_rings = args.get_int("rings", inversion::kDirectTemplateRings);
+  direct.texture_resolution = args.get_int("texture-size", inversion::kDirectTextureResolution);
+  if (args.has("texture-start")) {
+    direct.texture_start = inversion::parse_texture_start(*args.get("texture-start"));
+  }
+  const auto scale_rates = [&](const char* option, std::vector<float>& rates) {
+    if (!args.has(option)) return;
+    const double first = *args.get_number(option);
+    if (!(first > 0)) throw Error(std::string("option --") + option + " must be > 0");
+    const float factor = float(first / rates[0]);
+    for (float& rate : rates) rate *= factor;
+  };
+  scale_rates("shape-rate", direct.shape_learning_rates);
+  scale_rates("texture-rate", direct.texture_learning_rates);
+  inversion::validate(direct, stages);
+  return direct;
+}
+
+void refuse_other_method_options(const Arguments& args, bool no_prior) {
+  const auto refuse = [&args](std::initializer_list<const char*> options, const char* why) {
+    for (const char* option : options) {
+      if (args.has(option)) throw Error(std::string("--") + option + why);
+    }
+  };
+  if (no_prior) {
+    refuse({"model", "init-samples", "init-finalists", "raw-quaternion"},
+           " does not apply to --no-prior (there is no model)");
+    refuse({"mask-loss", "texture-loss", "silhouette-weight", "fixed-camera"},
+           " is an ablation of the GAN inversion, not of --no-prior");
+  } else {
+    refuse({"rings", "texture-start", "shape-rate", "texture-rate"}, " goes with --no-prior");
+  }
+}
+
 }  // namespace
 
 const std::vector<OptionSpec>& inversion_option_specs() {
   static const std::vector<OptionSpec> specs = {
+      {"model", true, "generator model (.safetensors; default: $MESHINV_MODEL, else the bundled)"},
+      {"no-prior", false, "the no-prior baseline: fit mesh map and texture directly (no model)"},
+      {"rings", true, "with --no-prior: template rings, 31 (cars, default) or 16 (CUB)"},
+      {"shape-rate", true, "with --no-prior: stage-1 Adam rate of the mesh map (default 0.01)"},
+      {"texture-rate", true, "with --no-prior: stage-1 Adam rate of the texture (default 0.1)"},
+      {"texture-start", true, "with --no-prior: start texture, photo-mean (default) or grey"},
+      {"texture-size", true,
+       "side of mesh.png (default: the model's); with --no-prior of the fitted texture (128)"},
       {"seed", true, "seed of the z candidates and the Chamfer subsampling (default 1234)"},
       {"init-samples", true, "random z candidates scored for the start (default 500)"},
       {"init-finalists", true,
-       "candidates scored by the full objective after screening all by the mask and latent "
-       "terms (default 10; 0: all by the full objective, as the reference)"},
-      {"iterations", true,
-       "iterations per stage, comma-separated, 1 to 4 stages (default 50,50,50,50)"},
-      {"mask-loss", true,
-       "chamfer (default, the reference's), iou (1 − soft IoU of the soft silhouette) or l1 "
-       "(mean |soft silhouette − mask|): the paper's Table 4 ablation"},
+       "candidates the full objective scores after a mask screening (default 10; 0: all)"},
+      {"iterations", true, "iterations per stage, 1 to 4 stages (default 50,50,50,50)"},
+      {"mask-loss", true, "chamfer (default, the reference's), iou or l1 (Table 4 ablation)"},
       {"mask-weight", true, "weight of the mask loss (default 10)"},
-      {"texture-loss", true,
-       "chamfer (default, pixel-level Chamfer texture loss) or l1 (pixel-aligned L1 inside the "
-       "mask): the paper's Table 4 ablation"},
+      {"texture-loss", true, "chamfer (default, pixel-level) or l1 inside the mask (Table 4)"},
       {"texture-weight", true, "weight of the texture loss (default 1)"},
-      {"silhouette-weight", true,
-       "weight of an additional soft-IoU silhouette term next to the mask loss (default 0: off, "
-       "the reference's objective)"},
+      {"silhouette-weight", true, "weight of an added soft-IoU silhouette term (default 0: off)"},
       {"spatial-threshold", true,
-       "NDC distance below which the Chamfer texture loss ignores position (xy_threshold, "
-       "default 0.16, i.e. ε_s = 1 − (2·0.16)² = 0.8976; the paper's Table 6 sweep)"},
-      {"fixed-camera", false,
-       "keep the initial camera (given or estimated); the reference fine-tunes it"},
+       "NDC distance the Chamfer texture loss ignores (xy_threshold, default 0.16; Table 6)"},
+      {"fixed-camera", false, "keep the initial camera; the reference fine-tunes it"},
       {"smoothness", false, "add the smoothness term (weight 5e-5; off in the reference)"},
       {"smoothness-weight", true,
-       "weight of the smoothness term, 0: off (default: 5e-5 with --smoothness; with --no-prior "
-       "on at 1e-3)"},
+       "smoothness weight, 0: off (default 5e-5 with --smoothness; 1e-3 with --no-prior)"},
       {"raw-quaternion", false, "reference quirk: optimise the quaternion unnormalised"},
       {"threads", true, "threads for rendering and losses (default: all)"},
   };
@@ -69,13 +107,20 @@ std::vector<OptionSpec> with_inversion_options(std::vector<OptionSpec> command_o
   return command_options;
 }
 
-void refuse_ablations_with_no_prior(const Arguments& args, bool no_prior) {
-  for (const char* option : {"mask-loss", "texture-loss", "silhouette-weight", "fixed-camera"}) {
-    if (no_prior && args.has(option)) {
-      throw Error(std::string("--") + option +
-                  " is an ablation of the GAN inversion, not of --no-prior");
-    }
+MethodArguments read_method_arguments(const Arguments& args) {
+  MethodArguments method;
+  method.no_prior = args.has("no-prior");
+  refuse_other_method_options(args, method.no_prior);
+  method.options =
+      read_inversion_options(args, method.no_prior ? inversion::direct_fit_inversion_options()
+                                                   : inversion::InversionOptions());
+  if (method.no_prior) {
+    method.direct = read_direct_fit_options(args, method.options.iterations.size());
+  } else {
+    method.model_path = args.get("model").value_or(reconstruction::default_model_path());
+    method.texture_size = args.get_int("texture-size", 0, 0, reconstruction::kMaxTextureSize);
   }
+  return method;
 }
 
 inversion::InversionOptions read_inversion_options(const Arguments& args,
@@ -111,9 +156,8 @@ inversion::InversionOptions read_inversion_options(const Arguments& args,
     if (texture_loss != loss::TextureLoss::chamfer) {
       throw Error("option --spatial-threshold applies to the Chamfer texture loss only");
     }
-    const double threshold = *args.get_number("spatial-threshold");
-    if (threshold < 0) throw Error("option --spatial-threshold must be ≥ 0");
-    losses.chamfer_texture.spatial_threshold = threshold;
+    losses.chamfer_texture.spatial_threshold =
+        weight_option(args, "spatial-threshold", losses.chamfer_texture.spatial_threshold);
   }
   options.fine_tune_camera = !args.has("fixed-camera");
   if (args.has("smoothness")) losses.smoothness.enabled = true;
@@ -126,27 +170,6 @@ inversion::InversionOptions read_inversion_options(const Arguments& args,
   options.threads = args.get_int("threads", 0, 0, inversion::kMaxThreads);
   inversion::validate(options);
   return options;
-}
-
-// The no-prior baseline's options (--rings, --texture-size, --texture-start, the rates).
-inversion::DirectFitOptions read_direct_fit_options(const Arguments& args, size_t stages) {
-  inversion::DirectFitOptions direct;
-  direct.template_rings = args.get_int("rings", inversion::kDirectTemplateRings);
-  direct.texture_resolution = args.get_int("texture-size", inversion::kDirectTextureResolution);
-  if (args.has("texture-start")) {
-    direct.texture_start = inversion::parse_texture_start(*args.get("texture-start"));
-  }
-  const auto scale_rates = [&](const char* option, std::vector<float>& rates) {
-    if (!args.has(option)) return;
-    const double first = *args.get_number(option);
-    if (!(first > 0)) throw Error(std::string("option --") + option + " must be > 0");
-    const float factor = float(first / rates[0]);
-    for (float& rate : rates) rate *= factor;
-  };
-  scale_rates("shape-rate", direct.shape_learning_rates);
-  scale_rates("texture-rate", direct.texture_learning_rates);
-  inversion::validate(direct, stages);
-  return direct;
 }
 
 }  // namespace meshinv::cli

@@ -1,7 +1,10 @@
 #pragma once
-// The command-line options of the inversion (method-reference §5, §6, and the ablations of the
-// paper's Table 4 / Table 6), shared by every subcommand that inverts photos (reconstruct,
-// evaluate): the option table and its reading into InversionOptions.
+// The command-line options of the reconstruction method, shared by every subcommand that inverts
+// photos (reconstruct, evaluate): the model or the no-prior baseline with its own options, the
+// inversion's objective and schedule (method-reference §5, §6, and the ablations of the paper's
+// Table 4 / Table 6); the option table and its reading into the method's options.
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "core/inversion/direct_fit.h"
@@ -10,7 +13,9 @@
 
 namespace meshinv::cli {
 
-// --seed, --init-samples, --init-finalists, --iterations, --mask-loss, --mask-weight,
+// --model, --no-prior, the baseline's --rings, --shape-rate, --texture-rate, --texture-start;
+// --texture-size; --seed, --init-samples, --init-finalists, --iterations, --mask-loss,
+// --mask-weight,
 // --texture-loss, --texture-weight, --silhouette-weight, --spatial-threshold, --fixed-camera,
 // --smoothness, --smoothness-weight, --raw-quaternion, --threads.
 const std::vector<OptionSpec>& inversion_option_specs();
@@ -18,21 +23,31 @@ const std::vector<OptionSpec>& inversion_option_specs();
 // `command_options` (ending with --help) with the inversion's options inserted before --help.
 std::vector<OptionSpec> with_inversion_options(std::vector<OptionSpec> command_options);
 
-// Throws meshinv::Error when `no_prior` and an ablation switch of the GAN inversion is given:
-// the no-prior baseline's objective has the Chamfer mask and texture terms only, and refines its
-// camera.
-void refuse_ablations_with_no_prior(const Arguments& args, bool no_prior);
+// The method the options choose, as reconstruction::ReconstructionMethod takes it.
+struct MethodArguments {
+  bool no_prior = false;
+  std::optional<std::string> model_path;  // the GAN inversion's model (default: the bundled)
+  inversion::InversionOptions options;
+  inversion::DirectFitOptions direct;  // the no-prior baseline's
+  int texture_size = 0;                // of the written texture (GAN inversion; 0: the model's)
 
-// The options given in `args` over `defaults` (the reference's unless a method has its own, e.g.
-// the no-prior baseline's direct_fit_inversion_options()). Throws meshinv::Error naming the
-// option for a value out of range or a combination that does not apply (a silhouette term on
+  inversion::InversionMethod kind() const {
+    return no_prior ? inversion::InversionMethod::no_prior
+                    : inversion::InversionMethod::gan_inversion;
+  }
+};
+
+// Throws meshinv::Error naming the option for an invalid value, or for an option of the other
+// method: the model's (--model, --init-samples, --init-finalists, --raw-quaternion) and the GAN
+// inversion's ablation switches with --no-prior (its objective has the Chamfer mask and texture
+// terms only, and refines its camera), the baseline's without it.
+MethodArguments read_method_arguments(const Arguments& args);
+
+// The inversion's options given in `args` over `defaults` (the reference's unless a method has its
+// own, e.g. the no-prior baseline's direct_fit_inversion_options()). Throws meshinv::Error naming
+// the option for a value out of range or a combination that does not apply (a silhouette term on
 // top of the IoU mask loss, a spatial threshold without the Chamfer texture loss).
 inversion::InversionOptions read_inversion_options(
     const Arguments& args, inversion::InversionOptions defaults = inversion::InversionOptions());
-
-// The no-prior baseline's options given in `args` (--rings, --texture-size, --texture-start,
-// --shape-rate, --texture-rate: the first stage's rate, the others scaled alike) for `stages`
-// stages. Throws meshinv::Error naming the option for an invalid value.
-inversion::DirectFitOptions read_direct_fit_options(const Arguments& args, size_t stages);
 
 }  // namespace meshinv::cli

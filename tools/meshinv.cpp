@@ -21,30 +21,11 @@ constexpr char kUsage[] =
     "  render      render a textured mesh from a camera, or the 12-view evaluation turntable\n"
     "  generate    sample a textured mesh from a generator model\n"
     "  reconstruct fit the generator to a photo and its mask: a textured mesh and a report\n"
-    "  postprocess weld, check (self-intersections, closedness, orientation) and subdivide a "
-    "mesh\n"
+    "  postprocess weld, check (self-intersections, closed, oriented) and subdivide a mesh\n"
     "  dataset     dataset render: photos, masks and cameras of real 3D assets, with a manifest\n"
-    "  pseudogt    pseudo-ground-truth set of a rendered dataset: fitted mesh maps and partial "
-    "textures\n"
+    "  pseudogt    pseudo-GT set of a rendered dataset: fitted mesh maps, partial textures\n"
     "  train       GAN pre-training of a generator on a pseudo-GT set (checkpoints, resume)\n"
-    "  evaluate    score reconstructions of a dataset split against its 3D ground truth; "
-    "sensitivity study\n";
-
-// "path: problem" like meshinv::file_error, from e.g. "filesystem error: cannot create
-// directories: Not a directory [a/file/x]".
-std::string filesystem_message(const std::filesystem::filesystem_error& error) {
-  std::string problem = error.what();
-  const std::string prefix = "filesystem error: ";
-  if (problem.compare(0, prefix.size(), prefix) == 0) problem.erase(0, prefix.size());
-  const size_t paths = problem.find(" [");
-  if (paths != std::string::npos) problem.erase(paths);
-  if (error.path1().empty()) return problem;
-  std::string message = meshinv::with_user_paths(error.path1().string()) + ": " + problem;
-  if (!error.path2().empty()) {
-    message += " (with " + meshinv::with_user_paths(error.path2().string()) + ")";
-  }
-  return message;
-}
+    "  evaluate    score reconstructions of a dataset split against its 3D truth; sensitivity\n";
 
 }  // namespace
 
@@ -82,7 +63,8 @@ int main(int argc, char** argv) {
     return 1;
   } catch (const std::filesystem::filesystem_error& error) {
     // A folder that cannot be made or read: the user's path, not a bug.
-    std::cerr << "meshinv " << command << ": error: " << filesystem_message(error) << "\n";
+    std::cerr << "meshinv " << command << ": error: " << meshinv::filesystem_error_message(error)
+              << "\n";
     return 1;
   } catch (const std::bad_alloc&) {
     std::cerr << "meshinv " << command

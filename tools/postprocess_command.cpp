@@ -29,23 +29,14 @@ constexpr char kUsage[] =
 
 int run_postprocess_command(int argc, char** argv) {
   const Arguments args(argc, argv, 2, kOptions);
-  if (args.has("help")) {
-    std::cout << kUsage << usage_lines(kOptions);
-    return 0;
-  }
+  if (printed_help(args, kUsage, kOptions)) return 0;
   if (args.positionals().size() != 1)
     throw Error(std::string("expected one input mesh\n") + kUsage);
   const std::string input = args.positionals()[0];
   const std::string output = args.require("output");
   postprocess::PostprocessOptions options;
   options.weld = !args.has("no-weld");
-  options.subdivision_levels = args.get_int("subdivide", 0);
-  if (options.subdivision_levels < 0 ||
-      options.subdivision_levels > postprocess::kMaxSubdivisionLevels) {
-    throw Error("option --subdivide must be in [0, " +
-                std::to_string(postprocess::kMaxSubdivisionLevels) + "], got " +
-                std::to_string(options.subdivision_levels));
-  }
+  options.subdivision_levels = args.get_int("subdivide", 0, 0, postprocess::kMaxSubdivisionLevels);
   if (args.has("scheme"))
     options.scheme = postprocess::parse_subdivision_scheme(*args.get("scheme"));
 

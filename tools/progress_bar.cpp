@@ -32,13 +32,9 @@ void ProgressBar::operator()(const inversion::Progress& p) {
   if (quiet_) return;
   const std::lock_guard<std::mutex> lock(mutex_);
   if (style_ == Style::json) {
-    std::cout << nlohmann::ordered_json{{"phase", p.phase},
-                                        {"step", p.step},
-                                        {"steps", p.steps},
-                                        {"loss", p.loss}}
-                     .dump()
-              << "\n"
-              << std::flush;
+    const nlohmann::ordered_json line = {
+        {"phase", p.phase}, {"step", p.step}, {"steps", p.steps}, {"loss", p.loss}};
+    std::cout << line.dump() << "\n" << std::flush;
     return;
   }
   label_ = p.phase;

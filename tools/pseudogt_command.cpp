@@ -1,17 +1,13 @@
-// meshinv pseudogt: the pseudo-ground-truth set of a rendered dataset (method-reference §7; format
-// in docs/pseudogt.md). Fit a symmetric template deformation to the masks under the known cameras
-// (one mesh per asset fitted to all its pictures, or one per picture), project each photo onto the
-// template's UV layout (the generator's full texture layout) with Embree visibility, write
-// texture, mesh map, camera, photo and mask. Assets (or items) run in parallel, finished ones are
-// kept on a rerun, bad items are skipped with their reason. The stages are core/pseudogt's
-// (pseudogt_builder.h, pseudogt_summary.h); this file parses options, shows progress and prints.
+// meshinv pseudogt: the pseudo-ground-truth set of a rendered dataset (method-reference §7,
+// docs/pseudogt.md), built by core/pseudogt (pseudogt_builder.h, pseudogt_summary.h); this file
+// parses the options, shows progress and prints.
 #include <omp.h>
 
-#include <cstdio>
 #include <iostream>
 #include <vector>
 
 #include "core/dataset/split.h"
+#include "core/prior/template_rings.h"
 #include "core/pseudogt/pseudogt_builder.h"
 #include "core/pseudogt/pseudogt_inputs.h"
 #include "core/pseudogt/pseudogt_summary.h"
@@ -35,17 +31,14 @@ const std::vector<OptionSpec> kOptions = {
     {"fit-smoothness", true, "weight of the smoothness term of the mesh fit (default 0.005)"},
     {"fit-size", true, "crop size the mesh fit renders at (default 128)"},
     {"template-rings", true, "template sphere: 16 (CUB, default) or 31 (cars) rings"},
-    {"shape-fit", true,
-     "per-asset (default: one mesh per asset, fitted to all its pictures) or per-view (one mesh "
-     "per picture)"},
+    {"shape-fit", true, "per-asset (default: one mesh fitted to all its pictures) or per-view"},
     {"fit-views", true, "per-asset: views per Adam step of the mesh fit (default 8)"},
     {"seed", true, "per-asset: seed of the views drawn per step (default 1)"},
     {"shape-metrics", false,
-     "Chamfer-L2 and F-score of the pseudo-GT meshes against each asset's gt_mesh, in report.json "
-     "and shapes.png"},
+     "Chamfer-L2 and F-score of the meshes against gt_mesh (report, shapes.png)"},
     {"threads", true, "items processed in parallel (default: all cores)"},
     {"compare-visibility", false,
-     "also compute the reference's gradient visibility (1024² render) and report the agreement"},
+     "also the reference's gradient visibility (1024² render), and the agreement"},
     {"sheet-items", true, "items on the contact sheet (default 16)"},
     {"quiet", false, "no progress bar"},
     {"help", false, "show this help"},
@@ -64,34 +57,16 @@ constexpr int kPerAssetIterations = 300;
 constexpr int kMaxFitSize = 1024;
 constexpr int kMaxThreads = 256;
 
-std::string format_number(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", x);
-  return text;
-}
-
 pseudogt::MeshFitOptions read_fit_options(const Arguments& args, pseudogt::ShapeFit shape_fit) {
   pseudogt::MeshFitOptions fit;
-  fit.iterations = args.get_int("fit-iterations", shape_fit == pseudogt::ShapeFit::per_asset
-                                                      ? kPerAssetIterations
-                                                      : fit.iterations);
-  fit.fit_size = args.get_int("fit-size", fit.fit_size);
-  if (fit.fit_size > kMaxFitSize) {
-    throw Error("--fit-size must be at most " + std::to_string(kMaxFitSize) + ", got " +
-                std::to_string(fit.fit_size));
-  }
-  fit.learning_rate = float(args.get_number("fit-rate").value_or(fit.learning_rate));
-  if (!(fit.learning_rate > 0)) throw Error("--fit-rate must be positive");
-  fit.smoothness_weight = args.get_number("fit-smoothness").value_or(fit.smoothness_weight);
-  if (!(fit.smoothness_weight >= 0)) throw Error("--fit-smoothness must be ≥ 0");
-  if (fit.iterations < 0 || fit.fit_size < 16) {
-    throw Error("--fit-iterations must be ≥ 0 and --fit-size ≥ 16");
-  }
-  fit.views_per_step = args.get_int("fit-views", fit.views_per_step);
-  if (fit.views_per_step < 1) throw Error("--fit-views must be ≥ 1");
-  const int seed = args.get_int("seed", int(fit.seed));
-  if (seed < 0) throw Error("--seed must be ≥ 0");
-  fit.seed = std::uint64_t(seed);
+  fit.iterations = args.get_int(
+      "fit-iterations",
+      shape_fit == pseudogt::ShapeFit::per_asset ? kPerAssetIterations : fit.iterations, 0);
+  fit.fit_size = args.get_int("fit-size", fit.fit_size, 16, kMaxFitSize);
+  fit.learning_rate = float(args.get_number("fit-rate", fit.learning_rate, 1e-12, 1e12));
+  fit.smoothness_weight = args.get_number("fit-smoothness", fit.smoothness_weight, 0, 1e12);
+  fit.views_per_step = args.get_int("fit-views", fit.views_per_step, 1);
+  fit.seed = args.get_seed("seed", fit.seed);
   fit.threads = 1;  // parallel over items or assets instead
   return fit;
 }
@@ -99,24 +74,18 @@ pseudogt::MeshFitOptions read_fit_options(const Arguments& args, pseudogt::Shape
 pseudogt::PseudoGtSettings read_settings(const Arguments& args, pseudogt::SummaryOptions& summary) {
   pseudogt::PseudoGtSettings s;
   s.output = args.require("output");
-  s.resolution = args.get_int("resolution", 512);
-  if (s.resolution < 8 || s.resolution > 4096) throw Error("--resolution must be in 8..4096");
+  s.resolution = args.get_int("resolution", 512, 8, 4096);
   summary.split = dataset::parse_split(args.get("split").value_or("train"));
   s.shape_fit = pseudogt::parse_shape_fit(args.get("shape-fit").value_or("per-asset"));
   s.fit = read_fit_options(args, s.shape_fit);
-  summary.template_rings = args.get_int("template-rings", 16);
-  if (summary.template_rings != 16 && summary.template_rings != 31) {
-    throw Error("--template-rings must be 16 or 31");
-  }
+  summary.template_rings =
+      prior::checked_template_rings(args.get_int("template-rings", 16), "option --template-rings");
   s.template_mesh = make_template_sphere(summary.template_rings);
   s.compare_visibility = args.has("compare-visibility");
   s.cancellation = cli_cancellation();
   summary.shape_metrics = args.has("shape-metrics");
-  summary.threads = args.get_int("threads", std::min(kMaxThreads, omp_get_max_threads()));
-  if (summary.threads < 1 || summary.threads > kMaxThreads) {
-    throw Error("--threads must be in 1.." + std::to_string(kMaxThreads) + ", got " +
-                std::to_string(summary.threads));
-  }
+  summary.threads =
+      args.get_int("threads", std::min(kMaxThreads, omp_get_max_threads()), 1, kMaxThreads);
   summary.sheet_items = std::max(0, args.get_int("sheet-items", 16));
   return s;
 }
@@ -126,17 +95,14 @@ void print_shapes(const pseudogt::PseudoGtSummary& summary) {
     if (!m.error.empty()) std::cerr << "shape metrics of " << m.asset << ": " << m.error << "\n";
   }
   std::cout << "pseudogt shapes: " << summary.shape_assets << " assets, mean Chamfer-L2 "
-            << format_number(summary.mean_chamfer_l2) << "\n";
+            << summary.mean_chamfer_l2 << "\n";
 }
 
 }  // namespace
 
 int run_pseudogt_command(int argc, char** argv) {
   const Arguments args(argc, argv, 2, kOptions);
-  if (args.has("help")) {
-    std::cout << kUsage << usage_lines(kOptions);
-    return 0;
-  }
+  if (printed_help(args, kUsage, kOptions)) return 0;
   if (args.positionals().size() != 1) throw Error(std::string("give one MANIFEST\n") + kUsage);
   pseudogt::SummaryOptions options;
   options.manifest = args.positionals()[0];
@@ -152,12 +118,10 @@ int run_pseudogt_command(int argc, char** argv) {
       [&](const std::vector<size_t>& finished, const std::vector<pseudogt::ItemOutcome>& outcomes) {
         for (const size_t i : finished) {
           ++done;
-          if (outcomes[i].ok) {
-            ++made;
-          } else {
-            std::cerr << "\rskipped " << inputs[i].id << " (row " << inputs[i].row
-                      << "): " << outcomes[i].reason << "\n";
-          }
+          made += outcomes[i].ok ? 1 : 0;
+          if (outcomes[i].ok) continue;
+          std::cerr << "\rskipped " << inputs[i].id << " (row " << inputs[i].row
+                    << "): " << outcomes[i].reason << "\n";
         }
         progress.update(done,
                         std::to_string(made) + " ok  " + std::to_string(done - made) + " skipped");
@@ -167,8 +131,7 @@ int run_pseudogt_command(int argc, char** argv) {
   if (options.shape_metrics) print_shapes(summary);
   std::cout << "pseudogt: " << summary.ok << " ok (" << summary.resumed
             << " kept from an earlier run), " << summary.skipped << " skipped; mean fit IoU "
-            << format_number(summary.mean_fit_iou) << "; " << format_number(build.wall_seconds)
-            << " s\n";
+            << summary.mean_fit_iou << "; " << build.wall_seconds << " s\n";
   // Something was attempted and nothing came of it: a failure (a rerun of a finished set keeps
   // its items as ok).
   if (summary.ok == 0 && !inputs.empty()) {

@@ -1,25 +1,19 @@
-// meshinv reconstruct: GAN inversion of one photo into a textured mesh (method-reference §5, §6,
-// §9), or with --no-prior the baseline that fits the mesh and texture maps directly under the
-// same losses (core/inversion/direct_fit.h), with a report, pictures and loss curves. Every
-// output appears together or not at all.
+// meshinv reconstruct: one photo (or a --batch list) into a textured mesh with its report and
+// pictures, by the job of core/reconstruction/reconstruction_job.h (GAN inversion or --no-prior).
 #include <filesystem>
 #include <functional>
 #include <iostream>
-#include <new>
 #include <nlohmann/json.hpp>
-#include <tuple>
+#include <utility>
 
-#include "core/reconstruction/batch_list.h"
-#include "core/reconstruction/default_model.h"
+#include "core/reconstruction/batch_run.h"
 #include "core/reconstruction/reconstruction_job.h"
 #include "geometry/error.h"
-#include "geometry/user_paths.h"
 #include "tools/arguments.h"
 #include "tools/cancellation_signals.h"
 #include "tools/commands.h"
 #include "tools/inversion_arguments.h"
 #include "tools/progress_bar.h"
-#include "tools/shard.h"
 
 namespace meshinv::cli {
 namespace {
@@ -32,41 +26,18 @@ using reconstruction::ReconstructionJob;
 using reconstruction::ReconstructionMethod;
 using OutputOptions = reconstruction::ReconstructionOutputOptions;
 
-// The inversion's options (tools/inversion_arguments.h) come after these.
+// The method's options (tools/inversion_arguments.h) come after these.
 const std::vector<OptionSpec> kCommandOptions = {
     {"mask", true, "silhouette image (default: the photo's alpha channel)"},
-    {"model", true,
-     "generator model (.safetensors, from tools/convert_checkpoint.py); default: the bundled "
-     "prior ($MESHINV_MODEL, else share/meshinv/models/cars_small.safetensors)"},
     {"class", true, "class index (required for a class-conditional model)"},
-    {"camera", true,
-     "camera JSON of the pre-processed 256² crop (method-reference §3); default: estimated from "
-     "the mask"},
+    {"camera", true, "camera JSON of the 256² crop (method-reference §3; default: from the mask)"},
     {"photo-camera", true,
-     "camera JSON of the whole (square) photo, as `meshinv dataset render` writes it; converted "
-     "to the crop's"},
-    {"no-prior", false,
-     "the no-prior baseline: fit the mesh map and texture directly (no model; "
-     "docs/reconstruction.md)"},
-    {"rings", true, "with --no-prior: template rings, 31 (cars, default) or 16 (CUB)"},
-    {"shape-rate", true,
-     "with --no-prior: stage-1 Adam learning rate of the mesh map (later stages keep the "
-     "inversion's ratios 1, 1/2, 1/10, 1/20; default 0.01)"},
-    {"texture-rate", true,
-     "with --no-prior: stage-1 Adam learning rate of the texture logits (default 0.1)"},
-    {"texture-start", true,
-     "with --no-prior: the start texture, photo-mean (default: the masked photo's mean colour) "
-     "or grey"},
+     "camera JSON of the whole photo (as `dataset render` writes); made the crop's"},
     {"subdivide", true, "subdivision levels of the output mesh, wedge UVs kept (default 0)"},
     {"scheme", true, "subdivision scheme: loop (default, x4 faces per level) or sqrt3 (x3)"},
-    {"texture-size", true,
-     "side of the written texture mesh.png in pixels (default: the model's); with --no-prior "
-     "the side of the fitted texture, a multiple of 4 (default 128)"},
     {"quiet", false, "no progress output"},
     {"json-progress", false, "progress as one JSON object per line on stdout"},
-    {"batch", true,
-     "CSV list (photo,mask,class,camera; header first) instead of PHOTO: one "
-     "subfolder per photo, finished ones skipped"},
+    {"batch", true, "CSV list (photo,mask,class,camera; header) instead of PHOTO: a folder each"},
     {"shard", true, "with --batch: run only items k with k mod N = i (i/N)"},
     {"output", true, "output folder"},
     {"help", false, "show this help"},
@@ -74,12 +45,8 @@ const std::vector<OptionSpec> kCommandOptions = {
 
 constexpr char kUsage[] =
     "usage: meshinv reconstruct PHOTO [--mask M] [--model MODEL] [--class K] [--camera cam.json]\n"
-    "       [--seed S] [--init-samples N] [--init-finalists K] [--iterations a,b,c,d]\n"
-    "       [--mask-loss chamfer|iou|l1] [--texture-loss chamfer|l1] [--silhouette-weight W]\n"
-    "       [--spatial-threshold T] [--fixed-camera]\n"
-    "       [--quiet | --json-progress] -o out/\n"
-    "       meshinv reconstruct PHOTO --no-prior [--rings 31|16] [--texture-size 128] [...] -o "
-    "out/\n"
+    "       [--seed S] [--iterations a,b,c,d] [...] [--quiet | --json-progress] -o out/\n"
+    "       meshinv reconstruct PHOTO --no-prior [--rings 31|16] [...] -o out/\n"
     "       meshinv reconstruct --batch list.csv [--shard i/N] [--model MODEL] [...] -o outdir/\n";
 
 // Refuses options that do not go together, before anything is read.
@@ -88,17 +55,8 @@ void check_combinations(const Arguments& args, bool batch, bool no_prior) {
     throw Error(std::string("give one PHOTO or --batch LIST\n") + kUsage);
   }
   if (!batch && args.has("shard")) throw Error("--shard goes with --batch");
-  for (const char* option :
-       {"model", "class", "init-samples", "init-finalists", "raw-quaternion"}) {
-    if (no_prior && args.has(option)) {
-      throw Error(std::string("--") + option + " does not apply to --no-prior (there is no model)");
-    }
-  }
-  refuse_ablations_with_no_prior(args, no_prior);
-  for (const char* option : {"rings", "texture-start", "shape-rate", "texture-rate"}) {
-    if (!no_prior && args.has(option)) {
-      throw Error(std::string("--") + option + " goes with --no-prior");
-    }
+  if (no_prior && args.has("class")) {
+    throw Error("--class does not apply to --no-prior (there is no model)");
   }
   if (args.has("camera") && args.has("photo-camera")) {
     throw Error("give at most one of --camera and --photo-camera");
@@ -112,24 +70,15 @@ void check_combinations(const Arguments& args, bool batch, bool no_prior) {
   }
 }
 
-// --subdivide, --scheme and (for the GAN inversion) --texture-size, checked by
-// reconstruction::validate() one option at a time, so that its message can name the option.
-OutputOptions read_output_options(const Arguments& args, bool no_prior) {
+// --subdivide and --scheme, and the GAN inversion's texture size.
+OutputOptions read_output_options(const Arguments& args, const MethodArguments& method) {
   OutputOptions output;
-  const auto validate = [&output](const char* option) {
-    try {
-      reconstruction::validate(output);
-    } catch (const Error& error) {
-      throw Error(std::string("option --") + option + ": " + error.what());
-    }
-  };
-  output.mesh.subdivision_levels = args.get_int("subdivide", 0);
-  validate("subdivide");
+  output.mesh.subdivision_levels =
+      args.get_int("subdivide", 0, 0, postprocess::kMaxSubdivisionLevels);
   if (args.has("scheme")) {
     output.mesh.scheme = postprocess::parse_subdivision_scheme(*args.get("scheme"));
   }
-  if (!no_prior) output.texture_size = args.get_int("texture-size", 0);
-  validate("texture-size");
+  output.texture_size = method.texture_size;
   return output;
 }
 
@@ -148,71 +97,35 @@ ReconstructionJob single_job(const Arguments& args, const fs::path& output) {
   return job;
 }
 
-inversion::InversionResult reconstruct_one(ReconstructionMethod& method,
-                                           const ReconstructionJob& job,
-                                           const OutputOptions& output, ProgressBar& progress) {
-  const reconstruction::JobControl control{std::ref(progress), cli_cancellation()};
-  reconstruction::JobOutcome outcome =
-      reconstruction::run_reconstruction_job(method, job, output, control);
+void print_warnings(const reconstruction::JobOutcome& outcome) {
   for (const std::string& warning : outcome.warnings) {
     std::cerr << "meshinv reconstruct: warning: " << warning << "\n";
   }
-  return std::move(outcome.result);
 }
 
-// The batch job of a list row (core/reconstruction/batch_list.h).
-ReconstructionJob batch_job(const reconstruction::BatchRow& row) {
-  ReconstructionJob job;
-  job.photo = row.photo;
-  job.mask = row.mask;
-  if (row.camera) job.camera = JobCamera::from_file(CameraFrame::crop, *row.camera);
-  job.class_index = row.class_index;
-  job.class_source = "the class column";
-  job.output = row.output;
-  return job;
-}
-
-// Every item of this shard not done yet; an item's failure, whatever its kind, and a bad row are
-// reported and the batch goes on. Resumable: an item whose done marker (report.json) exists is
-// done.
-int run_batch(ReconstructionMethod& method, const std::string& list,
-              const std::vector<reconstruction::BatchRow>& rows, const OutputOptions& output,
-              int shard, int shards, bool quiet, ProgressBar& progress) {
-  const reconstruction::FolderContents contents = reconstruction::reconstruction_folder_contents();
-  int done = 0, skipped = 0, failed = 0;
-  for (size_t k = size_t(shard); k < rows.size(); k += size_t(shards)) {
-    cli_cancellation().throw_if_requested();
-    const reconstruction::BatchRow& row = rows[k];
-    if (!row.error.empty()) {
-      ++failed;
-      std::cerr << "meshinv reconstruct: error: item " << k << " (" << list << " row " << row.row
-                << "): " << row.error << "\n";
-      continue;
-    }
-    if (reconstruction::holds_finished_output(row.output, contents)) {
-      ++skipped;
-      continue;
-    }
-    try {
-      const inversion::InversionResult result =
-          reconstruct_one(method, batch_job(row), output, progress);
-      ++done;
-      if (!quiet) {
+int run_batch(ReconstructionMethod& method, const Arguments& args, std::pair<int, int> shard_of,
+              const std::vector<reconstruction::BatchRow>& rows,
+              const OutputOptions& output_options, ProgressBar& progress) {
+  const std::string list = *args.get("batch");
+  const auto [shard, shards] = shard_of;
+  const bool quiet = args.has("quiet");
+  const reconstruction::BatchEvents events{
+      [quiet](size_t k, const reconstruction::BatchRow& row,
+              const reconstruction::JobOutcome& outcome) {
+        print_warnings(outcome);
+        if (quiet) return;
         std::cout << "item " << k << ": wrote " << row.output.string() << " (mask IoU "
-                  << result.mask_iou << ")\n";
-      }
-    } catch (const Cancelled&) {
-      throw;
-    } catch (const std::exception& error) {
-      ++failed;
-      const bool memory = dynamic_cast<const std::bad_alloc*>(&error) != nullptr;
-      std::cerr << "meshinv reconstruct: error: item " << k << " (" << row.photo
-                << "): " << (memory ? "out of memory" : with_user_paths(error.what())) << "\n";
-    }
-  }
-  std::cout << "batch shard " << shard << "/" << shards << ": " << done << " reconstructed, "
-            << skipped << " already done, " << failed << " failed\n";
-  return failed > 0 ? 1 : 0;
+                  << outcome.result.mask_iou << ")\n";
+      },
+      [](const std::string& what, const std::string& reason) {
+        std::cerr << "meshinv reconstruct: error: " << what << ": " << reason << "\n";
+      }};
+  const reconstruction::BatchCounts counts =
+      reconstruction::run_batch(method, list, rows, output_options, shard, shards,
+                                {std::ref(progress), cli_cancellation()}, events);
+  std::cout << "batch shard " << shard << "/" << shards << ": " << counts.done << " reconstructed, "
+            << counts.skipped << " already done, " << counts.failed << " failed\n";
+  return counts.failed > 0 ? 1 : 0;
 }
 
 }  // namespace
@@ -220,39 +133,25 @@ int run_batch(ReconstructionMethod& method, const std::string& list,
 int run_reconstruct_command(int argc, char** argv) {
   const std::vector<OptionSpec> options_table = with_inversion_options(kCommandOptions);
   const Arguments args(argc, argv, 2, options_table);
-  if (args.has("help")) {
-    std::cout << kUsage << usage_lines(options_table);
-    return 0;
-  }
-  const bool batch = args.has("batch"), no_prior = args.has("no-prior");
-  check_combinations(args, batch, no_prior);
-  std::optional<std::string> model_path;
-  if (!no_prior) {
-    model_path = args.has("model") ? *args.get("model") : reconstruction::default_model_path();
-  }
+  if (printed_help(args, kUsage, options_table)) return 0;
+  const bool batch = args.has("batch");
+  check_combinations(args, batch, args.has("no-prior"));
   const fs::path output(args.require("output"));
-  const inversion::InversionOptions options = read_inversion_options(
-      args, no_prior ? inversion::direct_fit_inversion_options() : inversion::InversionOptions());
-  const OutputOptions output_options = read_output_options(args, no_prior);
-  const inversion::DirectFitOptions direct =
-      no_prior ? read_direct_fit_options(args, options.iterations.size())
-               : inversion::DirectFitOptions();
-
-  int shard = 0, shards = 1;
-  std::vector<reconstruction::BatchRow> rows;
-  if (batch) {
-    if (args.has("shard")) std::tie(shard, shards) = parse_shard(*args.get("shard"));
-    rows = reconstruction::read_batch_list(*args.get("batch"), output);
-  }
-
-  ReconstructionMethod method(model_path, options, direct);
+  const MethodArguments chosen = read_method_arguments(args);
+  const OutputOptions output_options = read_output_options(args, chosen);
+  // A bad --shard or list fails before the model loads.
+  const std::pair<int, int> shard = args.get_shard();
+  const std::vector<reconstruction::BatchRow> rows =
+      batch ? reconstruction::read_batch_list(*args.get("batch"), output)
+            : std::vector<reconstruction::BatchRow>();
+  ReconstructionMethod method(chosen.model_path, chosen.options, chosen.direct);
   ProgressBar progress = ProgressBar::for_phases(args.has("quiet"), args.has("json-progress"));
-  if (batch) {
-    return run_batch(method, *args.get("batch"), rows, output_options, shard, shards,
-                     args.has("quiet"), progress);
-  }
-  const inversion::InversionResult result =
-      reconstruct_one(method, single_job(args, output), output_options, progress);
+  if (batch) return run_batch(method, args, shard, rows, output_options, progress);
+
+  const reconstruction::JobOutcome outcome = reconstruction::run_reconstruction_job(
+      method, single_job(args, output), output_options, {std::ref(progress), cli_cancellation()});
+  print_warnings(outcome);
+  const inversion::InversionResult& result = outcome.result;
   if (args.has("json-progress")) {
     std::cout
         << Json{{"done", true}, {"output", output.string()}, {"mask_iou", result.mask_iou}}.dump()

@@ -32,29 +32,18 @@ constexpr char kUsage[] =
     "usage: meshinv render MESH (--camera CAM.json | --views 12) [--texture T] [--size 256] -o "
     "out.png\n";
 
-void warn_degenerate(int count) {
-  if (count > 0) {
-    std::cerr << "meshinv render: warning: skipped " << count << " degenerate faces\n";
-  }
-}
-
 }  // namespace
 
 int run_render_command(int argc, char** argv) {
   const Arguments args(argc, argv, 2, kOptions);
-  if (args.has("help")) {
-    std::cout << kUsage << usage_lines(kOptions);
-    return 0;
-  }
+  if (printed_help(args, kUsage, kOptions)) return 0;
   if (args.positionals().size() != 1) throw Error(std::string("expected one MESH\n") + kUsage);
   const std::string mesh_path = args.positionals()[0];
   const std::string output = args.require("output");
   if (args.has("camera") == args.has("views")) {
     throw Error(std::string("give exactly one of --camera and --views\n") + kUsage);
   }
-  const int size = args.get_int("size", 256);
-  if (size < 8 || size > 8192)
-    throw Error("option --size must be in [8, 8192], got " + std::to_string(size));
+  const int size = args.get_int("size", 256, 8, 8192);
 
   const render::RenderInput input = render::read_render_input(
       mesh_path, args.get("texture"), args.has("fit"), [](const std::string& warning) {
@@ -68,8 +57,7 @@ int run_render_command(int argc, char** argv) {
     if (args.has("mask-out") || args.has("soft-mask-out")) {
       throw Error("--mask-out and --soft-mask-out go with --camera, not with --views");
     }
-    const int views = args.get_int("views", render::kTurntableViews);
-    if (views < 1 || views > 360) throw Error("option --views must be in [1, 360]");
+    const int views = args.get_int("views", render::kTurntableViews, 1, 360);
     render::write_turntable_files(input.mesh, input.texture, settings, views, output);
     std::cout << "wrote " << views << " views and the contact sheet " << output << "\n";
     return 0;
@@ -79,7 +67,10 @@ int run_render_command(int argc, char** argv) {
   render::Renderer renderer(settings);
   const MatrixX3fR ndc = project(read_camera_json(*args.get("camera")), input.mesh.vertices);
   const render::RenderResult& result = renderer.render(ndc, input.mesh, input.texture);
-  warn_degenerate(result.degenerate_faces);
+  if (result.degenerate_faces > 0) {
+    std::cerr << "meshinv render: warning: skipped " << result.degenerate_faces
+              << " degenerate faces\n";
+  }
   render::write_render_files(result, {output, args.get("mask-out"), args.get("soft-mask-out")});
   float covered = 0;
   for (const float m : result.hard_mask.pixels) covered += m;

@@ -19,27 +19,14 @@ const std::vector<OptionSpec> kOptions = {
     {"help", false, "show this help"},
 };
 
-constexpr int kMaxTemplateSide = 1024;
-
 }  // namespace
 
 int run_template_command(int argc, char** argv) {
   const Arguments args(argc, argv, 2, kOptions);
-  if (args.has("help")) {
-    std::cout << "usage: meshinv template [--rings N] -o sphere.obj\n" << usage_lines(kOptions);
-    return 0;
-  }
+  if (printed_help(args, "usage: meshinv template [--rings N] -o sphere.obj\n", kOptions)) return 0;
   const int rings = args.get_int("rings", 16);
   const int segments = args.get_int("segments", kTemplateSegments);
-  // A million vertices at most (the models use 16 or 31 rings of 32 segments); the sphere itself
-  // refuses too few.
-  if (rings > kMaxTemplateSide || segments > kMaxTemplateSide) {
-    throw Error("options --rings and --segments must be at most 1024");
-  }
-  const int texture_size = args.get_int("texture-size", 512);
-  if (texture_size < 16 || texture_size > 8192) {
-    throw Error("option --texture-size must be in [16, 8192], got " + std::to_string(texture_size));
-  }
+  const int texture_size = args.get_int("texture-size", 512, 16, 8192);
   const std::string output = args.require("output");
   const Mesh sphere = make_template_sphere(rings, segments);
   write_textured_mesh(output, sphere, make_uv_checker(texture_size));

@@ -1,6 +1,5 @@
-// meshinv train: GAN pre-training of the generator on a pseudo-GT set (core/train), with
-// checkpoints and exact resume, a progress bar, loss curves, sample grids and a JSON report; the
-// final model is the averaged generator in the format `generate` and `reconstruct` load.
+// meshinv train: GAN pre-training of the generator on a pseudo-GT set, run by
+// core/train/training_run.h (checkpoints, exact resume, curves, samples, report).
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -30,12 +29,14 @@ const std::vector<OptionSpec> kOptions = {
     {"resume", false, "continue from the work folder's checkpoint"},
     {"checkpoint-every", true, "iterations between checkpoints, curves and samples (default 500)"},
     {"work", true, "folder for checkpoint, log, curves, samples, report (default OUTPUT.training)"},
-    {"rings", true,
-     "template rings: 31 (cars) or 16 (CUB); default: the pseudo-GT set's (its report.json), else "
-     "31"},
+    {"rings", true, "template rings: 31 (cars) or 16 (CUB); default: the pseudo-GT set's, else 31"},
     {"quiet", false, "no progress output"},
     {"help", false, "show this help"},
 };
+
+constexpr char kUsage[] =
+    "usage: meshinv train --pseudogt PGT/ -o model.safetensors [--config small|official]\n"
+    "       [--batch B] [--iterations N] [--seed S] [--resume] [--checkpoint-every K]\n";
 
 // What the progress bar shows after the bar: the latest UV discriminator and generator losses
 // (each from the latest step of its kind) and the throughput of this run.
@@ -54,14 +55,11 @@ train::TrainingRunSettings training_run(const Arguments& args) {
   run.pseudogt = args.require("pseudogt");
   run.output = args.require("output");
   run.work = args.get("work").value_or(run.output + ".training");
-  run.iterations = args.get_int("iterations", kDefaultIterations);
-  run.checkpoint_every = args.get_int("checkpoint-every", kDefaultCheckpointEvery);
-  run.seed = args.get_int("seed", 0);
+  run.iterations = args.get_int("iterations", kDefaultIterations, 1);
+  run.checkpoint_every = args.get_int("checkpoint-every", kDefaultCheckpointEvery, 1);
+  run.seed = args.get_int("seed", 0, 0);
   run.resume = args.has("resume");
   run.cancellation = cli_cancellation();
-  if (run.iterations < 1) throw Error("option --iterations must be at least 1");
-  if (run.checkpoint_every < 1) throw Error("option --checkpoint-every must be at least 1");
-  if (run.seed < 0) throw Error("option --seed must be non-negative");
   return run;
 }
 
@@ -70,8 +68,7 @@ train::TrainingConfig training_config(const Arguments& args, const train::Pseudo
                                       const std::string& pseudogt) {
   train::TrainingConfig config =
       train::training_config(args.get("config").value_or("small"), dataset.class_count());
-  config.batch_size = args.get_int("batch", config.batch_size);
-  if (config.batch_size < 1) throw Error("option --batch must be at least 1");
+  config.batch_size = args.get_int("batch", config.batch_size, 1);
   const std::optional<int> fitted_rings = train::pseudogt_template_rings(pseudogt);
   config.generator.template_rings =
       args.get_int("rings", fitted_rings.value_or(config.generator.template_rings));
@@ -83,13 +80,7 @@ train::TrainingConfig training_config(const Arguments& args, const train::Pseudo
 
 int run_train_command(int argc, char** argv) {
   const Arguments args(argc, argv, 2, kOptions);
-  if (args.has("help")) {
-    std::cout
-        << "usage: meshinv train --pseudogt PGT/ -o model.safetensors [--config small|official]"
-           "\n       [--batch B] [--iterations N] [--seed S] [--resume] [--checkpoint-every K]\n"
-        << usage_lines(kOptions);
-    return 0;
-  }
+  if (printed_help(args, kUsage, kOptions)) return 0;
   const train::TrainingRunSettings run = training_run(args);
   const bool quiet = args.has("quiet");
   const train::PseudoGtDataset dataset(run.pseudogt);

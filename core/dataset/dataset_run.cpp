@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -143,6 +144,12 @@ DatasetRunCounts run_dataset(const DatasetRunSettings& s, const DatasetRunHooks&
   t.total = seconds_since(start);
   write_report(s, backgrounds.photo_count(), prepared, c, skipped, t);
   return c;
+}
+
+std::string default_asset_table(const std::string& assets) {
+  const std::filesystem::path beside = std::filesystem::path(assets) / "cars.csv";
+  if (std::filesystem::exists(beside)) return beside.string();
+  return (std::filesystem::path(MESHINV_SAMPLES_DIR) / "datasets" / "cars.csv").string();
 }
 
 }  // namespace meshinv::dataset

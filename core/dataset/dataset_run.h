@@ -42,6 +42,10 @@ struct DatasetRunCounts {
   size_t skipped = 0;  // skipped rows of the manifest
 };
 
+// The asset table of `assets` when none is given: ASSETS_DIR/cars.csv, else the source tree's
+// samples/datasets/cars.csv.
+std::string default_asset_table(const std::string& assets);
+
 DatasetRunCounts run_dataset(const DatasetRunSettings& settings, const DatasetRunHooks& hooks);
 
 }  // namespace meshinv::dataset

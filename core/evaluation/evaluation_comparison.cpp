@@ -1,11 +1,13 @@
 #include "core/evaluation/evaluation_comparison.h"
 
+#include <filesystem>
 #include <iomanip>
 #include <map>
 #include <sstream>
 #include <vector>
 
 #include "core/evaluation/evaluation_report.h"
+#include "core/evaluation/item_record.h"
 #include "geometry/error.h"
 
 namespace meshinv::evaluation {
@@ -90,6 +92,14 @@ std::string evaluation_comparison_markdown(const LabelledReport& first,
         "“A better” / “B better”: on how many of those items (ties count for neither). "
         "Higher is better except for ↓.\n";
   return md.str();
+}
+
+LabelledReport LabelledReport::of_folder(const std::string& folder) {
+  const std::filesystem::path path = std::filesystem::path(folder) / "report.json";
+  if (!std::filesystem::exists(path)) {
+    throw file_error(path.string(), "does not exist (not an evaluation?)");
+  }
+  return {folder, read_json_object(path.string())};
 }
 
 }  // namespace meshinv::evaluation

@@ -12,6 +12,10 @@ namespace meshinv::evaluation {
 struct LabelledReport {
   std::string label;
   nlohmann::ordered_json report;
+
+  // The report.json of the evaluation folder `folder`, labelled with the folder. Throws
+  // meshinv::Error naming the file when it is missing (not an evaluation) or unreadable.
+  static LabelledReport of_folder(const std::string& folder);
 };
 
 // Throws meshinv::Error when the two have no item in common or their F-score thresholds differ

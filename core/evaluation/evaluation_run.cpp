@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/evaluation/fid_report.h"
 #include "core/evaluation/item_record.h"
 #include "geometry/atomic_output.h"
 #include "geometry/cancellation.h"
@@ -100,6 +101,25 @@ void write_evaluation_report(const std::string& output, const Json& report,
   if (!grid.empty())
     write_image(files.stage((folder / "grid.png").string()), contact_sheet(grid, 1));
   files.commit();
+}
+
+RunReport report_evaluation(const reconstruction::ReconstructionMethod& method,
+                            const std::vector<dataset::DatasetRow>& rows,
+                            const RunSelection& selection, const ItemSettings& settings,
+                            const RunOutcome& outcome, double seconds, const std::string& output,
+                            int grid_items) {
+  const std::string items_folder = (std::filesystem::path(output) / "items").string();
+  RunReport report;
+  report.done = collect_done_rows(rows, items_folder, outcome.failures, grid_items);
+  report.fid =
+      fid_report(settings.fid ? &*settings.fid : nullptr, report.done.records, items_folder);
+  const nlohmann::ordered_json header = evaluation_header(
+      method, selection, settings, report.fid,
+      {rows.size(), report.done.pending, outcome.evaluated, outcome.failures.size(), seconds});
+  write_evaluation_report(output,
+                          evaluation_report_json(header, report.done.records, report.done.skipped),
+                          report.done.grid);
+  return report;
 }
 
 }  // namespace meshinv::evaluation

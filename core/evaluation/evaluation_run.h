@@ -12,6 +12,7 @@
 
 #include "core/dataset/dataset_manifest.h"
 #include "core/dataset/split.h"
+#include "core/evaluation/evaluation_header.h"
 #include "core/evaluation/evaluation_report.h"
 #include "core/evaluation/item_evaluation.h"
 #include "geometry/image.h"
@@ -62,5 +63,17 @@ DoneRows collect_done_rows(const std::vector<dataset::DatasetRow>& rows,
 // Writes report.json, report.md and (with grid rows) grid.png into `output`, together.
 void write_evaluation_report(const std::string& output, const nlohmann::ordered_json& report,
                              const std::vector<Image>& grid);
+
+// The report of a run over `rows` (the selection) after this run's `outcome`, written into
+// `output` (items in output/items): every done row, the FID over them (fid_report.h), the header.
+struct RunReport {
+  DoneRows done;
+  nlohmann::ordered_json fid;
+};
+RunReport report_evaluation(const reconstruction::ReconstructionMethod& method,
+                            const std::vector<dataset::DatasetRow>& rows,
+                            const RunSelection& selection, const ItemSettings& settings,
+                            const RunOutcome& outcome, double seconds, const std::string& output,
+                            int grid_items);
 
 }  // namespace meshinv::evaluation

@@ -1,9 +1,11 @@
 #include "core/evaluation/fid_report.h"
 
 #include <filesystem>
+#include <sstream>
 
 #include "core/evaluation/fid_protocol.h"
 #include "core/evaluation/item_features.h"
+#include "core/reconstruction/file_hash.h"
 
 namespace meshinv::evaluation {
 
@@ -63,6 +65,19 @@ Json fid_report(const FidNetwork* fid, const std::vector<Json>& records,
       " samples per FID_1 set, 12 per item for FID_12; FID is biased upwards at so few "
       "samples, so compare runs over the same items only.";
   return report;
+}
+
+std::string fid_summary_line(const nlohmann::ordered_json& fid) {
+  if (!fid.value("computed", false)) return fid.value("note", "FID skipped");
+  std::ostringstream line;
+  line << "FID_1 " << fid["fid_1"].get<double>() << ", FID_10 " << fid["fid_10"].get<double>()
+       << ", FID_12 " << fid["fid_12"].get<double>() << " over " << fid["items"].get<int>()
+       << " items";
+  return line.str();
+}
+
+FidNetwork load_fid_network(const std::string& weights, int size) {
+  return FidNetwork{weights, reconstruction::file_hash(weights), InceptionFeatures(weights, size)};
 }
 
 }  // namespace meshinv::evaluation

@@ -19,9 +19,16 @@ struct FidNetwork {
   nlohmann::ordered_json identity() const;
 };
 
+// The converted Inception-v3 `weights` (tools/convert_inception.py) at input side `size`, hashed.
+// Throws meshinv::Error naming the file for a bad one.
+FidNetwork load_fid_network(const std::string& weights, int size);
+
 // `fid`: null for a run without --inception (the section then says how to get one). `records`:
 // the done items' item.json; their features are read from items_folder/<id>/. Throws
 // meshinv::Error naming a feature file that cannot be read.
+// One line for the user: the three FIDs and their item count, or why they were skipped.
+std::string fid_summary_line(const nlohmann::ordered_json& fid);
+
 nlohmann::ordered_json fid_report(const FidNetwork* fid,
                                   const std::vector<nlohmann::ordered_json>& records,
                                   const std::string& items_folder);

@@ -5,6 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(meshinv_reconstruction STATIC
   batch_list.cpp
+  batch_run.cpp
   default_model.cpp
   file_hash.cpp
   job_progress.cpp

@@ -36,7 +36,7 @@ import numpy as np; z = np.load('t/z.npy'); assert np.abs(z).max() <= 0.25 and n
 
 "$py" -c "import numpy as np; np.save('short.npy', np.zeros(5, np.float32))"
 expect_error "class-conditional: give --class" generate --model "$model" --seed 1 -o x
-expect_error "option --class must be in \[0, 5)" generate --model "$model" --seed 1 --class 5 -o x
+expect_error "class 5 (--class) is out of range \[0, 5)" generate --model "$model" --seed 1 --class 5 -o x
 expect_error "exactly one of --z and --seed" generate --model "$model" --class 1 -o x
 expect_error "short.npy: latent code must have shape (8,)" generate --model "$model" --z short.npy --class 1 -o x
 expect_error "truncation must be positive" generate --model "$model" --seed 1 --truncation 0 --class 1 -o x

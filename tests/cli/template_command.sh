@@ -19,7 +19,7 @@ head -c 300 cars.ply | grep -q "element vertex 962" || fail "cars.ply vertex cou
 
 expect_error "unknown option --ringz" template --ringz 3 -o bad.obj
 expect_error "expects an integer" template --rings many -o bad.obj
-expect_error "at least 2 rings" template --rings 1 -o bad.obj
+expect_error "needs 2 to 1024 rings" template --rings 1 -o bad.obj
 expect_error "missing required option --output" template
 expect_error "no/such/folder" template -o no/such/folder/s.obj
 expect_error "unsupported mesh format" template -o sphere.stl

@@ -43,7 +43,7 @@ grep -q "<polyline" full.work/loss_curves.svg || fail "loss_curves.svg has no cu
 oiiotool grid/grid.png full.work/samples_0000004.png --diff > diff.txt 2>&1 \
   || fail "generate --grid differs from the run's samples_0000004.png: $(tail -3 diff.txt)"
 expect_error "--grid needs --seed" generate --model full.safetensors --grid 2 -o x
-expect_error "option --grid must be at least 1" generate --model full.safetensors --seed 1 --grid 0 -o x
+expect_error "option --grid must be in \[1, 64\], got 0" generate --model full.safetensors --seed 1 --grid 0 -o x
 
 cp -r pgt pgt16 && echo '{"template_rings": 16}' > pgt16/report.json
 expect_error "fitted on the 16-ring template; --rings 31 would train on another" train --pseudogt pgt16 --rings 31 -o x.safetensors

@@ -12,9 +12,9 @@ cat > manifest.csv <<CSV
 id,split,asset,class,photo,mask,camera,gt_mesh,status,reason
 a,train,a,0,photo.png,mask.png,cam.json,,ok,
 CSV
-expect_error "fit-size must be at most 1024, got 100000" pseudogt manifest.csv -o out --fit-size 100000
-expect_error "threads must be in 1..256, got -1" pseudogt manifest.csv -o out --threads -1
-expect_error "threads must be in 1..256, got 0" pseudogt manifest.csv -o out --threads 0
+expect_error "option --fit-size must be in \[16, 1024\], got 100000" pseudogt manifest.csv -o out --fit-size 100000
+expect_error "option --threads must be in \[1, 256\], got -1" pseudogt manifest.csv -o out --threads -1
+expect_error "option --threads must be in \[1, 256\], got 0" pseudogt manifest.csv -o out --threads 0
 
 [ "$failures" = 0 ] && echo "F11 pseudogt option bounds: all checks passed"
 exit $(( failures > 0 ))

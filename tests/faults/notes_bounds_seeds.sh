@@ -25,13 +25,13 @@ for seed in 99999999999999999999 9223372036854775808 -3 1e3 1.5; do
   expect_error "option --seed expects an integer in \[0, 2^63), got '$seed'" \
     generate --model "$model" --seed "$seed" -o g
 done
-expect_error "option --grid must be at most 64, got 100000" generate --model "$model" --seed 1 --grid 100000 -o g
+expect_error "option --grid must be in \[1, 64\], got 100000" generate --model "$model" --seed 1 --grid 100000 -o g
 for rings in 2 3 7 100000; do
   expect_error "option --rings must be 16 (CUB) or 31 (cars), got $rings" \
     generate --model "$model" --seed 1 --rings "$rings" -o g
 done
-expect_error "options --rings and --segments must be at most 1024" template --rings 100000 -o t.obj
-expect_error "options --rings and --segments must be at most 1024" template --segments 100000 -o t.obj
+expect_error "needs 2 to 1024 rings and 3 to 1024 segments (got rings = 100000" template --rings 100000 -o t.obj
+expect_error "segments (got rings = 16, segments = 100000)" template --segments 100000 -o t.obj
 
 # The largest seed is taken and reported exactly.
 "$meshinv" generate --model "$model" --seed 9223372036854775807 -o g > /dev/null || fail "seed 2^63-1"
