@@ -16,7 +16,7 @@
 #include "geometry/camera_json.h"
 #include "geometry/error.h"
 #include "geometry/image_io.h"
-#include "tests/core/inversion/small_generator.h"
+#include "tests/core/reconstruction/job_inputs.h"
 #include "tests/test_support.h"
 
 using namespace meshinv;
@@ -24,60 +24,12 @@ using namespace meshinv::reconstruction;
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
+using test::job_for;
+using test::JobInputs;
+using test::tiny_options;
+using test::write_job_inputs;
+
 namespace {
-
-constexpr int kSize = 128;
-
-// A model file of the small test generator with `classes` classes (0: unconditional), a photo of
-// one of its samples (class 0) with its mask, and the camera of that photo, in `folder`.
-struct Inputs {
-  std::string model, photo, mask, camera;
-  WeakPerspectiveCamera<float> photo_camera;
-};
-
-Inputs write_inputs(const test::ScratchFolder& folder, int classes) {
-  Inputs inputs{folder.file("model.safetensors"),
-                folder.file("photo.png"),
-                folder.file("mask.png"),
-                folder.file("camera.json"),
-                {}};
-  prior::GeneratorConfig config = test::small_inversion_config();
-  config.class_count = classes;
-  prior::Generator generator(config);
-  generator.initialize_weights(7);
-  prior::save_generator(inputs.model, generator);
-  inputs.photo_camera = render::turntable_views(12)[1].camera;
-  inputs.photo_camera.scale = 0.55f;
-  const nn::Tensor z = prior::sample_latent(1, config.latent_dim, 3, std::nullopt);
-  const std::vector<std::int64_t> sample_classes =
-      classes > 0 ? std::vector<std::int64_t>{0} : std::vector<std::int64_t>{};
-  const inversion::SyntheticPhoto sample =
-      inversion::render_generator_sample(generator, z, sample_classes, inputs.photo_camera, kSize);
-  write_image(inputs.photo, sample.photo);
-  write_image(inputs.mask, sample.mask);
-  write_camera_json(inputs.camera, inputs.photo_camera);
-  return inputs;
-}
-
-inversion::InversionOptions tiny_options() {
-  inversion::InversionOptions options;
-  options.image_size = kSize;
-  options.init_samples = 2;
-  options.init_finalists = 1;
-  options.iterations = {2, 1};
-  options.threads = 1;
-  return options;
-}
-
-ReconstructionJob job_for(const Inputs& inputs, const fs::path& output) {
-  ReconstructionJob job;
-  job.photo = inputs.photo;
-  job.mask = inputs.mask;
-  job.camera = JobCamera::from_file(CameraFrame::photo, inputs.camera);
-  job.class_source = "--class";
-  job.output = output;
-  return job;
-}
 
 std::vector<std::string> entries(const fs::path& folder) {
   std::vector<std::string> names;
@@ -105,7 +57,7 @@ std::string error_of(ReconstructionMethod& method, const ReconstructionJob& job)
 
 TEST_CASE("a job writes every file of the reconstruction and a report naming its inputs") {
   const test::ScratchFolder folder;
-  const Inputs inputs = write_inputs(folder, 5);
+  const JobInputs inputs = write_job_inputs(folder, 5);
   ReconstructionMethod method(inputs.model, tiny_options());
   ReconstructionJob job = job_for(inputs, folder.file("out"));
   job.class_index = 2;
@@ -157,7 +109,7 @@ TEST_CASE("a job on the bundled prior reconstructs the README's sample car") {
 TEST_CASE("the class rule on real model files: conditional, one-class, unconditional") {
   const test::ScratchFolder folder;
   SUBCASE("a class-conditional model needs the class, in range") {
-    const Inputs inputs = write_inputs(folder, 5);
+    const JobInputs inputs = write_job_inputs(folder, 5);
     ReconstructionMethod method(inputs.model, tiny_options());
     ReconstructionJob job = job_for(inputs, folder.file("out"));
     CHECK(error_of(method, job) == "the model is class-conditional: give --class in [0, 5)");
@@ -166,7 +118,7 @@ TEST_CASE("the class rule on real model files: conditional, one-class, unconditi
     CHECK(!fs::exists(folder.file("out")));
   }
   SUBCASE("a one-class model uses its class without being told") {
-    const Inputs inputs = write_inputs(folder, 1);
+    const JobInputs inputs = write_job_inputs(folder, 1);
     ReconstructionMethod method(inputs.model, tiny_options());
     ReconstructionJob job = job_for(inputs, folder.file("out"));
     job.class_index = 1;
@@ -177,7 +129,7 @@ TEST_CASE("the class rule on real model files: conditional, one-class, unconditi
     CHECK(read_json(folder.file("out/report.json"))["class"] == 0);
   }
   SUBCASE("an unconditional model refuses a class") {
-    const Inputs inputs = write_inputs(folder, 0);
+    const JobInputs inputs = write_job_inputs(folder, 0);
     ReconstructionMethod method(inputs.model, tiny_options());
     ReconstructionJob job = job_for(inputs, folder.file("out"));
     job.class_index = 0;
@@ -202,7 +154,7 @@ TEST_CASE("the no-prior baseline runs without a class, whatever a list's column 
 
 TEST_CASE("the staging form writes nothing visible until the caller commits") {
   const test::ScratchFolder folder;
-  const Inputs inputs = write_inputs(folder, 5);
+  const JobInputs inputs = write_job_inputs(folder, 5);
   ReconstructionMethod method(inputs.model, tiny_options());
   ReconstructionJob job = job_for(inputs, folder.file("ignored"));
   job.class_index = 1;
@@ -225,7 +177,7 @@ TEST_CASE("the staging form writes nothing visible until the caller commits") {
 
 TEST_CASE("a cancelled job throws Cancelled and leaves nothing in the output folder") {
   const test::ScratchFolder folder;
-  const Inputs inputs = write_inputs(folder, 5);
+  const JobInputs inputs = write_job_inputs(folder, 5);
   ReconstructionMethod method(inputs.model, tiny_options());
   ReconstructionJob job = job_for(inputs, folder.file("out"));
   job.class_index = 0;
@@ -247,7 +199,7 @@ TEST_CASE("a cancelled job throws Cancelled and leaves nothing in the output fol
 
 TEST_CASE("a camera in the photo's frame, from a file or in memory, is the crop's converted") {
   const test::ScratchFolder folder;
-  const Inputs inputs = write_inputs(folder, 5);
+  const JobInputs inputs = write_job_inputs(folder, 5);
   ReconstructionMethod method(inputs.model, tiny_options());
   ReconstructionJob job = job_for(inputs, folder.file("file"));
   job.class_index = 1;
@@ -255,8 +207,8 @@ TEST_CASE("a camera in the photo's frame, from a file or in memory, is the crop'
   job.camera = JobCamera::in_memory(CameraFrame::photo, inputs.photo_camera);
   job.output = folder.file("memory");
   const JobOutcome in_memory = run_reconstruction_job(method, job, {});
-  const inversion::PreparedPhoto prepared =
-      inversion::prepare_photo(read_image(inputs.photo), read_image(inputs.mask), kSize);
+  const inversion::PreparedPhoto prepared = inversion::prepare_photo(
+      read_image(inputs.photo), read_image(inputs.mask), test::kJobImageSize);
   job.camera = JobCamera::in_memory(CameraFrame::crop,
                                     inversion::camera_in_crop(inputs.photo_camera, prepared));
   job.output = folder.file("crop");
@@ -268,16 +220,17 @@ TEST_CASE("a camera in the photo's frame, from a file or in memory, is the crop'
 
 TEST_CASE("a job's errors name the user's file") {
   const test::ScratchFolder folder;
-  const Inputs inputs = write_inputs(folder, 5);
+  const JobInputs inputs = write_job_inputs(folder, 5);
   ReconstructionMethod method(inputs.model, tiny_options());
   ReconstructionJob job = job_for(inputs, folder.file("out"));
   job.class_index = 1;
   // A photo that is not square: its camera cannot become the crop's.
   const Image photo = read_image(inputs.photo), mask = read_image(inputs.mask);
-  Image wide_photo(kSize + 32, kSize, 3), wide_mask(kSize + 32, kSize, 1);
+  Image wide_photo(test::kJobImageSize + 32, test::kJobImageSize, 3),
+      wide_mask(test::kJobImageSize + 32, test::kJobImageSize, 1);
   std::fill(wide_photo.pixels.begin(), wide_photo.pixels.end(), 1.0f);  // white beside the car
-  for (int y = 0; y < kSize; ++y) {
-    for (int x = 0; x < kSize; ++x) {
+  for (int y = 0; y < test::kJobImageSize; ++y) {
+    for (int x = 0; x < test::kJobImageSize; ++x) {
       for (int c = 0; c < 3; ++c) wide_photo.at(x, y, c) = photo.at(x, y, c);
       wide_mask.at(x, y, 0) = mask.at(x, y, 0);
     }
@@ -288,7 +241,7 @@ TEST_CASE("a job's errors name the user's file") {
   write_image(job.photo, wide_photo);
   CHECK(error_of(method, job).rfind(inputs.camera + ": ", 0) == 0);
   // An empty mask.
-  write_image(*job.mask, Image(kSize, kSize, 1));
+  write_image(*job.mask, Image(test::kJobImageSize, test::kJobImageSize, 1));
   job.photo = inputs.photo;
   CHECK(error_of(method, job).rfind(*job.mask + ": ", 0) == 0);
   job.mask = folder.file("missing_mask.png");
