@@ -3,7 +3,6 @@
 // runs; the host's "stop" answer sets the job's Cancellation.
 #include "plugin/meshinv_facade.h"
 
-#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <new>
@@ -27,37 +26,6 @@ namespace fs = std::filesystem;
 // Percentages of the steps around the inversion; the inversion gets the range between.
 constexpr int kModelLoaded = 3, kInversionDone = 95;
 
-// The work as one never-decreasing percentage for the host, whose "stop" sets cancellation().
-class ProgressMeter {
- public:
-  ProgressMeter(const ProgressFunction& report, const inversion::InversionOptions& options,
-                bool estimates_camera)
-      : report_(report), job_(options, estimates_camera) {}
-
-  Cancellation cancellation() const { return Cancellation(stop_); }
-
-  void report(int percent, const std::string& what) {
-    percent = std::clamp(percent, last_percent_, 100);
-    if (percent == last_percent_ && what == last_what_) return;
-    last_percent_ = percent;
-    last_what_ = what;
-    if (report_ && !report_(percent, what)) stop_ = true;
-  }
-
-  void operator()(const inversion::Progress& p) {
-    report(kModelLoaded + int(job_.fraction(p) * (kInversionDone - kModelLoaded)),
-           reconstruction::JobProgress::describe(p));
-    if (job_.ends_inversion(p)) report(kInversionDone, "writing the mesh, texture and report");
-  }
-
- private:
-  const ProgressFunction& report_;
-  reconstruction::JobProgress job_;
-  int last_percent_ = 0;
-  std::string last_what_;
-  std::atomic<bool> stop_{false};
-};
-
 std::optional<std::string> optional_path(const std::string& path) {
   return path.empty() ? std::nullopt : std::optional(path);
 }
@@ -65,7 +33,6 @@ std::optional<std::string> optional_path(const std::string& path) {
 inversion::InversionOptions inversion_options(const ReconstructRequest& request) {
   inversion::InversionOptions options;
   if (request.seed < 0) throw Error("the seed must be ≥ 0");
-  if (request.init_samples < 0) throw Error("the number of z candidates must be ≥ 0");
   options.seed = std::uint64_t(request.seed);
   options.init_samples = request.init_samples;
   try {
@@ -97,7 +64,8 @@ void reconstruct(const ReconstructRequest& request, const ProgressFunction& prog
       request.output_folder.empty() ? default_output_folder(request.photo) : request.output_folder;
   job.output = out.output_folder;
 
-  ProgressMeter meter(progress, options, !job.camera);
+  reconstruction::JobPercentMeter meter(progress, options, !job.camera, kModelLoaded,
+                                        kInversionDone);
   reconstruction::JobControl control{std::ref(meter), meter.cancellation()};
   meter.report(0, "loading the model");
   reconstruction::ReconstructionMethod method(

@@ -64,6 +64,7 @@ add_executable(meshinv_tests
   core/pseudogt/shape_fits_test.cpp
   core/reconstruction/batch_list_test.cpp
   core/reconstruction/batch_run_test.cpp
+  core/reconstruction/job_progress_test.cpp
   core/reconstruction/staging_folder_test.cpp
   core/render/renderer_test.cpp
   core/render/render_files_test.cpp

@@ -37,4 +37,21 @@ bool JobProgress::ends_inversion(const inversion::Progress& progress) const {
   return progress.phase == phases_.back().name && progress.step == progress.steps;
 }
 
+JobPercentMeter::JobPercentMeter(const Report& report, const inversion::InversionOptions& options,
+                                 bool estimates_camera, int start, int end)
+    : report_(report), job_(options, estimates_camera), start_(start), end_(end) {}
+
+void JobPercentMeter::report(int percent, const std::string& what) {
+  percent = std::clamp(percent, last_percent_, 100);
+  if (percent == last_percent_ && what == last_what_) return;
+  last_percent_ = percent;
+  last_what_ = what;
+  if (report_ && !report_(percent, what)) stop_ = true;
+}
+
+void JobPercentMeter::operator()(const inversion::Progress& p) {
+  report(start_ + int(job_.fraction(p) * (end_ - start_)), JobProgress::describe(p));
+  if (job_.ends_inversion(p)) report(end_, "writing the mesh, texture and report");
+}
+
 }  // namespace meshinv::reconstruction

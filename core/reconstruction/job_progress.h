@@ -3,11 +3,14 @@
 // that show a single percentage (the MeshLab facade): each phase of the inversion ("camera",
 // "init", "stage k") weighted by its cost in objective evaluations (a stage iteration is a forward
 // and a backward pass, a z candidate a forward pass, a camera refinement step about one).
+#include <atomic>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "core/inversion/inversion_options.h"
 #include "core/inversion/inverter.h"
+#include "geometry/cancellation.h"
 
 namespace meshinv::reconstruction {
 
@@ -28,6 +31,29 @@ class JobProgress {
   };
   std::vector<Phase> phases_;
   double total_ = 0;
+};
+
+// A job's progress for a host that shows one percentage and may answer "stop" (false): the steps
+// before the inversion up to `start` %, the inversion's phases between, the writing of the files
+// from `end` %. Never decreasing; a "stop" sets cancellation().
+class JobPercentMeter {
+ public:
+  using Report = std::function<bool(int percent, const std::string& what)>;
+  JobPercentMeter(const Report& report, const inversion::InversionOptions& options,
+                  bool estimates_camera, int start, int end);
+
+  Cancellation cancellation() const { return Cancellation(stop_); }
+  void report(int percent, const std::string& what);
+  // An inversion::ProgressCallback, through std::ref.
+  void operator()(const inversion::Progress& progress);
+
+ private:
+  Report report_;
+  JobProgress job_;
+  int start_, end_;
+  int last_percent_ = 0;
+  std::string last_what_;
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace meshinv::reconstruction
