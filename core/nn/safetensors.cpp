@@ -31,6 +31,34 @@ uint64_t little_endian_u64(const char* bytes) {
   return value;
 }
 
+// The JSON header of a safetensors file's `bytes`; sets `data_start` to the offset of the data
+// section. Errors name `label`.
+nlohmann::json read_header(const std::string& bytes, const std::string& label,
+                           uint64_t& data_start) {
+  if (bytes.size() < 8) {
+    throw file_error(label, "truncated: " + std::to_string(bytes.size()) +
+                                " bytes, not even the 8-byte safetensors header length");
+  }
+  const uint64_t header_length = little_endian_u64(bytes.data());
+  if (header_length < 2 || header_length > kMaxSafetensorsHeaderBytes ||
+      header_length > bytes.size() - 8) {
+    throw file_error(label, "not a safetensors file or truncated: header length " +
+                                std::to_string(header_length) + " with " +
+                                std::to_string(bytes.size()) + " bytes in the file");
+  }
+  if (bytes[8] != '{')
+    throw file_error(label, "not a safetensors file: header is not a JSON object");
+  data_start = 8 + header_length;
+  nlohmann::json header;
+  try {
+    header = nlohmann::json::parse(bytes.begin() + 8, bytes.begin() + std::ptrdiff_t(data_start));
+  } catch (const nlohmann::json::exception& e) {
+    throw file_error(label, std::string("safetensors header is not valid JSON (") + e.what() + ")");
+  }
+  if (!header.is_object()) throw file_error(label, "safetensors header is not a JSON object");
+  return header;
+}
+
 }  // namespace
 
 std::string shape_string(const std::vector<int64_t>& shape) {
@@ -57,30 +85,8 @@ SafetensorsReader SafetensorsReader::from_bytes(std::string bytes, const std::st
 }
 
 void SafetensorsReader::parse() {
-  if (bytes_.size() < 8) {
-    throw file_error(label_, "truncated: " + std::to_string(bytes_.size()) +
-                                 " bytes, not even the 8-byte safetensors header length");
-  }
-  const uint64_t header_length = little_endian_u64(bytes_.data());
-  if (header_length < 2 || header_length > kMaxSafetensorsHeaderBytes ||
-      header_length > bytes_.size() - 8) {
-    throw file_error(label_, "not a safetensors file or truncated: header length " +
-                                 std::to_string(header_length) + " with " +
-                                 std::to_string(bytes_.size()) + " bytes in the file");
-  }
-  if (bytes_[8] != '{')
-    throw file_error(label_, "not a safetensors file: header is not a JSON object");
-  data_start_ = 8 + header_length;
+  const nlohmann::json header = read_header(bytes_, label_, data_start_);
   const uint64_t data_size = bytes_.size() - data_start_;
-  nlohmann::json header;
-  try {
-    header =
-        nlohmann::json::parse(bytes_.begin() + 8, bytes_.begin() + std::ptrdiff_t(data_start_));
-  } catch (const nlohmann::json::exception& e) {
-    throw file_error(label_,
-                     std::string("safetensors header is not valid JSON (") + e.what() + ")");
-  }
-  if (!header.is_object()) throw file_error(label_, "safetensors header is not a JSON object");
 
   std::vector<std::pair<uint64_t, uint64_t>> ranges;
   for (const auto& [name, value] : header.items()) {
