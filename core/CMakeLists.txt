@@ -9,6 +9,8 @@ add_library(meshinv_core STATIC
   dataset/item_seed.cpp
   dataset/random_view.cpp
   dataset/split.cpp
+  # In core, not meshinv::evaluation: `meshinv reconstruct` reports the input-view fidelity too.
+  evaluation/input_view_fidelity.cpp
   inversion/camera_estimation.cpp
   inversion/chamfer_terms.cpp
   inversion/direct_fit.cpp
@@ -60,6 +62,7 @@ add_library(meshinv_core STATIC
   prior/generator_file.cpp
   prior/latent_file.cpp
   prior/latent_sampling.cpp
+  prior/model_axes.cpp
   prior/res_block_up.cpp
   prior/template_rings.cpp
   pseudogt/gradient_visibility.cpp

@@ -23,6 +23,9 @@ constexpr char kSeed[] = "seed";
 constexpr char kSubdivisionLevels[] = "subdivision_levels";
 constexpr char kSubdivisionScheme[] = "subdivision_scheme";
 constexpr char kTextureSize[] = "texture_size";
+constexpr char kFrame[] = "frame";
+// The choices of kFrame, in its enum's order (the default first).
+const char* const kFrames[] = {"upright", "photo", "canonical"};
 constexpr char kOutputFolder[] = "output_folder";
 constexpr char kOutputTexture[] = "output_texture";
 
@@ -188,6 +191,10 @@ void FilterMeshinvPlugin::initParameterSet(QAction* action, MeshDocument&,
                                    "Loop: x4 faces per level; sqrt3: x3 faces per level."));
       parameters.addParam(RichInt(kTextureSize, defaults.texture_size, "Texture size",
                                   "Side of the written texture in pixels; 0: the model's."));
+      parameters.addParam(RichEnum(kFrame, 0, QStringList{kFrames[0], kFrames[1], kFrames[2]},
+                                   "Mesh frame",
+                                   "upright: y up, front +z; photo: the solved camera's view; "
+                                   "canonical: the model's own (cars: z up)."));
       parameters.addParam(RichString(kOutputFolder, "", "Output folder",
                                      "Where mesh, texture and report are written. Empty: "
                                      "<photo folder>/<photo name>_meshinv."));
@@ -252,6 +259,7 @@ bool FilterMeshinvPlugin::reconstruct(MeshDocument& document, const RichParamete
   request.subdivision_levels = parameters.getInt(kSubdivisionLevels);
   request.sqrt3_subdivision = parameters.getEnum(kSubdivisionScheme) == 1;
   request.texture_size = parameters.getInt(kTextureSize);
+  request.frame = kFrames[parameters.getEnum(kFrame)];
   request.output_folder = text(parameters.getString(kOutputFolder));
 
   const meshinv::facade::ReconstructResult result =

@@ -84,6 +84,11 @@ void reconstruct(const ReconstructRequest& request, const ProgressFunction& prog
   output.mesh.subdivision_levels = request.subdivision_levels;
   if (request.sqrt3_subdivision) output.mesh.scheme = postprocess::SubdivisionScheme::sqrt3;
   output.texture_size = request.texture_size;
+  try {
+    output.frame = reconstruction::parse_output_frame(request.frame);
+  } catch (const Error& error) {
+    throw Error(std::string("frame ") + error.what());
+  }
   reconstruction::ReconstructionJob job;
   job.photo = request.photo;
   job.mask = optional_path(request.mask);

@@ -35,7 +35,10 @@ struct ReconstructRequest {
   int subdivision_levels = 0;
   bool sqrt3_subdivision = false;  // √3 instead of Loop subdivision
   int texture_size = 0;            // side of the written texture in pixels; 0: the model's
-  std::string output_folder;       // every output file; empty: default_output_folder(photo)
+  // Frame of the written mesh and camera.json: "upright" (y up), "photo" (the solved camera's) or
+  // "canonical" (the model's), as `reconstruct --frame` (core/reconstruction/output_frame.h).
+  std::string frame = "upright";
+  std::string output_folder;  // every output file; empty: default_output_folder(photo)
 };
 
 struct ReconstructResult {

@@ -19,6 +19,7 @@ add_executable(meshinv_tests
   core/evaluation/fid_protocol_test.cpp
   core/evaluation/frechet_distance_test.cpp
   core/evaluation/inception_features_test.cpp
+  core/evaluation/input_view_fidelity_test.cpp
   core/evaluation/latent_sensitivity_test.cpp
   core/evaluation/novel_views_test.cpp
   core/inversion/objective_test.cpp
@@ -53,10 +54,12 @@ add_executable(meshinv_tests
   core/prior/generated_sample_test.cpp
   core/prior/generator_test.cpp
   core/prior/latent_file_test.cpp
+  core/prior/model_axes_test.cpp
   core/prior/res_block_up_test.cpp
   core/prior/template_rings_test.cpp
   core/pseudogt/gradient_visibility_test.cpp
   core/pseudogt/mesh_fit_test.cpp
+  core/reconstruction/output_frame_test.cpp
   core/reconstruction/reconstruction_job_test.cpp
   core/pseudogt/pseudogt_builder_test.cpp
   core/pseudogt/pseudogt_inputs_test.cpp

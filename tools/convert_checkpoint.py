@@ -114,6 +114,10 @@ def convert_state(state):
         "mesh_resolution": str(mesh_resolution),
         "texture_resolution": str(TEXTURE_TO_MESH * mesh_resolution),
         "widths": ",".join(str(w) for w in [base_width] + widths),
+        # The reference's canonical frame: its novel-view pose R0 = Rz(60°)·Ry(−90°)
+        # (method-reference §8) shows an up +z, front +y object side-on (core/prior/model_axes.h).
+        "up_axis": "+z",
+        "front_axis": "+y",
     }
     for name, tensor in tensors:
         if not torch.isfinite(tensor).all():

@@ -37,6 +37,28 @@ std::string describe(const LabelledReport& r) {
   return text;
 }
 
+// The run options (report.json's "options") in which the two differ, "`path` A vs B; …": what an
+// ablation's pair of runs switches (--texture, --refine, …), or "none".
+std::string option_differences(const Json& first, const Json& second) {
+  const Json a = first.value("options", Json::object()).flatten();
+  const Json b = second.value("options", Json::object()).flatten();
+  std::string text;
+  const auto add = [&](const std::string& key, const std::string& x, const std::string& y) {
+    text += (text.empty() ? "" : "; ") + ("`" + key.substr(1) + "` " + x + " vs " + y);
+  };
+  for (const auto& [key, value] : a.items()) {
+    if (!b.contains(key)) {
+      add(key, value.dump(), "–");
+    } else if (b[key] != value) {
+      add(key, value.dump(), b[key].dump());
+    }
+  }
+  for (const auto& [key, value] : b.items()) {
+    if (!a.contains(key)) add(key, "–", value.dump());
+  }
+  return text.empty() ? "none" : text;
+}
+
 }  // namespace
 
 std::string evaluation_comparison_markdown(const LabelledReport& first,
@@ -64,6 +86,8 @@ std::string evaluation_comparison_markdown(const LabelledReport& first,
   std::ostringstream md;
   md << "# " << first.label << " vs " << second.label << "\n\n"
      << "- A: " << describe(first) << "\n- B: " << describe(second) << "\n"
+     << "- options that differ (A vs B): " << option_differences(first.report, second.report)
+     << "\n"
      << "- items in common: " << common.size() << " (A has " << first_items.size() << ", B has "
      << second_items.size() << ")\n\n"
      << "| metric | A mean | B mean | A median | B median | items | A better | B better |\n"

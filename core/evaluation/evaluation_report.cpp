@@ -62,6 +62,9 @@ const std::vector<SummaryEntry>& summary_entries() {
       {"novel_view_psnr", "/metrics/novel_views/psnr"},
       {"novel_view_ssim", "/metrics/novel_views/ssim"},
       {"novel_view_mask_iou", "/metrics/novel_views/mask_iou"},
+      {"input_view_psnr", "/metrics/input_view/psnr"},
+      {"input_view_ssim", "/metrics/input_view/ssim"},
+      {"input_view_colour_error", "/metrics/input_view/mean_colour_error", true},
   };
   return entries;
 }
@@ -142,7 +145,8 @@ std::string evaluation_report_markdown(const Json& report) {
        << number(s.value("median", Json())) << " | " << s.value("count", 0) << " |\n";
   }
   md << "\n## Items\n\n| id | asset | mask IoU (input) | mask IoU (GT) | Chamfer-L2 | F@τ₂ | "
-        "3D IoU | PSNR | SSIM | view IoU |\n|---|---|---|---|---|---|---|---|---|---|\n";
+        "3D IoU | PSNR | SSIM | view IoU | input PSNR | input colour error |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Json& item : report["items"]) {
     auto at = [&](const std::string& pointer) {
       const Json* v = find(item, pointer);
@@ -157,9 +161,11 @@ std::string evaluation_report_markdown(const Json& report) {
                ? "*"
                : "")
        << " | " << at("/metrics/novel_views/psnr") << " | " << at("/metrics/novel_views/ssim")
-       << " | " << at("/metrics/novel_views/mask_iou") << " |\n";
+       << " | " << at("/metrics/novel_views/mask_iou") << " | " << at("/metrics/input_view/psnr")
+       << " | " << at("/metrics/input_view/mean_colour_error") << " |\n";
   }
-  md << "\nF@τ₂: the F-score at the second threshold. 3D IoU *: approximate, a surface was not "
+  md << "\nF@τ₂: the F-score at the second threshold. PSNR, SSIM, view IoU: the novel views; "
+        "input: the input view inside both masks. 3D IoU *: approximate, a surface was not "
         "closed and its inside is a 3-axis ray-parity vote (the item's `metrics.voxel_iou.note` "
         "says which and why; `voxel_iou_exact` summarises the exact ones only); “–”: not "
         "computed.\n";

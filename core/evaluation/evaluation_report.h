@@ -14,13 +14,15 @@ struct SkippedItem {
 };
 
 // A summarised number: its name in the report, its JSON pointer inside an item record, and
-// whether a lower value is the better one (the Chamfer distance; every other metric is a score).
+// whether a lower value is the better one (the Chamfer distance and the input view's mean-colour
+// error; every other metric is a score).
 struct SummaryEntry {
   std::string name, pointer;
   bool lower_is_better = false;
 };
 
-// The metrics the summary lists, in order (mask IoUs, Chamfer, F-scores, voxel IoU, novel views).
+// The metrics the summary lists, in order (mask IoUs, Chamfer, F-scores, voxel IoU, novel views,
+// the input view's fidelity).
 const std::vector<SummaryEntry>& summary_entries();
 
 // The entry's name in a report over items like `item`: an F-score is named by the threshold the

@@ -45,14 +45,16 @@ reconstruction::ReconstructionJob item_job(const reconstruction::ReconstructionM
 }
 
 // The metric pictures of an item, staged into `staging`: all 24 novel views, and the grid row
-// (input, overlay, three views of the reconstruction, the same three of the asset).
+// (input, the reconstruction in the input view — overlay.png's opaque render —, three views of
+// the reconstruction, the same three of the asset).
 void stage_pictures(reconstruction::StagingFolder& staging,
-                    const inversion::InversionResult& result, const NovelViewComparison& views) {
+                    const inversion::InversionResult& result,
+                    const reconstruction::InputView& input_view, const NovelViewComparison& views) {
   std::vector<Image> all = views.reconstruction_pictures;
   all.insert(all.end(), views.reference_pictures.begin(), views.reference_pictures.end());
   write_image(staging.file("novel_views.png"),
               contact_sheet(all, int(views.reconstruction_pictures.size())));
-  std::vector<Image> grid_row = {result.input.image, read_image(staging.file("overlay.png"))};
+  std::vector<Image> grid_row = {result.input.image, input_view.picture};
   for (const int v : kGridViews) grid_row.push_back(views.reconstruction_pictures[size_t(v)]);
   for (const int v : kGridViews) grid_row.push_back(views.reference_pictures[size_t(v)]);
   write_image(staging.file("grid_row.png"), contact_sheet(grid_row, 8));
@@ -124,7 +126,7 @@ Json evaluate_item(reconstruction::ReconstructionMethod& method, const MeshArray
   times.write = std::max(0.0, seconds_since(job_start) - result.timings.total);
   const ReconstructionMetrics scores = evaluate_reconstruction(
       result, template_arrays, method.options().quaternion_mode, input.truth, settings.metrics);
-  stage_pictures(staging, result, scores.views);
+  stage_pictures(staging, result, outcome.written.input_view, scores.views);
   Json inception;
   if (settings.fid) {
     const auto inception_start = Clock::now();
@@ -135,7 +137,9 @@ Json evaluate_item(reconstruction::ReconstructionMethod& method, const MeshArray
     inception["features"] = kItemFeaturesFile;
     times.inception = seconds_since(inception_start);
   }
-  const Json record = item_record(method, row, settings, result, scores, inception, times, start);
+  Json record = item_record(method, row, settings, result, scores, inception, times, start);
+  record["metrics"]["input_view"] =
+      reconstruction::input_view_json(outcome.written.input_view.fidelity);
   std::ofstream json(staging.file(kItemRecordFile));
   json << record.dump(2) << "\n";
   json.close();

@@ -81,13 +81,16 @@ int64_t GeneratorConfig::minimum_weight_count() const {
 std::map<std::string, std::string> GeneratorConfig::to_metadata() const {
   std::ostringstream list;
   for (size_t i = 0; i < widths.size(); ++i) list << (i ? "," : "") << widths[i];
-  return {{"architecture", kGeneratorArchitecture},
-          {"latent_dim", std::to_string(latent_dim)},
-          {"class_count", std::to_string(class_count)},
-          {"mesh_resolution", std::to_string(mesh_resolution)},
-          {"texture_resolution", std::to_string(texture_resolution)},
-          {"widths", list.str()},
-          {"template_rings", std::to_string(template_rings)}};
+  std::map<std::string, std::string> metadata = {
+      {"architecture", kGeneratorArchitecture},
+      {"latent_dim", std::to_string(latent_dim)},
+      {"class_count", std::to_string(class_count)},
+      {"mesh_resolution", std::to_string(mesh_resolution)},
+      {"texture_resolution", std::to_string(texture_resolution)},
+      {"widths", list.str()},
+      {"template_rings", std::to_string(template_rings)}};
+  metadata.merge(model_axes_metadata(axes));
+  return metadata;
 }
 
 GeneratorConfig generator_config_from_metadata(const std::map<std::string, std::string>& metadata,
@@ -118,6 +121,7 @@ GeneratorConfig generator_config_from_metadata(const std::map<std::string, std::
   if (metadata.count("template_rings")) {
     config.template_rings = parse_int(metadata, "template_rings", where);
   }
+  config.axes = model_axes_from_metadata(metadata, where);
   config.validate(where);
   return config;
 }

@@ -6,6 +6,8 @@
 #include <map>
 #include <string>
 
+#include "core/prior/model_axes.h"
+
 namespace meshinv::prior {
 
 // The architecture name in model files.
@@ -29,6 +31,8 @@ struct GeneratorConfig {
   // official checkpoints, whose files do not say), 31 for cars. A mesh map decoded on another
   // template gives another shape, so the model file records it.
   int template_rings = kCubTemplateRings;
+  // Which canonical axes are the object's up and front (model_axes.h), for the output frames.
+  ModelAxes axes;
 
   // Size of the code w = cat(z, embedding(class)) every conditional layer sees.
   int code_dim() const { return class_count > 0 ? 2 * latent_dim : latent_dim; }

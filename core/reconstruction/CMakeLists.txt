@@ -7,7 +7,10 @@ add_library(meshinv_reconstruction STATIC
   batch_list.cpp
   default_model.cpp
   file_hash.cpp
+  input_view.cpp
   job_progress.cpp
+  output_frame.cpp
+  overlay.cpp
   photo_projection.cpp
   reconstruction_files.cpp
   reconstruction_job.cpp
@@ -21,8 +24,9 @@ add_library(meshinv::reconstruction ALIAS meshinv_reconstruction)
 meshinv_target_warnings(meshinv_reconstruction)
 target_link_libraries(meshinv_reconstruction
   PUBLIC meshinv::core meshinv::postprocess
+  PUBLIC nlohmann_json::nlohmann_json  # input_view.h's JSON
   PRIVATE meshinv::plot
-  PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+  PRIVATE OpenImageIO::OpenImageIO)
 set_source_files_properties(default_model.cpp PROPERTIES COMPILE_DEFINITIONS
   "MESHINV_INSTALLED_MODELS_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/meshinv/models\";MESHINV_SOURCE_MODELS_DIR=\"${PROJECT_SOURCE_DIR}/samples/models\"")
 # The bundled prior (issue 8), where default_model_path() looks for it after $MESHINV_MODEL.

@@ -1,9 +1,11 @@
 #include "core/reconstruction/reconstruction_files.h"
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "core/plot/loss_curves_svg.h"
+#include "core/reconstruction/overlay.h"
 #include "core/reconstruction/resize_image.h"
 #include "core/render/turntable.h"
 #include "geometry/camera_json.h"
@@ -19,20 +21,20 @@ namespace {
 
 constexpr int kTurntableColumns = 4;
 
-// The render (colours x/2 + 1/2) over the pre-processed photo where the mesh covers it.
-Image overlay_picture(const inversion::InversionResult& r) {
-  constexpr float kRenderOpacity = 0.7f;
-  Image picture = r.input.image;
-  for (int y = 0; y < picture.height; ++y) {
-    for (int x = 0; x < picture.width; ++x) {
-      const float a = kRenderOpacity * r.rendered_mask.at(x, y, 0);
-      for (int c = 0; c < 3; ++c) {
-        picture.at(x, y, c) =
-            (1 - a) * picture.at(x, y, c) + a * image_value(r.rendered_image.at(x, y, c));
-      }
-    }
-  }
-  return picture;
+using Json = nlohmann::ordered_json;
+
+// report.json's "frame": the written mesh's frame and the camera that camera.json holds for it.
+Json frame_json(OutputFrame frame, const prior::ModelAxes& axes, const Eigen::Quaternionf& rotation,
+                const WeakPerspectiveCamera<float>& camera) {
+  const Eigen::Vector4f& q = camera.quaternion;
+  return {{"name", output_frame_name(frame)},
+          {"model_up_axis", prior::axis_name(axes.up)},
+          {"model_front_axis", prior::axis_name(axes.front)},
+          {"rotation_from_canonical", {rotation.w(), rotation.x(), rotation.y(), rotation.z()}},
+          {"camera",
+           {{"scale", camera.scale},
+            {"translation", {camera.tx, camera.ty}},
+            {"rotation", {q[0], q[1], q[2], q[3]}}}}};
 }
 
 }  // namespace
@@ -68,21 +70,31 @@ ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& te
   set_mesh_vertices(output.mesh, result.vertices);
   output.mesh_checks = postprocess::postprocess(output.mesh, output_options.mesh);
   Image texture = image_from_texture(result.texture);
+  output.texture = result.texture;
   if (output_options.texture_size > 0) {
     texture = resize_image(texture, output_options.texture_size, output_options.texture_size);
+    output.texture = texture_from_image(texture);
   }
+  // Rendered in the model's canonical frame, where the solved camera applies.
+  const MeshArrays arrays = extract_mesh_arrays(output.mesh);
+  output.input_view = render_input_view(arrays, output.texture, result, options);
+  const Eigen::Quaternionf rotation =
+      output_frame_rotation(output_options.frame, model.config.axes, result.camera);
+  const WeakPerspectiveCamera<float> written_camera =
+      camera_in_output_frame(result.camera, rotation);
+  rotate_mesh(output.mesh, rotation);
   write_textured_mesh(staging.file("mesh.obj"), output.mesh, texture);
   write_textured_mesh(staging.file("mesh.ply"), output.mesh, texture);
 
-  const MeshArrays arrays = extract_mesh_arrays(output.mesh);
   render::RenderSettings settings;
   settings.width = settings.height = options.image_size;
   settings.threads = options.threads;
   const std::vector<Image> views = render::render_centred_views(
       arrays, result.texture, settings, render::photo_turntable_cameras(result.camera));
   write_image(staging.file("turntable.png"), contact_sheet(views, kTurntableColumns));
-  write_image(staging.file("overlay.png"), overlay_picture(result));
-  write_camera_json(staging.file("camera.json"), result.camera);
+  write_image(staging.file("overlay.png"),
+              overlay_picture(result.input.image, result.input.mask, output.input_view));
+  write_camera_json(staging.file("camera.json"), written_camera);
   if (result.z.size() > 0) {
     write_npy(staging.file("z.npy"),
               {{1, size_t(result.z.size())},
@@ -93,8 +105,11 @@ ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& te
     svg << plot::loss_curves_svg(result.stages, options.losses);
     // report.json last: its presence marks a finished item for `reconstruct --batch`.
     std::ofstream report(staging.file("report.json"));
-    report << reconstruction_report_json(result, options, photo, model, output.mesh_checks,
-                                         output_options.mesh, no_prior);
+    Json json = Json::parse(reconstruction_report_json(
+        result, options, photo, model, output.mesh_checks, output_options.mesh, no_prior));
+    json["frame"] = frame_json(output_options.frame, model.config.axes, rotation, written_camera);
+    json["input_view"] = input_view_json(output.input_view.fidelity);
+    report << json.dump(2) << "\n";
     if (!svg || !report) throw file_error(staging.output().string(), "cannot write the report");
   }
   output.mesh_path = (staging.output() / "mesh.obj").string();

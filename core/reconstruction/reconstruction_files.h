@@ -7,6 +7,8 @@
 
 #include "core/inversion/direct_fit.h"
 #include "core/inversion/inverter.h"
+#include "core/reconstruction/input_view.h"
+#include "core/reconstruction/output_frame.h"
 #include "core/reconstruction/reconstruction_report.h"
 #include "core/reconstruction/staging_folder.h"
 #include "geometry/mesh.h"
@@ -19,10 +21,13 @@ inline constexpr int kMaxTextureSize = 8192;  // pixels per side of a written te
 struct ReconstructionOutputOptions {
   postprocess::PostprocessOptions mesh;  // weld (on), subdivision levels and scheme
   int texture_size = 0;                  // side of mesh.png in pixels; 0: the generator's
+  OutputFrame frame = OutputFrame::upright;  // of mesh.obj / mesh.ply and camera.json
 };
 
 struct ReconstructionOutput {
   Mesh mesh;  // as written, with wedge UVs
+  PlanarMap texture;     // the texture written as mesh.png, in the renderer's layout
+  InputView input_view;  // the render with the solved camera that overlay.png shows
   postprocess::PostprocessReport mesh_checks;
   std::string mesh_path, texture_path, report_path;  // in the output folder, once committed
 };

@@ -19,6 +19,9 @@ TrainingConfig training_config(const std::string& name, int class_count) {
   config.generator.class_count = class_count > 1 ? class_count : 0;
   config.generator.mesh_resolution = 32;
   config.generator.template_rings = prior::kCarTemplateRings;
+  // The pseudo-ground truth is in the datasets' canonical frame (docs/datasets.md): up +z,
+  // front +y; the model file records it for the output frames of `reconstruct --frame`.
+  config.generator.axes = prior::ModelAxes{};
   if (name == "official") {
     config.generator.latent_dim = 64;
     config.generator.texture_resolution = 512;

@@ -32,6 +32,12 @@ import json; r = json.load(open('full.work/report.json'))
 assert r['iteration'] == 4 and r['configuration'] == 'small', r
 assert r['this_run']['images_per_second'] > 0, r
 " || fail "report.json content"
+# The model file records the training set's canonical frame (core/prior/model_axes.h).
+/usr/bin/python3 -c "
+import json, struct; b = open('full.safetensors', 'rb').read()
+m = json.loads(b[8:8 + struct.unpack('<Q', b[:8])[0]])['__metadata__']
+assert m['up_axis'] == '+z' and m['front_axis'] == '+y', m
+" || fail "the trained model's metadata lacks up_axis +z / front_axis +y"
 grep -q "<polyline" full.work/loss_curves.svg || fail "loss_curves.svg has no curve"
 
 "$meshinv" generate --model full.safetensors --seed 1 --rings 31 -o sample > /dev/null \

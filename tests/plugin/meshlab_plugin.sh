@@ -74,6 +74,11 @@ assert sorted(set((round(u, 5), round(v, 5)) for u, v in uvs)) == \
 r = json.load(open('reconstruction/report.json'))
 assert [s['iterations'] for s in r['stages']] == [3, 2] and r['class'] == 2, r['stages']
 assert r['options']['init_samples'] == 4 and r['options']['seed'] == 5
+# The filter's default frame (upright, as reconstruct's), and the layer is the mesh as written.
+assert r['frame']['name'] == 'upright', r['frame']
+box = lambda f: [(min(c), max(c)) for c in zip(*[tuple(map(float, l.split()[1:4])) for l in open(f) if l.startswith('v ')])]
+assert all(abs(a - b) < 1e-4 for p, q in zip(box('out.obj'), box('reconstruction/mesh.obj')) for a, b in zip(p, q)), 'layer differs from mesh.obj'
+assert 'psnr' in r['input_view'], r['input_view']
 PY
 # PLY output carries the texture file and per-wedge UVs too.
 meshlab_server "$here/reconstruct.mlx" -o out.ply -m wt sa

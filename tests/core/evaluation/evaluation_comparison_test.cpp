@@ -42,6 +42,25 @@ TEST_CASE("evaluation comparison: statistics over the common items, wins by dire
   CHECK(md.find("| chamfer_l2 ↓ | 0.03 | 0.025 | 0.03 | 0.025 | 2 | 1 | 1 |") != std::string::npos);
   CHECK(md.find("| fscore@0.02 | 0.7 | 0.7 | 0.7 | 0.7 | 2 | 0 | 0 |") != std::string::npos);
   CHECK(md.find("voxel_iou") == std::string::npos);  // neither has it
+  CHECK(md.find("- options that differ (A vs B): none\n") != std::string::npos);
+}
+
+TEST_CASE("evaluation comparison: an ablation pair names the option it switches") {
+  Json a_item = item("a", 0.9, 0.01), b_item = item("a", 0.8, 0.02);
+  a_item["metrics"]["input_view"] = {{"psnr", 21.5}, {"mean_colour_error", 0.05}};
+  b_item["metrics"]["input_view"] = {{"psnr", 12.0}, {"mean_colour_error", 0.25}};
+  const Json options = {{"seed", 1}, {"loss_weights", {{"chamfer_texture_pixel", 1.0}}}};
+  Json switched = options;
+  switched["loss_weights"]["chamfer_texture_pixel"] = 0.0;
+  switched["texture"] = "generated";
+  const LabelledReport on{"eval/on", {{"options", options}, {"items", {a_item}}}};
+  const LabelledReport off{"eval/off", {{"options", switched}, {"items", {b_item}}}};
+  const std::string md = evaluation_comparison_markdown(on, off);
+  CHECK(md.find("- options that differ (A vs B): `loss_weights/chamfer_texture_pixel` 1.0 vs "
+                "0.0; `texture` – vs \"generated\"\n") != std::string::npos);
+  CHECK(md.find("| input_view_psnr | 21.5 | 12 | 21.5 | 12 | 1 | 1 | 0 |") != std::string::npos);
+  CHECK(md.find("| input_view_colour_error ↓ | 0.05 | 0.25 | 0.05 | 0.25 | 1 | 1 | 0 |") !=
+        std::string::npos);
 }
 
 TEST_CASE("evaluation comparison: refuses disjoint items and different thresholds") {

@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "core/evaluation/evaluation_report.h"
 #include "core/evaluation/item_input.h"
 #include "core/evaluation/item_record.h"
 #include "geometry/error.h"
@@ -179,6 +180,17 @@ TEST_CASE("evaluation run on a real tiny manifest: good rows done, a bad row onl
   CHECK(record["camera_source"] == "dataset");
   CHECK(record["metrics"]["chamfer_l2"].get<double>() > 0);
   CHECK(record["metrics"]["voxel_iou"]["resolution"] == 8);
+  // The input view's fidelity, the same numbers as the item's report.json.
+  const nlohmann::ordered_json& input_view = record["metrics"]["input_view"];
+  CHECK(input_view["pixels"].get<int>() > 1000);
+  CHECK(input_view["psnr"].get<double>() > 0);
+  CHECK(input_view["ssim"].get<double>() > -1);
+  CHECK(input_view["mean_colour_error"].get<double>() < 1);
+  CHECK(read_json_object((fs::path(items) / "good" / "report.json").string())["input_view"] ==
+        input_view);
+  const nlohmann::ordered_json report = evaluation_report_json({}, {record}, {});
+  CHECK(report["summary"]["input_view_psnr"]["count"] == 1);
+  CHECK(report["summary"]["input_view_colour_error"]["mean"] == input_view["mean_colour_error"]);
   // Resume: the done row is not redone; the report covers it and the failure.
   CHECK(rows_to_evaluate(rows, 0, 1, items) == std::vector<size_t>{1});
   const DoneRows done = collect_done_rows(rows, items, outcome.failures, 8);
