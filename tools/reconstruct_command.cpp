@@ -35,6 +35,7 @@ const std::vector<OptionSpec> kCommandOptions = {
      "camera JSON of the whole photo (as `dataset render` writes); made the crop's"},
     {"subdivide", true, "subdivision levels of the output mesh, wedge UVs kept (default 0)"},
     {"scheme", true, "subdivision scheme: loop (default, x4 faces per level) or sqrt3 (x3)"},
+    {"frame", true, "frame of mesh.obj/.ply and camera.json: upright (default), photo, canonical"},
     {"quiet", false, "no progress output"},
     {"json-progress", false, "progress as one JSON object per line on stdout"},
     {"batch", true, "CSV list (photo,mask,class,camera; header) instead of PHOTO: a folder each"},
@@ -70,13 +71,20 @@ void check_combinations(const Arguments& args, bool batch, bool no_prior) {
   }
 }
 
-// --subdivide and --scheme, and the GAN inversion's texture size.
+// --subdivide, --scheme and --frame, and the GAN inversion's texture size.
 OutputOptions read_output_options(const Arguments& args, const MethodArguments& method) {
   OutputOptions output;
   output.mesh.subdivision_levels =
       args.get_int("subdivide", 0, 0, postprocess::kMaxSubdivisionLevels);
   if (args.has("scheme")) {
     output.mesh.scheme = postprocess::parse_subdivision_scheme(*args.get("scheme"));
+  }
+  if (const auto frame = args.get("frame")) {
+    try {
+      output.frame = reconstruction::parse_output_frame(*frame);
+    } catch (const Error& error) {
+      throw Error(std::string("option --frame ") + error.what());
+    }
   }
   output.texture_size = method.texture_size;
   return output;

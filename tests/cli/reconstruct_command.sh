@@ -46,6 +46,29 @@ assert r['options']['seed'] == 5
 assert 'closed' in json.dumps(r['mesh_checks']), r['mesh_checks']
 PY
 
+# --frame canonical: the model's own frame; the default (upright) is it turned y up, front +z, with
+# camera.json following (a model file without axes: up +z, front +y). Report and overlay agree.
+"$meshinv" reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" --camera inputs/camera.json \
+  --frame canonical -o canonical --quiet > /dev/null 2> err.txt || fail "--frame canonical: $(cat err.txt)"
+"$py" - <<'PY' || fail "--frame: the written meshes, cameras and reports"
+import json, struct, numpy as np
+def verts(f): return np.array([list(map(float, l.split()[1:4])) for l in open(f) if l.startswith('v ')])
+up, can = verts('a/mesh.obj'), verts('canonical/mesh.obj')
+assert np.allclose(up, can[:, [0, 2, 1]] * [-1, 1, 1], atol=1e-5), 'upright is not (-x, z, y)'
+a, c = json.load(open('a/report.json')), json.load(open('canonical/report.json'))
+assert a['frame']['name'] == 'upright' and c['frame']['name'] == 'canonical'
+assert a['frame']['model_up_axis'] == '+z' and a['frame']['model_front_axis'] == '+y'
+assert a['camera'] == c['camera'], 'the solved camera is the same in both reports'
+assert json.load(open('canonical/camera.json'))['rotation'] == c['camera']['rotation']
+assert json.load(open('a/camera.json'))['rotation'] == a['frame']['camera']['rotation']
+assert a['input_view'] == c['input_view'] and a['input_view']['pixels'] > 0, a['input_view']
+w, h = struct.unpack('>II', open('a/overlay.png', 'rb').read()[16:24])
+n = a['options']['image_size']
+assert (w, h) == (4 * n + 5 * 4, n + 2 * 4), (w, h)  # four crop-sized panels, 4-pixel gaps
+PY
+expect_error 'option --frame must be upright, photo or canonical, got "sideways"' \
+  reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" --frame sideways -o x
+
 # The ablation switches of the paper's Table 4 / Table 6 and the silhouette term, in report.json.
 "$meshinv" reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" --camera inputs/camera.json \
   --mask-loss l1 --mask-weight 4 --silhouette-weight 2.5 --spatial-threshold 0.2 --fixed-camera \
