@@ -1,5 +1,6 @@
 #include "core/evaluation/input_view_fidelity.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -83,6 +84,17 @@ double masked_ssim(const Image& a, const Image& b, int c, const std::vector<doub
   return sum / count;
 }
 
+// The pixels of `image`'s first three channels in the box from (x0, y0), width × height.
+Image crop(const Image& image, int x0, int y0, int width, int height) {
+  Image out(width, height, 3);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      for (int c = 0; c < 3; ++c) out.at(x, y, c) = image.at(x0 + x, y0 + y, c);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::optional<InputViewFidelity> input_view_fidelity(const Image& render, const Image& render_mask,
@@ -100,6 +112,7 @@ std::optional<InputViewFidelity> input_view_fidelity(const Image& render, const 
   std::vector<double> inside(n, 0.0);
   InputViewFidelity f;
   double squared = 0;
+  int x0 = render.width, y0 = render.height, x1 = -1, y1 = -1;  // the inside's bounding box
   for (size_t i = 0; i < n; ++i) {
     if (render_mask.pixels[i * render_mask.channels] < 0.5f ||
         photo_mask.pixels[i * photo_mask.channels] < 0.5f) {
@@ -107,6 +120,8 @@ std::optional<InputViewFidelity> input_view_fidelity(const Image& render, const 
     }
     inside[i] = 1;
     f.pixels += 1;
+    const int x = int(i % size_t(render.width)), y = int(i / size_t(render.width));
+    x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
     for (int c = 0; c < 3; ++c) {
       const double r = render.pixels[i * render.channels + c];
       const double p = photo.pixels[i * photo.channels + c];
@@ -121,8 +136,18 @@ std::optional<InputViewFidelity> input_view_fidelity(const Image& render, const 
   f.colour_error = (f.render_mean - f.photo_mean).cwiseAbs().mean();
   const double mse = squared / (3.0 * f.pixels);
   f.psnr = mse > 0 ? 10 * std::log10(1 / mse) : std::numeric_limits<double>::infinity();
-  const std::vector<double> weight = blur(inside, render.width, render.height);
-  for (int c = 0; c < 3; ++c) f.ssim += masked_ssim(render, photo, c, inside, weight) / 3;
+  // The windows' weights vanish outside, so the inside's bounding box gives the same sums at a
+  // fraction of the cost.
+  const int width = x1 - x0 + 1, height = y1 - y0 + 1;
+  std::vector<double> boxed(size_t(width) * height);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      boxed[size_t(y) * width + x] = inside[size_t(y0 + y) * render.width + x0 + x];
+    }
+  }
+  const Image r = crop(render, x0, y0, width, height), p = crop(photo, x0, y0, width, height);
+  const std::vector<double> weight = blur(boxed, width, height);
+  for (int c = 0; c < 3; ++c) f.ssim += masked_ssim(r, p, c, boxed, weight) / 3;
   return f;
 }
 
