@@ -44,8 +44,7 @@ void BM_ChamferTexturePixel8192(benchmark::State& state) {
   const TexturePoints prediction = random_points(8192, 1), target = random_points(8192, 2);
   ChamferTexture chamfer(settings_with_threads(int(state.range(0))), 1234);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(
-        chamfer.evaluate(prediction, target, ChamferDirections::prediction_to_target).value);
+    benchmark::DoNotOptimize(chamfer.evaluate(prediction, target, kPredictionToTarget).value);
   }
 }
 BENCHMARK(BM_ChamferTexturePixel8192)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -20,6 +20,8 @@ constexpr char kCamera[] = "camera";
 constexpr char kIterations[] = "iterations";
 constexpr char kZCandidates[] = "z_candidates";
 constexpr char kSeed[] = "seed";
+constexpr char kVgg[] = "vgg";
+constexpr char kReverseTextureWeight[] = "reverse_texture_weight";
 constexpr char kSubdivisionLevels[] = "subdivision_levels";
 constexpr char kSubdivisionScheme[] = "subdivision_scheme";
 constexpr char kTextureSize[] = "texture_size";
@@ -180,6 +182,13 @@ void FilterMeshinvPlugin::initParameterSet(QAction* action, MeshDocument&,
                                   "500)."));
       parameters.addParam(RichInt(kSeed, int(defaults.seed), "Seed",
                                   "Seed of the z candidates and the Chamfer subsampling."));
+      parameters.addParam(RichOpenFile(kVgg, "", QStringList{"*.safetensors"}, "VGG weights",
+                                       "VGG-19 weights from tools/convert_vgg.py: adds the "
+                                       "feature-level texture term. Empty: off."));
+      parameters.addParam(RichFloat(kReverseTextureWeight, float(defaults.reverse_texture_weight),
+                                    "Reverse texture weight",
+                                    "Weight of the photo → render texture direction; -1: the "
+                                    "default (on without VGG weights, off with them)."));
       parameters.addParam(RichInt(kSubdivisionLevels, defaults.subdivision_levels,
                                   "Subdivision levels",
                                   "Subdivisions of the output mesh, UVs kept (0 to 3)."));
@@ -249,6 +258,8 @@ bool FilterMeshinvPlugin::reconstruct(MeshDocument& document, const RichParamete
   request.iterations = text(parameters.getString(kIterations));
   request.init_samples = parameters.getInt(kZCandidates);
   request.seed = parameters.getInt(kSeed);
+  request.vgg = text(parameters.getOpenFileName(kVgg));
+  request.reverse_texture_weight = parameters.getFloat(kReverseTextureWeight);
   request.subdivision_levels = parameters.getInt(kSubdivisionLevels);
   request.sqrt3_subdivision = parameters.getEnum(kSubdivisionScheme) == 1;
   request.texture_size = parameters.getInt(kTextureSize);

@@ -72,6 +72,10 @@ inversion::InversionOptions inversion_options(const ReconstructRequest& request)
   } catch (const Error& error) {
     throw Error(std::string("iterations per stage: ") + error.what());
   }
+  if (!request.vgg.empty()) inversion::use_vgg_weights(options, request.vgg);
+  if (request.reverse_texture_weight >= 0) {
+    inversion::set_reverse_texture_weight(options, request.reverse_texture_weight);
+  }
   inversion::validate(options);
   return options;
 }

@@ -32,6 +32,12 @@ struct ReconstructRequest {
   std::string iterations = "50,50,50,50";  // per stage, 1 to 4 comma-separated counts
   int init_samples = 500;                  // random z candidates scored for the start
   std::int64_t seed = 1234;                // of the z candidates and the Chamfer subsampling, ≥ 0
+  // VGG-19 relu3_1 weights (tools/convert_vgg.py): the feature-level texture term, the
+  // reference's objective; empty: that term is off.
+  std::string vgg;
+  // Weight of the pixel texture term's photo → render direction; < 0: the default (on without
+  // vgg, off with it), as `meshinv reconstruct` without --reverse-texture-weight.
+  double reverse_texture_weight = -1;
   int subdivision_levels = 0;
   bool sqrt3_subdivision = false;  // √3 instead of Loop subdivision
   int texture_size = 0;            // side of the written texture in pixels; 0: the model's

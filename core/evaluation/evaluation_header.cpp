@@ -16,6 +16,7 @@ Json loss_weights(const loss::LossOptions& l) {
           {"iou_mask", weight_of(l.iou_mask)},
           {"l1_mask", weight_of(l.l1_mask)},
           {"chamfer_texture_pixel", weight_of(l.chamfer_texture_pixel)},
+          {"chamfer_texture_pixel_reverse", weight_of(l.chamfer_texture_pixel_reverse)},
           {"l1_texture", weight_of(l.l1_texture)}};
 }
 
@@ -34,6 +35,11 @@ Json options_json(const reconstruction::ReconstructionMethod& method, const RunS
   json["smoothness_weight"] =
       options.losses.smoothness.enabled ? options.losses.smoothness.weight : 0.0;
   json["loss_weights"] = loss_weights(options.losses);
+  const bool feature =
+      options.losses.chamfer_texture_feature.enabled && !options.vgg_weights.empty();
+  json["loss_weights"]["chamfer_texture_feature"] =
+      feature ? options.losses.chamfer_texture_feature.weight : 0.0;
+  json["vgg"] = feature ? Json(options.vgg_weights) : Json();
   json["spatial_threshold"] = options.losses.chamfer_texture.spatial_threshold;
   json["fine_tune_camera"] = options.fine_tune_camera;
   json["surface_samples"] = settings.metrics.surface.samples;

@@ -82,10 +82,11 @@ const DirectObjectiveValue& DirectObjective::evaluate(const PlanarMap& half_mesh
   LossTerms& terms = value_.terms;
   ndc_gradient_ = MatrixX3fR::Zero(ndc_.rows(), 3);
   chamfer_.add_mask_term(ndc_, terms, gradient ? &ndc_gradient_ : nullptr);
-  const bool pixel_term = weights.chamfer_texture_pixel.enabled;
-  if (pixel_term) {
-    chamfer_.add_pixel_term(renderer_.render(ndc_, mesh_, texture_), terms,
-                            gradient ? &image_gradient_ : nullptr);
+  const bool texture_terms = chamfer_.texture_terms();
+  if (texture_terms) {
+    const render::RenderResult& r = renderer_.render(ndc_, mesh_, texture_);
+    if (gradient) image_gradient_ = Image(r.image.width, r.image.height, r.image.channels);
+    chamfer_.add_texture_terms(r, terms, gradient ? &image_gradient_ : nullptr);
   }
   loss::SmoothnessValue flat;
   if (smoothness_) {
@@ -99,7 +100,7 @@ const DirectObjectiveValue& DirectObjective::evaluate(const PlanarMap& half_mesh
   // Backward: image → (NDC, texture), NDC → (vertices, camera), vertices → half mesh map,
   // texture → half texture → logits.
   value_.texture_gradient = PlanarMap(3, texture_resolution_, texture_resolution_ / 2);
-  if (pixel_term) {
+  if (texture_terms) {
     const render::RenderGradient& rg = renderer_.backward(image_gradient_, nullptr);
     ndc_gradient_ += rg.ndc;
     value_.texture_gradient = symmetrize_half_map_adjoint(rg.texture);

@@ -1,7 +1,8 @@
 #pragma once
 // The inversion objective without a prior (the paper's no-prior baseline): the same losses as
-// InversionObjective (method-reference §5: 10·L_mask + 1·L_pix, + w·L_flat when smoothness is
-// on; no latent term, there is no z) as a function of the parameters a generator would output:
+// InversionObjective (method-reference §5: 10·L_mask + 1·L_pix, with its reverse direction and
+// 0.04·L_feat when on, + w·L_flat when smoothness is on; no latent term, there is no z) as a
+// function of the parameters a generator would output:
 //   half mesh map 3 × 32 × 16 → adjust_poles → symmetrize → MeshMapDecoder → vertices (§1.5, §1.7)
 //   texture logits 3 × T × T/2 → tanh → symmetrize → texture 3 × T × T in [−1, 1] (§1.7, §2.1:
 //     the generator's texture head ends in tanh; the same squashing keeps colours in range)

@@ -10,7 +10,8 @@ namespace meshinv::inversion {
 // `objective`: an InversionObjective or DirectObjective whose last evaluate() was at the final
 // state; `camera`: the optimised pose as held (the quaternion raw). Sets result.camera (its
 // quaternion normalised when the objective normalises it), vertices, texture, mesh_map,
-// rendered_image, rendered_mask, mask_iou, and warns that the feature term is off when asked for.
+// rendered_image, rendered_mask, mask_iou, and warns that the feature term is off when asked for
+// without weights.
 template <class Objective>
 void record_final_state(Objective& objective, const WeakPerspectiveCamera<float>& camera,
                         const InversionOptions& options, InversionResult& result) {
@@ -26,10 +27,10 @@ void record_final_state(Objective& objective, const WeakPerspectiveCamera<float>
   result.rendered_image = rendered.image;
   result.rendered_mask = rendered.hard_mask;
   result.mask_iou = mask_iou(result.input.mask, result.rendered_mask);
-  if (options.losses.chamfer_texture_feature.enabled) {
+  if (options.losses.chamfer_texture_feature.enabled && options.vgg_weights.empty()) {
     result.warnings.push_back(
-        "the feature-level Chamfer texture term is off: it needs VGG-19 weights, which "
-        "reconstruct does not load");
+        "the feature-level Chamfer texture term is off: no VGG-19 weights given (--vgg, "
+        "converted by tools/convert_vgg.py)");
   }
 }
 

@@ -8,6 +8,16 @@
 
 namespace meshinv::inversion {
 
+void use_vgg_weights(InversionOptions& options, const std::string& path) {
+  options.vgg_weights = path;
+  options.losses.chamfer_texture_feature.enabled = true;
+  options.losses.chamfer_texture_pixel_reverse.enabled = false;
+}
+
+void set_reverse_texture_weight(InversionOptions& options, double weight) {
+  options.losses.chamfer_texture_pixel_reverse = {weight > 0, weight};
+}
+
 void validate(const InversionOptions& options) {
   if (options.image_size < 8) {
     throw Error("inversion option image_size must be at least 8, got " +

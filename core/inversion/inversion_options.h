@@ -52,9 +52,11 @@ struct InversionOptions {
                                               kLatentLearningRates.end()};
   std::vector<float> pose_learning_rates = {kPoseLearningRates.begin(), kPoseLearningRates.end()};
   std::uint64_t seed = 1234;  // z candidates and Chamfer subsampling (torch.manual_seed(1234))
-  // The feature-level term needs VGG weights, which reconstruct does not load: it is always off
-  // here and the result says so.
   loss::LossOptions losses;
+  // The VGG-19 relu3_1 weights of the feature-level term (tools/convert_vgg.py writes them from
+  // torchvision's state dict): with them and losses.chamfer_texture_feature on, the objective
+  // adds 0.04·L_feat (method-reference §5.3); empty: that term is off and the result says so.
+  std::string vgg_weights;
   // Reference quirks (§6, §11.3, §11.4), off by default: Adam moments and step counts carried
   // from one photo to the next (Inverter only), and the quaternion used raw, never normalised.
   bool carry_optimizer_state = false;
@@ -65,6 +67,14 @@ struct InversionOptions {
   bool fine_tune_camera = true;
   int threads = 0;  // renderer and losses; 0: OpenMP's default
 };
+
+// Turns the feature-level term on with the VGG weights at `path` (read when the objective is
+// built) and the pixel term's reverse direction off: the reference's objective (a caller may set
+// losses.chamfer_texture_pixel_reverse again afterwards).
+void use_vgg_weights(InversionOptions& options, const std::string& path);
+
+// The pixel term's reverse direction (photo → render) at `weight`: on when > 0, off at 0.
+void set_reverse_texture_weight(InversionOptions& options, double weight);
 
 // Throws meshinv::Error naming the option for: an image size below 8, no stage or more than 4,
 // a negative iteration or init-sample count, fewer learning rates than stages or one that is not

@@ -8,6 +8,8 @@ namespace meshinv::inversion {
 struct LossTerms {
   double total = 0;
   double chamfer_mask = 0, chamfer_texture_pixel = 0, latent = 0, smoothness = 0;
+  double chamfer_texture_pixel_reverse = 0;          // photo → render, 0 when off
+  double chamfer_texture_feature = 0;                // 0 without VGG weights
   double iou_mask = 0, l1_mask = 0, l1_texture = 0;  // the baselines, 0 when off
 };
 

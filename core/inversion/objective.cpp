@@ -155,16 +155,16 @@ const ObjectiveValue& InversionObjective::evaluate(const nn::Tensor& z,
   ndc_gradient_ = MatrixX3fR::Zero(ndc_.rows(), 3);
   chamfer_.add_mask_term(ndc_, terms, gradient ? &ndc_gradient_ : nullptr);
   profile_.lap(ObjectivePhase::mask_loss);
-  const bool pixel_term = weights.chamfer_texture_pixel.enabled;
-  const bool image_terms = pixel_term || weights.l1_texture.enabled;
+  const bool image_terms = chamfer_.texture_terms() || weights.l1_texture.enabled;
   const bool rendered = image_terms || silhouette_terms_;
   if (rendered) {
     const render::RenderResult& r = renderer_.render(ndc_, mesh_, texture_);
     profile_.lap(ObjectivePhase::render);
     if (gradient) image_gradient_ = Image(r.image.width, r.image.height, r.image.channels);
-    chamfer_.add_pixel_term(r, terms, gradient ? &image_gradient_ : nullptr);
+    chamfer_.add_texture_terms(r, terms, gradient ? &image_gradient_ : nullptr);
     if (weights.l1_texture.enabled) {
-      const loss::ImageLossValue l1 = loss::l1_texture_loss(r.image, chamfer_.signed_target(), target_mask_);
+      const loss::ImageLossValue l1 =
+          loss::l1_texture_loss(r.image, chamfer_.signed_target(), target_mask_);
       terms.l1_texture = l1.value;
       terms.total += weights.l1_texture.weight * l1.value;
       if (gradient) add_scaled(image_gradient_, weights.l1_texture.weight, l1.gradient);

@@ -2,10 +2,11 @@
 // The inversion objective (method-reference §5) as one function of the latent code and the camera,
 // with its gradient:
 //   z → generator → mesh map → MeshMapDecoder → vertices → camera → NDC → renderer → losses
-//   L = 10·L_mask + 1·L_pix + 0.05·L_z (+ 5e-5·L_flat when on); the feature term is not available
-// here (no VGG weights) and is left out. The ablation baselines of LossOptions (soft IoU and L1
-// of the soft silhouette, L1 of the render) are added when enabled, in place of or next to the
-// Chamfer terms; the soft silhouette is rendered only when a silhouette term is on.
+//   L = 10·L_mask + 1·L_pix + 0.04·L_feat + 0.05·L_z (+ 5e-5·L_flat when on), L_feat with VGG
+// weights only (InversionOptions::vgg_weights), L_pix with our reverse direction when on
+// (chamfer_terms.h). The ablation baselines of LossOptions (soft IoU and L1 of the soft
+// silhouette, L1 of the render) are added when enabled, in place of or next to the Chamfer
+// terms; the soft silhouette is rendered only when a silhouette term is on.
 // The backward pass runs the chain the other way through each piece's vector–Jacobian product.
 // Build once per model (it keeps the renderer's and the generator's buffers); set_target() once
 // per photo.
@@ -36,8 +37,8 @@ struct ObjectiveValue {
 
 class InversionObjective {
  public:
-  // `generator` must outlive the objective. Throws meshinv::Error for invalid options or a
-  // template whose vertex count does not match the decoder.
+  // `generator` must outlive the objective. Throws meshinv::Error for invalid options, a
+  // template whose vertex count does not match the decoder, or a bad VGG weights file (named).
   InversionObjective(prior::Generator& generator, const Mesh& template_mesh,
                      const InversionOptions& options);
   // The photo (pre-processed, at the options' image size) the losses compare against.
@@ -82,8 +83,8 @@ class InversionObjective {
   render::Renderer renderer_;
   std::optional<loss::Smoothness> smoothness_;
   ChamferTerms chamfer_;
-  bool silhouette_terms_ = false;      // a term of the soft silhouette is on
-  Image target_mask_;  // of set_target()
+  bool silhouette_terms_ = false;  // a term of the soft silhouette is on
+  Image target_mask_;              // of set_target()
   PlanarMap texture_, mesh_map_;
   PlanarMap placeholder_texture_;  // what evaluate_shape() renders silhouettes with
   MatrixX3fR vertices_, ndc_, ndc_gradient_;

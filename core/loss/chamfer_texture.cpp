@@ -45,11 +45,16 @@ const ChamferTextureValue& ChamferTexture::evaluate(const TexturePoints& predict
     throw Error("Chamfer texture: the prediction has " + std::to_string(channels) +
                 " channels, the target " + std::to_string(target.attributes.cols()));
   }
+  if (!(directions.to_target >= 0) || !(directions.to_prediction >= 0)) {
+    throw Error("Chamfer texture: the directions' weights must be >= 0");
+  }
   ChamferTextureValue& r = result_;
   r.gradient.setZero(prediction.attributes.rows(), channels);
   r.warning.clear();
+  r.to_target = r.to_prediction = 0;
   if (prediction.positions.rows() == 0 || target.positions.rows() == 0) {
-    r.value = kEmptyInputLoss;
+    r.to_target = r.to_prediction = kEmptyInputLoss;
+    r.value = (directions.to_target + directions.to_prediction) * kEmptyInputLoss;
     r.prediction_subset.clear();
     r.target_subset.clear();
     r.warning = prediction.positions.rows() == 0
@@ -64,12 +69,13 @@ const ChamferTextureValue& ChamferTexture::evaluate(const TexturePoints& predict
 
   const WeightedCost cost{settings_.spatial_offset(), settings_.spatial_slope,
                           settings_.attribute_offset};
-  const bool both = directions == ChamferDirections::both;
+  // The reverse matches come from the same sweep, at a small extra cost: only when weighted.
+  const bool reverse = directions.to_prediction > 0;
   matcher_.match_weighted(prediction_.positions, prediction_.attributes, target_.positions,
-                          target_.attributes, cost, &to_target_, both ? &to_prediction_ : nullptr);
+                          target_.attributes, cost, &to_target_,
+                          reverse ? &to_prediction_ : nullptr);
 
   const Eigen::Index na = prediction_.positions.rows(), nb = target_.positions.rows();
-  const double share = both ? 0.5 : 1.0;
   // d cost(i, j) / d a_i = w_xy(i, j)·2(a_i − b_j).
   auto add_gradient = [&](Eigen::Index i, Eigen::Index j, double scale) {
     const double w = cost.spatial_weight(
@@ -80,17 +86,20 @@ const ChamferTextureValue& ChamferTexture::evaluate(const TexturePoints& predict
   double sum = 0;
   for (Eigen::Index i = 0; i < na; ++i) {
     sum += to_target_.cost[size_t(i)];
-    add_gradient(i, to_target_.index[size_t(i)], share / double(na));
+    if (directions.to_target > 0) {
+      add_gradient(i, to_target_.index[size_t(i)], directions.to_target / double(na));
+    }
   }
-  r.value = share * sum / double(na);
-  if (both) {
+  r.to_target = sum / double(na);
+  if (reverse) {
     double sum_back = 0;
     for (Eigen::Index j = 0; j < nb; ++j) {
       sum_back += to_prediction_.cost[size_t(j)];
-      add_gradient(to_prediction_.index[size_t(j)], j, share / double(nb));
+      add_gradient(to_prediction_.index[size_t(j)], j, directions.to_prediction / double(nb));
     }
-    r.value += share * sum_back / double(nb);
+    r.to_prediction = sum_back / double(nb);
   }
+  r.value = directions.to_target * r.to_target + directions.to_prediction * r.to_prediction;
   return r;
 }
 

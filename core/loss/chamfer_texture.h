@@ -2,8 +2,9 @@
 // The Chamfer texture loss on point sets (method-reference §5.2, §5.3): a random subset of at most
 // `resolution` points per side, the cost w_xy(D_p)·(D_c + ε_a) with
 // w_xy = max(0.8976 + D_p, 1) (squared NDC distance D_p, squared attribute distance D_c), and
-//   prediction → target:  L = mean_i min_j cost(i, j)                  (pixel level)
-//   both directions:      L = ½ (mean_i min_j cost + mean_j min_i cost)  (feature level).
+//   L = a·mean_i min_j cost(i, j) + b·mean_j min_i cost(i, j)
+// with the directions' weights (a, b): (1, 0), prediction → target, at the pixel level; (½, ½) at
+// the feature level; (1, b) for the pixel level with our reverse direction (issue 19).
 // The spatial term is a weight only: the gradient is w.r.t. the prediction's attributes.
 // chamfer_texture_pixel.h and chamfer_texture_feature.h build the point sets from images.
 #include <Eigen/Core>
@@ -24,13 +25,25 @@ struct TexturePoints {
   Eigen::MatrixXd attributes;  // #P by D
 };
 
-enum class ChamferDirections { prediction_to_target, both };
+// The weights of the two directions (≥ 0): to_target of mean_i min_j cost(i, j) (every predicted
+// point near some target point), to_prediction of mean_j min_i cost(i, j) (every target point
+// near some predicted point).
+struct ChamferDirections {
+  double to_target = 1, to_prediction = 0;
+};
+inline constexpr ChamferDirections kPredictionToTarget{1, 0};  // the pixel level (§5.2)
+inline constexpr ChamferDirections kBothDirections{0.5, 0.5};  // the feature level (§5.3)
 
 struct ChamferTextureValue {
-  double value = 0;
+  double value = 0;  // the weighted sum of the two directions' means
+  // The unweighted means of the two directions; to_prediction stays 0 when its weight is 0 (it is
+  // then not computed).
+  double to_target = 0, to_prediction = 0;
   Eigen::MatrixXd gradient;  // #P by D: d value / d prediction attributes; 0 off the subset
   std::vector<int> prediction_subset, target_subset;  // the indices drawn this time
-  std::string warning;  // set when a point set was empty (value kEmptyInputLoss, gradient 0)
+  // Set when a point set was empty: both means are kEmptyInputLoss, the value their weighted sum,
+  // the gradient 0.
+  std::string warning;
 };
 
 // Keeps the random stream and the matcher's buffers across calls. Each call draws fresh subsets,
@@ -39,7 +52,8 @@ class ChamferTexture {
  public:
   ChamferTexture(const ChamferTextureSettings& settings, std::uint64_t seed);
 
-  // Throws meshinv::Error when the attribute counts differ or a value is not finite.
+  // Throws meshinv::Error when the attribute counts differ, a value is not finite or a direction's
+  // weight is negative.
   const ChamferTextureValue& evaluate(const TexturePoints& prediction, const TexturePoints& target,
                                       ChamferDirections directions);
 

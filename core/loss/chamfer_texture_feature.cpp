@@ -57,7 +57,7 @@ const ChamferTextureValue& ChamferTextureFeature::evaluate(const PlanarMap& feat
   }
   prediction_ = feature_points(features, rendered_mask);
   const ChamferTextureValue& value =
-      chamfer_.evaluate(prediction_.points, target_.points, ChamferDirections::both);
+      chamfer_.evaluate(prediction_.points, target_.points, kBothDirections);
   if (gradient) {
     *gradient = PlanarMap(features.channels, features.height, features.width);
     // Through n = s / max(|s|, ε): ds = (g − n (n·g)) / |s| where |s| > ε, else g / ε.

@@ -47,7 +47,8 @@ ChamferTexturePixel::ChamferTexturePixel(const Image& target_image, const Image&
 
 const ChamferTextureValue& ChamferTexturePixel::evaluate(const Image& rendered,
                                                          const Image& rendered_mask,
-                                                         Image* gradient) {
+                                                         Image* gradient,
+                                                         const ChamferDirections& directions) {
   check_pair(rendered, rendered_mask, "rendered");
   if (rendered.width != width_ || rendered.height != height_) {
     throw Error("Chamfer texture: the rendered image is " + size_text(rendered) +
@@ -55,8 +56,7 @@ const ChamferTextureValue& ChamferTexturePixel::evaluate(const Image& rendered,
   }
   prediction_.positions = mask_points(rendered_mask).positions;
   prediction_.attributes = sample_at_points(rendered, prediction_.positions);
-  const ChamferTextureValue& value =
-      chamfer_.evaluate(prediction_, target_, ChamferDirections::prediction_to_target);
+  const ChamferTextureValue& value = chamfer_.evaluate(prediction_, target_, directions);
   if (gradient) {
     *gradient = Image(rendered.width, rendered.height, 3);
     sample_at_points_adjoint(value.gradient, prediction_.positions, *gradient);

@@ -1,5 +1,7 @@
 #pragma once
-// The pixel-level Chamfer texture loss (method-reference §5.2), prediction → target only:
+// The pixel-level Chamfer texture loss (method-reference §5.2), prediction → target in the
+// reference; with our reverse direction (issue 19) also target → prediction, every target colour
+// near some rendered colour under the same spatial tolerance:
 // - target points: target-mask pixels (> 0.9) at mask2proj positions, with the target image's
 //   colour at that pixel;
 // - predicted points: rendered-mask pixels (> 0.9) at mask2proj positions, with the rendered image
@@ -25,11 +27,13 @@ class ChamferTexturePixel {
   ChamferTexturePixel(const Image& target_image, const Image& target_mask,
                       const ChamferTextureSettings& settings, std::uint64_t seed);
 
-  // L_pix of the render `rendered` (H × W × 3) with hard mask `rendered_mask` (H × W × ≥1). When
-  // `gradient` is not null it is set to d L_pix / d rendered (H × W × 3). Throws meshinv::Error
-  // naming the image whose size differs from the target's.
+  // L_pix of the render `rendered` (H × W × 3) with hard mask `rendered_mask` (H × W × ≥1), the
+  // directions weighted by `directions` (the reference's: render → photo alone). When `gradient`
+  // is not null it is set to d L_pix / d rendered (H × W × 3). Throws meshinv::Error naming the
+  // image whose size differs from the target's.
   const ChamferTextureValue& evaluate(const Image& rendered, const Image& rendered_mask,
-                                      Image* gradient);
+                                      Image* gradient,
+                                      const ChamferDirections& directions = kPredictionToTarget);
 
   const TexturePoints& target() const { return target_; }
   const TexturePoints& prediction() const { return prediction_; }  // of the last evaluate()

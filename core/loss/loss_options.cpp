@@ -59,6 +59,7 @@ const char* to_string(TextureLoss loss) { return loss == TextureLoss::chamfer ? 
 void validate(const LossOptions& options) {
   check_weight(options.chamfer_mask, "chamfer_mask");
   check_weight(options.chamfer_texture_pixel, "chamfer_texture_pixel");
+  check_weight(options.chamfer_texture_pixel_reverse, "chamfer_texture_pixel_reverse");
   check_weight(options.chamfer_texture_feature, "chamfer_texture_feature");
   check_weight(options.latent, "latent");
   check_weight(options.smoothness, "smoothness");

@@ -13,6 +13,9 @@ inline constexpr double kChamferTexturePixelWeight = 1.0;
 inline constexpr double kChamferTextureFeatureWeight = 0.04;
 inline constexpr double kLatentWeight = 0.05;
 inline constexpr double kSmoothnessWeight = 5e-5;
+// Ours (issue 19): the weight of the pixel term's reverse direction, photo → render (every photo
+// colour near some rendered colour), when it is on; the reference has none.
+inline constexpr double kChamferTexturePixelReverseWeight = 1.0;
 
 // Chamfer texture parameters (method-reference §5.2): xy_threshold, xy_k, rgb_eps, and at most
 // this many randomly drawn points per side.
@@ -52,14 +55,19 @@ struct ChamferTextureSettings {
   }
 };
 
-// The terms of the inversion objective. The defaults are the reference code's: the three Chamfer
-// terms and the latent term on, smoothness off; the ablation baselines (paper Table 4) are off.
+// The terms of the inversion objective. The defaults are the reference code's (the three Chamfer
+// terms and the latent term on, smoothness off; the ablation baselines, paper Table 4, off) but
+// for the pixel term's reverse direction (ours, on).
 // Every enabled term is added: a baseline *replaces* a Chamfer term when that one is switched
 // off (the paper's ablation, see select_mask_loss / select_texture_loss), and the soft IoU next
 // to the Chamfer mask term is the optional silhouette term (ours, issue 6).
 struct LossOptions {
   LossTerm chamfer_mask{true, kChamferMaskWeight};
   LossTerm chamfer_texture_pixel{true, kChamferTexturePixelWeight};
+  // Ours, on by default (docs/reconstruction.md measures it): the photo → render direction of the
+  // pixel term, with the same points and costs; part of that term, so off with it (the L1
+  // ablation). inversion::use_vgg_weights() switches it off (the reference's objective).
+  LossTerm chamfer_texture_pixel_reverse{true, kChamferTexturePixelReverseWeight};
   LossTerm chamfer_texture_feature{true, kChamferTextureFeatureWeight};
   LossTerm latent{true, kLatentWeight};
   LossTerm smoothness{false, kSmoothnessWeight};

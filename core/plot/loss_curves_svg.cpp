@@ -40,6 +40,18 @@ std::string loss_curves_svg(const std::vector<inversion::StageLog>& stages,
   add_baseline(weights.iou_mask, "soft IoU", "#ff7f0e", &inversion::LossTerms::iou_mask);
   add_baseline(weights.l1_mask, "L1 mask", "#8c564b", &inversion::LossTerms::l1_mask);
   add_baseline(weights.l1_texture, "L1 texture", "#17becf", &inversion::LossTerms::l1_texture);
+  add_baseline(weights.chamfer_texture_pixel_reverse, "pixel texture photo → render", "#aec7e8",
+               &inversion::LossTerms::chamfer_texture_pixel_reverse);
+  // The feature term is on only with VGG weights, which the options here do not show: its
+  // values do (0 without).
+  bool feature = false;
+  for (const inversion::StageLog& stage : stages) {
+    for (const inversion::LossTerms& t : stage.losses) feature |= t.chamfer_texture_feature != 0;
+  }
+  if (feature) {
+    add_baseline(weights.chamfer_texture_feature, "feature texture", "#e377c2",
+                 &inversion::LossTerms::chamfer_texture_feature);
+  }
   std::vector<CurveSeries> series;
   for (const Term& term : terms) series.push_back({term.name, term.colour, {}});
   std::vector<double> separators;

@@ -12,6 +12,8 @@ Json terms_json(const inversion::LossTerms& t) {
   return {{"total", t.total},
           {"chamfer_mask", t.chamfer_mask},
           {"chamfer_texture_pixel", t.chamfer_texture_pixel},
+          {"chamfer_texture_pixel_reverse", t.chamfer_texture_pixel_reverse},
+          {"chamfer_texture_feature", t.chamfer_texture_feature},
           {"latent", t.latent},
           {"smoothness", t.smoothness},
           {"iou_mask", t.iou_mask},
@@ -27,6 +29,16 @@ Json camera_json(const WeakPerspectiveCamera<float>& c) {
 
 Json term_option(const loss::LossTerm& term) {
   return {{"enabled", term.enabled}, {"weight", term.weight}};
+}
+
+// The feature term is on only with VGG weights; the report names the file, or says why it is off.
+Json feature_option(const inversion::InversionOptions& options) {
+  const loss::LossTerm& term = options.losses.chamfer_texture_feature;
+  const bool on = term.enabled && !options.vgg_weights.empty();
+  Json json = {{"enabled", on}, {"weight", term.weight}};
+  json["vgg"] = on ? Json(options.vgg_weights) : Json();
+  if (!on) json["note"] = term.enabled ? "no VGG-19 weights given (--vgg)" : "switched off";
+  return json;
 }
 
 Json report_json(const inversion::InversionResult& r, const inversion::InversionOptions& options,
@@ -93,10 +105,8 @@ Json report_json(const inversion::InversionResult& r, const inversion::Inversion
         {"quaternion", options.quaternion_mode == QuaternionMode::raw ? "raw" : "normalized"},
         {"chamfer_mask", term_option(l.chamfer_mask)},
         {"chamfer_texture_pixel", term_option(l.chamfer_texture_pixel)},
-        {"chamfer_texture_feature",
-         {{"enabled", false},
-          {"weight", l.chamfer_texture_feature.weight},
-          {"note", "needs VGG-19 weights; not loaded"}}},
+        {"chamfer_texture_pixel_reverse", term_option(l.chamfer_texture_pixel_reverse)},
+        {"chamfer_texture_feature", feature_option(options)},
         {"latent", term_option(l.latent)},
         {"smoothness", term_option(l.smoothness)},
         {"iou_mask", term_option(l.iou_mask)},

@@ -40,12 +40,14 @@ def chw(image):  # (H, W, C) -> (C, H, W)
     return image.permute(2, 0, 1).contiguous()
 
 
-for tag in ("pixel_subsampled", "pixel_full"):
+for tag in ("pixel_subsampled", "pixel_full", "pixel_reverse_subsampled", "pixel_reverse_full"):
     rendered = chw(load(f"{tag}_rendered")).requires_grad_(True)
     idx_a, idx_b = load(f"{tag}_prediction_subset").long(), load(f"{tag}_target_subset").long()
+    to_target, to_prediction = load(f"{tag}_directions").tolist()
+    assert to_target == 1  # the render -> photo direction keeps the reference's weight
     value = ref.chamfer_texture_pixel(rendered, load(f"{tag}_rendered_mask")[..., 0],
                                       chw(load(f"{tag}_target")), load(f"{tag}_target_mask")[..., 0],
-                                      idx_a, idx_b)
+                                      idx_a, idx_b, reverse_weight=to_prediction)
     (gradient,) = torch.autograd.grad(value, rendered)
     print(f"     {tag}: {len(idx_a)} x {len(idx_b)} points")
     compare(f"{tag}: L_pix", load_value(f"{tag}_value"), value)

@@ -65,7 +65,9 @@ Image blob_mask(int w, int h, double cx, double cy, double rx, double ry) {
   return mask;
 }
 
-void dump_pixel_level(const std::string& tag, int size, int resolution) {
+// `directions`: the reference's render → photo alone, or with our reverse direction.
+void dump_pixel_level(const std::string& tag, int size, int resolution,
+                      const ChamferDirections& directions = kPredictionToTarget) {
   const Image target = random_image(size, size, 3, -1, 1),
               rendered = random_image(size, size, 3, -1, 1);
   const Image target_mask = blob_mask(size, size, 0.05, -0.1, 0.75, 0.6);
@@ -74,8 +76,9 @@ void dump_pixel_level(const std::string& tag, int size, int resolution) {
   settings.resolution = resolution;
   ChamferTexturePixel loss(target, target_mask, settings, 99);
   Image gradient;
-  loss.evaluate(rendered, rendered_mask, &gradient);  // a first draw: the stream moves on
-  const ChamferTextureValue& value = loss.evaluate(rendered, rendered_mask, &gradient);
+  loss.evaluate(rendered, rendered_mask, &gradient, directions);  // the stream moves on
+  const ChamferTextureValue& value = loss.evaluate(rendered, rendered_mask, &gradient, directions);
+  dump(tag + "_directions", {2}, {float(directions.to_target), float(directions.to_prediction)});
   dump_image(tag + "_target", target);
   dump_image(tag + "_target_mask", target_mask);
   dump_image(tag + "_rendered", rendered);
@@ -185,6 +188,8 @@ int main(int argc, char** argv) {
   output_folder = argv[1];
   dump_pixel_level("pixel_subsampled", 96, 1500);  // ~4000 and ~3700 points: both drawn
   dump_pixel_level("pixel_full", 48, 8192);        // every point kept
+  dump_pixel_level("pixel_reverse_subsampled", 96, 1500, {1.0, 0.75});
+  dump_pixel_level("pixel_reverse_full", 48, 8192, {1.0, 0.75});
   dump_feature_level("feature_full", 64, 128, 4096);
   dump_feature_level("feature_subsampled", 16, 128, 300);
   dump_chamfer_mask();

@@ -39,24 +39,31 @@ def dist_chamfer_raw(a, b):
     return (x * x).sum(1)[:, None] + (y * y).sum(1)[None, :] - 2 * x @ y.t()
 
 
-def chamfer_texture(pred, pred_pos, target, target_pos, idx_a, idx_b, both):
+def chamfer_texture(pred, pred_pos, target, target_pos, idx_a, idx_b, both, reverse_weight=0.0):
+    """both: the feature level's (ab + ba) / 2; otherwise ab + reverse_weight * ba (the
+    reference's pixel level has reverse_weight 0; ours adds the photo -> render direction)."""
     dist_c = dist_chamfer_raw(pred[idx_a], target[idx_b])
     dist_p = dist_chamfer_raw(pred_pos[idx_a], target_pos[idx_b])
     eps = 1 - (2 * XY_K * XY_THRESHOLD) ** 2
     xy_term = F.relu(torch.pow(eps + XY_K * dist_p, XY_ALPHA) - 1) + 1
     dist = xy_term * (dist_c + RGB_EPS)
     ab = dist.min(dim=1)[0].mean()
-    if not both:
+    if both:
+        return (ab + dist.min(dim=0)[0].mean()) / 2
+    if reverse_weight == 0:
         return ab
-    return (ab + dist.min(dim=0)[0].mean()) / 2
+    return ab + reverse_weight * dist.min(dim=0)[0].mean()
 
 
-def chamfer_texture_pixel(rendered, rendered_mask, target, target_mask, idx_a, idx_b):
-    """rendered/target (3, H, W), masks (H, W); prediction -> target only."""
+def chamfer_texture_pixel(rendered, rendered_mask, target, target_mask, idx_a, idx_b,
+                          reverse_weight=0.0):
+    """rendered/target (3, H, W), masks (H, W); prediction -> target, plus reverse_weight times
+    target -> prediction (ours)."""
     pred_pos = mask2proj(rendered_mask)
     pred = grid_sample_from_vtx(pred_pos, rendered)
     target_pos, target_colours = vtx_color(target_mask, target)
-    return chamfer_texture(pred, pred_pos, target_colours, target_pos, idx_a, idx_b, both=False)
+    return chamfer_texture(pred, pred_pos, target_colours, target_pos, idx_a, idx_b, both=False,
+                           reverse_weight=reverse_weight)
 
 
 def feature_points(features, mask):

@@ -2,6 +2,7 @@
 
 #include <doctest/doctest.h>
 
+#include <filesystem>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -16,6 +17,8 @@
 #include "geometry/error.h"
 #include "geometry/template_sphere.h"
 #include "tests/core/inversion/small_generator.h"
+#include "tests/core/loss/random_vgg.h"
+#include "tests/test_support.h"
 
 using namespace meshinv;
 using namespace meshinv::inversion;
@@ -29,12 +32,12 @@ struct DirectionalCheck {
 
 DirectionalCheck check_direction(InversionObjective& objective, const nn::Tensor& z,
                                  const WeakPerspectiveCamera<float>& camera, std::mt19937& rng,
-                                 float step) {
+                                 float step, bool move_camera = true) {
   std::normal_distribution<float> normal;
   Eigen::VectorXf dz(z.size());
   for (float& v : dz) v = normal(rng);
   Eigen::Matrix<float, 7, 1> dc;
-  for (float& v : dc) v = 0.1f * normal(rng);
+  for (float& v : dc) v = move_camera ? 0.1f * normal(rng) : 0.0f;
   const ObjectiveValue value = objective.evaluate(z, {1}, camera, true);
   REQUIRE(value.finite);
   const double analytic = value.z_gradient.cast<double>().dot(dz.cast<double>()) +
@@ -77,11 +80,13 @@ TEST_CASE(
 
 TEST_CASE("objective gradient with the pixel-level texture term matches central differences") {
   // 64² images: under 8192 points per side, so the Chamfer subsets are the whole sets and the
-  // objective is a deterministic function of z and the camera.
+  // objective is a deterministic function of z and the camera. The reference's term: render →
+  // photo (the reverse direction: the tests after "fixed_shape" below).
   auto generator = test::small_inversion_generator(4);
   const Mesh sphere = make_template_sphere(16);
   InversionOptions options;
   options.image_size = 64;
+  options.losses.chamfer_texture_pixel_reverse.enabled = false;
   InversionObjective objective(*generator, sphere, options);
   WeakPerspectiveCamera<float> camera = render::turntable_views(12)[3].camera;
   camera.scale = 0.5f;
@@ -144,7 +149,9 @@ TEST_CASE("objective evaluate_shape gives evaluate's texture-free terms from the
   CHECK(shape.total ==
         doctest::Approx(w.chamfer_mask.weight * full.chamfer_mask + w.latent.weight * full.latent +
                         w.smoothness.weight * full.smoothness));
-  CHECK(full.total == doctest::Approx(shape.total + full.chamfer_texture_pixel));
+  CHECK(full.chamfer_texture_pixel_reverse > 0);  // ours, on by default
+  CHECK(full.total == doctest::Approx(shape.total + full.chamfer_texture_pixel +
+                                      full.chamfer_texture_pixel_reverse));
 }
 
 namespace {
@@ -282,9 +289,9 @@ TEST_CASE("both objectives refuse a prepared photo of another size than they ren
   const Mesh sphere = make_template_sphere(16);
   InversionOptions options;
   options.image_size = 64;
-  const SyntheticPhoto photo = render_generator_sample(
-      *generator, prior::sample_latent(1, 8, 5, std::nullopt), {1},
-      render::turntable_views(12)[0].camera, 48);
+  const SyntheticPhoto photo =
+      render_generator_sample(*generator, prior::sample_latent(1, 8, 5, std::nullopt), {1},
+                              render::turntable_views(12)[0].camera, 48);
   const PreparedPhoto wrong = prepare_photo(photo.photo, photo.mask, 48);
   InversionObjective with_prior(*generator, sphere, options);
   DirectObjective without_prior(sphere, 32, options);
@@ -297,4 +304,128 @@ TEST_CASE("both objectives refuse a prepared photo of another size than they ren
             .evaluate(prior::sample_latent(1, 8, 6, std::nullopt), {1},
                       render::turntable_views(12)[0].camera, false)
             .finite);
+}
+
+namespace {
+
+// The generator's mesh head zeroed: every z decodes to the template sphere, so the render's mask
+// does not move with z and the texture terms are differentiable functions of z up to the
+// Chamfer argmin switches and VGG's ReLU kinks (both continuous).
+void fixed_shape(prior::Generator& generator) {
+  for (const nn::StateEntry& entry : generator.state()) {
+    if (entry.name.find("conv_mesh.") != std::string::npos) entry.tensor->set_zero();
+  }
+}
+
+// Directional checks of `fixture`'s objective at `trials` random z (and camera, with
+// `move_camera`): how many agree within `tolerance`; all must agree in sign.
+int agreeing_directions(ObjectiveFixture& fixture, uint64_t first_z, int trials, double tolerance,
+                        bool move_camera) {
+  std::mt19937 rng{uint32_t(first_z)};
+  int agreeing = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    const nn::Tensor z = prior::sample_latent(1, 8, first_z + uint64_t(trial), std::nullopt);
+    const DirectionalCheck check =
+        check_direction(*fixture.objective, z, fixture.camera, rng, 1e-3f, move_camera);
+    MESSAGE("analytic " << check.analytic << ", numeric " << check.numeric);
+    CHECK((check.numeric > 0) == (check.analytic > 0));
+    if (std::abs(check.numeric - check.analytic) <= tolerance * std::abs(check.analytic)) {
+      ++agreeing;
+    }
+  }
+  return agreeing;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "objective gradient of the texture terms alone (reverse pixel direction; VGG feature term) "
+    "matches central differences through generator, renderer, VGG and the Chamfer term") {
+  test::ScratchFolder folder;
+  test::write_random_vgg(folder.file("vgg.safetensors"), 21);
+  struct Variant {
+    const char* name;
+    bool vgg;
+  };
+  for (const Variant variant :
+       {Variant{"photo → render alone", false}, Variant{"VGG alone", true}}) {
+    CAPTURE(std::string(variant.name));
+    InversionOptions options = small_options();
+    options.losses.chamfer_mask.enabled = false;
+    options.losses.latent.enabled = false;
+    if (variant.vgg) {
+      use_vgg_weights(options, folder.file("vgg.safetensors"));
+      options.losses.chamfer_texture_pixel.enabled = false;
+    } else {
+      options.losses.chamfer_texture_pixel.weight = 0;  // the reverse direction alone
+    }
+    ObjectiveFixture fixture(17, options);
+    fixed_shape(*fixture.generator);
+    const LossTerms t =
+        fixture.objective
+            ->evaluate(prior::sample_latent(1, 8, 90, std::nullopt), {1}, fixture.camera, false)
+            .terms;
+    const double value = variant.vgg
+                             ? loss::kChamferTextureFeatureWeight * t.chamfer_texture_feature
+                             : t.chamfer_texture_pixel_reverse;
+    CHECK(value > 0);
+    CHECK(t.total == doctest::Approx(value));
+    // The shape and camera fixed: the derivatives agree closely in every direction.
+    CHECK(agreeing_directions(fixture, 90, 4, 0.02, false) == 4);
+  }
+}
+
+TEST_CASE(
+    "objective gradient of the full objective with VGG, and with the pixel term's reverse "
+    "direction, agrees with central differences") {
+  test::ScratchFolder folder;
+  test::write_random_vgg(folder.file("vgg.safetensors"), 22);
+  for (const bool reverse : {false, true}) {
+    CAPTURE(reverse);
+    InversionOptions options = small_options();
+    use_vgg_weights(options, folder.file("vgg.safetensors"));
+    options.losses.chamfer_texture_pixel_reverse.enabled = reverse;
+    ObjectiveFixture fixture(19, options);
+    const LossTerms t =
+        fixture.objective
+            ->evaluate(prior::sample_latent(1, 8, 95, std::nullopt), {1}, fixture.camera, false)
+            .terms;
+    const loss::LossOptions& w = options.losses;
+    CHECK(t.chamfer_texture_feature > 1);
+    CHECK((t.chamfer_texture_pixel_reverse > 1) == reverse);  // 0 when off
+    CHECK(t.total ==
+          doctest::Approx(w.chamfer_mask.weight * t.chamfer_mask +
+                          w.chamfer_texture_pixel.weight * t.chamfer_texture_pixel +
+                          w.chamfer_texture_pixel_reverse.weight * t.chamfer_texture_pixel_reverse +
+                          w.chamfer_texture_feature.weight * t.chamfer_texture_feature +
+                          w.latent.weight * t.latent));
+    // With the shape and camera moving, pixels entering or leaving the hard mask are not
+    // differentiated (method-reference §4); the reverse direction feels them most (the photo's
+    // pixels outside the render match its border pixels): the sign always, half within 10 %.
+    CHECK(agreeing_directions(fixture, 95, 4, 0.1, true) >= 2);
+  }
+}
+
+TEST_CASE("objective refuses a missing, truncated or foreign VGG file, naming it") {
+  test::ScratchFolder folder;
+  auto generator = test::small_inversion_generator(23);
+  const Mesh sphere = make_template_sphere(16);
+  const auto build = [&](const std::string& path) {
+    InversionOptions options = small_options();
+    use_vgg_weights(options, path);
+    InversionObjective objective(*generator, sphere, options);
+  };
+  CHECK_THROWS_WITH_AS(build(folder.file("absent.safetensors")),
+                       doctest::Contains("absent.safetensors"), Error);
+  const std::string good = folder.file("vgg.safetensors");
+  test::write_random_vgg(good, 24);
+  build(good);
+  const std::string truncated = folder.file("truncated.safetensors");
+  std::filesystem::copy_file(good, truncated);
+  std::filesystem::resize_file(truncated, std::filesystem::file_size(good) / 2);
+  CHECK_THROWS_WITH_AS(build(truncated), doctest::Contains("truncated.safetensors"), Error);
+  const std::string foreign = folder.file("generator.safetensors");
+  nn::write_state(foreign, {{"architecture", "convmesh_generator"}}, generator->state());
+  CHECK_THROWS_WITH_AS(build(foreign), doctest::Contains("generator.safetensors: not a VGG-19"),
+                       Error);
 }

@@ -22,7 +22,8 @@ TexturePoints random_points(int n, int channels, std::mt19937& rng) {
 
 // The loss by its definition, over the full matrix of the drawn subsets.
 double direct_value(const TexturePoints& a, const TexturePoints& b, const std::vector<int>& sa,
-                    const std::vector<int>& sb, const ChamferTextureSettings& s, bool both) {
+                    const std::vector<int>& sb, const ChamferTextureSettings& s,
+                    const ChamferDirections& directions) {
   const double eps = 1 - std::pow(2 * s.spatial_slope * s.spatial_threshold, 2);
   Eigen::MatrixXd cost(sa.size(), sb.size());
   for (size_t i = 0; i < sa.size(); ++i) {
@@ -33,8 +34,8 @@ double direct_value(const TexturePoints& a, const TexturePoints& b, const std::v
           std::max(eps + s.spatial_slope * dp, 1.0) * (dc + s.attribute_offset);
     }
   }
-  const double ab = cost.rowwise().minCoeff().mean();
-  return both ? (ab + cost.colwise().minCoeff().mean()) / 2 : ab;
+  return directions.to_target * cost.rowwise().minCoeff().mean() +
+         directions.to_prediction * cost.colwise().minCoeff().mean();
 }
 
 }  // namespace
@@ -44,8 +45,9 @@ TEST_CASE("Chamfer texture: value equals the full-matrix definition on the drawn
   ChamferTextureSettings settings;
   settings.resolution = 150;
   for (const int channels : {3, 12}) {
-    for (const auto directions :
-         {ChamferDirections::prediction_to_target, ChamferDirections::both}) {
+    for (const ChamferDirections directions :
+         {kPredictionToTarget, kBothDirections, ChamferDirections{1, 0.7},
+          ChamferDirections{0, 2}}) {
       const TexturePoints a = random_points(400, channels, rng),
                           b = random_points(120, channels, rng);
       ChamferTexture chamfer(settings, 5);
@@ -53,21 +55,26 @@ TEST_CASE("Chamfer texture: value equals the full-matrix definition on the drawn
       CHECK(v.prediction_subset.size() == 150);
       CHECK(v.target_subset.size() == 120);
       CHECK(v.warning.empty());
-      CHECK(v.value ==
-            doctest::Approx(direct_value(a, b, v.prediction_subset, v.target_subset, settings,
-                                         directions == ChamferDirections::both))
-                .epsilon(1e-12));
+      CHECK(v.value == doctest::Approx(direct_value(a, b, v.prediction_subset, v.target_subset,
+                                                    settings, directions))
+                           .epsilon(1e-12));
+      CHECK(v.value == doctest::Approx(directions.to_target * v.to_target +
+                                       directions.to_prediction * v.to_prediction)
+                           .epsilon(1e-15));
+      CHECK(v.to_target > 0);
+      CHECK((v.to_prediction > 0) == (directions.to_prediction > 0));
     }
   }
 }
 
-TEST_CASE("Chamfer texture: gradient matches central differences in both modes") {
+TEST_CASE("Chamfer texture: gradient matches central differences for every direction weighting") {
   std::mt19937 rng(2);
   ChamferTextureSettings settings;
   settings.resolution = 60;  // both sides drawn: points off the subset get no gradient
   for (const int channels : {3, 9}) {
-    for (const auto directions :
-         {ChamferDirections::prediction_to_target, ChamferDirections::both}) {
+    for (const ChamferDirections directions :
+         {kPredictionToTarget, kBothDirections, ChamferDirections{1, 0.7},
+          ChamferDirections{0, 2}}) {
       TexturePoints a = random_points(80, channels, rng);
       const TexturePoints b = random_points(70, channels, rng);
       const uint64_t seed = 11;
@@ -95,12 +102,12 @@ TEST_CASE("Chamfer texture: empty point sets give the large loss with a zero gra
   const TexturePoints none{Eigen::MatrixX2d(0, 2), Eigen::MatrixXd(0, 3)};
   for (const auto& [prediction, target] :
        {std::pair{&none, &some}, std::pair{&some, &none}, std::pair{&none, &none}}) {
-    const ChamferTextureValue& v = chamfer.evaluate(*prediction, *target, ChamferDirections::both);
+    const ChamferTextureValue& v = chamfer.evaluate(*prediction, *target, kBothDirections);
     CHECK(v.value == kEmptyInputLoss);
     CHECK(v.gradient.rows() == prediction->positions.rows());
     CHECK(v.gradient.cwiseAbs().sum() == 0);
     CHECK_FALSE(v.warning.empty());
   }
   const TexturePoints other_channels = random_points(10, 4, rng);
-  CHECK_THROWS_AS(chamfer.evaluate(some, other_channels, ChamferDirections::both), Error);
+  CHECK_THROWS_AS(chamfer.evaluate(some, other_channels, kBothDirections), Error);
 }

@@ -2,17 +2,22 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include "geometry/error.h"
 
 using namespace meshinv;
 using namespace meshinv::loss;
 
-TEST_CASE("loss options: the defaults are the reference code's") {
+TEST_CASE(
+    "loss options: the defaults are the reference code's, but for the reverse pixel direction") {
   const LossOptions o;
   CHECK(o.chamfer_mask.enabled);
   CHECK(o.chamfer_mask.weight == 10.0);
   CHECK(o.chamfer_texture_pixel.enabled);
   CHECK(o.chamfer_texture_pixel.weight == 1.0);
+  CHECK(o.chamfer_texture_pixel_reverse.enabled);  // ours
+  CHECK(o.chamfer_texture_pixel_reverse.weight == kChamferTexturePixelReverseWeight);
   CHECK(o.chamfer_texture_feature.enabled);
   CHECK(o.chamfer_texture_feature.weight == 0.04);
   CHECK(o.latent.enabled);
@@ -34,6 +39,9 @@ TEST_CASE("loss options: bad values are errors naming the option") {
   o = LossOptions();
   o.chamfer_texture.resolution = 0;
   CHECK_THROWS_WITH_AS(validate(o), doctest::Contains("resolution"), Error);
+  o = LossOptions();
+  o.chamfer_texture_pixel_reverse.weight = std::nan("");
+  CHECK_THROWS_WITH_AS(validate(o), doctest::Contains("chamfer_texture_pixel_reverse"), Error);
   o = LossOptions();
   o.chamfer_texture.spatial_threshold = -0.1;
   CHECK_THROWS_AS(validate(o), Error);

@@ -6,41 +6,16 @@
 
 #include "core/nn/state_dict.h"
 #include "geometry/error.h"
+#include "tests/core/loss/random_vgg.h"
 #include "tests/test_support.h"
 
 using namespace meshinv;
 using namespace meshinv::loss;
 
-namespace {
-
-// Random weights and zero biases: the network is then positively homogeneous in its input.
-void randomise(VggFeatures& vgg, std::mt19937& rng) {
-  for (nn::Conv2d& conv : vgg.convolutions()) {
-    std::normal_distribution<float> weight(0.0f, std::sqrt(2.0f / (9.0f * conv.in_channels())));
-    for (float& v : conv.weight.value.flat()) v = weight(rng);
-    conv.bias.value.set_zero();
-  }
-}
-
-std::vector<nn::StateEntry> entries(VggFeatures& vgg, size_t count) {
-  const int index[] = {0, 2, 5, 7, 10};
-  std::vector<nn::StateEntry> e;
-  for (size_t k = 0; k < count; ++k) {
-    nn::Conv2d& conv = vgg.convolutions()[k];
-    const std::string prefix = "features." + std::to_string(index[k]);
-    e.push_back(
-        {prefix + ".weight", &conv.weight.value, {conv.out_channels(), conv.in_channels(), 3, 3}});
-    e.push_back({prefix + ".bias", &conv.bias.value, {conv.out_channels()}});
-  }
-  return e;
-}
-
-}  // namespace
-
 TEST_CASE("VGG features: image gradient matches central differences") {
   std::mt19937 rng(3);
   VggFeatures vgg;
-  randomise(vgg, rng);
+  test::randomise_vgg(vgg, rng);
   const int size = 12;
   Image image(size, size, 3), mask(size, size, 1);
   std::uniform_real_distribution<float> u(-1.0f, 1.0f);
@@ -91,15 +66,15 @@ TEST_CASE("VGG features: model files are checked") {
                        doctest::Contains("missing.safetensors"), Error);
   VggFeatures vgg;
   nn::write_state(folder.file("generator.safetensors"), {{"architecture", "convmesh_generator"}},
-                  entries(vgg, 5));
+                  test::vgg_state_entries(vgg, 5));
   CHECK_THROWS_WITH_AS(VggFeatures(folder.file("generator.safetensors")),
                        doctest::Contains("not a VGG-19"), Error);
   nn::write_state(folder.file("short.safetensors"), {{"architecture", kVggArchitecture}},
-                  entries(vgg, 4));
+                  test::vgg_state_entries(vgg, 4));
   CHECK_THROWS_WITH_AS(VggFeatures(folder.file("short.safetensors")),
                        doctest::Contains("features.10"), Error);
   nn::write_state(folder.file("good.safetensors"), {{"architecture", kVggArchitecture}},
-                  entries(vgg, 5));
+                  test::vgg_state_entries(vgg, 5));
   VggFeatures loaded(folder.file("good.safetensors"));
   CHECK(loaded.convolutions()[4].out_channels() == 256);
 }
