@@ -187,8 +187,8 @@ void FilterMeshinvPlugin::initParameterSet(QAction* action, MeshDocument&,
                                        "feature-level texture term. Empty: off."));
       parameters.addParam(RichFloat(kReverseTextureWeight, float(defaults.reverse_texture_weight),
                                     "Reverse texture weight",
-                                    "Weight of the photo → render texture direction; -1: the "
-                                    "default (on without VGG weights, off with them)."));
+                                    "Weight of the photo → render pixel texture direction "
+                                    "(ours); 0: off, the reference's objective."));
       parameters.addParam(RichInt(kSubdivisionLevels, defaults.subdivision_levels,
                                   "Subdivision levels",
                                   "Subdivisions of the output mesh, UVs kept (0 to 3)."));

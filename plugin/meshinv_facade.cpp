@@ -41,9 +41,8 @@ inversion::InversionOptions inversion_options(const ReconstructRequest& request)
     throw Error(std::string("iterations per stage: ") + error.what());
   }
   if (!request.vgg.empty()) inversion::use_vgg_weights(options, request.vgg);
-  if (request.reverse_texture_weight >= 0) {
-    inversion::set_reverse_texture_weight(options, request.reverse_texture_weight);
-  }
+  if (!(request.reverse_texture_weight >= 0)) throw Error("the reverse texture weight must be ≥ 0");
+  inversion::set_reverse_texture_weight(options, request.reverse_texture_weight);
   inversion::validate(options);
   return options;
 }

@@ -35,9 +35,9 @@ struct ReconstructRequest {
   // VGG-19 relu3_1 weights (tools/convert_vgg.py): the feature-level texture term, the
   // reference's objective; empty: that term is off.
   std::string vgg;
-  // Weight of the pixel texture term's photo → render direction; < 0: the default (on without
-  // vgg, off with it), as `meshinv reconstruct` without --reverse-texture-weight.
-  double reverse_texture_weight = -1;
+  // Weight of the pixel texture term's photo → render direction (ours, ≥ 0); 0: off, the
+  // reference's one direction.
+  double reverse_texture_weight = 0;
   int subdivision_levels = 0;
   bool sqrt3_subdivision = false;  // √3 instead of Loop subdivision
   int texture_size = 0;            // side of the written texture in pixels; 0: the model's

@@ -328,6 +328,11 @@ add_test(NAME "cli: reconstruct --no-prior" COMMAND bash
   ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors ${PROJECT_SOURCE_DIR}/samples/photos)
 set_tests_properties("cli: reconstruct --no-prior" PROPERTIES FIXTURES_REQUIRED generator_model
   ENVIRONMENT OMP_WAIT_POLICY=passive)
+add_test(NAME "cli: reconstruct and evaluate --vgg" COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct_vgg.sh $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR}
+  ${generator_dir}/model.safetensors ${MESHINV_TORCH_PYTHON} ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: reconstruct and evaluate --vgg" PROPERTIES FIXTURES_REQUIRED generator_model
+  ENVIRONMENT OMP_WAIT_POLICY=passive)
 add_test(NAME "faults: F1 reconstruct --batch goes on after bad rows" COMMAND bash
   ${CMAKE_CURRENT_SOURCE_DIR}/faults/f01_reconstruct_batch_bad_row.sh $<TARGET_FILE:meshinv>
   ${MESHINV_TEST_SCRATCH_DIR} ${PROJECT_SOURCE_DIR}/samples/photos)

@@ -91,6 +91,9 @@ const std::vector<OptionSpec>& inversion_option_specs() {
       {"silhouette-weight", true, "weight of an added soft-IoU silhouette term (default 0: off)"},
       {"spatial-threshold", true,
        "NDC distance the Chamfer texture loss ignores (xy_threshold, default 0.16; Table 6)"},
+      {"reverse-texture-weight", true,
+       "weight of the pixel texture term's photo → render direction (default 0: off)"},
+      {"vgg", true, "VGG-19 weights (tools/convert_vgg.py): the reference's feature texture term"},
       {"fixed-camera", false, "keep the initial camera; the reference fine-tunes it"},
       {"smoothness", false, "add the smoothness term (weight 5e-5; off in the reference)"},
       {"smoothness-weight", true,
@@ -158,6 +161,11 @@ inversion::InversionOptions read_inversion_options(const Arguments& args,
     }
     losses.chamfer_texture.spatial_threshold =
         weight_option(args, "spatial-threshold", losses.chamfer_texture.spatial_threshold);
+  }
+  if (args.has("vgg")) inversion::use_vgg_weights(options, *args.get("vgg"));
+  if (args.has("reverse-texture-weight")) {
+    inversion::set_reverse_texture_weight(options,
+                                          weight_option(args, "reverse-texture-weight", 0));
   }
   options.fine_tune_camera = !args.has("fixed-camera");
   if (args.has("smoothness")) losses.smoothness.enabled = true;

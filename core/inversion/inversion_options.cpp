@@ -11,7 +11,6 @@ namespace meshinv::inversion {
 void use_vgg_weights(InversionOptions& options, const std::string& path) {
   options.vgg_weights = path;
   options.losses.chamfer_texture_feature.enabled = true;
-  options.losses.chamfer_texture_pixel_reverse.enabled = false;
 }
 
 void set_reverse_texture_weight(InversionOptions& options, double weight) {

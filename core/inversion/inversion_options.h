@@ -69,8 +69,7 @@ struct InversionOptions {
 };
 
 // Turns the feature-level term on with the VGG weights at `path` (read when the objective is
-// built) and the pixel term's reverse direction off: the reference's objective (a caller may set
-// losses.chamfer_texture_pixel_reverse again afterwards).
+// built).
 void use_vgg_weights(InversionOptions& options, const std::string& path);
 
 // The pixel term's reverse direction (photo → render) at `weight`: on when > 0, off at 0.

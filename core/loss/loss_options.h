@@ -55,19 +55,19 @@ struct ChamferTextureSettings {
   }
 };
 
-// The terms of the inversion objective. The defaults are the reference code's (the three Chamfer
-// terms and the latent term on, smoothness off; the ablation baselines, paper Table 4, off) but
-// for the pixel term's reverse direction (ours, on).
+// The terms of the inversion objective. The defaults are the reference code's: the three Chamfer
+// terms and the latent term on, smoothness off; the ablation baselines (paper Table 4) and our
+// reverse pixel direction are off.
 // Every enabled term is added: a baseline *replaces* a Chamfer term when that one is switched
 // off (the paper's ablation, see select_mask_loss / select_texture_loss), and the soft IoU next
 // to the Chamfer mask term is the optional silhouette term (ours, issue 6).
 struct LossOptions {
   LossTerm chamfer_mask{true, kChamferMaskWeight};
   LossTerm chamfer_texture_pixel{true, kChamferTexturePixelWeight};
-  // Ours, on by default (docs/reconstruction.md measures it): the photo → render direction of the
-  // pixel term, with the same points and costs; part of that term, so off with it (the L1
-  // ablation). inversion::use_vgg_weights() switches it off (the reference's objective).
-  LossTerm chamfer_texture_pixel_reverse{true, kChamferTexturePixelReverseWeight};
+  // Ours, off by default (it lost on mask IoU in docs/reconstruction.md's measurement): the
+  // photo → render direction of the pixel term, with the same points and costs; part of that
+  // term, so off with it (the L1 ablation).
+  LossTerm chamfer_texture_pixel_reverse{false, kChamferTexturePixelReverseWeight};
   LossTerm chamfer_texture_feature{true, kChamferTextureFeatureWeight};
   LossTerm latent{true, kLatentWeight};
   LossTerm smoothness{false, kSmoothnessWeight};

@@ -80,13 +80,12 @@ TEST_CASE(
 
 TEST_CASE("objective gradient with the pixel-level texture term matches central differences") {
   // 64² images: under 8192 points per side, so the Chamfer subsets are the whole sets and the
-  // objective is a deterministic function of z and the camera. The reference's term: render →
+  // objective is a deterministic function of z and the camera. The reference's term, render →
   // photo (the reverse direction: the tests after "fixed_shape" below).
   auto generator = test::small_inversion_generator(4);
   const Mesh sphere = make_template_sphere(16);
   InversionOptions options;
   options.image_size = 64;
-  options.losses.chamfer_texture_pixel_reverse.enabled = false;
   InversionObjective objective(*generator, sphere, options);
   WeakPerspectiveCamera<float> camera = render::turntable_views(12)[3].camera;
   camera.scale = 0.5f;
@@ -149,9 +148,8 @@ TEST_CASE("objective evaluate_shape gives evaluate's texture-free terms from the
   CHECK(shape.total ==
         doctest::Approx(w.chamfer_mask.weight * full.chamfer_mask + w.latent.weight * full.latent +
                         w.smoothness.weight * full.smoothness));
-  CHECK(full.chamfer_texture_pixel_reverse > 0);  // ours, on by default
-  CHECK(full.total == doctest::Approx(shape.total + full.chamfer_texture_pixel +
-                                      full.chamfer_texture_pixel_reverse));
+  CHECK(full.chamfer_texture_pixel_reverse == 0);  // ours, off by default
+  CHECK(full.total == doctest::Approx(shape.total + full.chamfer_texture_pixel));
 }
 
 namespace {

@@ -9,14 +9,13 @@
 using namespace meshinv;
 using namespace meshinv::loss;
 
-TEST_CASE(
-    "loss options: the defaults are the reference code's, but for the reverse pixel direction") {
+TEST_CASE("loss options: the defaults are the reference code's") {
   const LossOptions o;
   CHECK(o.chamfer_mask.enabled);
   CHECK(o.chamfer_mask.weight == 10.0);
   CHECK(o.chamfer_texture_pixel.enabled);
   CHECK(o.chamfer_texture_pixel.weight == 1.0);
-  CHECK(o.chamfer_texture_pixel_reverse.enabled);  // ours
+  CHECK_FALSE(o.chamfer_texture_pixel_reverse.enabled);  // ours, off
   CHECK(o.chamfer_texture_pixel_reverse.weight == kChamferTexturePixelReverseWeight);
   CHECK(o.chamfer_texture_feature.enabled);
   CHECK(o.chamfer_texture_feature.weight == 0.04);
