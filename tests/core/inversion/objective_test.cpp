@@ -356,6 +356,7 @@ TEST_CASE(
       options.losses.chamfer_texture_pixel.enabled = false;
     } else {
       options.losses.chamfer_texture_pixel.weight = 0;  // the reverse direction alone
+      set_reverse_texture_weight(options, 1.0);
     }
     ObjectiveFixture fixture(17, options);
     fixed_shape(*fixture.generator);
