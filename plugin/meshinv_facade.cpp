@@ -42,7 +42,10 @@ inversion::InversionOptions inversion_options(const ReconstructRequest& request)
   }
   if (!request.vgg.empty()) inversion::use_vgg_weights(options, request.vgg);
   if (!(request.reverse_texture_weight >= 0)) throw Error("the reverse texture weight must be ≥ 0");
-  inversion::set_reverse_texture_weight(options, request.reverse_texture_weight);
+  // 0 keeps the options as they are (the term off), so the report matches the CLI's default.
+  if (request.reverse_texture_weight > 0) {
+    inversion::set_reverse_texture_weight(options, request.reverse_texture_weight);
+  }
   inversion::validate(options);
   return options;
 }
