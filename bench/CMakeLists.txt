@@ -39,3 +39,9 @@ target_link_libraries(pseudogt_bench PRIVATE meshinv::core benchmark::benchmark 
 add_executable(train_timing train_timing.cpp)
 meshinv_target_warnings(train_timing)
 target_link_libraries(train_timing PRIVATE meshinv::core meshinv::test_support)
+
+# Not a benchmark: the input-view PSNR / SSIM / mean-colour error of written reconstructions
+# (issue 19's photo texture; docs/results.md).
+add_executable(input_view_fidelity input_view_fidelity.cpp)
+meshinv_target_warnings(input_view_fidelity)
+target_link_libraries(input_view_fidelity PRIVATE meshinv::core meshinv::metrics)

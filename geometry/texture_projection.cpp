@@ -31,7 +31,25 @@ PlanarMap masked_photo_planes(const Image& photo, const Image& mask) {
   return planes;
 }
 
+// Per face: the cosine of the viewing angle in NDC (the unit normal's z; the view ray is −z), ≤ 0
+// for the back faces the renderer culls.
+std::vector<float> face_facing(const MatrixX3fR& ndc, const MatrixX3iR& faces) {
+  std::vector<float> facing(size_t(faces.rows()));
+  for (Eigen::Index f = 0; f < faces.rows(); ++f) {
+    const Eigen::Vector3f a = ndc.row(faces(f, 0)), b = ndc.row(faces(f, 1)),
+                          c = ndc.row(faces(f, 2));
+    const Eigen::Vector3f normal = (b - a).cross(c - a);
+    const float length = normal.norm();
+    facing[size_t(f)] = length > 0.0f ? normal.z() / length : 0.0f;
+  }
+  return facing;
+}
+
 }  // namespace
+
+NdcWindow whole_photo_window(int width, int height) {
+  return {0, 0, double(width), double(height)};
+}
 
 TextureProjector::TextureProjector(const Mesh& mesh_with_wedge_uvs,
                                    const TextureProjectionOptions& options)
@@ -42,6 +60,16 @@ TextureProjector::TextureProjector(const Mesh& mesh_with_wedge_uvs,
 ProjectedTexture TextureProjector::project(const MatrixX3fR& vertices,
                                            const WeakPerspectiveCamera<float>& camera,
                                            const Image& photo, const Image& mask) {
+  return project(vertices, camera, photo, mask, whole_photo_window(photo.width, photo.height));
+}
+
+ProjectedTexture TextureProjector::project(const MatrixX3fR& vertices,
+                                           const WeakPerspectiveCamera<float>& camera,
+                                           const Image& photo, const Image& mask,
+                                           const NdcWindow& window) {
+  if (!(window.width > 0 && window.height > 0)) {
+    throw Error("texture projection: the photo window has no area");
+  }
   if (vertices.rows() != mesh_.vertices.rows()) {
     throw Error("texture projection: " + std::to_string(vertices.rows()) +
                 " vertex positions for a mesh of " + std::to_string(mesh_.vertices.rows()));
@@ -65,28 +93,28 @@ ProjectedTexture TextureProjector::project(const MatrixX3fR& vertices,
   const MatrixX3fR points = sample_points(atlas_, mesh_.faces, ndc);
   const std::vector<unsigned char> unoccluded = unoccluded_in_ndc(
       *scene_, points, visibility_tolerance(*scene_, options_.relative_tolerance));
-  std::vector<unsigned char> front(size_t(mesh_.faces.rows()));
-  for (Eigen::Index f = 0; f < mesh_.faces.rows(); ++f) {
-    const Eigen::Vector3f a = ndc.row(mesh_.faces(f, 0)), b = ndc.row(mesh_.faces(f, 1)),
-                          c = ndc.row(mesh_.faces(f, 2));
-    front[size_t(f)] = (b - a).cross(c - a).z() > 0.0f ? 1 : 0;
-  }
+  const std::vector<float> facing = face_facing(ndc, mesh_.faces);
 
   const PlanarMap planes = masked_photo_planes(photo, mask);
   ProjectedTexture result;
   result.texture = Image(options_.width, options_.height, 4);
   result.visible.assign(size_t(options_.width) * options_.height, 0);
+  result.facing.assign(result.visible.size(), 0.0f);
   result.covered_texels = atlas_.covered_texels;
   const float W = float(photo.width), H = float(photo.height);
   for (size_t i = 0; i < atlas_.texel.size(); ++i) {
     const int texel = atlas_.texel[i];
     const int col = texel % options_.width, row = texel / options_.width;
     if (result.texture.at(col, row, 3) > 0.0f) continue;  // an earlier sample filled it
-    if (!front[size_t(atlas_.face[i])] || !unoccluded[i]) continue;
+    const float face_facing = facing[size_t(atlas_.face[i])];
+    if (!(face_facing > 0.0f) || !unoccluded[i]) continue;
     result.visible[size_t(texel)] = 1;
-    // NDC → pixel coordinates of pixel centres (method-reference §3).
-    const float px = 0.5f * (points(Eigen::Index(i), 0) * W + W - 1.0f);
-    const float py = 0.5f * (H - 1.0f - points(Eigen::Index(i), 1) * H);
+    result.facing[size_t(texel)] = std::max(result.facing[size_t(texel)], face_facing);
+    // NDC → pixel coordinates with pixel centres at integers (NdcWindow's convention).
+    const float px =
+        float(window.x0 + 0.5 * (points(Eigen::Index(i), 0) + 1.0) * window.width - 0.5);
+    const float py =
+        float(window.y0 + 0.5 * (1.0 - points(Eigen::Index(i), 1)) * window.height - 0.5);
     if (!(px >= -0.5f && px <= W - 0.5f && py >= -0.5f && py <= H - 0.5f)) continue;
     // bilinear_tap's UV conventions: column u·W − 0.5, row (1 − v)(H − 1); clamping to the
     // outer pixel centres keeps its u-wrap out of play.

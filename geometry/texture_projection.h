@@ -30,11 +30,25 @@ struct TextureProjectionOptions {
   QuaternionMode quaternion_mode = QuaternionMode::raw;
 };
 
+// The photo pixels that NDC [−1, 1]² spans: columns [x0, x0 + width), rows [y0, y0 + height), so
+// the centre of pixel (col, row) sits at NDC x = 2(col + 0.5 − x0)/width − 1,
+// y = 1 − 2(row + 0.5 − y0)/height. {0, 0, W, H} is the whole photo (method-reference §3); a
+// window may extend past the photo (a crop box, the isotropic frame of a non-square photo).
+struct NdcWindow {
+  double x0 = 0, y0 = 0, width = 0, height = 0;
+};
+
+// The window of a whole width × height photo, {0, 0, width, height}.
+NdcWindow whole_photo_window(int width, int height);
+
 struct ProjectedTexture {
   Image texture;  // height × width × 4: RGB in [0, 1] from the photo, A = 1 filled, 0 not
   // Per texel (row-major): 1 where a surface point of the texel is front-facing and unoccluded,
   // whatever the mask says (the geometric visibility, compared with the renderer's gradient).
   std::vector<unsigned char> visible;
+  // Per texel: the cosine of the viewing angle (the unit NDC normal's z) of the face that made it
+  // visible, 0 where it is not visible; small values mark grazing views.
+  std::vector<float> facing;
   int covered_texels = 0;  // texels inside some UV triangle
   int visible_texels = 0;  // texels with `visible` set
   int filled_texels = 0;   // visible and inside the image and the mask: alpha 1
@@ -57,6 +71,11 @@ class TextureProjector {
   // the sizes disagree or a position is not finite.
   ProjectedTexture project(const MatrixX3fR& vertices, const WeakPerspectiveCamera<float>& camera,
                            const Image& photo, const Image& mask);
+  // The same with the camera's NDC spanning `window` of the photo (e.g. the crop of
+  // core/inversion/prepare_photo.h), for photos of any aspect ratio. Throws meshinv::Error also
+  // for a window of non-positive size.
+  ProjectedTexture project(const MatrixX3fR& vertices, const WeakPerspectiveCamera<float>& camera,
+                           const Image& photo, const Image& mask, const NdcWindow& window);
 
   const MeshArrays& mesh() const { return mesh_; }
   const UvAtlasSamples& atlas() const { return atlas_; }

@@ -23,6 +23,7 @@ constexpr char kSeed[] = "seed";
 constexpr char kSubdivisionLevels[] = "subdivision_levels";
 constexpr char kSubdivisionScheme[] = "subdivision_scheme";
 constexpr char kTextureSize[] = "texture_size";
+constexpr char kTexture[] = "texture";
 constexpr char kOutputFolder[] = "output_folder";
 constexpr char kOutputTexture[] = "output_texture";
 
@@ -187,7 +188,13 @@ void FilterMeshinvPlugin::initParameterSet(QAction* action, MeshDocument&,
                                    "Subdivision scheme",
                                    "Loop: x4 faces per level; sqrt3: x3 faces per level."));
       parameters.addParam(RichInt(kTextureSize, defaults.texture_size, "Texture size",
-                                  "Side of the written texture in pixels; 0: the model's."));
+                                  "Side of the written texture in pixels; 0: 512 for the photo "
+                                  "texture (which needs an even size), the model's otherwise."));
+      parameters.addParam(RichEnum(kTexture, defaults.photo_texture ? 0 : 1,
+                                   QStringList{"photo", "generated"}, "Texture",
+                                   "photo: the photo's colours where seen, mirrored where only "
+                                   "the mirror side is seen, the model's colour-matched texture "
+                                   "elsewhere; generated: the model's texture only."));
       parameters.addParam(RichString(kOutputFolder, "", "Output folder",
                                      "Where mesh, texture and report are written. Empty: "
                                      "<photo folder>/<photo name>_meshinv."));
@@ -252,6 +259,7 @@ bool FilterMeshinvPlugin::reconstruct(MeshDocument& document, const RichParamete
   request.subdivision_levels = parameters.getInt(kSubdivisionLevels);
   request.sqrt3_subdivision = parameters.getEnum(kSubdivisionScheme) == 1;
   request.texture_size = parameters.getInt(kTextureSize);
+  request.photo_texture = parameters.getEnum(kTexture) == 0;
   request.output_folder = text(parameters.getString(kOutputFolder));
 
   const meshinv::facade::ReconstructResult result =

@@ -84,6 +84,8 @@ void reconstruct(const ReconstructRequest& request, const ProgressFunction& prog
   output.mesh.subdivision_levels = request.subdivision_levels;
   if (request.sqrt3_subdivision) output.mesh.scheme = postprocess::SubdivisionScheme::sqrt3;
   output.texture_size = request.texture_size;
+  output.texture = request.photo_texture ? reconstruction::TextureSource::photo
+                                         : reconstruction::TextureSource::generated;
   reconstruction::ReconstructionJob job;
   job.photo = request.photo;
   job.mask = optional_path(request.mask);

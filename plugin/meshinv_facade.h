@@ -34,8 +34,10 @@ struct ReconstructRequest {
   std::int64_t seed = 1234;                // of the z candidates and the Chamfer subsampling, ≥ 0
   int subdivision_levels = 0;
   bool sqrt3_subdivision = false;  // √3 instead of Loop subdivision
-  int texture_size = 0;            // side of the written texture in pixels; 0: the model's
-  std::string output_folder;       // every output file; empty: default_output_folder(photo)
+  // Side of the written texture in pixels; 0: 512 for the photo texture, the model's otherwise.
+  int texture_size = 0;
+  bool photo_texture = true;  // the texture from the photo (--texture photo); false: the model's
+  std::string output_folder;  // every output file; empty: default_output_folder(photo)
 };
 
 struct ReconstructResult {

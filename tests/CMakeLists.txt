@@ -57,6 +57,7 @@ add_executable(meshinv_tests
   core/prior/template_rings_test.cpp
   core/pseudogt/gradient_visibility_test.cpp
   core/pseudogt/mesh_fit_test.cpp
+  core/reconstruction/photo_texture_test.cpp
   core/reconstruction/reconstruction_job_test.cpp
   core/pseudogt/pseudogt_builder_test.cpp
   core/pseudogt/pseudogt_inputs_test.cpp

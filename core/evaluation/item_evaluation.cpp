@@ -122,8 +122,9 @@ Json evaluate_item(reconstruction::ReconstructionMethod& method, const MeshArray
   const inversion::InversionResult& result = outcome.result;
   // The job's time beyond the method's phases: writing the reconstruction's files.
   times.write = std::max(0.0, seconds_since(job_start) - result.timings.total);
-  const ReconstructionMetrics scores = evaluate_reconstruction(
-      result, template_arrays, method.options().quaternion_mode, input.truth, settings.metrics);
+  const ReconstructionMetrics scores =
+      evaluate_reconstruction(result, outcome.written.texture, template_arrays,
+                              method.options().quaternion_mode, input.truth, settings.metrics);
   stage_pictures(staging, result, scores.views);
   Json inception;
   if (settings.fid) {

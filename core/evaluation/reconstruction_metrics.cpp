@@ -25,6 +25,7 @@ Image binary_mask(const Image& mask) {
 }  // namespace
 
 ReconstructionMetrics evaluate_reconstruction(const inversion::InversionResult& result,
+                                              const PlanarMap& texture,
                                               const MeshArrays& reconstruction, QuaternionMode mode,
                                               const GroundTruth& truth,
                                               const ReconstructionMetricsOptions& options) {
@@ -61,7 +62,7 @@ ReconstructionMetrics evaluate_reconstruction(const inversion::InversionResult& 
   metrics.seconds.voxels = seconds_since(start);
 
   start = Clock::now();
-  metrics.views = compare_novel_views(mesh, result.texture, truth.mesh, truth.texture,
+  metrics.views = compare_novel_views(mesh, texture, truth.mesh, truth.texture,
                                       Eigen::Vector3f::Zero(), options.views);
   metrics.seconds.views = seconds_since(start);
   return metrics;

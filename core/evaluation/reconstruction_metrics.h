@@ -45,9 +45,12 @@ struct ReconstructionMetrics {
 };
 
 // `reconstruction`: the inverter's template arrays (its vertices are replaced by the result's).
+// `texture`: the texture the reconstruction was written with (ReconstructionOutput::texture, the
+// photo texture by default), which the novel views render: they measure what the user gets.
 // `mode`: the inversion's quaternion mode. Throws meshinv::Error from the metrics (a surface of
 // zero area, a view that shows nothing).
 ReconstructionMetrics evaluate_reconstruction(const inversion::InversionResult& result,
+                                              const PlanarMap& texture,
                                               const MeshArrays& reconstruction, QuaternionMode mode,
                                               const GroundTruth& truth,
                                               const ReconstructionMetricsOptions& options);

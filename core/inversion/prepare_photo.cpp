@@ -34,19 +34,18 @@ void resize_crop(const Image& source, const CropBox& crop, float outside, Image&
   }
 }
 
-// Photo NDC → crop NDC: x' = a·x + bx, y' = a·y + by (pixel centres map to pixel centres).
+// Photo NDC → crop NDC: x' = a·x + bx, y' = a·y + by (pixel centres map to pixel centres), from
+// the two windows: photo NDC → photo pixel → crop NDC.
 struct CropMap {
   double a = 1, bx = 0, by = 0;
 };
 
 CropMap crop_map(const PreparedPhoto& prepared) {
-  if (prepared.photo_width != prepared.photo_height) {
-    throw Error("a camera of the whole photo needs a square photo (this one is " +
-                std::to_string(prepared.photo_width) + "x" + std::to_string(prepared.photo_height) +
-                ")");
-  }
-  const double w = prepared.photo_width, s = prepared.crop.side;
-  return {w / s, (w - 2 * prepared.crop.x0) / s - 1, 1 - (w - 2 * prepared.crop.y0) / s};
+  const NdcWindow photo = photo_window(prepared.photo_width, prepared.photo_height);
+  const NdcWindow crop = crop_window(prepared);
+  const double a = photo.width / crop.width;
+  return {a, (photo.width + 2 * (photo.x0 - crop.x0)) / crop.width - 1,
+          1 - (photo.height + 2 * (photo.y0 - crop.y0)) / crop.height};
 }
 
 }  // namespace
@@ -105,6 +104,15 @@ PreparedPhoto prepare_photo(const Image& photo, const Image& mask, int size) {
                 std::to_string(size));
   }
   return prepared;
+}
+
+NdcWindow crop_window(const PreparedPhoto& prepared) {
+  return {prepared.crop.x0, prepared.crop.y0, prepared.crop.side, prepared.crop.side};
+}
+
+NdcWindow photo_window(int width, int height) {
+  const double side = std::min(width, height);
+  return {0.5 * (width - side), 0.5 * (height - side), side, side};
 }
 
 WeakPerspectiveCamera<float> camera_in_crop(const WeakPerspectiveCamera<float>& photo_camera,

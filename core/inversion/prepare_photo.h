@@ -5,6 +5,7 @@
 // pixel-centre convention) to size × size. The resized mask is thresholded at 0.95 (§5).
 #include "geometry/camera.h"
 #include "geometry/image_io.h"
+#include "geometry/texture_projection.h"
 
 namespace meshinv::inversion {
 
@@ -30,12 +31,21 @@ struct PreparedPhoto {
 // pixel is foreground (no silhouette to fit), or the resized mask is empty.
 PreparedPhoto prepare_photo(const Image& photo, const Image& mask, int size = kInversionImageSize);
 
-// A camera of the whole photo (its NDC) as the camera of the crop (the crop's NDC). Only square
-// photos keep a weak-perspective camera isotropic: throws meshinv::Error for others.
+// The photo pixels that the crop's NDC spans: the crop box (resize_crop maps crop pixel centres
+// onto it), so a point at crop NDC (x, y) lies at photo pixel
+// (x0 + (x + 1)/2·side − 0.5, y0 + (1 − y)/2·side − 0.5), pixel centres at integers.
+NdcWindow crop_window(const PreparedPhoto& prepared);
+
+// The photo's own NDC frame, isotropic for any aspect ratio (PyTorch3D's convention): the shorter
+// side spans [−1, 1] and the frame is centred, so a W × H photo with W > H spans x in
+// [−W/H, W/H]. For square photos it is the whole photo, method-reference §3's frame.
+NdcWindow photo_window(int width, int height);
+
+// A camera of the whole photo (its NDC, photo_window) as the camera of the crop (the crop's NDC).
 WeakPerspectiveCamera<float> camera_in_crop(const WeakPerspectiveCamera<float>& photo_camera,
                                             const PreparedPhoto& prepared);
 // The inverse of camera_in_crop: a camera of the crop (its NDC, as the inversion returns it) as
-// the camera of the whole photo. Throws meshinv::Error for a photo that is not square.
+// the camera of the whole photo (photo_window's NDC).
 WeakPerspectiveCamera<float> camera_in_photo(const WeakPerspectiveCamera<float>& crop_camera,
                                              const PreparedPhoto& prepared);
 

@@ -9,6 +9,9 @@ add_library(meshinv_reconstruction STATIC
   file_hash.cpp
   job_progress.cpp
   photo_projection.cpp
+  photo_texture.cpp
+  photo_texture_colour.cpp
+  photo_texture_fill.cpp
   reconstruction_files.cpp
   reconstruction_job.cpp
   reconstruction_method.cpp

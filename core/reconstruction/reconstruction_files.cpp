@@ -3,6 +3,7 @@
 #include <fstream>
 #include <vector>
 
+#include "core/inversion/prepare_photo.h"
 #include "core/plot/loss_curves_svg.h"
 #include "core/reconstruction/resize_image.h"
 #include "core/render/turntable.h"
@@ -35,11 +36,43 @@ Image overlay_picture(const inversion::InversionResult& r) {
   return picture;
 }
 
+// The texture that mesh.png holds and the renderer shows, with its picture of sources for the
+// photo texture (an empty image for the generated one).
+PhotoTexture output_texture(const Mesh& template_mesh, const inversion::InversionResult& result,
+                            const inversion::InversionOptions& options,
+                            const PhotoAndMask& original,
+                            const ReconstructionOutputOptions& output_options) {
+  if (output_options.texture == TextureSource::photo) {
+    PhotoTextureInput input;
+    input.template_mesh = &template_mesh;
+    input.vertices = result.vertices;
+    input.camera = result.camera;
+    input.quaternion_mode = options.quaternion_mode;
+    input.photo = &original.photo;
+    input.mask = &original.mask;
+    input.window = inversion::crop_window(result.input);
+    input.generated = &result.texture;
+    const int size =
+        output_options.texture_size > 0 ? output_options.texture_size : kDefaultPhotoTextureSize;
+    return photo_texture(input, size);
+  }
+  PhotoTexture generated;
+  generated.texture = result.texture;
+  if (output_options.texture_size > 0) {
+    generated.texture =
+        texture_from_image(resize_image(image_from_texture(result.texture),
+                                        output_options.texture_size, output_options.texture_size));
+  }
+  generated.summary.requested = generated.summary.written = TextureSource::generated;
+  generated.summary.size = generated.texture.width;
+  return generated;
+}
+
 }  // namespace
 
 FolderContents reconstruction_folder_contents() {
-  return {{"mesh.obj", "mesh.mtl", "mesh.png", "mesh.ply", "turntable.png", "overlay.png",
-           "camera.json", "z.npy", "loss.svg", "report.json"},
+  return {{"mesh.obj", "mesh.mtl", "mesh.png", "mesh.ply", "texture_sources.png", "turntable.png",
+           "overlay.png", "camera.json", "z.npy", "loss.svg", "report.json"},
           "report.json"};
 }
 
@@ -47,6 +80,12 @@ void validate(const ReconstructionOutputOptions& options) {
   if (options.texture_size < 0 || options.texture_size > kMaxTextureSize) {
     throw Error("texture size must be in [0, " + std::to_string(kMaxTextureSize) +
                 "] (0: the model's), got " + std::to_string(options.texture_size));
+  }
+  if (options.texture == TextureSource::photo && options.texture_size % 2 != 0) {
+    throw Error(
+        "the photo texture needs an even texture size (its mirror texels are exact then), "
+        "got " +
+        std::to_string(options.texture_size));
   }
   if (options.mesh.subdivision_levels < 0 ||
       options.mesh.subdivision_levels > postprocess::kMaxSubdivisionLevels) {
@@ -59,7 +98,8 @@ void validate(const ReconstructionOutputOptions& options) {
 ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& template_mesh,
                                           const inversion::InversionResult& result,
                                           const inversion::InversionOptions& options,
-                                          const std::string& photo, const ModelIdentity& model,
+                                          const std::string& photo, const PhotoAndMask& original,
+                                          const ModelIdentity& model,
                                           const ReconstructionOutputOptions& output_options,
                                           const inversion::DirectFitOptions* no_prior) {
   validate(output_options);
@@ -67,19 +107,23 @@ ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& te
   output.mesh = template_mesh;
   set_mesh_vertices(output.mesh, result.vertices);
   output.mesh_checks = postprocess::postprocess(output.mesh, output_options.mesh);
-  Image texture = image_from_texture(result.texture);
-  if (output_options.texture_size > 0) {
-    texture = resize_image(texture, output_options.texture_size, output_options.texture_size);
+  PhotoTexture texture = output_texture(template_mesh, result, options, original, output_options);
+  texture.summary.requested = output_options.texture;
+  const Image texture_image = image_from_texture(texture.texture);
+  write_textured_mesh(staging.file("mesh.obj"), output.mesh, texture_image);
+  write_textured_mesh(staging.file("mesh.ply"), output.mesh, texture_image);
+  if (!texture.sources.pixels.empty()) {
+    write_image(staging.file("texture_sources.png"), texture.sources);
   }
-  write_textured_mesh(staging.file("mesh.obj"), output.mesh, texture);
-  write_textured_mesh(staging.file("mesh.ply"), output.mesh, texture);
+  output.texture = std::move(texture.texture);
+  output.texture_summary = texture.summary;
 
   const MeshArrays arrays = extract_mesh_arrays(output.mesh);
   render::RenderSettings settings;
   settings.width = settings.height = options.image_size;
   settings.threads = options.threads;
   const std::vector<Image> views = render::render_centred_views(
-      arrays, result.texture, settings, render::photo_turntable_cameras(result.camera));
+      arrays, output.texture, settings, render::photo_turntable_cameras(result.camera));
   write_image(staging.file("turntable.png"), contact_sheet(views, kTurntableColumns));
   write_image(staging.file("overlay.png"), overlay_picture(result));
   write_camera_json(staging.file("camera.json"), result.camera);
@@ -94,7 +138,7 @@ ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& te
     // report.json last: its presence marks a finished item for `reconstruct --batch`.
     std::ofstream report(staging.file("report.json"));
     report << reconstruction_report_json(result, options, photo, model, output.mesh_checks,
-                                         output_options.mesh, no_prior);
+                                         output_options.mesh, no_prior, &output.texture_summary);
     if (!svg || !report) throw file_error(staging.output().string(), "cannot write the report");
   }
   output.mesh_path = (staging.output() / "mesh.obj").string();

@@ -7,8 +7,10 @@
 
 #include "core/inversion/direct_fit.h"
 #include "core/inversion/inverter.h"
+#include "core/reconstruction/photo_texture.h"
 #include "core/reconstruction/reconstruction_report.h"
 #include "core/reconstruction/staging_folder.h"
+#include "geometry/image_io.h"
 #include "geometry/mesh.h"
 #include "geometry/postprocess/postprocess.h"
 
@@ -18,12 +20,17 @@ inline constexpr int kMaxTextureSize = 8192;  // pixels per side of a written te
 
 struct ReconstructionOutputOptions {
   postprocess::PostprocessOptions mesh;  // weld (on), subdivision levels and scheme
-  int texture_size = 0;                  // side of mesh.png in pixels; 0: the generator's
+  // Side of mesh.png in pixels; 0: kDefaultPhotoTextureSize for the photo texture (which needs an
+  // even size), the method's own for the generated one.
+  int texture_size = 0;
+  TextureSource texture = TextureSource::photo;  // --texture
 };
 
 struct ReconstructionOutput {
   Mesh mesh;  // as written, with wedge UVs
   postprocess::PostprocessReport mesh_checks;
+  PlanarMap texture;  // the texture written as mesh.png, in the renderer's layout
+  TextureSummary texture_summary;
   std::string mesh_path, texture_path, report_path;  // in the output folder, once committed
 };
 
@@ -31,19 +38,21 @@ struct ReconstructionOutput {
 // reconstruction replaces an earlier one's files, z.npy included when the new run has no z.
 FolderContents reconstruction_folder_contents();
 
-// Throws meshinv::Error naming the option: texture size outside [0, kMaxTextureSize],
-// subdivision levels outside [0, postprocess::kMaxSubdivisionLevels].
+// Throws meshinv::Error naming the option: texture size outside [0, kMaxTextureSize] or odd for
+// the photo texture, subdivision levels outside [0, postprocess::kMaxSubdivisionLevels].
 void validate(const ReconstructionOutputOptions& options);
 
 // Builds the output mesh of `result` on `template_mesh` (the inverter's or the direct fitter's),
 // writes every file into `staging` (report.json last; z.npy only for a result with a z) without
-// committing it: the caller commits, after adding files of its own if it has any. `no_prior`: the
-// baseline's options for a no-prior result (the report has no model then). Throws meshinv::Error
-// naming the file that could not be written, or from post-processing.
+// committing it: the caller commits, after adding files of its own if it has any. `original`: the
+// photo and mask as read (full resolution), which the photo texture is projected from. `no_prior`:
+// the baseline's options for a no-prior result (the report has no model then). Throws
+// meshinv::Error naming the file that could not be written, or from post-processing.
 ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& template_mesh,
                                           const inversion::InversionResult& result,
                                           const inversion::InversionOptions& options,
-                                          const std::string& photo, const ModelIdentity& model,
+                                          const std::string& photo, const PhotoAndMask& original,
+                                          const ModelIdentity& model,
                                           const ReconstructionOutputOptions& output_options,
                                           const inversion::DirectFitOptions* no_prior = nullptr);
 

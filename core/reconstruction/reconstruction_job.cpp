@@ -11,6 +11,7 @@ namespace {
 
 // The job's input as the method takes it. Errors name the user's files.
 struct PreparedJob {
+  PhotoAndMask original;  // as read: the photo texture is projected from its full resolution
   inversion::PreparedPhoto photo;
   std::optional<std::int64_t> class_index;
   std::optional<WeakPerspectiveCamera<float>> camera;  // of the crop
@@ -23,10 +24,11 @@ WeakPerspectiveCamera<float> read_job_camera(const JobCamera& camera) {
 
 // Reads and checks everything before the long inversion: photo, mask, camera, class.
 PreparedJob prepare_job(const ReconstructionMethod& method, const ReconstructionJob& job) {
-  const PhotoAndMask input = read_photo_and_mask(job.photo, job.mask);
+  PreparedJob prepared;
+  prepared.original = read_photo_and_mask(job.photo, job.mask);
+  const PhotoAndMask& input = prepared.original;
   std::optional<WeakPerspectiveCamera<float>> given;
   if (job.camera) given = read_job_camera(*job.camera);
-  PreparedJob prepared;
   const inversion::Stopwatch watch;
   try {
     prepared.photo = inversion::prepare_photo(input.photo, input.mask, method.options().image_size);
@@ -66,10 +68,13 @@ JobOutcome reconstruct_prepared(ReconstructionMethod& method, const Reconstructi
   outcome.result.cpu_timings.prepare += prepared.prepare_cpu_seconds;
   outcome.result.cpu_timings.total += prepared.prepare_cpu_seconds;
   control.cancellation.throw_if_requested();
-  outcome.written =
-      write_reconstruction(staging, method.template_mesh(), outcome.result, method.options(),
-                           job.photo, method.model(), output, method.direct_options());
+  outcome.written = write_reconstruction(staging, method.template_mesh(), outcome.result,
+                                         method.options(), job.photo, prepared.original,
+                                         method.model(), output, method.direct_options());
   outcome.warnings = outcome.result.warnings;
+  if (outcome.written.texture_summary.warning) {
+    outcome.warnings.push_back(*outcome.written.texture_summary.warning);
+  }
   for (const std::string& warning : outcome.written.mesh_checks.warnings) {
     outcome.warnings.push_back("output mesh: " + warning);
   }

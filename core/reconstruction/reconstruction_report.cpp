@@ -109,6 +109,20 @@ Json report_json(const inversion::InversionResult& r, const inversion::Inversion
   };
 }
 
+// The written texture: what was asked for and written, its size and where its texels come from.
+Json texture_json(const TextureSummary& t) {
+  const ColourTransfer& c = t.colour_match;
+  return {{"requested", texture_source_name(t.requested)},
+          {"source", texture_source_name(t.written)},
+          {"size", t.size},
+          {"covered_texels", t.covered_texels},
+          {"fractions", {{"seen", t.seen}, {"mirrored", t.mirrored}, {"generated", t.generated}}},
+          {"colour_match",
+           {{"gain", {c.gain[0], c.gain[1], c.gain[2]}},
+            {"offset", {c.offset[0], c.offset[1], c.offset[2]}}}},
+          {"warning", t.warning ? Json(*t.warning) : Json(nullptr)}};
+}
+
 }  // namespace
 
 std::string reconstruction_report_json(const inversion::InversionResult& result,
@@ -116,7 +130,8 @@ std::string reconstruction_report_json(const inversion::InversionResult& result,
                                        const std::string& photo, const ModelIdentity& model,
                                        const postprocess::PostprocessReport& mesh_checks,
                                        const postprocess::PostprocessOptions& mesh_options,
-                                       const inversion::DirectFitOptions* no_prior) {
+                                       const inversion::DirectFitOptions* no_prior,
+                                       const TextureSummary* texture) {
   Json json = report_json(result, options, photo, model.path, model.hash, model.config);
   if (no_prior) {
     json["model"] = nullptr;
@@ -131,6 +146,10 @@ std::string reconstruction_report_json(const inversion::InversionResult& result,
   }
   json["mesh_checks"] =
       Json::parse(postprocess::postprocess_report_json(mesh_checks, mesh_options));
+  if (texture) {
+    json["texture"] = texture_json(*texture);
+    if (texture->warning) json["warnings"].push_back(*texture->warning);
+  }
   return json.dump(2) + "\n";
 }
 

@@ -78,9 +78,15 @@ TEST_CASE("camera_in_crop maps photo NDC to crop NDC") {
   const double step = prepared.crop.side / 256;
   CHECK(prepared.crop.x0 + (crop_col + 0.5) * step - 0.5 == doctest::Approx(photo_col));
   CHECK(prepared.crop.y0 + (crop_row + 0.5) * step - 0.5 == doctest::Approx(photo_row));
+  // A wide photo keeps the camera isotropic: its NDC is the centred square (photo_window), and
+  // the round trip is exact.
   const Input wide = rectangle(100, 50, 10, 10, 20, 20);
-  CHECK_THROWS_WITH_AS(camera_in_crop(camera, prepare_photo(wide.photo, wide.mask)),
-                       doctest::Contains("square photo"), Error);
+  const PreparedPhoto wide_prepared = prepare_photo(wide.photo, wide.mask);
+  const WeakPerspectiveCamera<float> wide_crop = camera_in_crop(camera, wide_prepared);
+  CHECK(wide_crop.scale == doctest::Approx(camera.scale * 50 / wide_prepared.crop.side));
+  CHECK((camera_in_photo(wide_crop, wide_prepared).to_vector() - camera.to_vector())
+            .cwiseAbs()
+            .maxCoeff() < 1e-6f);
 }
 
 TEST_CASE("camera_in_photo maps a crop camera back to the photo: known values") {
@@ -99,8 +105,12 @@ TEST_CASE("camera_in_photo maps a crop camera back to the photo: known values") 
   CHECK(photo.tx == doctest::Approx(0.2));     // (1 − 0.6) / 2
   CHECK(photo.ty == doctest::Approx(-0.1));    // (0 + (−0.2)) / 2
   CHECK(photo.quaternion == crop.quaternion);  // the rotation is the same in both frames
+  // 120 × 100: the photo's NDC spans the centred columns [10, 110), so bx = 1 and tx = 0.
   prepared.photo_width = 120;
-  CHECK_THROWS_WITH_AS(camera_in_photo(crop, prepared), doctest::Contains("square photo"), Error);
+  const WeakPerspectiveCamera<float> wide = camera_in_photo(crop, prepared);
+  CHECK(wide.scale == doctest::Approx(0.5));
+  CHECK(wide.tx == doctest::Approx(0.0));
+  CHECK(wide.ty == doctest::Approx(-0.1));
 }
 
 TEST_CASE("camera_in_photo undoes camera_in_crop on a sample photo and its dataset camera") {

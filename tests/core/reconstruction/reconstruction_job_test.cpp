@@ -12,6 +12,7 @@
 #include "core/prior/generator_file.h"
 #include "core/prior/latent_sampling.h"
 #include "core/reconstruction/default_model.h"
+#include "core/reconstruction/photo_texture.h"
 #include "core/render/turntable.h"
 #include "geometry/camera_json.h"
 #include "geometry/error.h"
@@ -115,11 +116,12 @@ TEST_CASE("a job writes every file of the reconstruction and a report naming its
     if (phases.empty() || phases.back() != p.phase) phases.push_back(p.phase);
   };
   const JobOutcome outcome = run_reconstruction_job(method, job, {}, control);
-  for (const char* name : {"mesh.obj", "mesh.mtl", "mesh.png", "mesh.ply", "report.json",
-                           "turntable.png", "overlay.png", "loss.svg", "camera.json", "z.npy"}) {
+  for (const char* name :
+       {"mesh.obj", "mesh.mtl", "mesh.png", "mesh.ply", "report.json", "turntable.png",
+        "overlay.png", "loss.svg", "camera.json", "z.npy", "texture_sources.png"}) {
     CHECK_MESSAGE(fs::file_size(folder.file(std::string("out/") + name)) > 0, name);
   }
-  CHECK(entries(folder.file("out")).size() == 10);  // nothing staged left
+  CHECK(entries(folder.file("out")).size() == 11);  // nothing staged left
   CHECK(outcome.written.mesh_path == folder.file("out/mesh.obj"));
   CHECK(phases == std::vector<std::string>{"init", "stage 1", "stage 2"});
   const Json report = read_json(folder.file("out/report.json"));
@@ -272,26 +274,114 @@ TEST_CASE("a job's errors name the user's file") {
   ReconstructionMethod method(inputs.model, tiny_options());
   ReconstructionJob job = job_for(inputs, folder.file("out"));
   job.class_index = 1;
-  // A photo that is not square: its camera cannot become the crop's.
+  // An empty mask.
+  job.mask = folder.file("empty_mask.png");
+  write_image(*job.mask, Image(kSize, kSize, 1));
+  CHECK(error_of(method, job).rfind(*job.mask + ": ", 0) == 0);
+  job.mask = folder.file("missing_mask.png");
+  CHECK(error_of(method, job).find("missing_mask.png") != std::string::npos);
+  CHECK(!fs::exists(folder.file("out")));
+}
+
+TEST_CASE("a non-square photo with its camera reconstructs as its square centre does") {
+  // The photo between two white margins of 16 columns: its isotropic NDC frame is the square
+  // photo's, so the crop, the crop camera and the reconstruction are the same.
+  const test::ScratchFolder folder;
+  const Inputs inputs = write_inputs(folder, 5);
+  ReconstructionMethod method(inputs.model, tiny_options());
+  ReconstructionJob job = job_for(inputs, folder.file("square"));
+  job.class_index = 1;
+  const JobOutcome square = run_reconstruction_job(method, job, {});
+  constexpr int kMargin = 16;
   const Image photo = read_image(inputs.photo), mask = read_image(inputs.mask);
-  Image wide_photo(kSize + 32, kSize, 3), wide_mask(kSize + 32, kSize, 1);
+  Image wide_photo(kSize + 2 * kMargin, kSize, 3), wide_mask(kSize + 2 * kMargin, kSize, 1);
   std::fill(wide_photo.pixels.begin(), wide_photo.pixels.end(), 1.0f);  // white beside the car
   for (int y = 0; y < kSize; ++y) {
     for (int x = 0; x < kSize; ++x) {
-      for (int c = 0; c < 3; ++c) wide_photo.at(x, y, c) = photo.at(x, y, c);
-      wide_mask.at(x, y, 0) = mask.at(x, y, 0);
+      for (int c = 0; c < 3; ++c) wide_photo.at(x + kMargin, y, c) = photo.at(x, y, c);
+      wide_mask.at(x + kMargin, y, 0) = mask.at(x, y, 0);
     }
   }
   job.photo = folder.file("wide.png");
   job.mask = folder.file("wide_mask.png");
   write_image(*job.mask, wide_mask);
   write_image(job.photo, wide_photo);
-  CHECK(error_of(method, job).rfind(inputs.camera + ": ", 0) == 0);
-  // An empty mask.
-  write_image(*job.mask, Image(kSize, kSize, 1));
-  job.photo = inputs.photo;
-  CHECK(error_of(method, job).rfind(*job.mask + ": ", 0) == 0);
-  job.mask = folder.file("missing_mask.png");
-  CHECK(error_of(method, job).find("missing_mask.png") != std::string::npos);
-  CHECK(!fs::exists(folder.file("out")));
+  job.output = folder.file("wide");
+  const JobOutcome wide = run_reconstruction_job(method, job, {});
+  CHECK(wide.result.input.crop.x0 == doctest::Approx(square.result.input.crop.x0 + kMargin));
+  CHECK(wide.result.vertices == square.result.vertices);
+  // The same photo pixels, sampled at positions computed from another crop origin (rounding).
+  CHECK((wide.written.texture.values - square.written.texture.values).cwiseAbs().maxCoeff() <
+        1e-4f);
+  const Image wide_png = read_image(folder.file("wide/mesh.png"));
+  const Image square_png = read_image(folder.file("square/mesh.png"));
+  REQUIRE(wide_png.pixels.size() == square_png.pixels.size());
+  float largest = 0;
+  for (size_t i = 0; i < wide_png.pixels.size(); ++i) {
+    largest = std::max(largest, std::abs(wide_png.pixels[i] - square_png.pixels[i]));
+  }
+  CHECK(largest <= 1.5f / 255);
+}
+
+TEST_CASE("a job writes the photo texture, its sources and their fractions") {
+  const test::ScratchFolder folder;
+  const Inputs inputs = write_inputs(folder, 5);
+  ReconstructionMethod method(inputs.model, tiny_options());
+  ReconstructionJob job = job_for(inputs, folder.file("photo"));
+  job.class_index = 1;
+  const JobOutcome photo = run_reconstruction_job(method, job, {});
+  const Image texture = read_image(folder.file("photo/mesh.png"));
+  CHECK(texture.width == kDefaultPhotoTextureSize);
+  CHECK(texture.height == kDefaultPhotoTextureSize);
+  CHECK(photo.written.texture.width == kDefaultPhotoTextureSize);
+  const Image sources = read_image(folder.file("photo/texture_sources.png"));
+  CHECK(sources.width == kDefaultPhotoTextureSize);
+  const Json report = read_json(folder.file("photo/report.json"));
+  const Json& t = report["texture"];
+  CHECK(t["requested"] == "photo");
+  CHECK(t["source"] == "photo");
+  CHECK(t["size"] == kDefaultPhotoTextureSize);
+  const double seen = t["fractions"]["seen"], mirrored = t["fractions"]["mirrored"],
+               generated = t["fractions"]["generated"];
+  CHECK(seen > 0.2);
+  CHECK(seen + mirrored + generated == doctest::Approx(1.0));
+  CHECK(t["warning"].is_null());
+
+  // --texture generated: the method's texture as before, no sources picture.
+  ReconstructionOutputOptions model_texture;
+  model_texture.texture = TextureSource::generated;
+  job.output = folder.file("generated");
+  const JobOutcome by_model = run_reconstruction_job(method, job, model_texture);
+  CHECK(by_model.written.texture.values == by_model.result.texture.values);
+  CHECK(read_image(folder.file("generated/mesh.png")).width == by_model.result.texture.width);
+  CHECK(!fs::exists(folder.file("generated/texture_sources.png")));
+  CHECK(read_json(folder.file("generated/report.json"))["texture"]["source"] == "generated");
+}
+
+TEST_CASE(
+    "a job whose final camera sees nothing of the mesh warns and writes the generated texture") {
+  const test::ScratchFolder folder;
+  const Inputs inputs = write_inputs(folder, 5);
+  inversion::InversionOptions options = tiny_options();
+  options.fine_tune_camera = false;  // keep the given camera to the end
+  ReconstructionMethod method(inputs.model, options);
+  ReconstructionJob job = job_for(inputs, folder.file("out"));
+  job.class_index = 1;
+  WeakPerspectiveCamera<float> away = inputs.photo_camera;
+  away.tx += 30.0f;  // the mesh lands far outside the photo
+  job.camera = JobCamera::in_memory(CameraFrame::photo, away);
+  const JobOutcome outcome = run_reconstruction_job(method, job, {});
+  const auto warning = std::find_if(
+      outcome.warnings.begin(), outcome.warnings.end(),
+      [](const std::string& w) { return w.find("generated texture") != std::string::npos; });
+  REQUIRE_MESSAGE(warning != outcome.warnings.end(), "no texture warning");
+  CHECK(outcome.written.texture_summary.written == TextureSource::generated);
+  const Json report = read_json(folder.file("out/report.json"));
+  CHECK(report["texture"]["source"] == "generated");
+  CHECK(report["texture"]["warning"] == *warning);
+  const Image texture = read_image(folder.file("out/mesh.png"));
+  CHECK(texture.width == kDefaultPhotoTextureSize);
+  float brightest = 0;
+  for (const float v : texture.pixels) brightest = std::max(brightest, v);
+  CHECK(brightest > 0.0f);  // not an empty texture
 }

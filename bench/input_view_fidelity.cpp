@@ -1,0 +1,95 @@
+// The input-view fidelity of a written reconstruction (issue 19's must-show; not a CI test): the
+// output folder's mesh.obj with its mesh.png, rendered with camera.json (the crop camera) at the
+// inversion size, against the pre-processed photo (prepare_photo), inside both masks (the
+// render's and the photo's): PSNR, SSIM and the mean-colour error (the largest channel's
+// difference of the mean colours, RGB in [0, 1]). One line per folder, then the means.
+// Usage: input_view_fidelity [--size=256] FOLDER PHOTO MASK [FOLDER PHOTO MASK ...]
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "core/inversion/prepare_photo.h"
+#include "core/render/renderer.h"
+#include "geometry/camera_json.h"
+#include "geometry/error.h"
+#include "geometry/image_io.h"
+#include "geometry/mesh_io.h"
+#include "geometry/metrics/masked_psnr.h"
+#include "geometry/metrics/masked_ssim.h"
+#include "geometry/texture_image.h"
+
+using namespace meshinv;
+
+namespace {
+
+struct Fidelity {
+  double psnr = 0, ssim = 0, colour_error = 0;
+};
+
+Fidelity input_view(const std::string& folder, const std::string& photo, const std::string& mask,
+                    int size) {
+  const MeshFile file = read_mesh(folder + "/mesh.obj");
+  const MeshArrays mesh = extract_mesh_arrays(file.mesh);
+  const PlanarMap texture = texture_from_image(read_image(folder + "/mesh.png"));
+  const WeakPerspectiveCamera<float> camera = read_camera_json(folder + "/camera.json");
+  const PhotoAndMask input = read_photo_and_mask(photo, mask);
+  const inversion::PreparedPhoto prepared = inversion::prepare_photo(input.photo, input.mask, size);
+  render::RenderSettings settings;
+  settings.width = settings.height = size;
+  settings.soft_silhouette = false;
+  render::Renderer renderer(settings);
+  const render::RenderResult& r = renderer.render(project(camera, mesh.vertices), mesh, texture);
+  Image picture(size, size, 3), both(size, size, 1);
+  double render_mean[3] = {0, 0, 0}, photo_mean[3] = {0, 0, 0}, count = 0;
+  for (size_t i = 0; i < both.pixels.size(); ++i) {
+    both.pixels[i] = r.hard_mask.pixels[i] * prepared.mask.pixels[i];
+    for (int c = 0; c < 3; ++c) {
+      picture.pixels[3 * i + c] = image_value(r.image.pixels[3 * i + c]);
+      render_mean[c] += both.pixels[i] * picture.pixels[3 * i + c];
+      photo_mean[c] += both.pixels[i] * prepared.image.pixels[3 * i + c];
+    }
+    count += both.pixels[i];
+  }
+  Fidelity f;
+  f.psnr = metrics::masked_psnr(picture, prepared.image, both);
+  f.ssim = metrics::masked_ssim(picture, prepared.image, both);
+  for (int c = 0; c < 3; ++c) {
+    f.colour_error = std::max(f.colour_error, std::abs(render_mean[c] - photo_mean[c]) / count);
+  }
+  return f;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int size = inversion::kInversionImageSize;
+  std::vector<std::string> args;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strncmp(argv[i], "--size=", 7) == 0) {
+      size = std::atoi(argv[i] + 7);
+    } else {
+      args.emplace_back(argv[i]);
+    }
+  }
+  if (args.empty() || args.size() % 3 != 0) {
+    std::fprintf(stderr, "usage: input_view_fidelity [--size=256] FOLDER PHOTO MASK [...]\n");
+    return 2;
+  }
+  Fidelity sum;
+  const size_t items = args.size() / 3;
+  try {
+    for (size_t i = 0; i < items; ++i) {
+      const Fidelity f = input_view(args[3 * i], args[3 * i + 1], args[3 * i + 2], size);
+      std::printf("%s\tpsnr %.2f\tssim %.4f\tmean-colour error %.4f\n", args[3 * i].c_str(), f.psnr,
+                  f.ssim, f.colour_error);
+      sum.psnr += f.psnr, sum.ssim += f.ssim, sum.colour_error += f.colour_error;
+    }
+  } catch (const Error& error) {
+    std::fprintf(stderr, "input_view_fidelity: %s\n", error.what());
+    return 1;
+  }
+  std::printf("mean of %zu\tpsnr %.2f\tssim %.4f\tmean-colour error %.4f\n", items,
+              sum.psnr / items, sum.ssim / items, sum.colour_error / items);
+  return 0;
+}
