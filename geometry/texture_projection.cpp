@@ -1,6 +1,7 @@
 #include "geometry/texture_projection.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <string>
 
 #include "geometry/bilinear.h"
@@ -31,25 +32,43 @@ PlanarMap masked_photo_planes(const Image& photo, const Image& mask) {
   return planes;
 }
 
-// Per face: the cosine of the viewing angle in NDC (the unit normal's z; the view ray is −z), ≤ 0
-// for the back faces the renderer culls.
-std::vector<float> face_facing(const MatrixX3fR& ndc, const MatrixX3iR& faces) {
-  std::vector<float> facing(size_t(faces.rows()));
+// Per face: whether it faces the camera in NDC (normal z > 0; the renderer culls the others).
+std::vector<unsigned char> front_facing(const MatrixX3fR& ndc, const MatrixX3iR& faces) {
+  std::vector<unsigned char> front(size_t(faces.rows()));
   for (Eigen::Index f = 0; f < faces.rows(); ++f) {
     const Eigen::Vector3f a = ndc.row(faces(f, 0)), b = ndc.row(faces(f, 1)),
                           c = ndc.row(faces(f, 2));
-    const Eigen::Vector3f normal = (b - a).cross(c - a);
-    const float length = normal.norm();
-    facing[size_t(f)] = length > 0.0f ? normal.z() / length : 0.0f;
+    front[size_t(f)] = (b - a).cross(c - a).z() > 0.0f ? 1 : 0;
   }
-  return facing;
+  return front;
+}
+
+// #V by 3 area-weighted vertex normals in NDC (not normalised): interpolated over a face, they
+// give a viewing angle that varies smoothly across faces, unlike the faces' own normals.
+MatrixX3fR vertex_normals(const MatrixX3fR& ndc, const MatrixX3iR& faces) {
+  MatrixX3fR normals = MatrixX3fR::Zero(ndc.rows(), 3);
+  for (Eigen::Index f = 0; f < faces.rows(); ++f) {
+    const Eigen::Vector3f a = ndc.row(faces(f, 0)), b = ndc.row(faces(f, 1)),
+                          c = ndc.row(faces(f, 2));
+    const Eigen::RowVector3f normal = (b - a).cross(c - a).transpose();
+    for (int k = 0; k < 3; ++k) normals.row(faces(f, k)) += normal;
+  }
+  return normals;
+}
+
+// The cosine of the viewing angle (the view ray is −z) of the interpolated vertex normal of
+// atlas sample `i`, clamped to [0, 1].
+float sample_facing(const UvAtlasSamples& atlas, size_t i, const MatrixX3iR& faces,
+                    const MatrixX3fR& normals) {
+  Eigen::Vector3f normal = Eigen::Vector3f::Zero();
+  for (int k = 0; k < 3; ++k) {
+    normal += atlas.barycentrics[i][k] * normals.row(faces(atlas.face[i], k)).transpose();
+  }
+  const float length = normal.norm();
+  return length > 0.0f ? std::clamp(normal.z() / length, 0.0f, 1.0f) : 0.0f;
 }
 
 }  // namespace
-
-NdcWindow whole_photo_window(int width, int height) {
-  return {0, 0, double(width), double(height)};
-}
 
 TextureProjector::TextureProjector(const Mesh& mesh_with_wedge_uvs,
                                    const TextureProjectionOptions& options)
@@ -93,7 +112,8 @@ ProjectedTexture TextureProjector::project(const MatrixX3fR& vertices,
   const MatrixX3fR points = sample_points(atlas_, mesh_.faces, ndc);
   const std::vector<unsigned char> unoccluded = unoccluded_in_ndc(
       *scene_, points, visibility_tolerance(*scene_, options_.relative_tolerance));
-  const std::vector<float> facing = face_facing(ndc, mesh_.faces);
+  const std::vector<unsigned char> front = front_facing(ndc, mesh_.faces);
+  const MatrixX3fR normals = vertex_normals(ndc, mesh_.faces);
 
   const PlanarMap planes = masked_photo_planes(photo, mask);
   ProjectedTexture result;
@@ -106,10 +126,10 @@ ProjectedTexture TextureProjector::project(const MatrixX3fR& vertices,
     const int texel = atlas_.texel[i];
     const int col = texel % options_.width, row = texel / options_.width;
     if (result.texture.at(col, row, 3) > 0.0f) continue;  // an earlier sample filled it
-    const float face_facing = facing[size_t(atlas_.face[i])];
-    if (!(face_facing > 0.0f) || !unoccluded[i]) continue;
+    if (!front[size_t(atlas_.face[i])] || !unoccluded[i]) continue;
     result.visible[size_t(texel)] = 1;
-    result.facing[size_t(texel)] = std::max(result.facing[size_t(texel)], face_facing);
+    result.facing[size_t(texel)] =
+        std::max(result.facing[size_t(texel)], sample_facing(atlas_, i, mesh_.faces, normals));
     // NDC → pixel coordinates with pixel centres at integers (NdcWindow's convention).
     const float px =
         float(window.x0 + 0.5 * (points(Eigen::Index(i), 0) + 1.0) * window.width - 0.5);

@@ -18,6 +18,7 @@
 #include "geometry/image.h"
 #include "geometry/mesh.h"
 #include "geometry/mesh_arrays.h"
+#include "geometry/ndc_window.h"
 #include "geometry/surface_visibility.h"
 #include "geometry/uv_atlas.h"
 
@@ -30,24 +31,14 @@ struct TextureProjectionOptions {
   QuaternionMode quaternion_mode = QuaternionMode::raw;
 };
 
-// The photo pixels that NDC [−1, 1]² spans: columns [x0, x0 + width), rows [y0, y0 + height), so
-// the centre of pixel (col, row) sits at NDC x = 2(col + 0.5 − x0)/width − 1,
-// y = 1 − 2(row + 0.5 − y0)/height. {0, 0, W, H} is the whole photo (method-reference §3); a
-// window may extend past the photo (a crop box, the isotropic frame of a non-square photo).
-struct NdcWindow {
-  double x0 = 0, y0 = 0, width = 0, height = 0;
-};
-
-// The window of a whole width × height photo, {0, 0, width, height}.
-NdcWindow whole_photo_window(int width, int height);
-
 struct ProjectedTexture {
   Image texture;  // height × width × 4: RGB in [0, 1] from the photo, A = 1 filled, 0 not
   // Per texel (row-major): 1 where a surface point of the texel is front-facing and unoccluded,
   // whatever the mask says (the geometric visibility, compared with the renderer's gradient).
   std::vector<unsigned char> visible;
-  // Per texel: the cosine of the viewing angle (the unit NDC normal's z) of the face that made it
-  // visible, 0 where it is not visible; small values mark grazing views.
+  // Per texel: the cosine of the viewing angle (the unit NDC normal's z) of the surface's smooth
+  // normal (area-weighted vertex normals, interpolated) where the texel is visible, 0 where it is
+  // not; small values mark grazing views.
   std::vector<float> facing;
   int covered_texels = 0;  // texels inside some UV triangle
   int visible_texels = 0;  // texels with `visible` set

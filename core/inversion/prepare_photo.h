@@ -5,7 +5,7 @@
 // pixel-centre convention) to size × size. The resized mask is thresholded at 0.95 (§5).
 #include "geometry/camera.h"
 #include "geometry/image_io.h"
-#include "geometry/texture_projection.h"
+#include "geometry/ndc_window.h"
 
 namespace meshinv::inversion {
 

@@ -12,8 +12,10 @@
 namespace meshinv::reconstruction {
 
 // The gain is kept in [1/kMaxColourGain, kMaxColourGain] so that a flat generated texture is not
-// blown up into noise.
-inline constexpr float kMaxColourGain = 4.0f;
+// blown up into noise (the bundled prior's car textures are dark and low in contrast: on the
+// README's photo the unclamped gains were 3.7, over 4 and 2.1, which turned its pole pattern and
+// faint stripes into loud ones).
+inline constexpr float kMaxColourGain = 2.0f;
 
 // target ≈ gain ⊙ source + offset, per channel.
 struct ColourTransfer {
