@@ -322,6 +322,11 @@ add_test(NAME "cli: reconstruct command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors)
 set_tests_properties("cli: reconstruct command" PROPERTIES FIXTURES_REQUIRED generator_model
   ENVIRONMENT OMP_WAIT_POLICY=passive)
+add_test(NAME "cli: reconstruct --texture photo|generated" COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct_photo_texture.sh $<TARGET_FILE:meshinv>
+  ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors)
+set_tests_properties("cli: reconstruct --texture photo|generated" PROPERTIES
+  FIXTURES_REQUIRED generator_model ENVIRONMENT OMP_WAIT_POLICY=passive)
 add_test(NAME "cli: reconstruct --no-prior" COMMAND bash
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct_no_prior.sh $<TARGET_FILE:meshinv>
   ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors ${PROJECT_SOURCE_DIR}/samples/photos)

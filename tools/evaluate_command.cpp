@@ -125,7 +125,7 @@ int run_evaluation(const Arguments& args) {
   evaluation::ItemSettings settings;
   settings.dataset_camera = selection.camera == "given";
   settings.cancellation = cli_cancellation();
-  settings.output.texture_size = chosen.texture_size;
+  settings.output = chosen.output_options();
   read_metric_options(args, chosen.options, settings.metrics);
   read_fid_network(args, settings.fid);
   const int grid_items = args.get_int("grid", kDefaultGridItems, 0);

@@ -78,7 +78,9 @@ const std::vector<OptionSpec>& inversion_option_specs() {
       {"texture-rate", true, "with --no-prior: stage-1 Adam rate of the texture (default 0.1)"},
       {"texture-start", true, "with --no-prior: start texture, photo-mean (default) or grey"},
       {"texture-size", true,
-       "side of mesh.png (default: the model's); with --no-prior of the fitted texture (128)"},
+       "side of mesh.png (default: 512 for the photo texture, else the model's); with --no-prior "
+       "of the fitted texture (128)"},
+      {"texture", true, "mesh.png from the photo (default) or generated (the method's texture)"},
       {"seed", true, "seed of the z candidates and the Chamfer subsampling (default 1234)"},
       {"init-samples", true, "random z candidates scored for the start (default 500)"},
       {"init-finalists", true,
@@ -119,6 +121,13 @@ MethodArguments read_method_arguments(const Arguments& args) {
   } else {
     method.model_path = args.get("model").value_or(reconstruction::default_model_path());
     method.texture_size = args.get_int("texture-size", 0, 0, reconstruction::kMaxTextureSize);
+  }
+  method.texture = parsed_option(args, "texture", reconstruction::parse_texture_source,
+                                 reconstruction::TextureSource::photo);
+  try {
+    reconstruction::validate(method.output_options());
+  } catch (const Error& error) {
+    throw Error(std::string("option --texture-size: ") + error.what());
   }
   return method;
 }

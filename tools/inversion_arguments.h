@@ -9,12 +9,13 @@
 
 #include "core/inversion/direct_fit.h"
 #include "core/inversion/inversion_options.h"
+#include "core/reconstruction/reconstruction_files.h"
 #include "tools/arguments.h"
 
 namespace meshinv::cli {
 
 // --model, --no-prior, the baseline's --rings, --shape-rate, --texture-rate, --texture-start;
-// --texture-size; --seed, --init-samples, --init-finalists, --iterations, --mask-loss,
+// --texture-size, --texture; --seed, --init-samples, --init-finalists, --iterations, --mask-loss,
 // --mask-weight,
 // --texture-loss, --texture-weight, --silhouette-weight, --spatial-threshold, --fixed-camera,
 // --smoothness, --smoothness-weight, --raw-quaternion, --threads.
@@ -29,7 +30,16 @@ struct MethodArguments {
   std::optional<std::string> model_path;  // the GAN inversion's model (default: the bundled)
   inversion::InversionOptions options;
   inversion::DirectFitOptions direct;  // the no-prior baseline's
-  int texture_size = 0;                // of the written texture (GAN inversion; 0: the model's)
+  int texture_size = 0;                // of the written texture (GAN inversion; 0: the default)
+  reconstruction::TextureSource texture = reconstruction::TextureSource::photo;
+
+  // The texture size and source as the job takes them (the mesh options left at their defaults).
+  reconstruction::ReconstructionOutputOptions output_options() const {
+    reconstruction::ReconstructionOutputOptions output;
+    output.texture_size = texture_size;
+    output.texture = texture;
+    return output;
+  }
 
   inversion::InversionMethod kind() const {
     return no_prior ? inversion::InversionMethod::no_prior

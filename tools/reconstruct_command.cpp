@@ -70,15 +70,14 @@ void check_combinations(const Arguments& args, bool batch, bool no_prior) {
   }
 }
 
-// --subdivide and --scheme, and the GAN inversion's texture size.
+// --subdivide and --scheme, and the texture's size and source.
 OutputOptions read_output_options(const Arguments& args, const MethodArguments& method) {
-  OutputOptions output;
+  OutputOptions output = method.output_options();
   output.mesh.subdivision_levels =
       args.get_int("subdivide", 0, 0, postprocess::kMaxSubdivisionLevels);
   if (args.has("scheme")) {
     output.mesh.scheme = postprocess::parse_subdivision_scheme(*args.get("scheme"));
   }
-  output.texture_size = method.texture_size;
   return output;
 }
 

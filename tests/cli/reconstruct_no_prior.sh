@@ -25,7 +25,7 @@ done
 [ ! -e a/z.npy ] || fail "the baseline has no z, but z.npy was written"
 [ "$(grep -c '^v ' a/mesh.obj)" = 482 ] || fail "mesh.obj vertex count (16 rings)"
 "$py" -c "import struct; print(*struct.unpack('>II', open('a/mesh.png', 'rb').read()[16:24]))" \
-  | grep -qx "32 32" || fail "--no-prior --texture-size 32 did not give a 32x32 mesh.png"
+  | grep -qx "512 512" || fail "--no-prior: mesh.png is not the 512² photo texture (the 32² fitted map fills it)"
 "$py" - <<'PY' || fail "report.json content (sample photo)"
 import json
 r = json.load(open('a/report.json'))

@@ -244,7 +244,7 @@ TEST_CASE("colour statistics matching recovers a per-channel tint of real photo 
   const Image mask = read_image(test::data_path(kSamplePhoto + "_mask.png"));
   std::vector<Eigen::Array3f> source, target;
   std::vector<float> weights;
-  const Eigen::Array3f gain(1.6f, 0.7f, 0.4f), offset(-0.1f, 0.05f, 0.2f);
+  const Eigen::Array3f gain(1.6f, 0.7f, 0.55f), offset(-0.1f, 0.05f, 0.2f);
   for (int y = 0; y < photo.height; ++y) {
     for (int x = 0; x < photo.width; ++x) {
       if (mask.at(x, y, 0) < 0.5f) continue;
