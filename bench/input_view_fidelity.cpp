@@ -3,7 +3,11 @@
 // inversion size, against the pre-processed photo (prepare_photo), inside both masks (the
 // render's and the photo's): PSNR, SSIM and the mean-colour error (the largest channel's
 // difference of the mean colours, RGB in [0, 1]). One line per folder, then the means.
-// Usage: input_view_fidelity [--size=256] FOLDER PHOTO MASK [FOLDER PHOTO MASK ...]
+// With --pictures, writes FOLDER/input_view.png: the render, the photo and 4 × their difference
+// inside both masks.
+// Usage: input_view_fidelity [--size=256] [--pictures] FOLDER PHOTO MASK [FOLDER PHOTO MASK ...]
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -12,6 +16,7 @@
 #include "core/inversion/prepare_photo.h"
 #include "core/render/renderer.h"
 #include "geometry/camera_json.h"
+#include "geometry/contact_sheet.h"
 #include "geometry/error.h"
 #include "geometry/image_io.h"
 #include "geometry/mesh_io.h"
@@ -28,7 +33,7 @@ struct Fidelity {
 };
 
 Fidelity input_view(const std::string& folder, const std::string& photo, const std::string& mask,
-                    int size) {
+                    int size, bool pictures) {
   const MeshFile file = read_mesh(folder + "/mesh.obj");
   const MeshArrays mesh = extract_mesh_arrays(file.mesh);
   const PlanarMap texture = texture_from_image(read_image(folder + "/mesh.png"));
@@ -51,6 +56,15 @@ Fidelity input_view(const std::string& folder, const std::string& photo, const s
     }
     count += both.pixels[i];
   }
+  if (pictures) {
+    Image difference(size, size, 3);
+    for (size_t i = 0; i < difference.pixels.size(); ++i) {
+      difference.pixels[i] = std::min(
+          1.0f, 4 * both.pixels[i / 3] * std::abs(picture.pixels[i] - prepared.image.pixels[i]));
+    }
+    write_image(folder + "/input_view.png",
+                contact_sheet({picture, prepared.image, difference}, 3));
+  }
   Fidelity f;
   f.psnr = metrics::masked_psnr(picture, prepared.image, both);
   f.ssim = metrics::masked_ssim(picture, prepared.image, both);
@@ -64,10 +78,13 @@ Fidelity input_view(const std::string& folder, const std::string& photo, const s
 
 int main(int argc, char** argv) {
   int size = inversion::kInversionImageSize;
+  bool pictures = false;
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) {
     if (std::strncmp(argv[i], "--size=", 7) == 0) {
       size = std::atoi(argv[i] + 7);
+    } else if (std::strcmp(argv[i], "--pictures") == 0) {
+      pictures = true;
     } else {
       args.emplace_back(argv[i]);
     }
@@ -80,7 +97,7 @@ int main(int argc, char** argv) {
   const size_t items = args.size() / 3;
   try {
     for (size_t i = 0; i < items; ++i) {
-      const Fidelity f = input_view(args[3 * i], args[3 * i + 1], args[3 * i + 2], size);
+      const Fidelity f = input_view(args[3 * i], args[3 * i + 1], args[3 * i + 2], size, pictures);
       std::printf("%s\tpsnr %.2f\tssim %.4f\tmean-colour error %.4f\n", args[3 * i].c_str(), f.psnr,
                   f.ssim, f.colour_error);
       sum.psnr += f.psnr, sum.ssim += f.ssim, sum.colour_error += f.colour_error;
