@@ -15,6 +15,16 @@ __attribute__((format(printf, 1, 2))) std::string format(const char* pattern, ..
   return text;
 }
 
+// "texture: photo 512² (seen 32 %, mirrored 25 %, generated 43 % of the covered texels)".
+std::string texture_line(const TextureSummary& t) {
+  std::string line = format("texture: %s %dx%d", texture_source_name(t.written), t.size, t.size);
+  if (t.written == TextureSource::photo) {
+    line += format(" (seen %.0f %%, mirrored %.0f %%, generated %.0f %% of the covered texels)",
+                   100 * t.seen, 100 * t.mirrored, 100 * t.generated);
+  }
+  return line;
+}
+
 }  // namespace
 
 std::vector<std::string> reconstruction_summary(const JobOutcome& outcome,
@@ -39,6 +49,7 @@ std::vector<std::string> reconstruction_summary(const JobOutcome& outcome,
           (m.two_manifold ? ", 2-manifold" : ", not 2-manifold") +
           (m.self_intersecting ? format(", %d self-intersections", m.self_intersections)
                                : ", no self-intersection"),
+      texture_line(outcome.written.texture_summary),
       "files in " + folder + " (report.json, turntable.png, overlay.png, loss.svg, mesh.obj)",
   };
   for (const std::string& warning : outcome.warnings) lines.push_back("warning: " + warning);

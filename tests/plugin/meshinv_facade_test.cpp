@@ -90,6 +90,9 @@ TEST_CASE("facade reconstructs a textured mesh with wedge UVs and reports progre
   CHECK(texture.height == 32);
   CHECK(fs::exists(folder.file("out/report.json")));
   CHECK(result.summary.front().rfind("mask IoU", 0) == 0);
+  CHECK(std::any_of(result.summary.begin(), result.summary.end(), [](const std::string& line) {
+    return line.rfind("texture: photo 32x32 (seen ", 0) == 0;  // the photo texture by default
+  }));
   REQUIRE(!percents.empty());
   CHECK(percents.front() == 0);
   CHECK(percents.back() == 100);
