@@ -2,7 +2,8 @@
 // output folder's mesh.obj with its mesh.png, rendered with camera.json (the crop camera) at the
 // inversion size, against the pre-processed photo (prepare_photo), inside both masks (the
 // render's and the photo's): PSNR, SSIM and the mean-colour error (the largest channel's
-// difference of the mean colours, RGB in [0, 1]). One line per folder, then the means.
+// difference of the mean colours, RGB in [0, 1]), and the PSNR without a 2-pixel silhouette band.
+// One line per folder, then the means.
 // With --pictures, writes FOLDER/input_view.png: the render, the photo and 4 × their difference
 // inside both masks.
 // Usage: input_view_fidelity [--size=256] [--pictures] FOLDER PHOTO MASK [FOLDER PHOTO MASK ...]
@@ -30,7 +31,30 @@ namespace {
 
 struct Fidelity {
   double psnr = 0, ssim = 0, colour_error = 0;
+  double interior_psnr = 0;  // inside both masks eroded by kBorder pixels: without the silhouette
 };
+
+constexpr int kBorder = 2;
+
+// `mask` (one channel, 0/1) eroded by `radius` pixels (a square neighbourhood).
+Image eroded(const Image& mask, int radius) {
+  Image out(mask.width, mask.height, 1);
+  for (int y = 0; y < mask.height; ++y) {
+    for (int x = 0; x < mask.width; ++x) {
+      float inside = 1;
+      for (int dy = -radius; dy <= radius; ++dy) {
+        for (int dx = -radius; dx <= radius; ++dx) {
+          const int u = x + dx, v = y + dy;
+          if (u < 0 || v < 0 || u >= mask.width || v >= mask.height || mask.at(u, v, 0) < 0.5f) {
+            inside = 0;
+          }
+        }
+      }
+      out.at(x, y, 0) = inside;
+    }
+  }
+  return out;
+}
 
 Fidelity input_view(const std::string& folder, const std::string& photo, const std::string& mask,
                     int size, bool pictures) {
@@ -68,6 +92,7 @@ Fidelity input_view(const std::string& folder, const std::string& photo, const s
   Fidelity f;
   f.psnr = metrics::masked_psnr(picture, prepared.image, both);
   f.ssim = metrics::masked_ssim(picture, prepared.image, both);
+  f.interior_psnr = metrics::masked_psnr(picture, prepared.image, eroded(both, kBorder));
   for (int c = 0; c < 3; ++c) {
     f.colour_error = std::max(f.colour_error, std::abs(render_mean[c] - photo_mean[c]) / count);
   }
@@ -90,7 +115,8 @@ int main(int argc, char** argv) {
     }
   }
   if (args.empty() || args.size() % 3 != 0) {
-    std::fprintf(stderr, "usage: input_view_fidelity [--size=256] FOLDER PHOTO MASK [...]\n");
+    std::fprintf(stderr,
+                 "usage: input_view_fidelity [--size=256] [--pictures] FOLDER PHOTO MASK [...]\n");
     return 2;
   }
   Fidelity sum;
@@ -98,15 +124,17 @@ int main(int argc, char** argv) {
   try {
     for (size_t i = 0; i < items; ++i) {
       const Fidelity f = input_view(args[3 * i], args[3 * i + 1], args[3 * i + 2], size, pictures);
-      std::printf("%s\tpsnr %.2f\tssim %.4f\tmean-colour error %.4f\n", args[3 * i].c_str(), f.psnr,
-                  f.ssim, f.colour_error);
+      std::printf("%s\tpsnr %.2f\tssim %.4f\tmean-colour error %.4f\tinterior psnr %.2f\n",
+                  args[3 * i].c_str(), f.psnr, f.ssim, f.colour_error, f.interior_psnr);
       sum.psnr += f.psnr, sum.ssim += f.ssim, sum.colour_error += f.colour_error;
+      sum.interior_psnr += f.interior_psnr;
     }
   } catch (const Error& error) {
     std::fprintf(stderr, "input_view_fidelity: %s\n", error.what());
     return 1;
   }
-  std::printf("mean of %zu\tpsnr %.2f\tssim %.4f\tmean-colour error %.4f\n", items,
-              sum.psnr / items, sum.ssim / items, sum.colour_error / items);
+  std::printf("mean of %zu\tpsnr %.2f\tssim %.4f\tmean-colour error %.4f\tinterior psnr %.2f\n",
+              items, sum.psnr / items, sum.ssim / items, sum.colour_error / items,
+              sum.interior_psnr / items);
   return 0;
 }
