@@ -26,24 +26,37 @@ void set_texel(PlanarMap& map, int index, const Eigen::Array3f& colour) {
   for (int c = 0; c < 3; ++c) map.values[c * plane + index] = colour[c];
 }
 
-// Per texel: the weight of the photo's own colour (0 where not seen), from the viewing angle and
-// the distance to the border of the seen region (in texels; uncovered texels are no border).
-std::vector<float> seen_weights(const ProjectedTexture& projected,
-                                const std::vector<unsigned char>& covered, int size) {
-  std::vector<float> weight(covered.size(), 0.0f);
+// `weight` (per texel, > 0 inside a region) times a feather: a smoothstep of the distance to the
+// region's border over kFeatherFraction of the width (uncovered texels are no border).
+void feather_weights(std::vector<float>& weight, const std::vector<unsigned char>& covered,
+                     int size) {
   std::vector<unsigned char> inside(covered.size());
-  for (size_t t = 0; t < covered.size(); ++t) {
-    const bool filled = projected.texture.pixels[4 * t + 3] > 0.0f;
-    if (filled && covered[t]) {
-      weight[t] =
-          smoothstep((projected.facing[t] - kGrazingCosine) / (kFullViewCosine - kGrazingCosine));
-    }
-    inside[t] = weight[t] > 0.0f || !covered[t];
-  }
+  for (size_t t = 0; t < covered.size(); ++t) inside[t] = weight[t] > 0.0f || !covered[t];
   const float feather = std::max(1.0f, kFeatherFraction * float(size));
   const std::vector<float> distance = distance_to_outside(inside, size, size, feather);
   for (size_t t = 0; t < weight.size(); ++t) weight[t] *= smoothstep(distance[t] / feather);
-  return weight;
+}
+
+// Per texel, feathered: `seen`, the weight of the photo's own colour against the mirror texel's,
+// from the viewing angle (0 at grazing views); `filled`, its weight against the generated fill,
+// from the projection alone (a grazing view of the photo beats the generator's guess).
+struct PhotoWeights {
+  std::vector<float> seen, filled;
+};
+
+PhotoWeights photo_weights(const ProjectedTexture& projected,
+                           const std::vector<unsigned char>& covered, int size) {
+  PhotoWeights w{std::vector<float>(covered.size(), 0.0f),
+                 std::vector<float>(covered.size(), 0.0f)};
+  for (size_t t = 0; t < covered.size(); ++t) {
+    if (!(projected.texture.pixels[4 * t + 3] > 0.0f) || !covered[t]) continue;
+    w.seen[t] =
+        smoothstep((projected.facing[t] - kGrazingCosine) / (kFullViewCosine - kGrazingCosine));
+    w.filled[t] = 1.0f;
+  }
+  feather_weights(w.seen, covered, size);
+  feather_weights(w.filled, covered, size);
+  return w;
 }
 
 // The transfer from the generated to the photo's colours on the texels seen at half weight or
@@ -149,7 +162,8 @@ PhotoTexture photo_texture(const PhotoTextureInput& input, int size) {
   }
   const ProjectedTexture projected =
       projector.project(input.vertices, input.camera, *input.photo, *input.mask, input.window);
-  const std::vector<float> seen = seen_weights(projected, covered, size);
+  const PhotoWeights weights = photo_weights(projected, covered, size);
+  const std::vector<float>& seen = weights.seen;
   PlanarMap photo(3, size, size);
   for (size_t t = 0; t < covered.size(); ++t) {
     for (int c = 0; c < 3; ++c)
@@ -169,8 +183,11 @@ PhotoTexture photo_texture(const PhotoTextureInput& input, int size) {
       const int t = row * size + col;
       if (!covered[size_t(t)]) continue;
       const int m = row * size + mirror_texel_column(col, size);
-      const float s = seen[size_t(t)], sm = seen[size_t(m)];
-      const float w_seen = s, w_mirror = (1 - s) * sm, w_generated = (1 - s) * (1 - sm);
+      const float s = seen[size_t(t)], sm = seen[size_t(m)], f = weights.filled[size_t(t)];
+      // What the seen and mirrored weights leave goes to the texel's own (grazing) photo colour
+      // where it has one, else to the colour-matched generated texture.
+      const float w_seen = s + (1 - s) * (1 - sm) * f, w_mirror = (1 - s) * sm;
+      const float w_generated = (1 - s) * (1 - sm) * (1 - f);
       const Eigen::Array3f fill = transfer->apply(texel(generated, t)).min(1.0f).max(-1.0f);
       set_texel(out.texture, t,
                 w_seen * texel(photo, t) + w_mirror * texel(photo, m) + w_generated * fill);

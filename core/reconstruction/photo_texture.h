@@ -7,7 +7,8 @@
 //   fade out) and feathered towards the border of the seen region;
 // - mirrored: where it is not (fully) seen, the photo's colour of its mirror texel (the template
 //   is x-symmetric: u → 0.5 − u, method-reference §7 `mirror_tex`), by the mirror's weight;
-// - generated: the rest, the method's own texture, colour-matched to the seen texels
+// - what both leave: the texel's own photo colour where the photo covers it at all (a grazing
+//   view, feathered), else the method's own texture, colour-matched to the seen texels
 //   (photo_texture_colour.h).
 // The weights vary smoothly, so the three sources blend without a seam; texels outside every UV
 // triangle take their neighbours' colours. The texture is in the renderer's layout (bilinear.h:
@@ -41,8 +42,9 @@ inline constexpr int kDefaultPhotoTextureSize = 512;  // issue 19: even, so the 
 inline constexpr float kGrazingCosine = 0.1f;
 inline constexpr float kFullViewCosine = 0.3f;
 // Width of the feather at the border of the seen region, as a fraction of the texture width
-// (4 texels at 512²).
-inline constexpr float kFeatherFraction = 1.0f / 128;
+// (2 texels at 512²). Measured on 6 val pictures (input-view PSNR inside both masks): 4 texels
+// 27.8 dB, 2 texels 29.6 dB, 1 texel 29.8 dB; 2 keeps a blend across the borders.
+inline constexpr float kFeatherFraction = 1.0f / 256;
 
 // The column of texel column `column`'s mirror image in a texture `width` (even) columns wide:
 // u = (c + 0.5)/W → 0.5 − u, i.e. (W/2 − 1 − c) mod W; rows are unchanged.
