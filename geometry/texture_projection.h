@@ -18,6 +18,7 @@
 #include "geometry/image.h"
 #include "geometry/mesh.h"
 #include "geometry/mesh_arrays.h"
+#include "geometry/ndc_window.h"
 #include "geometry/surface_visibility.h"
 #include "geometry/uv_atlas.h"
 
@@ -35,6 +36,10 @@ struct ProjectedTexture {
   // Per texel (row-major): 1 where a surface point of the texel is front-facing and unoccluded,
   // whatever the mask says (the geometric visibility, compared with the renderer's gradient).
   std::vector<unsigned char> visible;
+  // Per texel: the cosine of the viewing angle (the unit NDC normal's z) of the surface's smooth
+  // normal (area-weighted vertex normals, interpolated) where the texel is visible, 0 where it is
+  // not; small values mark grazing views.
+  std::vector<float> facing;
   int covered_texels = 0;  // texels inside some UV triangle
   int visible_texels = 0;  // texels with `visible` set
   int filled_texels = 0;   // visible and inside the image and the mask: alpha 1
@@ -57,6 +62,11 @@ class TextureProjector {
   // the sizes disagree or a position is not finite.
   ProjectedTexture project(const MatrixX3fR& vertices, const WeakPerspectiveCamera<float>& camera,
                            const Image& photo, const Image& mask);
+  // The same with the camera's NDC spanning `window` of the photo (e.g. the crop of
+  // core/inversion/prepare_photo.h), for photos of any aspect ratio. Throws meshinv::Error also
+  // for a window of non-positive size.
+  ProjectedTexture project(const MatrixX3fR& vertices, const WeakPerspectiveCamera<float>& camera,
+                           const Image& photo, const Image& mask, const NdcWindow& window);
 
   const MeshArrays& mesh() const { return mesh_; }
   const UvAtlasSamples& atlas() const { return atlas_; }

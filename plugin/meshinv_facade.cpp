@@ -63,6 +63,8 @@ void reconstruct(const ReconstructRequest& request, const ProgressFunction& prog
   } catch (const Error& error) {
     throw Error(std::string("frame ") + error.what());
   }
+  output.texture = request.photo_texture ? reconstruction::TextureSource::photo
+                                         : reconstruction::TextureSource::generated;
   reconstruction::ReconstructionJob job;
   job.photo = request.photo;
   job.mask = optional_path(request.mask);

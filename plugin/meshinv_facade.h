@@ -40,7 +40,9 @@ struct ReconstructRequest {
   double reverse_texture_weight = 0;
   int subdivision_levels = 0;
   bool sqrt3_subdivision = false;  // √3 instead of Loop subdivision
-  int texture_size = 0;            // side of the written texture in pixels; 0: the model's
+  // Side of the written texture in pixels; 0: 512 for the photo texture, the model's otherwise.
+  int texture_size = 0;
+  bool photo_texture = true;  // the texture from the photo (--texture photo); false: the model's
   // Frame of the written mesh and camera.json: "upright" (y up), "photo" (the solved camera's) or
   // "canonical" (the model's), as `reconstruct --frame` (core/reconstruction/output_frame.h).
   std::string frame = "upright";

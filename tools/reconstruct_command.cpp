@@ -71,9 +71,9 @@ void check_combinations(const Arguments& args, bool batch, bool no_prior) {
   }
 }
 
-// --subdivide, --scheme and --frame, and the GAN inversion's texture size.
+// --subdivide, --scheme and --frame, and the texture's size and source.
 OutputOptions read_output_options(const Arguments& args, const MethodArguments& method) {
-  OutputOptions output;
+  OutputOptions output = method.output_options();
   output.mesh.subdivision_levels =
       args.get_int("subdivide", 0, 0, postprocess::kMaxSubdivisionLevels);
   if (args.has("scheme")) {
@@ -86,7 +86,6 @@ OutputOptions read_output_options(const Arguments& args, const MethodArguments& 
       throw Error(std::string("option --frame ") + error.what());
     }
   }
-  output.texture_size = method.texture_size;
   return output;
 }
 

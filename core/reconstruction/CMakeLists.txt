@@ -13,6 +13,9 @@ add_library(meshinv_reconstruction STATIC
   output_frame.cpp
   overlay.cpp
   photo_projection.cpp
+  photo_texture.cpp
+  photo_texture_colour.cpp
+  photo_texture_fill.cpp
   reconstruction_files.cpp
   reconstruction_job.cpp
   reconstruction_method.cpp

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "core/inversion/prepare_photo.h"
 #include "core/plot/loss_curves_svg.h"
 #include "core/reconstruction/overlay.h"
 #include "core/reconstruction/resize_image.h"
@@ -37,11 +38,43 @@ Json frame_json(OutputFrame frame, const prior::ModelAxes& axes, const Eigen::Qu
             {"rotation", {q[0], q[1], q[2], q[3]}}}}};
 }
 
+// The texture that mesh.png holds and the renderer shows, with its picture of sources for the
+// photo texture (an empty image for the generated one).
+PhotoTexture output_texture(const Mesh& template_mesh, const inversion::InversionResult& result,
+                            const inversion::InversionOptions& options,
+                            const PhotoAndMask& original,
+                            const ReconstructionOutputOptions& output_options) {
+  if (output_options.texture == TextureSource::photo) {
+    PhotoTextureInput input;
+    input.template_mesh = &template_mesh;
+    input.vertices = result.vertices;
+    input.camera = result.camera;
+    input.quaternion_mode = options.quaternion_mode;
+    input.photo = &original.photo;
+    input.mask = &original.mask;
+    input.window = inversion::crop_window(result.input);
+    input.generated = &result.texture;
+    const int size =
+        output_options.texture_size > 0 ? output_options.texture_size : kDefaultPhotoTextureSize;
+    return photo_texture(input, size);
+  }
+  PhotoTexture generated;
+  generated.texture = result.texture;
+  if (output_options.texture_size > 0) {
+    generated.texture =
+        texture_from_image(resize_image(image_from_texture(result.texture),
+                                        output_options.texture_size, output_options.texture_size));
+  }
+  generated.summary.requested = generated.summary.written = TextureSource::generated;
+  generated.summary.size = generated.texture.width;
+  return generated;
+}
+
 }  // namespace
 
 FolderContents reconstruction_folder_contents() {
-  return {{"mesh.obj", "mesh.mtl", "mesh.png", "mesh.ply", "turntable.png", "overlay.png",
-           "camera.json", "z.npy", "loss.svg", "report.json"},
+  return {{"mesh.obj", "mesh.mtl", "mesh.png", "mesh.ply", "texture_sources.png", "turntable.png",
+           "overlay.png", "camera.json", "z.npy", "loss.svg", "report.json"},
           "report.json"};
 }
 
@@ -49,6 +82,12 @@ void validate(const ReconstructionOutputOptions& options) {
   if (options.texture_size < 0 || options.texture_size > kMaxTextureSize) {
     throw Error("texture size must be in [0, " + std::to_string(kMaxTextureSize) +
                 "] (0: the model's), got " + std::to_string(options.texture_size));
+  }
+  if (options.texture == TextureSource::photo && options.texture_size % 2 != 0) {
+    throw Error(
+        "the photo texture needs an even texture size (its mirror texels are exact then), "
+        "got " +
+        std::to_string(options.texture_size));
   }
   if (options.mesh.subdivision_levels < 0 ||
       options.mesh.subdivision_levels > postprocess::kMaxSubdivisionLevels) {
@@ -61,7 +100,8 @@ void validate(const ReconstructionOutputOptions& options) {
 ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& template_mesh,
                                           const inversion::InversionResult& result,
                                           const inversion::InversionOptions& options,
-                                          const std::string& photo, const ModelIdentity& model,
+                                          const std::string& photo, const PhotoAndMask& original,
+                                          const ModelIdentity& model,
                                           const ReconstructionOutputOptions& output_options,
                                           const inversion::DirectFitOptions* no_prior) {
   validate(output_options);
@@ -69,12 +109,14 @@ ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& te
   output.mesh = template_mesh;
   set_mesh_vertices(output.mesh, result.vertices);
   output.mesh_checks = postprocess::postprocess(output.mesh, output_options.mesh);
-  Image texture = image_from_texture(result.texture);
-  output.texture = result.texture;
-  if (output_options.texture_size > 0) {
-    texture = resize_image(texture, output_options.texture_size, output_options.texture_size);
-    output.texture = texture_from_image(texture);
+  PhotoTexture texture = output_texture(template_mesh, result, options, original, output_options);
+  texture.summary.requested = output_options.texture;
+  const Image texture_image = image_from_texture(texture.texture);
+  if (!texture.sources.pixels.empty()) {
+    write_image(staging.file("texture_sources.png"), texture.sources);
   }
+  output.texture = std::move(texture.texture);
+  output.texture_summary = texture.summary;
   // Rendered in the model's canonical frame, where the solved camera applies.
   const MeshArrays arrays = extract_mesh_arrays(output.mesh);
   output.input_view = render_input_view(arrays, output.texture, result, options);
@@ -83,14 +125,14 @@ ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& te
   const WeakPerspectiveCamera<float> written_camera =
       camera_in_output_frame(result.camera, rotation);
   rotate_mesh(output.mesh, rotation);
-  write_textured_mesh(staging.file("mesh.obj"), output.mesh, texture);
-  write_textured_mesh(staging.file("mesh.ply"), output.mesh, texture);
+  write_textured_mesh(staging.file("mesh.obj"), output.mesh, texture_image);
+  write_textured_mesh(staging.file("mesh.ply"), output.mesh, texture_image);
 
   render::RenderSettings settings;
   settings.width = settings.height = options.image_size;
   settings.threads = options.threads;
   const std::vector<Image> views = render::render_centred_views(
-      arrays, result.texture, settings, render::photo_turntable_cameras(result.camera));
+      arrays, output.texture, settings, render::photo_turntable_cameras(result.camera));
   write_image(staging.file("turntable.png"), contact_sheet(views, kTurntableColumns));
   write_image(staging.file("overlay.png"),
               overlay_picture(result.input.image, result.input.mask, output.input_view));
@@ -105,8 +147,9 @@ ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& te
     svg << plot::loss_curves_svg(result.stages, options.losses);
     // report.json last: its presence marks a finished item for `reconstruct --batch`.
     std::ofstream report(staging.file("report.json"));
-    Json json = Json::parse(reconstruction_report_json(
-        result, options, photo, model, output.mesh_checks, output_options.mesh, no_prior));
+    Json json = Json::parse(reconstruction_report_json(result, options, photo, model,
+                                                       output.mesh_checks, output_options.mesh,
+                                                       no_prior, &output.texture_summary));
     json["frame"] = frame_json(output_options.frame, model.config.axes, rotation, written_camera);
     json["input_view"] = input_view_json(output.input_view.fidelity);
     report << json.dump(2) << "\n";
