@@ -19,6 +19,7 @@ add_library(meshinv_core STATIC
   inversion/phase_profile.cpp
   inversion/pose_variables.cpp
   inversion/prepare_photo.cpp
+  inversion/shape_refinement.cpp
   inversion/staged_optimisation.cpp
   inversion/synthetic_photo.cpp
   loss/chamfer_mask.cpp

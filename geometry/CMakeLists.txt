@@ -15,6 +15,7 @@ add_library(meshinv_geometry STATIC
   mesh_from_arrays.cpp
   mesh_io.cpp
   mesh_map_decoder.cpp
+  mirror_fold.cpp
   mesh_texture_path.cpp
   npy.cpp
   obj_scan.cpp

@@ -31,6 +31,21 @@ void average_row(PlanarMap& map, int c, int y) {
 
 }  // namespace
 
+PlanarMap half_of_symmetric_map(const PlanarMap& full) {
+  if (full.width <= 0 || full.width % 4 != 0) {
+    throw Error("a symmetric full map's width must be a positive multiple of 4 (got " +
+                std::to_string(full.width) + ")");
+  }
+  const int n = full.width / 2;
+  PlanarMap half(full.channels, full.height, n);
+  for (int c = 0; c < full.channels; ++c) {
+    for (int y = 0; y < full.height; ++y) {
+      for (int x = 0; x < n; ++x) half.at(c, y, x) = full.at(c, y, x + n / 2);
+    }
+  }
+  return half;
+}
+
 void symmetrize_half_map(const float* half, int channels, int height, int n, float* full) {
   for (Eigen::Index row = 0; row < Eigen::Index(channels) * height; ++row) {
     const float* in = half + row * n;

@@ -11,6 +11,10 @@ PlanarMap symmetrize_half_map(const PlanarMap& half);
 // Gradient w.r.t. the half map of symmetrize_half_map, for the full-map gradient.
 PlanarMap symmetrize_half_map_adjoint(const PlanarMap& full_gradient);
 
+// The half map (C×H×N) a full map of symmetrize_half_map (C×H×2N, 2N a multiple of 4) came
+// from: its columns N/2 … 3N/2 − 1. Throws meshinv::Error for a width that is not a multiple of 4.
+PlanarMap half_of_symmetric_map(const PlanarMap& full);
+
 // The same two on caller-owned planes (the generator's per-iteration buffers): half is
 // channels × height × n, full channels × height × 2n, n even (and, for the adjoint, a multiple
 // of 2 so that every half column has its two full columns).

@@ -19,6 +19,7 @@ constexpr char kClass[] = "class_index";
 constexpr char kCamera[] = "camera";
 constexpr char kIterations[] = "iterations";
 constexpr char kZCandidates[] = "z_candidates";
+constexpr char kRefine[] = "refine_iterations";
 constexpr char kSeed[] = "seed";
 constexpr char kSubdivisionLevels[] = "subdivision_levels";
 constexpr char kSubdivisionScheme[] = "subdivision_scheme";
@@ -178,6 +179,9 @@ void FilterMeshinvPlugin::initParameterSet(QAction* action, MeshDocument&,
       parameters.addParam(RichInt(kZCandidates, defaults.init_samples, "z candidates",
                                   "Random latent codes scored to start from (the reference: "
                                   "500)."));
+      parameters.addParam(RichInt(kRefine, defaults.refine_iterations, "Shape refinement",
+                                  "Iterations refining the shape past the prior after the "
+                                  "latent stages (0: none, the paper's method)."));
       parameters.addParam(RichInt(kSeed, int(defaults.seed), "Seed",
                                   "Seed of the z candidates and the Chamfer subsampling."));
       parameters.addParam(RichInt(kSubdivisionLevels, defaults.subdivision_levels,
@@ -248,6 +252,7 @@ bool FilterMeshinvPlugin::reconstruct(MeshDocument& document, const RichParamete
   request.camera = text(parameters.getOpenFileName(kCamera));
   request.iterations = text(parameters.getString(kIterations));
   request.init_samples = parameters.getInt(kZCandidates);
+  request.refine_iterations = parameters.getInt(kRefine);
   request.seed = parameters.getInt(kSeed);
   request.subdivision_levels = parameters.getInt(kSubdivisionLevels);
   request.sqrt3_subdivision = parameters.getEnum(kSubdivisionScheme) == 1;

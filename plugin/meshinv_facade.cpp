@@ -68,6 +68,7 @@ inversion::InversionOptions inversion_options(const ReconstructRequest& request)
   if (request.init_samples < 0) throw Error("the number of z candidates must be ≥ 0");
   options.seed = std::uint64_t(request.seed);
   options.init_samples = request.init_samples;
+  options.refinement.iterations = request.refine_iterations;
   try {
     options.iterations = inversion::parse_stage_iterations(request.iterations);
   } catch (const Error& error) {

@@ -31,6 +31,7 @@ struct ReconstructRequest {
   std::string camera;    // camera JSON of the pre-processed crop; empty: estimated
   std::string iterations = "50,50,50,50";  // per stage, 1 to 4 comma-separated counts
   int init_samples = 500;                  // random z candidates scored for the start
+  int refine_iterations = 100;  // shape refinement past the prior (0: none, the paper's method)
   std::int64_t seed = 1234;                // of the z candidates and the Chamfer subsampling, ≥ 0
   int subdivision_levels = 0;
   bool sqrt3_subdivision = false;  // √3 instead of Loop subdivision

@@ -23,6 +23,7 @@ add_executable(meshinv_tests
   core/evaluation/novel_views_test.cpp
   core/inversion/objective_test.cpp
   core/inversion/pose_variables_test.cpp
+  core/inversion/shape_refinement_test.cpp
   core/inversion/prepare_photo_test.cpp
   core/inversion/staged_optimisation_test.cpp
   core/loss/chamfer_mask_test.cpp
@@ -65,6 +66,7 @@ add_executable(meshinv_tests
   core/reconstruction/batch_list_test.cpp
   core/reconstruction/batch_run_test.cpp
   core/reconstruction/staging_folder_test.cpp
+  core/reconstruction/self_intersection_record_test.cpp
   core/render/renderer_test.cpp
   core/render/render_files_test.cpp
   core/render/render_input_test.cpp

@@ -58,7 +58,7 @@ void refuse_other_method_options(const Arguments& args, bool no_prior) {
     }
   };
   if (no_prior) {
-    refuse({"model", "init-samples", "init-finalists", "raw-quaternion"},
+    refuse({"model", "init-samples", "init-finalists", "raw-quaternion", "refine"},
            " does not apply to --no-prior (there is no model)");
     refuse({"mask-loss", "texture-loss", "silhouette-weight", "fixed-camera"},
            " is an ablation of the GAN inversion, not of --no-prior");
@@ -84,6 +84,7 @@ const std::vector<OptionSpec>& inversion_option_specs() {
       {"init-finalists", true,
        "candidates the full objective scores after a mask screening (default 10; 0: all)"},
       {"iterations", true, "iterations per stage, 1 to 4 stages (default 50,50,50,50)"},
+      {"refine", true, "shape refinement iterations after the stages (default 100; 0: off)"},
       {"mask-loss", true, "chamfer (default, the reference's), iou or l1 (Table 4 ablation)"},
       {"mask-weight", true, "weight of the mask loss (default 10)"},
       {"texture-loss", true, "chamfer (default, pixel-level) or l1 inside the mask (Table 4)"},
@@ -133,6 +134,8 @@ inversion::InversionOptions read_inversion_options(const Arguments& args,
       args.get_int("init-finalists", options.init_finalists, 0, inversion::kMaxInitSamples);
   options.iterations =
       parsed_option(args, "iterations", inversion::parse_stage_iterations, options.iterations);
+  options.refinement.iterations =
+      args.get_int("refine", options.refinement.iterations, 0, inversion::kMaxStageIterations);
 
   loss::LossOptions& losses = options.losses;
   const loss::MaskLoss mask_loss =

@@ -90,6 +90,7 @@ InversionOptions direct_fit_inversion_options() {
   options.losses.latent.enabled = false;
   options.losses.smoothness.enabled = true;
   options.losses.smoothness.weight = kDirectSmoothnessWeight;
+  options.refinement.iterations = 0;  // the baseline fits the map itself: nothing to refine
   return options;
 }
 
@@ -121,6 +122,7 @@ DirectFitter::DirectFitter(const InversionOptions& options, const DirectFitOptio
       template_(make_template_sphere(direct.template_rings)),
       objective_(template_, direct.texture_resolution, options_) {
   options_.losses.latent.enabled = false;  // there is no z (the report then says so)
+  options_.refinement.iterations = 0;      // it fits the mesh map itself: nothing to refine
 }
 
 InversionResult DirectFitter::fit(const PreparedPhoto& photo,

@@ -1,14 +1,16 @@
 #pragma once
 // The inversion objective without a prior (the paper's no-prior baseline): the same losses as
 // InversionObjective (method-reference §5: 10·L_mask + 1·L_pix, + w·L_flat when smoothness is
-// on; no latent term, there is no z) as a function of the parameters a generator would output:
+// on, + w·(1 − soft IoU) when the silhouette term is on; no latent term, there is no z) as a
+// function of the parameters a generator would output:
 //   half mesh map 3 × 32 × 16 → adjust_poles → symmetrize → MeshMapDecoder → vertices (§1.5, §1.7)
 //   texture logits 3 × T × T/2 → tanh → symmetrize → texture 3 × T × T in [−1, 1] (§1.7, §2.1:
 //     the generator's texture head ends in tanh; the same squashing keeps colours in range)
 //   vertices → weak-perspective camera → NDC → renderer → losses,
 // with the gradient w.r.t. both maps and the camera through each piece's vector–Jacobian product.
 // Build once per template and texture size (it keeps the renderer's buffers); set_target() once
-// per photo.
+// per photo. The shape refinement of the GAN inversion (shape_refinement.h) evaluates it with a
+// fixed texture (evaluate_with_texture) on the generator's mesh map plus a residual.
 #include <Eigen/Core>
 #include <optional>
 
@@ -30,7 +32,8 @@ struct DirectObjectiveValue {
   LossTerms terms;                             // latent stays 0
   bool finite = true;                          // false: vertices, loss or gradient not finite
   PlanarMap shape_gradient;                    // 3 × 32 × 16: dL / d half mesh map
-  PlanarMap texture_gradient;                  // 3 × T × T/2: dL / d texture logits
+  PlanarMap texture_gradient;                  // 3 × T × T/2: dL / d texture logits (0 for a
+                                               // fixed texture)
   Eigen::Matrix<float, 7, 1> camera_gradient;  // dL/d[s, tx, ty, qw, qx, qy, qz]
 };
 
@@ -41,9 +44,10 @@ PlanarMap texture_of_logits(const PlanarMap& logits);
 class DirectObjective {
  public:
   // `template_mesh`: the ConvMesh sphere (16 or 31 rings); `texture_resolution` T: the full
-  // texture's side, a multiple of 4. Throws meshinv::Error for invalid options or sizes.
+  // texture's side, a multiple of 4; `mesh_map_size`: the full mesh map's side (the half map is
+  // size × size/2). Throws meshinv::Error for invalid options or sizes.
   DirectObjective(const Mesh& template_mesh, int texture_resolution,
-                  const InversionOptions& options);
+                  const InversionOptions& options, int mesh_map_size = kDirectMeshMapSize);
   // The photo (pre-processed, at the options' image size) the losses compare against.
   void set_target(const PreparedPhoto& photo);
   // L at (half mesh map, texture logits, camera); with `gradient`, also its gradients. Throws
@@ -51,10 +55,16 @@ class DirectObjective {
   const DirectObjectiveValue& evaluate(const PlanarMap& half_mesh_map,
                                        const PlanarMap& texture_logits,
                                        const WeakPerspectiveCamera<float>& camera, bool gradient);
+  // The same with a fixed full texture (3 × T × T in [−1, 1]) in place of the logits: the
+  // gradient is w.r.t. the half mesh map and the camera only. Throws as evaluate().
+  const DirectObjectiveValue& evaluate_with_texture(const PlanarMap& half_mesh_map,
+                                                    const PlanarMap& texture,
+                                                    const WeakPerspectiveCamera<float>& camera,
+                                                    bool gradient);
   // State of the last evaluate():
   const MatrixX3fR& vertices() const { return vertices_; }
   const PlanarMap& texture() const { return texture_; }    // full, 3 × T × T
-  const PlanarMap& mesh_map() const { return mesh_map_; }  // full, 3 × 32 × 32
+  const PlanarMap& mesh_map() const { return mesh_map_; }  // full, 3 × size × size
   const render::RenderResult& render_result() const { return renderer_.result(); }
   const MeshArrays& mesh() const { return mesh_; }
   const HalfMeshMapDecoder& decoder() const { return decoder_; }
@@ -65,6 +75,12 @@ class DirectObjective {
                                      const WeakPerspectiveCamera<float>& camera);
 
  private:
+  // evaluate() once texture_ is set; `texture_logits`: null for a fixed texture.
+  const DirectObjectiveValue& evaluate_shape_and_texture(const PlanarMap& half_mesh_map,
+                                                         const PlanarMap* texture_logits,
+                                                         const WeakPerspectiveCamera<float>& camera,
+                                                         bool gradient);
+
   InversionOptions options_;
   int texture_resolution_;
   MeshArrays mesh_;
@@ -74,7 +90,8 @@ class DirectObjective {
   ChamferTerms chamfer_;
   PlanarMap texture_, mesh_map_;
   MatrixX3fR vertices_, ndc_, ndc_gradient_;
-  Image image_gradient_;
+  Image target_mask_;  // of set_target()
+  Image image_gradient_, soft_gradient_;
   DirectObjectiveValue value_;
 };
 

@@ -52,6 +52,22 @@ void validate(const InversionOptions& options) {
       search.refine_iterations < 0) {
     throw Error("camera search needs at least one azimuth, elevation and scale factor");
   }
+  const RefinementOptions& refine = options.refinement;
+  if (refine.iterations < 0 || refine.iterations > kMaxStageIterations) {
+    throw Error("refinement iterations must be in [0, " + std::to_string(kMaxStageIterations) +
+                "] (0: no refinement), got " + std::to_string(refine.iterations));
+  }
+  for (const double weight :
+       {refine.smoothness_weight, refine.residual_weight, refine.silhouette_weight}) {
+    if (!(weight >= 0) || !std::isfinite(weight)) {
+      throw Error("refinement weights must be finite and ≥ 0, got " + std::to_string(weight));
+    }
+  }
+  for (const float rate : {refine.learning_rate, refine.pose_learning_rate}) {
+    if (!(rate > 0) || !std::isfinite(rate)) {
+      throw Error("refinement learning rates must be positive and finite");
+    }
+  }
   loss::validate(options.losses);
 }
 

@@ -30,6 +30,31 @@ inline constexpr int kMaxInitSamples = 100000;
 inline constexpr int kMaxStageIterations = 10000;
 inline constexpr int kMaxThreads = 256;
 
+// The shape refinement past the prior (shape_refinement.h; ours, issue 19): after the latent
+// stages, Adam fits a symmetric residual on the generator's half mesh map (z fixed, the camera
+// fine-tuned) under the mask and texture terms, + smoothness, the residual's size and a soft-IoU
+// silhouette term. The defaults are measured on the 12 val pictures and the sample photos
+// (docs/reconstruction.md, "Shape refinement past the prior").
+inline constexpr int kRefineIterations = 100;
+inline constexpr double kRefineSmoothnessWeight = 1e-3;  // of L_flat (method-reference §5.5)
+inline constexpr double kRefineResidualWeight = 0.1;     // of the residual's mean square
+// Of 1 − soft IoU of the soft silhouette (the --silhouette-weight term): the Chamfer mask term
+// alone left the silhouette short of the mask (mean input IoU 0.87 instead of 0.90).
+inline constexpr double kRefineSilhouetteWeight = 1.0;
+// The residual's Adam: the no-prior baseline's momentum (direct_fit.h says why); the camera's
+// rate is the latent stages' last.
+inline constexpr float kRefineLearningRate = 5e-3f;
+inline constexpr float kRefinePoseLearningRate = kPoseLearningRates.back();
+
+struct RefinementOptions {
+  int iterations = kRefineIterations;  // 0: none (the paper's method)
+  double smoothness_weight = kRefineSmoothnessWeight;
+  double residual_weight = kRefineResidualWeight;
+  double silhouette_weight = kRefineSilhouetteWeight;
+  float learning_rate = kRefineLearningRate;
+  float pose_learning_rate = kRefinePoseLearningRate;
+};
+
 // Camera estimation from the mask (ours: the reference takes a CMR-predicted camera, §3).
 struct CameraSearchOptions {
   int azimuths = 12;  // every 30° about the canonical pose's y
@@ -64,11 +89,14 @@ struct InversionOptions {
   // the stages (the paper's fixed-camera ablation, Table 4); the reference fine-tunes it (§6).
   bool fine_tune_camera = true;
   int threads = 0;  // renderer and losses; 0: OpenMP's default
+  RefinementOptions refinement;  // GAN inversion only (Inverter)
 };
 
 // Throws meshinv::Error naming the option for: an image size below 8, no stage or more than 4,
 // a negative iteration or init-sample count, fewer learning rates than stages or one that is not
-// positive and finite, or invalid loss options.
+// positive and finite, refinement iterations outside [0, kMaxStageIterations], a negative or
+// non-finite refinement weight, a refinement learning rate that is not positive and finite, or
+// invalid loss options.
 void validate(const InversionOptions& options);
 
 // Iterations per stage from text such as "50,50,50,50": 1 to 4 comma-separated counts ≥ 0. Throws

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "core/inversion/final_state.h"
+#include "core/inversion/shape_refinement.h"
 #include "core/prior/class_rule.h"
 #include "core/prior/latent_sampling.h"
 #include "geometry/error.h"
@@ -17,11 +18,19 @@ Inverter::Inverter(std::unique_ptr<prior::Generator> generator, const InversionO
     : options_(options),
       generator_(std::move(generator)),
       template_(make_template_sphere(generator_->config().template_rings)),
+      symmetry_(find_mirror_symmetry(extract_mesh_arrays(template_).vertices)),
       objective_(*generator_, template_, options_) {
   generator_->set_training(false);  // eval mode: BN running statistics (method-reference §6)
+  if (options_.refinement.iterations > 0) {
+    const prior::GeneratorConfig& config = generator_->config();
+    refiner_ = std::make_unique<ShapeRefiner>(template_, config.mesh_resolution,
+                                              config.texture_resolution, options_);
+  }
   z_.name = "z";
   z_.resize({1, generator_->config().latent_dim, 1, 1});
 }
+
+Inverter::~Inverter() = default;
 
 InversionResult Inverter::invert(const PreparedPhoto& photo,
                                  std::optional<std::int64_t> class_index,
@@ -66,6 +75,7 @@ InversionResult Inverter::invert(const PreparedPhoto& photo,
   result.cpu_timings.initialisation = phase.cpu();
 
   optimise(classes, z, progress, result);
+  if (refiner_) refiner_->refine(result, progress);
   result.timings.total = start.wall();
   result.cpu_timings.total = start.cpu();
   return result;
@@ -140,7 +150,7 @@ void Inverter::optimise(const std::vector<std::int64_t>& classes, const nn::Tens
   // The final state, rendered (the reference returns the last iterate).
   result.final_losses = optimisation.final_losses(result.warnings);
   result.z = z_.value;
-  record_final_state(objective_, pose_.camera(), options_, result);
+  record_final_state(objective_, pose_.camera(), options_, result, &symmetry_);
 }
 
 StagedProblem Inverter::staged_problem(const std::vector<std::int64_t>& classes) {

@@ -4,7 +4,9 @@
 // best few by the texture-free terms, see InversionOptions::init_finalists), then stages of joint
 // Adam updates of z and the camera (betas (0, 0.99), per-stage learning rates; the camera stays
 // fixed when InversionOptions::fine_tune_camera is off). The result is the last iterate, as in
-// the reference.
+// the reference; then (ours) the shape is refined past the prior (shape_refinement.h) when
+// InversionOptions::refinement asks for iterations, and folds at the mirror plane are put back
+// (mirror_fold.h).
 //
 // `Inverter` keeps the model, the renderer and every buffer for a batch of photos (building it
 // costs a model load).
@@ -23,13 +25,17 @@
 #include "core/inversion/staged_optimisation.h"
 #include "core/nn/adam.h"
 #include "core/prior/generator.h"
+#include "geometry/symmetry.h"
 
 namespace meshinv::inversion {
+
+class ShapeRefiner;
 
 // Seconds per phase of one photo.
 struct Timings {
   double prepare = 0, camera = 0, initialisation = 0, optimisation = 0, total = 0;
   double screening = 0;  // the part of initialisation spent screening candidates
+  double refinement = 0;  // the shape refinement after the optimisation (0 without)
 };
 
 // What produced a result: GAN inversion (Inverter) or the no-prior baseline (DirectFitter,
@@ -38,6 +44,14 @@ enum class InversionMethod { gan_inversion, no_prior };
 inline const char* inversion_method_name(InversionMethod method) {
   return method == InversionMethod::no_prior ? "no_prior" : "gan_inversion";
 }
+
+// What the shape refinement (shape_refinement.h) started from.
+struct RefinementRecord {
+  int iterations = 0;
+  double mask_iou_before = 0;  // of the latent stages' final state
+  LossTerms losses_before;     // the latent stages' final losses
+  MatrixX3fR vertices_before;  // #V by 3: the latent stages' final shape
+};
 
 struct InversionResult {
   InversionMethod method = InversionMethod::gan_inversion;
@@ -57,6 +71,11 @@ struct InversionResult {
   Image rendered_image;         // size × size × 3 in [−1, 1], background 0
   Image rendered_mask;          // size × size × 1 hard mask
   double mask_iou = 0;          // vs the pre-processed input mask (method-reference §8)
+  std::optional<RefinementRecord> refinement;  // set when the shape was refined
+  // Mirror pairs of vertices that had crossed the mirror plane, put back (mirror_fold.h), and
+  // the shape before that (empty when none had).
+  int unfolded_mirror_pairs = 0;
+  MatrixX3fR unfolded_vertices_before;
   std::vector<std::string> warnings;
   Timings timings;      // wall clock
   Timings cpu_timings;  // process CPU, all threads
@@ -67,6 +86,7 @@ class Inverter {
   // Takes the model; builds the 16-ring template and the objective. Throws meshinv::Error for
   // invalid options.
   Inverter(std::unique_ptr<prior::Generator> generator, const InversionOptions& options);
+  ~Inverter();
   // Inverts one pre-processed photo (prepare_photo). `class_index` follows the class rule
   // (core/prior/class_rule.h). `camera`: the reference's 7-vector camera of the pre-processed crop
   // (§3, §9); estimated from the mask when absent. Throws meshinv::Error for a class the rule
@@ -87,7 +107,7 @@ class Inverter {
                              const ProgressCallback& progress, nn::Tensor& z,
                              InversionResult& result);
   // The stages from z and result.initial_camera; sets the result's initial and final losses,
-  // stages, z and final state.
+  // stages, z and final state (then refined when the options ask for it).
   void optimise(const std::vector<std::int64_t>& classes, const nn::Tensor& z,
                 const ProgressCallback& progress, InversionResult& result);
   StagedProblem staged_problem(const std::vector<std::int64_t>& classes);
@@ -95,7 +115,9 @@ class Inverter {
   InversionOptions options_;
   std::unique_ptr<prior::Generator> generator_;
   Mesh template_;
+  MirrorSymmetry symmetry_;  // of the template
   InversionObjective objective_;
+  std::unique_ptr<ShapeRefiner> refiner_;  // null without refinement
   // Optimised variables, shaped as the reference's (z 1 × D; the pose).
   nn::Parameter z_;
   PoseVariables pose_;

@@ -9,6 +9,7 @@ struct LossTerms {
   double total = 0;
   double chamfer_mask = 0, chamfer_texture_pixel = 0, latent = 0, smoothness = 0;
   double iou_mask = 0, l1_mask = 0, l1_texture = 0;  // the baselines, 0 when off
+  double residual = 0;  // the shape refinement's mean squared residual (0 outside it)
 };
 
 }  // namespace meshinv::inversion

@@ -29,7 +29,8 @@ StageLog StagedOptimisation::run_stage(size_t stage, int iterations,
     scheduled.adam->options.learning_rate = scheduled.learning_rates[stage];
     if (scheduled.logged_as) log.*scheduled.logged_as = scheduled.learning_rates[stage];
   }
-  const std::string name = "stage " + std::to_string(stage + 1);
+  const std::string name =
+      problem_.phase.empty() ? "stage " + std::to_string(stage + 1) : problem_.phase;
   for (int i = 0; i < iterations; ++i) {
     const Evaluation value = problem_.evaluate(true);
     if (!value.finite) {

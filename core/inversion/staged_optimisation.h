@@ -45,6 +45,8 @@ struct StagedProblem {
   // The objective at the variables' values; with `gradient` and a finite result, also dL/dv in
   // the gradient of each variable v.
   std::function<Evaluation(bool gradient)> evaluate;
+  // The progress phase of every stage; empty: "stage k", k from 1.
+  std::string phase;
 };
 
 class StagedOptimisation {

@@ -16,6 +16,7 @@ add_library(meshinv_reconstruction STATIC
   reconstruction_report.cpp
   resize_image.cpp
   result_summary.cpp
+  self_intersection_record.cpp
   staging_folder.cpp
 )
 add_library(meshinv::reconstruction ALIAS meshinv_reconstruction)

@@ -11,6 +11,10 @@ JobProgress::JobProgress(const inversion::InversionOptions& options, bool estima
   for (size_t k = 0; k < options.iterations.size(); ++k) {
     phases_.push_back({"stage " + std::to_string(k + 1), 2.0 * options.iterations[k]});
   }
+  // A refinement iteration runs no generator: about half a stage iteration.
+  if (options.refinement.iterations > 0) {
+    phases_.push_back({"refine", 1.0 * options.refinement.iterations});
+  }
   for (const Phase& phase : phases_) total_ += phase.weight;
 }
 
@@ -30,6 +34,7 @@ double JobProgress::fraction(const inversion::Progress& progress) const {
 std::string JobProgress::describe(const inversion::Progress& progress) {
   if (progress.phase == "init") return "choosing z among the candidates";
   if (progress.phase == "camera") return "estimating the camera from the mask";
+  if (progress.phase == "refine") return "refining the shape past the prior, with the camera";
   return "optimising z and the camera, " + progress.phase;
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // How far a reconstruction job is, as one never-decreasing fraction of its work, for front ends
 // that show a single percentage (the MeshLab facade): each phase of the inversion ("camera",
-// "init", "stage k") weighted by its cost in objective evaluations (a stage iteration is a forward
-// and a backward pass, a z candidate a forward pass, a camera refinement step about one).
+// "init", "stage k", "refine") weighted by its cost in objective evaluations (a stage iteration is
+// a forward and a backward pass, a z candidate a forward pass, a camera refinement step about one).
 #include <string>
 #include <vector>
 

@@ -93,8 +93,10 @@ ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& te
     svg << plot::loss_curves_svg(result.stages, options.losses);
     // report.json last: its presence marks a finished item for `reconstruct --batch`.
     std::ofstream report(staging.file("report.json"));
+    const SelfIntersectionRecord self_intersections =
+        self_intersection_record(template_mesh, result, output.mesh_checks);
     report << reconstruction_report_json(result, options, photo, model, output.mesh_checks,
-                                         output_options.mesh, no_prior);
+                                         output_options.mesh, no_prior, &self_intersections);
     if (!svg || !report) throw file_error(staging.output().string(), "cannot write the report");
   }
   output.mesh_path = (staging.output() / "mesh.obj").string();

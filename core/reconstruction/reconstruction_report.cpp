@@ -8,15 +8,18 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json terms_json(const inversion::LossTerms& t) {
-  return {{"total", t.total},
-          {"chamfer_mask", t.chamfer_mask},
-          {"chamfer_texture_pixel", t.chamfer_texture_pixel},
-          {"latent", t.latent},
-          {"smoothness", t.smoothness},
-          {"iou_mask", t.iou_mask},
-          {"l1_mask", t.l1_mask},
-          {"l1_texture", t.l1_texture}};
+// `residual`: with the shape refinement's residual term (a refined result's records).
+Json terms_json(const inversion::LossTerms& t, bool residual) {
+  Json terms = {{"total", t.total},
+                {"chamfer_mask", t.chamfer_mask},
+                {"chamfer_texture_pixel", t.chamfer_texture_pixel},
+                {"latent", t.latent},
+                {"smoothness", t.smoothness},
+                {"iou_mask", t.iou_mask},
+                {"l1_mask", t.l1_mask},
+                {"l1_texture", t.l1_texture}};
+  if (residual) terms["residual"] = t.residual;
+  return terms;
 }
 
 Json camera_json(const WeakPerspectiveCamera<float>& c) {
@@ -32,17 +35,19 @@ Json term_option(const loss::LossTerm& term) {
 Json report_json(const inversion::InversionResult& r, const inversion::InversionOptions& options,
                  const std::string& photo, const std::string& model, const std::string& hash,
                  const prior::GeneratorConfig& config) {
+  const bool refined = r.refinement.has_value();
   Json stages = Json::array();
   for (const inversion::StageLog& stage : r.stages) {
     Json iterations = Json::array();
-    for (const inversion::LossTerms& t : stage.losses) iterations.push_back(terms_json(t));
-    stages.push_back({{"latent_learning_rate", stage.latent_learning_rate},
-                      {"pose_learning_rate", stage.pose_learning_rate},
-                      {"iterations", iterations.size()},
-                      {"final", stage.losses.empty() ? Json() : terms_json(stage.losses.back())},
-                      {"losses", iterations},
-                      {"seconds", stage.seconds},
-                      {"warning", stage.warning}});
+    for (const inversion::LossTerms& t : stage.losses) iterations.push_back(terms_json(t, refined));
+    stages.push_back(
+        {{"latent_learning_rate", stage.latent_learning_rate},
+         {"pose_learning_rate", stage.pose_learning_rate},
+         {"iterations", iterations.size()},
+         {"final", stage.losses.empty() ? Json() : terms_json(stage.losses.back(), refined)},
+         {"losses", iterations},
+         {"seconds", stage.seconds},
+         {"warning", stage.warning}});
   }
   Json camera_estimate;
   if (r.camera_estimate) {
@@ -69,20 +74,22 @@ Json report_json(const inversion::InversionResult& r, const inversion::Inversion
       {"camera_estimate", camera_estimate},
       {"z", std::vector<float>(r.z.data(), r.z.data() + r.z.size())},
       {"crop", {{"x0", r.input.crop.x0}, {"y0", r.input.crop.y0}, {"side", r.input.crop.side}}},
-      {"initial_losses", terms_json(r.initial_losses)},
-      {"final_losses", terms_json(r.final_losses)},
+      {"initial_losses", terms_json(r.initial_losses, refined)},
+      {"final_losses", terms_json(r.final_losses, refined)},
       {"stages", stages},
       {"timings_seconds",
        {{"prepare", r.timings.prepare},
         {"camera", r.timings.camera},
         {"initialisation", r.timings.initialisation},
         {"optimisation", r.timings.optimisation},
+        {"refinement", r.timings.refinement},
         {"total", r.timings.total}}},
       {"cpu_seconds",
        {{"prepare", r.cpu_timings.prepare},
         {"camera", r.cpu_timings.camera},
         {"initialisation", r.cpu_timings.initialisation},
         {"optimisation", r.cpu_timings.optimisation},
+        {"refinement", r.cpu_timings.refinement},
         {"total", r.cpu_timings.total}}},
       {"options",
        {{"image_size", options.image_size},
@@ -104,7 +111,14 @@ Json report_json(const inversion::InversionResult& r, const inversion::Inversion
         {"l1_texture", term_option(l.l1_texture)},
         {"chamfer_texture_spatial_threshold", l.chamfer_texture.spatial_threshold},
         {"chamfer_texture_spatial_offset", l.chamfer_texture.spatial_offset()},
-        {"fine_tune_camera", options.fine_tune_camera}}},
+        {"fine_tune_camera", options.fine_tune_camera},
+        {"refinement",
+         {{"iterations", options.refinement.iterations},
+          {"smoothness_weight", options.refinement.smoothness_weight},
+          {"residual_weight", options.refinement.residual_weight},
+          {"silhouette_weight", options.refinement.silhouette_weight},
+          {"learning_rate", options.refinement.learning_rate},
+          {"pose_learning_rate", options.refinement.pose_learning_rate}}}}},
       {"warnings", r.warnings},
   };
 }
@@ -116,8 +130,16 @@ std::string reconstruction_report_json(const inversion::InversionResult& result,
                                        const std::string& photo, const ModelIdentity& model,
                                        const postprocess::PostprocessReport& mesh_checks,
                                        const postprocess::PostprocessOptions& mesh_options,
-                                       const inversion::DirectFitOptions* no_prior) {
+                                       const inversion::DirectFitOptions* no_prior,
+                                       const SelfIntersectionRecord* self_intersections) {
   Json json = report_json(result, options, photo, model.path, model.hash, model.config);
+  if (result.refinement) {
+    const inversion::RefinementRecord& refinement = *result.refinement;
+    json["refinement"] = {{"iterations", refinement.iterations},
+                          {"mask_iou_before", refinement.mask_iou_before},
+                          {"mask_iou_after", result.mask_iou},
+                          {"losses_before", terms_json(refinement.losses_before, true)}};
+  }
   if (no_prior) {
     json["model"] = nullptr;
     json["z"] = nullptr;
@@ -131,6 +153,16 @@ std::string reconstruction_report_json(const inversion::InversionResult& result,
   }
   json["mesh_checks"] =
       Json::parse(postprocess::postprocess_report_json(mesh_checks, mesh_options));
+  if (self_intersections) {
+    json["self_intersections"] = {
+        {"before_refinement", self_intersections->before_refinement
+                                  ? Json(*self_intersections->before_refinement)
+                                  : Json()},
+        {"decoded", self_intersections->decoded},
+        {"unfolded_mirror_pairs", self_intersections->unfolded_mirror_pairs},
+        {"remaining", self_intersections->remaining},
+        {"status", self_intersections->status()}};
+  }
   return json.dump(2) + "\n";
 }
 

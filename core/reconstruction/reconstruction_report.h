@@ -7,6 +7,7 @@
 #include "core/inversion/direct_fit.h"
 #include "core/inversion/inverter.h"
 #include "core/prior/generator_config.h"
+#include "core/reconstruction/self_intersection_record.h"
 #include "geometry/postprocess/postprocess.h"
 
 namespace meshinv::reconstruction {
@@ -20,11 +21,13 @@ struct ModelIdentity {
 
 // The report as JSON text (2-space indented, keys in a fixed order). `no_prior`: the baseline's
 // options, for a result of the no-prior baseline (whose report has no model).
+// `self_intersections`: where the mesh's self-intersections went (a "self_intersections" entry).
 std::string reconstruction_report_json(const inversion::InversionResult& result,
                                        const inversion::InversionOptions& options,
                                        const std::string& photo, const ModelIdentity& model,
                                        const postprocess::PostprocessReport& mesh_checks,
                                        const postprocess::PostprocessOptions& mesh_options,
-                                       const inversion::DirectFitOptions* no_prior = nullptr);
+                                       const inversion::DirectFitOptions* no_prior = nullptr,
+                                       const SelfIntersectionRecord* self_intersections = nullptr);
 
 }  // namespace meshinv::reconstruction

@@ -23,7 +23,10 @@ std::vector<std::string> reconstruction_summary(const JobOutcome& outcome,
   const postprocess::MeshChecks& m = outcome.written.mesh_checks.output;
   const inversion::LossTerms& loss = r.final_losses;
   std::vector<std::string> lines = {
-      format("mask IoU %.4f (render vs the pre-processed mask)", r.mask_iou),
+      format("mask IoU %.4f (render vs the pre-processed mask)", r.mask_iou) +
+          (r.refinement ? format("; %.4f before the shape refinement (%d iterations)",
+                                 r.refinement->mask_iou_before, r.refinement->iterations)
+                        : std::string()),
       format("final loss %.5g: Chamfer mask %.5g, Chamfer texture %.5g, latent %.5g", loss.total,
              loss.chamfer_mask, loss.chamfer_texture_pixel, loss.latent),
       std::string("camera ") + (r.camera_estimate ? "estimated from the mask" : "given") +
@@ -32,8 +35,9 @@ std::vector<std::string> reconstruction_summary(const JobOutcome& outcome,
       format("z: best of %d candidates", r.init_samples) +
           (r.class_index >= 0 ? format(", class %lld", static_cast<long long>(r.class_index))
                               : std::string()),
-      format("time %.1f s (camera %.1f s, z candidates %.1f s, optimisation %.1f s)",
-             r.timings.total, r.timings.camera, r.timings.initialisation, r.timings.optimisation),
+      format("time %.1f s (camera %.1f s, z candidates %.1f s, optimisation %.1f s",
+             r.timings.total, r.timings.camera, r.timings.initialisation, r.timings.optimisation) +
+          (r.refinement ? format(", refinement %.1f s)", r.timings.refinement) : std::string(")")),
       format("mesh: %d vertices, %d faces", m.vertices, m.faces) +
           (m.closed ? ", closed" : ", not closed") +
           (m.two_manifold ? ", 2-manifold" : ", not 2-manifold") +

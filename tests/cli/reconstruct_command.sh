@@ -19,7 +19,8 @@ JSON
 render --camera inputs/huge.json -o inputs/full.png --mask-out inputs/full_mask.png
 render --camera inputs/camera.json --size 128 -o inputs/small.png --mask-out inputs/small_mask.png
 
-fast=(--model "$model" --class 2 --init-samples 4 --init-finalists 2 --iterations 3,2 --seed 5)
+fast=(--model "$model" --class 2 --init-samples 4 --init-finalists 2 --iterations 3,2 --seed 5
+  --refine 4)
 "$meshinv" reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" \
   --camera inputs/camera.json -o a > out.txt 2> err.txt || fail "reconstruct exited $?: $(cat err.txt)"
 for f in mesh.obj mesh.mtl mesh.png mesh.ply report.json turntable.png overlay.png loss.svg \
@@ -33,8 +34,13 @@ grep -q '<polyline' a/loss.svg || fail "loss.svg has no curve"
 "$py" - <<'PY' || fail "report.json content"
 import json, numpy as np
 r = json.load(open('a/report.json'))
-assert [s['iterations'] for s in r['stages']] == [3, 2], r['stages']
+assert [s['iterations'] for s in r['stages']] == [3, 2, 4], r['stages']  # + the refinement
 assert 0 <= r['mask_iou'] <= 1
+assert r['refinement']['iterations'] == 4 and r['options']['refinement']['iterations'] == 4
+assert r['refinement']['mask_iou_after'] == r['mask_iou']
+assert 0 <= r['refinement']['mask_iou_before'] <= 1
+assert 'residual' in r['stages'][2]['losses'][0]
+assert r['self_intersections']['status'] in ('none found', 'removed by refinement', 'repaired')
 assert r['camera_source'] == 'given' and r['class'] == 2
 assert len(r['z']) == 8 and np.allclose(np.load('a/z.npy')[0], r['z'])
 for k in ('chamfer_mask', 'chamfer_texture_pixel', 'latent', 'total'):
@@ -168,6 +174,12 @@ expect_error "class-conditional" reconstruct inputs/photo.png --mask inputs/mask
 expect_error "option --iterations" reconstruct inputs/photo.png --mask inputs/mask.png \
   --model "$model" --class 2 --iterations 1,x -o x
 expect_error "missing.png" reconstruct missing.png --mask inputs/mask.png "${ok[@]}" -o x
+expect_error "option --refine must be in \[0, 10000\], got -1" reconstruct inputs/photo.png \
+  --mask inputs/mask.png "${ok[@]}" --refine -1 -o x
+expect_error "option --refine expects an integer" reconstruct inputs/photo.png \
+  --mask inputs/mask.png "${ok[@]}" --refine many -o x
+expect_error "refine does not apply to --no-prior" reconstruct inputs/photo.png \
+  --mask inputs/mask.png --no-prior --refine 5 -o x
 rm -f other.safetensors not_a_folder
 
 [ "$failures" = 0 ] && echo "reconstruct command: all checks passed"

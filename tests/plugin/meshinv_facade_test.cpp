@@ -57,6 +57,7 @@ facade::ReconstructRequest fast_request(const Inputs& inputs, const std::string&
   request.camera = inputs.camera;
   request.iterations = "2,1";
   request.init_samples = 2;
+  request.refine_iterations = 2;
   request.output_folder = output;
   return request;
 }
@@ -131,6 +132,9 @@ TEST_CASE("facade reports bad input as a message and writes nothing") {
   request = fast_request(inputs, output);
   request.texture_size = -1;
   CHECK(error_of(request).find("texture size") != std::string::npos);
+  request = fast_request(inputs, output);
+  request.refine_iterations = -1;
+  CHECK(error_of(request).find("refinement iterations") != std::string::npos);
 }
 
 TEST_CASE("facade stops when the progress function says so") {

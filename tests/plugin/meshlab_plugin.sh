@@ -72,7 +72,8 @@ ours = [tuple(map(float, l.split()[1:3])) for l in open('reconstruction/mesh.obj
 assert sorted(set((round(u, 5), round(v, 5)) for u, v in uvs)) == \
     sorted(set((round(u, 5), round(v, 5)) for u, v in ours)), 'UVs differ from mesh.obj'
 r = json.load(open('reconstruction/report.json'))
-assert [s['iterations'] for s in r['stages']] == [3, 2] and r['class'] == 2, r['stages']
+assert [s['iterations'] for s in r['stages']] == [3, 2, 3] and r['class'] == 2, r['stages']
+assert r['options']['refinement']['iterations'] == 3  # refine_iterations of the script
 assert r['options']['init_samples'] == 4 and r['options']['seed'] == 5
 PY
 # PLY output carries the texture file and per-wedge UVs too.

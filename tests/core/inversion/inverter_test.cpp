@@ -49,6 +49,7 @@ InversionOptions fast_options() {
   options.image_size = 128;
   options.init_samples = 8;
   options.iterations = {20, 20, 10, 10};
+  options.refinement.iterations = 0;  // the paper's method: these tests check the latent stages
   return options;
 }
 

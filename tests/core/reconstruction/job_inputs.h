@@ -56,6 +56,7 @@ inline inversion::InversionOptions tiny_options() {
   options.init_samples = 2;
   options.init_finalists = 1;
   options.iterations = {2, 1};
+  options.refinement.iterations = 2;
   options.threads = 1;
   return options;
 }

@@ -73,7 +73,7 @@ TEST_CASE("a job writes every file of the reconstruction and a report naming its
   }
   CHECK(entries(folder.file("out")).size() == 10);  // nothing staged left
   CHECK(outcome.written.mesh_path == folder.file("out/mesh.obj"));
-  CHECK(phases == std::vector<std::string>{"init", "stage 1", "stage 2"});
+  CHECK(phases == std::vector<std::string>{"init", "stage 1", "stage 2", "refine"});
   const Json report = read_json(folder.file("out/report.json"));
   CHECK(report["method"] == "gan_inversion");
   CHECK(report["photo"] == inputs.photo);
