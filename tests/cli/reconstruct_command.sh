@@ -40,7 +40,10 @@ assert r['refinement']['iterations'] == 4 and r['options']['refinement']['iterat
 assert r['refinement']['mask_iou_after'] == r['mask_iou']
 assert 0 <= r['refinement']['mask_iou_before'] <= 1
 assert 'residual' in r['stages'][2]['losses'][0]
-assert r['self_intersections']['status'] in ('none found', 'removed by refinement', 'repaired')
+si = r['self_intersections']  # the random test model's crumpled shapes keep some
+assert si['remaining'] == r['mesh_checks']['output']['self_intersections'], si
+assert si['status'] == f"remaining {si['remaining']}" if si['remaining'] else \
+    si['status'] in ('none found', 'removed by refinement', 'repaired'), si
 assert r['camera_source'] == 'given' and r['class'] == 2
 assert len(r['z']) == 8 and np.allclose(np.load('a/z.npy')[0], r['z'])
 for k in ('chamfer_mask', 'chamfer_texture_pixel', 'latent', 'total'):
