@@ -236,11 +236,11 @@ TEST_CASE(
   const facade::ReconstructResult result =
       facade::reconstruct_textured_mesh(fast_request(inputs, folder.file("facade")));
   REQUIRE_MESSAGE(result.ok(), result.error);
-  const std::string command = std::string(MESHINV_CLI) + " reconstruct " + inputs.photo +
-                              " --mask " + inputs.mask + " --model " + inputs.model + " --class " +
-                              std::to_string(kClass) + " --camera " + inputs.camera +
-                              " --iterations 2,1 --init-samples 2 --refine 2 --seed 1234 --quiet -o " +
-                              folder.file("cli");
+  const std::string command =
+      std::string(MESHINV_CLI) + " reconstruct " + inputs.photo + " --mask " + inputs.mask +
+      " --model " + inputs.model + " --class " + std::to_string(kClass) + " --camera " +
+      inputs.camera + " --iterations 2,1 --init-samples 2 --refine 2 --seed 1234 --quiet -o " +
+      folder.file("cli");
   REQUIRE(std::system(command.c_str()) == 0);
   for (const char* file : {"mesh.obj", "mesh.png", "mesh.ply", "camera.json", "z.npy"}) {
     CHECK_MESSAGE(file_text(folder.file(std::string("facade/") + file)) ==
