@@ -11,6 +11,7 @@ struct LossTerms {
   double chamfer_texture_pixel_reverse = 0;          // photo → render, 0 when off
   double chamfer_texture_feature = 0;                // 0 without VGG weights
   double iou_mask = 0, l1_mask = 0, l1_texture = 0;  // the baselines, 0 when off
+  double residual = 0;  // the shape refinement's mean squared residual (0 outside it)
 };
 
 }  // namespace meshinv::inversion

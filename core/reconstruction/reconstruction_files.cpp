@@ -147,9 +147,11 @@ ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& te
     svg << plot::loss_curves_svg(result.stages, options.losses);
     // report.json last: its presence marks a finished item for `reconstruct --batch`.
     std::ofstream report(staging.file("report.json"));
-    Json json = Json::parse(reconstruction_report_json(result, options, photo, model,
-                                                       output.mesh_checks, output_options.mesh,
-                                                       no_prior, &output.texture_summary));
+    const SelfIntersectionRecord self_intersections =
+        self_intersection_record(template_mesh, result, output.mesh_checks);
+    Json json = Json::parse(reconstruction_report_json(
+        result, options, photo, model, output.mesh_checks, output_options.mesh, no_prior,
+        &output.texture_summary, &self_intersections));
     json["frame"] = frame_json(output_options.frame, model.config.axes, rotation, written_camera);
     json["input_view"] = input_view_json(output.input_view.fidelity);
     report << json.dump(2) << "\n";

@@ -57,6 +57,7 @@ facade::ReconstructRequest fast_request(const Inputs& inputs, const std::string&
   request.camera = inputs.camera;
   request.iterations = "2,1";
   request.init_samples = 2;
+  request.refine_iterations = 2;
   request.output_folder = output;
   return request;
 }
@@ -134,6 +135,9 @@ TEST_CASE("facade reports bad input as a message and writes nothing") {
   request = fast_request(inputs, output);
   request.texture_size = -1;
   CHECK(error_of(request).find("texture size") != std::string::npos);
+  request = fast_request(inputs, output);
+  request.refine_iterations = -1;
+  CHECK(error_of(request).find("refinement iterations") != std::string::npos);
 }
 
 TEST_CASE("facade stops when the progress function says so") {
@@ -235,11 +239,11 @@ TEST_CASE(
   const facade::ReconstructResult result =
       facade::reconstruct_textured_mesh(fast_request(inputs, folder.file("facade")));
   REQUIRE_MESSAGE(result.ok(), result.error);
-  const std::string command = std::string(MESHINV_CLI) + " reconstruct " + inputs.photo +
-                              " --mask " + inputs.mask + " --model " + inputs.model + " --class " +
-                              std::to_string(kClass) + " --camera " + inputs.camera +
-                              " --iterations 2,1 --init-samples 2 --seed 1234" + " --quiet -o " +
-                              folder.file("cli");
+  const std::string command =
+      std::string(MESHINV_CLI) + " reconstruct " + inputs.photo + " --mask " + inputs.mask +
+      " --model " + inputs.model + " --class " + std::to_string(kClass) + " --camera " +
+      inputs.camera + " --iterations 2,1 --init-samples 2 --refine 2 --seed 1234 --quiet -o " +
+      folder.file("cli");
   REQUIRE(std::system(command.c_str()) == 0);
   for (const char* file : {"mesh.obj", "mesh.png", "mesh.ply", "camera.json", "z.npy"}) {
     CHECK_MESSAGE(file_text(folder.file(std::string("facade/") + file)) ==
