@@ -18,6 +18,7 @@ Arguments::Arguments(int argc, char** argv, int first, const std::vector<OptionS
     }
     std::string name = arg.substr(arg[1] == '-' ? 2 : 1);
     if (name == "o") name = "output";
+    if (name == "h") name = "help";
     const OptionSpec* spec = nullptr;
     for (const OptionSpec& o : options) {
       if (o.name == name) spec = &o;

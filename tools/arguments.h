@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "geometry/error.h"
+
 namespace meshinv::cli {
 
 struct OptionSpec {
@@ -45,6 +47,17 @@ class Arguments {
   // `--shard i/N` of the batch commands (this process runs the items k with k mod N = i): (i, N)
   // with 0 ≤ i < N; (0, 1) without the option.
   std::pair<int, int> get_shard() const;
+  // The value read by `parse` (its meshinv::Error then names the option); `fallback` without it.
+  template <typename Value>
+  Value get_parsed(const std::string& name, Value (*parse)(const std::string&),
+                   Value fallback) const {
+    if (!has(name)) return fallback;
+    try {
+      return parse(*get(name));
+    } catch (const Error& error) {
+      throw Error("option --" + name + ": " + error.what());
+    }
+  }
   const std::vector<std::string>& positionals() const { return positionals_; }
 
  private:

@@ -27,8 +27,7 @@ const std::vector<OptionSpec> kOptions = {
     {"seed", true, "random seed (default 0)"},
     {"backgrounds", true, "plain | photos | mixed (default mixed)"},
     {"split", true, "train | val | all (default all)"},
-    {"table", true,
-     "asset table CSV (default: ASSETS_DIR/cars.csv, else samples/datasets/cars.csv)"},
+    {"table", true, "asset table (default: ASSETS_DIR/cars.csv, else samples/datasets/cars.csv)"},
     {"photos", true, "folder of background photos (default ASSETS_DIR/backgrounds)"},
     {"threads", true, "render threads (default: all cores)"},
     {"quiet", false, "no progress bar"},
@@ -40,10 +39,10 @@ constexpr char kUsage[] =
     "       [--backgrounds plain|photos|mixed] [--split train|val|all] [--table cars.csv]\n";
 
 dataset::DatasetRunSettings read_options(const Arguments& args) {
-  if (args.positionals().size() != 1)
+  if (args.positionals().size() != 2)
     throw Error(std::string("expected one ASSETS_DIR\n") + kUsage);
   dataset::DatasetRunSettings o;
-  o.assets = args.positionals()[0];
+  o.assets = args.positionals()[1];
   if (!fs::is_directory(o.assets)) throw file_error(o.assets, "assets folder does not exist");
   o.out = args.require("output");
   if (!args.has("views")) throw Error("missing required option --views");
@@ -88,15 +87,11 @@ int render_dataset(const dataset::DatasetRunSettings& settings, bool quiet) {
 }  // namespace
 
 int run_dataset_command(int argc, char** argv) {
-  if (argc >= 3 && (std::string(argv[2]) == "--help" || std::string(argv[2]) == "-h")) {
-    std::cout << kUsage << usage_lines(kOptions);
-    return 0;
-  }
-  if (argc < 3 || std::string(argv[2]) != "render") {
+  const Arguments args(argc, argv, 2, kOptions);  // positionals: render ASSETS_DIR
+  if (printed_help(args, kUsage, kOptions)) return 0;
+  if (args.positionals().empty() || args.positionals()[0] != "render") {
     throw Error(std::string("expected a subcommand: dataset render\n") + kUsage);
   }
-  const Arguments args(argc, argv, 3, kOptions);
-  if (printed_help(args, kUsage, kOptions)) return 0;
   return render_dataset(read_options(args), args.has("quiet"));
 }
 

@@ -68,8 +68,7 @@ int run_generate_command(int argc, char** argv) {
   if (args.has("truncation") && !args.has("seed")) throw Error("--truncation needs --seed");
   auto generator = prior::load_generator(model_path);
   const prior::GeneratorConfig& config = generator->config();
-  std::optional<float> truncation;
-  if (const auto sigma = args.get_number("truncation")) truncation = float(*sigma);
+  const std::optional<float> truncation = args.get_number("truncation");
   if (args.has("grid")) return write_grid(args, *generator, output, truncation);
   if (args.has("z") == args.has("seed")) throw Error("give exactly one of --z and --seed");
   const std::vector<int64_t> classes = class_option(args, config);

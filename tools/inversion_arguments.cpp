@@ -17,27 +17,14 @@ double weight_option(const Arguments& args, const std::string& name, double fall
   return weight;
 }
 
-// The option's value read by `parse`, whose error then names the option; `fallback` without it.
-template <typename Value>
-Value parsed_option(const Arguments& args, const std::string& name,
-                    Value (*parse)(const std::string&), Value fallback) {
-  if (!args.has(name)) return fallback;
-  try {
-    return parse(*args.get(name));
-  } catch (const Error& error) {
-    throw Error("option --" + name + ": " + error.what());
-  }
-}
-
 // The no-prior baseline's options (--rings, --texture-size, --texture-start, --shape-rate and
 // --texture-rate: the first stage's rate, the others scaled alike) for `stages` stages.
 inversion::DirectFitOptions read_direct_fit_options(const Arguments& args, size_t stages) {
   inversion::DirectFitOptions direct;
   direct.template_rings = args.get_int("rings", inversion::kDirectTemplateRings);
   direct.texture_resolution = args.get_int("texture-size", inversion::kDirectTextureResolution);
-  if (args.has("texture-start")) {
-    direct.texture_start = inversion::parse_texture_start(*args.get("texture-start"));
-  }
+  direct.texture_start =
+      args.get_parsed("texture-start", inversion::parse_texture_start, direct.texture_start);
   const auto scale_rates = [&](const char* option, std::vector<float>& rates) {
     if (!args.has(option)) return;
     const double first = *args.get_number(option);
@@ -77,14 +64,11 @@ const std::vector<OptionSpec>& inversion_option_specs() {
       {"shape-rate", true, "with --no-prior: stage-1 Adam rate of the mesh map (default 0.01)"},
       {"texture-rate", true, "with --no-prior: stage-1 Adam rate of the texture (default 0.1)"},
       {"texture-start", true, "with --no-prior: start texture, photo-mean (default) or grey"},
-      {"texture-size", true,
-       "side of mesh.png (default: 512 for the photo texture, else the model's); with --no-prior "
-       "of the fitted texture (128)"},
+      {"texture-size", true, "mesh.png side (photo 512, else the model's; --no-prior 128)"},
       {"texture", true, "mesh.png from the photo (default) or generated (the method's texture)"},
       {"seed", true, "seed of the z candidates and the Chamfer subsampling (default 1234)"},
       {"init-samples", true, "random z candidates scored for the start (default 500)"},
-      {"init-finalists", true,
-       "candidates the full objective scores after a mask screening (default 10; 0: all)"},
+      {"init-finalists", true, "candidates the full objective scores after screening (10; 0: all)"},
       {"iterations", true, "iterations per stage, 1 to 4 stages (default 50,50,50,50)"},
       {"refine", true, "shape refinement iterations after the stages (default 100; 0: off)"},
       {"mask-loss", true, "chamfer (default, the reference's), iou or l1 (Table 4 ablation)"},
@@ -92,15 +76,12 @@ const std::vector<OptionSpec>& inversion_option_specs() {
       {"texture-loss", true, "chamfer (default, pixel-level) or l1 inside the mask (Table 4)"},
       {"texture-weight", true, "weight of the texture loss (default 1)"},
       {"silhouette-weight", true, "weight of an added soft-IoU silhouette term (default 0: off)"},
-      {"spatial-threshold", true,
-       "NDC distance the Chamfer texture loss ignores (xy_threshold, default 0.16; Table 6)"},
-      {"reverse-texture-weight", true,
-       "weight of the pixel texture term's photo → render direction (default 0: off)"},
+      {"spatial-threshold", true, "NDC distance the texture Chamfer ignores (0.16; Table 6)"},
+      {"reverse-texture-weight", true, "weight of the photo → render texture Chamfer (0: off)"},
       {"vgg", true, "VGG-19 weights (tools/convert_vgg.py): the reference's feature texture term"},
       {"fixed-camera", false, "keep the initial camera; the reference fine-tunes it"},
       {"smoothness", false, "add the smoothness term (weight 5e-5; off in the reference)"},
-      {"smoothness-weight", true,
-       "smoothness weight, 0: off (default 5e-5 with --smoothness; 1e-3 with --no-prior)"},
+      {"smoothness-weight", true, "smoothness weight (5e-5 with --smoothness; --no-prior 1e-3)"},
       {"raw-quaternion", false, "reference quirk: optimise the quaternion unnormalised"},
       {"threads", true, "threads for rendering and losses (default: all)"},
   };
@@ -126,8 +107,8 @@ MethodArguments read_method_arguments(const Arguments& args) {
     method.model_path = args.get("model").value_or(reconstruction::default_model_path());
     method.texture_size = args.get_int("texture-size", 0, 0, reconstruction::kMaxTextureSize);
   }
-  method.texture = parsed_option(args, "texture", reconstruction::parse_texture_source,
-                                 reconstruction::TextureSource::photo);
+  method.texture = args.get_parsed("texture", reconstruction::parse_texture_source,
+                                   reconstruction::TextureSource::photo);
   try {
     reconstruction::validate(method.output_options());
   } catch (const Error& error) {
@@ -145,17 +126,17 @@ inversion::InversionOptions read_inversion_options(const Arguments& args,
   options.init_finalists =
       args.get_int("init-finalists", options.init_finalists, 0, inversion::kMaxInitSamples);
   options.iterations =
-      parsed_option(args, "iterations", inversion::parse_stage_iterations, options.iterations);
+      args.get_parsed("iterations", inversion::parse_stage_iterations, options.iterations);
   options.refinement.iterations =
       args.get_int("refine", options.refinement.iterations, 0, inversion::kMaxStageIterations);
 
   loss::LossOptions& losses = options.losses;
   const loss::MaskLoss mask_loss =
-      parsed_option(args, "mask-loss", loss::parse_mask_loss, loss::MaskLoss::chamfer);
+      args.get_parsed("mask-loss", loss::parse_mask_loss, loss::MaskLoss::chamfer);
   loss::select_mask_loss(losses, mask_loss,
                          weight_option(args, "mask-weight", loss::kChamferMaskWeight));
   const loss::TextureLoss texture_loss =
-      parsed_option(args, "texture-loss", loss::parse_texture_loss, loss::TextureLoss::chamfer);
+      args.get_parsed("texture-loss", loss::parse_texture_loss, loss::TextureLoss::chamfer);
   loss::select_texture_loss(
       losses, texture_loss,
       weight_option(args, "texture-weight", loss::kChamferTexturePixelWeight));

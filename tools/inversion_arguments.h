@@ -14,11 +14,7 @@
 
 namespace meshinv::cli {
 
-// --model, --no-prior, the baseline's --rings, --shape-rate, --texture-rate, --texture-start;
-// --texture-size, --texture; --seed, --init-samples, --init-finalists, --iterations, --mask-loss,
-// --mask-weight,
-// --texture-loss, --texture-weight, --silhouette-weight, --spatial-threshold, --fixed-camera,
-// --smoothness, --smoothness-weight, --raw-quaternion, --threads.
+// The options of the method, its objective and schedule (each with its help).
 const std::vector<OptionSpec>& inversion_option_specs();
 
 // `command_options` (ending with --help) with the inversion's options inserted before --help.

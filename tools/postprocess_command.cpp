@@ -37,8 +37,7 @@ int run_postprocess_command(int argc, char** argv) {
   postprocess::PostprocessOptions options;
   options.weld = !args.has("no-weld");
   options.subdivision_levels = args.get_int("subdivide", 0, 0, postprocess::kMaxSubdivisionLevels);
-  if (args.has("scheme"))
-    options.scheme = postprocess::parse_subdivision_scheme(*args.get("scheme"));
+  options.scheme = args.get_parsed("scheme", postprocess::parse_subdivision_scheme, options.scheme);
 
   const postprocess::PostprocessReport report = postprocess::postprocess_file(
       {input, output, args.get("texture"), args.get("report")}, options);

@@ -25,8 +25,7 @@ const std::vector<OptionSpec> kOptions = {
     {"output", true, "output folder of the pseudo-GT set (created; finished items are kept)"},
     {"resolution", true, "texture side in texels (default 512; 128 for small models)"},
     {"split", true, "which dataset split: train (default), val or all"},
-    {"fit-iterations", true,
-     "Adam iterations of the mesh fit (default 300 per-asset, 150 per-view)"},
+    {"fit-iterations", true, "Adam iterations of the mesh fit (300 per-asset, 150 per-view)"},
     {"fit-rate", true, "Adam learning rate of the mesh fit (default 0.01)"},
     {"fit-smoothness", true, "weight of the smoothness term of the mesh fit (default 0.005)"},
     {"fit-size", true, "crop size the mesh fit renders at (default 128)"},
@@ -34,11 +33,10 @@ const std::vector<OptionSpec> kOptions = {
     {"shape-fit", true, "per-asset (default: one mesh fitted to all its pictures) or per-view"},
     {"fit-views", true, "per-asset: views per Adam step of the mesh fit (default 8)"},
     {"seed", true, "per-asset: seed of the views drawn per step (default 1)"},
-    {"shape-metrics", false,
-     "Chamfer-L2 and F-score of the meshes against gt_mesh (report, shapes.png)"},
+    {"shape-metrics", false, "Chamfer-L2 and F-score of the meshes against gt_mesh (shapes.png)"},
     {"threads", true, "items processed in parallel (default: all cores)"},
     {"compare-visibility", false,
-     "also the reference's gradient visibility (1024² render), and the agreement"},
+     "also the reference's gradient visibility (1024²), and the agreement"},
     {"sheet-items", true, "items on the contact sheet (default 16)"},
     {"quiet", false, "no progress bar"},
     {"help", false, "show this help"},
@@ -90,14 +88,6 @@ pseudogt::PseudoGtSettings read_settings(const Arguments& args, pseudogt::Summar
   return s;
 }
 
-void print_shapes(const pseudogt::PseudoGtSummary& summary) {
-  for (const pseudogt::AssetShapeMetrics& m : summary.shapes) {
-    if (!m.error.empty()) std::cerr << "shape metrics of " << m.asset << ": " << m.error << "\n";
-  }
-  std::cout << "pseudogt shapes: " << summary.shape_assets << " assets, mean Chamfer-L2 "
-            << summary.mean_chamfer_l2 << "\n";
-}
-
 }  // namespace
 
 int run_pseudogt_command(int argc, char** argv) {
@@ -128,7 +118,13 @@ int run_pseudogt_command(int argc, char** argv) {
       });
   const pseudogt::PseudoGtSummary summary =
       pseudogt::write_pseudogt_summary(s, inputs, build, options);
-  if (options.shape_metrics) print_shapes(summary);
+  for (const pseudogt::AssetShapeMetrics& m : summary.shapes) {
+    if (!m.error.empty()) std::cerr << "shape metrics of " << m.asset << ": " << m.error << "\n";
+  }
+  if (options.shape_metrics) {
+    std::cout << "pseudogt shapes: " << summary.shape_assets << " assets, mean Chamfer-L2 "
+              << summary.mean_chamfer_l2 << "\n";
+  }
   std::cout << "pseudogt: " << summary.ok << " ok (" << summary.resumed
             << " kept from an earlier run), " << summary.skipped << " skipped; mean fit IoU "
             << summary.mean_fit_iou << "; " << build.wall_seconds << " s\n";

@@ -31,8 +31,7 @@ const std::vector<OptionSpec> kCommandOptions = {
     {"mask", true, "silhouette image (default: the photo's alpha channel)"},
     {"class", true, "class index (required for a class-conditional model)"},
     {"camera", true, "camera JSON of the 256² crop (method-reference §3; default: from the mask)"},
-    {"photo-camera", true,
-     "camera JSON of the whole photo (as `dataset render` writes); made the crop's"},
+    {"photo-camera", true, "camera JSON of the whole photo (as `dataset render` writes)"},
     {"subdivide", true, "subdivision levels of the output mesh, wedge UVs kept (default 0)"},
     {"scheme", true, "subdivision scheme: loop (default, x4 faces per level) or sqrt3 (x3)"},
     {"frame", true, "frame of mesh.obj/.ply and camera.json: upright (default), photo, canonical"},
@@ -76,16 +75,9 @@ OutputOptions read_output_options(const Arguments& args, const MethodArguments& 
   OutputOptions output = method.output_options();
   output.mesh.subdivision_levels =
       args.get_int("subdivide", 0, 0, postprocess::kMaxSubdivisionLevels);
-  if (args.has("scheme")) {
-    output.mesh.scheme = postprocess::parse_subdivision_scheme(*args.get("scheme"));
-  }
-  if (const auto frame = args.get("frame")) {
-    try {
-      output.frame = reconstruction::parse_output_frame(*frame);
-    } catch (const Error& error) {
-      throw Error(std::string("option --frame ") + error.what());
-    }
-  }
+  output.mesh.scheme =
+      args.get_parsed("scheme", postprocess::parse_subdivision_scheme, output.mesh.scheme);
+  output.frame = args.get_parsed("frame", reconstruction::parse_output_frame, output.frame);
   return output;
 }
 
@@ -159,10 +151,9 @@ int run_reconstruct_command(int argc, char** argv) {
       method, single_job(args, output), output_options, {std::ref(progress), cli_cancellation()});
   print_warnings(outcome);
   const inversion::InversionResult& result = outcome.result;
+  const Json done = {{"done", true}, {"output", output.string()}, {"mask_iou", result.mask_iou}};
   if (args.has("json-progress")) {
-    std::cout
-        << Json{{"done", true}, {"output", output.string()}, {"mask_iou", result.mask_iou}}.dump()
-        << "\n";
+    std::cout << done.dump() << "\n";
   } else if (!args.has("quiet")) {
     std::cout << "wrote " << output.string() << "/mesh.obj (mask IoU " << result.mask_iou << ", "
               << result.timings.total << " s)\n";

@@ -88,13 +88,8 @@ int run_train_command(int argc, char** argv) {
   const Mesh template_mesh = make_template_sphere(config.generator.template_rings);
   train::GanTrainer trainer(config, dataset, template_mesh, uint64_t(run.seed));
   train::start_or_resume(trainer, run);
-  if (!quiet) {
-    std::cerr << "meshinv train: " << config.name << " configuration, " << dataset.size()
-              << " pseudo-GT items, generator " << trainer.generator().generator().parameter_count()
-              << " parameters, UV Ds " << trainer.uv_discriminators().parameter_count()
-              << ", PatchGAN " << trainer.patch_discriminator().parameter_count()
-              << ", from iteration " << trainer.iteration() << "\n";
-  }
+  if (!quiet)
+    std::cerr << "meshinv train: " << train::run_description(trainer, config, dataset) << "\n";
 
   ProgressBar progress("train", run.iterations, quiet);
   train::IterationLog discriminator, generator;  // the latest step of each kind

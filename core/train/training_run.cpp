@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "core/train/sample_grid.h"
 #include "core/train/training_report.h"
@@ -113,6 +114,17 @@ void run_training(GanTrainer& trainer, const TrainingRunSettings& settings, int 
     }
   }
   trainer.save_model(settings.output);
+}
+
+std::string run_description(GanTrainer& trainer, const TrainingConfig& config,
+                            const PseudoGtDataset& dataset) {
+  std::ostringstream line;
+  line << config.name << " configuration, " << dataset.size() << " pseudo-GT items, generator "
+       << trainer.generator().generator().parameter_count() << " parameters, UV Ds "
+       << trainer.uv_discriminators().parameter_count() << ", PatchGAN "
+       << trainer.patch_discriminator().parameter_count() << ", from iteration "
+       << trainer.iteration();
+  return line.str();
 }
 
 }  // namespace meshinv::train

@@ -36,6 +36,11 @@ plot::TrainingLosses training_losses(const std::vector<IterationLog>& log);
 // there is none to resume, one not to overwrite, or one past `settings.iterations`.
 void start_or_resume(GanTrainer& trainer, const TrainingRunSettings& settings);
 
+// One line for the user: the configuration, the set's size, the networks' parameter counts and
+// the iteration the run starts from.
+std::string run_description(GanTrainer& trainer, const TrainingConfig& config,
+                            const PseudoGtDataset& dataset);
+
 // Steps `trainer` to `settings.iterations`, calling `on_iteration` after each step (for the
 // progress), writes the products at every checkpoint and at the end, then the model. `items` is
 // the set's size (for the report). Throws meshinv::Error naming the last checkpoint when a loss

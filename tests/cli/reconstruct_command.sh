@@ -75,7 +75,7 @@ w, h = struct.unpack('>II', open('a/overlay.png', 'rb').read()[16:24])
 n = a['options']['image_size']
 assert (w, h) == (4 * n + 5 * 4, n + 2 * 4), (w, h)  # four crop-sized panels, 4-pixel gaps
 PY
-expect_error 'option --frame must be upright, photo or canonical, got "sideways"' \
+expect_error 'option --frame: must be upright, photo or canonical, got "sideways"' \
   reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" --frame sideways -o x
 
 # The ablation switches of the paper's Table 4 / Table 6 and the silhouette term, in report.json.
