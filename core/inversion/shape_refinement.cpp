@@ -18,12 +18,11 @@ namespace {
 // The refinement's progress phase (JobProgress weighs it).
 constexpr const char* kRefinePhase = "refine";
 
-// The objective's options: the inversion's mask and pixel terms, the refinement's smoothness, no
-// latent term (z is fixed) and no feature term (DirectObjective has none).
+// The objective's options: the inversion's mask and texture terms (the feature term too with VGG
+// weights), the refinement's smoothness, and no latent term (z is fixed).
 InversionOptions refinement_objective_options(const InversionOptions& options) {
   InversionOptions refined = options;
   refined.losses.latent.enabled = false;
-  refined.losses.chamfer_texture_feature.enabled = false;
   refined.losses.smoothness.enabled = options.refinement.smoothness_weight > 0;
   refined.losses.smoothness.weight = options.refinement.smoothness_weight;
   if (options.refinement.silhouette_weight > 0) {

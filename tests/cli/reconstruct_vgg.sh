@@ -20,8 +20,10 @@ py=/usr/bin/python3
   fail "convert_vgg.py"
 make_sample_photo "$model"
 
+# --refine 0: every stage record then holds the reference's objective alone (the refinement's
+# smoothness, silhouette and residual terms are ours; evaluate below refines, feature term kept).
 fast=(--model "$model" --class 2 --init-samples 4 --init-finalists 2 --iterations 3,2 --seed 5
-      --camera inputs/camera.json)
+      --camera inputs/camera.json --refine 0)
 "$meshinv" reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" --vgg vgg.safetensors \
   -o with_vgg > out.txt 2> err.txt || fail "reconstruct --vgg exited $?: $(cat err.txt)"
 ! grep -q 'feature-level Chamfer texture term is off' err.txt || fail "feature term said off"
