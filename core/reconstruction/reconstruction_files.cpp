@@ -149,9 +149,9 @@ ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& te
     std::ofstream report(staging.file("report.json"));
     const SelfIntersectionRecord self_intersections =
         self_intersection_record(template_mesh, result, output.mesh_checks);
-    Json json = Json::parse(reconstruction_report_json(
-        result, options, photo, model, output.mesh_checks, output_options.mesh, no_prior,
-        &output.texture_summary, &self_intersections));
+    Json json = reconstruction_report_json(result, options, photo, model, output.mesh_checks,
+                                           output_options.mesh, no_prior, &output.texture_summary,
+                                           &self_intersections);
     json["frame"] = frame_json(output_options.frame, model.config.axes, rotation, written_camera);
     json["input_view"] = input_view_json(output.input_view.fidelity);
     report << json.dump(2) << "\n";

@@ -149,14 +149,14 @@ Json texture_json(const TextureSummary& t) {
 
 }  // namespace
 
-std::string reconstruction_report_json(const inversion::InversionResult& result,
-                                       const inversion::InversionOptions& options,
-                                       const std::string& photo, const ModelIdentity& model,
-                                       const postprocess::PostprocessReport& mesh_checks,
-                                       const postprocess::PostprocessOptions& mesh_options,
-                                       const inversion::DirectFitOptions* no_prior,
-                                       const TextureSummary* texture,
-                                       const SelfIntersectionRecord* self_intersections) {
+Json reconstruction_report_json(const inversion::InversionResult& result,
+                                const inversion::InversionOptions& options,
+                                const std::string& photo, const ModelIdentity& model,
+                                const postprocess::PostprocessReport& mesh_checks,
+                                const postprocess::PostprocessOptions& mesh_options,
+                                const inversion::DirectFitOptions* no_prior,
+                                const TextureSummary* texture,
+                                const SelfIntersectionRecord* self_intersections) {
   Json json = report_json(result, options, photo, model.path, model.hash, model.config);
   if (result.refinement) {
     const inversion::RefinementRecord& refinement = *result.refinement;
@@ -192,7 +192,7 @@ std::string reconstruction_report_json(const inversion::InversionResult& result,
         {"remaining", self_intersections->remaining},
         {"status", self_intersections->status()}};
   }
-  return json.dump(2) + "\n";
+  return json;
 }
 
 }  // namespace meshinv::reconstruction

@@ -2,6 +2,7 @@
 // report.json of a reconstruction: every loss term per iteration and stage, mask IoU, the initial
 // and final camera, z, the crop, timings, the options, the model's identity and the output mesh's
 // checks (docs/reconstruction.md).
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "core/inversion/direct_fit.h"
@@ -20,18 +21,17 @@ struct ModelIdentity {
   prior::GeneratorConfig config;
 };
 
-// The report as JSON text (2-space indented, keys in a fixed order). `no_prior`: the baseline's
-// options, for a result of the no-prior baseline (whose report has no model). `texture`: the
-// written texture's sources (the "texture" section; its warning also joins "warnings").
-// options, for a result of the no-prior baseline (whose report has no model).
-// `self_intersections`: where the mesh's self-intersections went (a "self_intersections" entry).
-std::string reconstruction_report_json(const inversion::InversionResult& result,
-                                       const inversion::InversionOptions& options,
-                                       const std::string& photo, const ModelIdentity& model,
-                                       const postprocess::PostprocessReport& mesh_checks,
-                                       const postprocess::PostprocessOptions& mesh_options,
-                                       const inversion::DirectFitOptions* no_prior = nullptr,
-                                       const TextureSummary* texture = nullptr,
-                                       const SelfIntersectionRecord* self_intersections = nullptr);
+// The report (keys in a fixed order). `no_prior`: the baseline's options, for a result of the
+// no-prior baseline (whose report has no model). `texture`: the written texture's sources (the
+// "texture" section; its warning also joins "warnings"). `self_intersections`: where the mesh's
+// self-intersections went (a "self_intersections" entry). The caller adds the sections of the
+// files it writes and writes it 2-space indented.
+nlohmann::ordered_json reconstruction_report_json(
+    const inversion::InversionResult& result, const inversion::InversionOptions& options,
+    const std::string& photo, const ModelIdentity& model,
+    const postprocess::PostprocessReport& mesh_checks,
+    const postprocess::PostprocessOptions& mesh_options,
+    const inversion::DirectFitOptions* no_prior = nullptr, const TextureSummary* texture = nullptr,
+    const SelfIntersectionRecord* self_intersections = nullptr);
 
 }  // namespace meshinv::reconstruction
