@@ -19,10 +19,12 @@ namespace {
 constexpr const char* kRefinePhase = "refine";
 
 // The objective's options: the inversion's mask and texture terms (the feature term too with VGG
-// weights), the refinement's smoothness, and no latent term (z is fixed).
+// weights; without them it is off, and the latent stages have said so once), the refinement's
+// smoothness, and no latent term (z is fixed).
 InversionOptions refinement_objective_options(const InversionOptions& options) {
   InversionOptions refined = options;
   refined.losses.latent.enabled = false;
+  if (options.vgg_weights.empty()) refined.losses.chamfer_texture_feature.enabled = false;
   refined.losses.smoothness.enabled = options.refinement.smoothness_weight > 0;
   refined.losses.smoothness.weight = options.refinement.smoothness_weight;
   if (options.refinement.silhouette_weight > 0) {

@@ -32,6 +32,11 @@ fast=(--model "$model" --class 2 --init-samples 4 --init-finalists 2 --iteration
 "$meshinv" reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" -o without --quiet \
   2> err.txt || fail "reconstruct without --vgg: $(cat err.txt)"
 grep -q 'feature-level Chamfer texture term is off' err.txt || fail "no warning about the feature term"
+# Refined without weights: the refinement adds no second warning about the term.
+"$meshinv" reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" --refine 2 \
+  -o refined_without --quiet 2> err.txt || fail "reconstruct --refine 2: $(cat err.txt)"
+[ "$(grep -c 'feature-level Chamfer texture term is off' err.txt)" = 1 ] ||
+  fail "the feature-term warning is not given exactly once: $(cat err.txt)"
 "$py" - <<'PY' || fail "report.json of the feature term"
 import json
 r = json.load(open('with_vgg/report.json'))
