@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
       loss::select_texture_loss(options.losses, loss::parse_texture_loss(argv[i] + 15),
                                 loss::kChamferTexturePixelWeight);
     }
-    if (std::strcmp(argv[i], "--fixed-camera") == 0) options.fine_tune_camera = false;
+    if (std::strcmp(argv[i], "--fixed-camera") == 0) options.camera_fine_tuning = inversion::CameraFineTuning::off;
     if (std::strncmp(argv[i], "--spatial-threshold=", 20) == 0) {
       options.losses.chamfer_texture.spatial_threshold = std::atof(argv[i] + 20);
     }

@@ -12,6 +12,7 @@ add_library(meshinv_core STATIC
   # In core, not meshinv::evaluation: `meshinv reconstruct` reports the input-view fidelity too.
   evaluation/input_view_fidelity.cpp
   inversion/camera_estimation.cpp
+  inversion/camera_fine_tuning.cpp
   inversion/chamfer_terms.cpp
   inversion/direct_fit.cpp
   inversion/direct_objective.cpp

@@ -17,6 +17,7 @@ constexpr char kMask[] = "mask";
 constexpr char kModel[] = "model";
 constexpr char kClass[] = "class_index";
 constexpr char kCamera[] = "camera";
+constexpr char kFineTuneCamera[] = "fine_tune_camera";
 constexpr char kIterations[] = "iterations";
 constexpr char kZCandidates[] = "z_candidates";
 constexpr char kRefine[] = "refine_iterations";
@@ -178,6 +179,11 @@ void FilterMeshinvPlugin::initParameterSet(QAction* action, MeshDocument&,
       parameters.addParam(RichOpenFile(kCamera, "", QStringList{"*.json"}, "Camera",
                                        "Camera JSON of the 256² pre-processed crop (the "
                                        "7-vector convention). Empty: estimated from the mask."));
+      parameters.addParam(RichBool(kFineTuneCamera, defaults.fine_tune_given_camera,
+                                   "Fine-tune the given camera",
+                                   "Let the optimisation move a given camera, as the reference "
+                                   "does with its predicted ones. Off: a given camera is kept; "
+                                   "one estimated from the mask is always fine-tuned."));
       parameters.addParam(RichString(kIterations, QString::fromStdString(defaults.iterations),
                                      "Iterations per stage",
                                      "Optimisation iterations of each stage, 1 to 4 "
@@ -273,6 +279,7 @@ bool FilterMeshinvPlugin::reconstruct(MeshDocument& document, const RichParamete
   request.model = text(parameters.getOpenFileName(kModel));
   request.class_index = parameters.getInt(kClass);
   request.camera = text(parameters.getOpenFileName(kCamera));
+  request.fine_tune_given_camera = parameters.getBool(kFineTuneCamera);
   request.iterations = text(parameters.getString(kIterations));
   request.init_samples = parameters.getInt(kZCandidates);
   request.refine_iterations = parameters.getInt(kRefine);

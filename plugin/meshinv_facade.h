@@ -29,6 +29,8 @@ struct ReconstructRequest {
   std::string model;     // generator model (.safetensors); empty: default_model_path()
   int class_index = -1;  // −1: none (an unconditional model, or a single-class one: 0)
   std::string camera;    // camera JSON of the pre-processed crop; empty: estimated
+  // Fine-tune a given camera too (the reference); an estimated one is fine-tuned always.
+  bool fine_tune_given_camera = false;
   std::string iterations = "50,50,50,50";  // per stage, 1 to 4 comma-separated counts
   int init_samples = 500;                  // random z candidates scored for the start
   int refine_iterations = 100;  // shape refinement past the prior (0: none, the paper's method)

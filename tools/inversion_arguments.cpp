@@ -47,7 +47,7 @@ void refuse_other_method_options(const Arguments& args, bool no_prior) {
   if (no_prior) {
     refuse({"model", "init-samples", "init-finalists", "raw-quaternion", "refine"},
            " does not apply to --no-prior (there is no model)");
-    refuse({"mask-loss", "texture-loss", "silhouette-weight", "fixed-camera"},
+    refuse({"mask-loss", "texture-loss", "silhouette-weight", "fixed-camera", "fine-tune-camera"},
            " is an ablation of the GAN inversion, not of --no-prior");
   } else {
     refuse({"rings", "texture-start", "shape-rate", "texture-rate"}, " goes with --no-prior");
@@ -79,7 +79,8 @@ const std::vector<OptionSpec>& inversion_option_specs() {
       {"spatial-threshold", true, "NDC distance the texture Chamfer ignores (0.16; Table 6)"},
       {"reverse-texture-weight", true, "weight of the photo → render texture Chamfer (0: off)"},
       {"vgg", true, "VGG-19 weights (tools/convert_vgg.py): the reference's feature texture term"},
-      {"fixed-camera", false, "keep the initial camera; the reference fine-tunes it"},
+      {"fixed-camera", false, "keep the start camera, even one estimated from the mask"},
+      {"fine-tune-camera", false, "fine-tune a given camera too, as the reference does"},
       {"smoothness", false, "add the smoothness term (weight 5e-5; off in the reference)"},
       {"smoothness-weight", true, "smoothness weight (5e-5 with --smoothness; --no-prior 1e-3)"},
       {"raw-quaternion", false, "reference quirk: optimise the quaternion unnormalised"},
@@ -160,7 +161,8 @@ inversion::InversionOptions read_inversion_options(const Arguments& args,
     inversion::set_reverse_texture_weight(options,
                                           weight_option(args, "reverse-texture-weight", 0));
   }
-  options.fine_tune_camera = !args.has("fixed-camera");
+  options.camera_fine_tuning =
+      inversion::camera_fine_tuning_of(args.has("fixed-camera"), args.has("fine-tune-camera"));
   if (args.has("smoothness")) losses.smoothness.enabled = true;
   if (args.has("smoothness-weight")) {
     const double weight = weight_option(args, "smoothness-weight", 0);

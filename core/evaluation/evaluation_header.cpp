@@ -41,7 +41,7 @@ Json options_json(const reconstruction::ReconstructionMethod& method, const RunS
       feature ? options.losses.chamfer_texture_feature.weight : 0.0;
   json["vgg"] = feature ? Json(options.vgg_weights) : Json();
   json["spatial_threshold"] = options.losses.chamfer_texture.spatial_threshold;
-  json["fine_tune_camera"] = options.fine_tune_camera;
+  json["camera_fine_tuning"] = inversion::camera_fine_tuning_name(options.camera_fine_tuning);
   json["surface_samples"] = settings.metrics.surface.samples;
   json["thresholds"] = settings.metrics.surface.thresholds;
   json["voxels"] = settings.metrics.voxel_resolution;

@@ -170,12 +170,15 @@ void DirectFitter::optimise(const ProgressCallback& progress, InversionResult& r
   nn::Adam texture_adam({&variables.texture}, map_options);
   nn::Adam pose_adam(variables.pose.parameters(), inversion_adam_options());
 
+  // The baseline tunes a given camera too, as the reference does: its sphere reaches the outline
+  // only slowly, and the camera's scale helps it there (camera_fine_tuning.h is the inversion's).
+  result.camera_fine_tuned = options_.camera_fine_tuning != CameraFineTuning::off;
   StagedProblem problem;
   problem.variables = variables.parameters();
   problem.adams = {{&shape_adam, direct_.shape_learning_rates},
                    {&texture_adam, direct_.texture_learning_rates},
                    {&pose_adam, options_.pose_learning_rates, &StageLog::pose_learning_rate,
-                    options_.fine_tune_camera}};
+                    result.camera_fine_tuned}};
   PlanarMap half_map(3, size, size / 2), logits(3, texture_size, texture_size / 2);
   problem.evaluate = [&](bool gradient) {
     copy_to_map(variables.shape, half_map);

@@ -16,6 +16,7 @@ render::RenderSettings direct_render_settings(const InversionOptions& options) {
   // Only the soft-IoU silhouette term uses the soft silhouette (the mask term compares
   // vertices), as in the inversion; its pass is not free.
   settings.soft_silhouette = options.losses.iou_mask.enabled;
+  settings.soft_sharpness = options.soft_silhouette_sharpness;
   settings.threads = options.threads;
   return settings;
 }

@@ -72,6 +72,12 @@ void validate(const InversionOptions& options) {
       throw Error("refinement weights must be finite and ≥ 0, got " + std::to_string(weight));
     }
   }
+  for (const float sharpness : {options.soft_silhouette_sharpness, refine.silhouette_sharpness}) {
+    if (!(sharpness > 0) || !std::isfinite(sharpness)) {
+      throw Error("soft silhouette sharpness must be positive and finite, got " +
+                  std::to_string(sharpness));
+    }
+  }
   for (const float rate : {refine.learning_rate, refine.pose_learning_rate}) {
     if (!(rate > 0) || !std::isfinite(rate)) {
       throw Error("refinement learning rates must be positive and finite");

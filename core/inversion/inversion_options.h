@@ -5,8 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "core/inversion/camera_fine_tuning.h"
 #include "core/inversion/prepare_photo.h"
 #include "core/loss/loss_options.h"
+#include "core/render/render_settings.h"
 #include "geometry/camera.h"
 
 namespace meshinv::inversion {
@@ -41,6 +43,13 @@ inline constexpr double kRefineResidualWeight = 0.1;     // of the residual's me
 // Of 1 − soft IoU of the soft silhouette (the --silhouette-weight term): the Chamfer mask term
 // alone left the silhouette short of the mask (mean input IoU 0.87 instead of 0.90).
 inline constexpr double kRefineSilhouetteWeight = 1.0;
+// σ of the refinement's soft silhouette, exp(−σ·d²) (d in NDC). At the reference's 7000 the soft
+// edge reaches ~2 pixels out at 256² (0.65 at one pixel), so the soft IoU is best with the hard
+// edge ~1 pixel inside the mask all round, which costs a long, low car 0.03–0.06 IoU; at 56000
+// it is 0.03 one pixel out (measured: docs/reconstruction.md, "Shape refinement past the prior").
+// The value is for the default kInversionImageSize; other sizes scale it by (size / default)², so
+// that the soft edge keeps its width in pixels.
+inline constexpr float kRefineSilhouetteSharpness = 56000.0f;
 // The residual's Adam: the no-prior baseline's momentum (direct_fit.h says why); the camera's
 // rate is the latent stages' last.
 inline constexpr float kRefineLearningRate = 5e-3f;
@@ -51,6 +60,7 @@ struct RefinementOptions {
   double smoothness_weight = kRefineSmoothnessWeight;
   double residual_weight = kRefineResidualWeight;
   double silhouette_weight = kRefineSilhouetteWeight;
+  float silhouette_sharpness = kRefineSilhouetteSharpness;
   float learning_rate = kRefineLearningRate;
   float pose_learning_rate = kRefinePoseLearningRate;
 };
@@ -66,6 +76,8 @@ struct CameraSearchOptions {
 
 struct InversionOptions {
   int image_size = kInversionImageSize;
+  // σ of the renderer's soft silhouette (the silhouette terms only): the reference's DIB-R value.
+  float soft_silhouette_sharpness = render::kSoftSharpness;
   int init_samples = kInitSamples;
   // Candidates scored by the full objective after the texture-free screening; 0 (or ≥
   // init_samples): every candidate by the full objective, the reference's selection.
@@ -87,9 +99,9 @@ struct InversionOptions {
   bool carry_optimizer_state = false;
   QuaternionMode quaternion_mode = QuaternionMode::normalized;
   CameraSearchOptions camera_search;
-  // false: the pose optimiser is off and the initial camera (given or estimated) is kept through
-  // the stages (the paper's fixed-camera ablation, Table 4); the reference fine-tunes it (§6).
-  bool fine_tune_camera = true;
+  // Whether the pose optimiser runs (camera_fine_tuning.h): by default on an estimated camera and
+  // off on a given one; the reference fine-tunes both (§6).
+  CameraFineTuning camera_fine_tuning = CameraFineTuning::automatic;
   int threads = 0;  // renderer and losses; 0: OpenMP's default
   RefinementOptions refinement;  // GAN inversion only (Inverter)
 };

@@ -142,7 +142,9 @@ void Inverter::optimise(const std::vector<std::int64_t>& classes, const nn::Tens
   if (!initial.finite) throw Error("the objective is not finite at the initial z and camera");
   result.initial_losses = initial.terms;
   result.initial_vertices = objective_.vertices();
-  StagedOptimisation optimisation(staged_problem(classes));
+  result.camera_fine_tuned =
+      fine_tunes_camera(options_.camera_fine_tuning, !result.camera_estimate.has_value());
+  StagedOptimisation optimisation(staged_problem(classes, result.camera_fine_tuned));
   result.stages = optimisation.run(options_.iterations, progress, result.warnings);
   result.timings.optimisation = phase.wall();
   result.cpu_timings.optimisation = phase.cpu();
@@ -153,14 +155,15 @@ void Inverter::optimise(const std::vector<std::int64_t>& classes, const nn::Tens
   record_final_state(objective_, pose_.camera(), options_, result, &symmetry_);
 }
 
-StagedProblem Inverter::staged_problem(const std::vector<std::int64_t>& classes) {
+StagedProblem Inverter::staged_problem(const std::vector<std::int64_t>& classes,
+                                       bool fine_tune_camera) {
   StagedProblem problem;
   problem.variables = pose_.parameters();
   problem.variables.insert(problem.variables.begin(), &z_);
   problem.adams = {
       {&*latent_adam_, options_.latent_learning_rates, &StageLog::latent_learning_rate},
       {&*pose_adam_, options_.pose_learning_rates, &StageLog::pose_learning_rate,
-       options_.fine_tune_camera}};
+       fine_tune_camera}};
   problem.evaluate = [this, &classes](bool gradient) {
     const ObjectiveValue& value = objective_.evaluate(z_.value, classes, pose_.camera(), gradient);
     if (gradient && value.finite) {

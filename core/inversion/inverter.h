@@ -3,7 +3,7 @@
 // from the mask), z = the best of N random draws by the full objective (by default only among the
 // best few by the texture-free terms, see InversionOptions::init_finalists), then stages of joint
 // Adam updates of z and the camera (betas (0, 0.99), per-stage learning rates; the camera stays
-// fixed when InversionOptions::fine_tune_camera is off). The result is the last iterate, as in
+// fixed where InversionOptions::camera_fine_tuning says so: by default a given camera). The result is the last iterate, as in
 // the reference; then (ours) the shape is refined past the prior (shape_refinement.h) when
 // InversionOptions::refinement asks for iterations, and folds at the mirror plane are put back
 // (mirror_fold.h).
@@ -60,6 +60,7 @@ struct InversionResult {
   std::int64_t class_index = -1;  // −1: unconditional
   WeakPerspectiveCamera<float> initial_camera, camera;
   std::optional<CameraEstimate> camera_estimate;  // set when the camera was estimated
+  bool camera_fine_tuned = false;  // the pose optimiser ran (InversionOptions::camera_fine_tuning)
   LossTerms initial_losses;                       // of the chosen z with the initial camera
   MatrixX3fR initial_vertices;                    // #V by 3: the shape of the chosen z
   LossTerms final_losses;                         // of the returned state
@@ -110,7 +111,7 @@ class Inverter {
   // stages, z and final state (then refined when the options ask for it).
   void optimise(const std::vector<std::int64_t>& classes, const nn::Tensor& z,
                 const ProgressCallback& progress, InversionResult& result);
-  StagedProblem staged_problem(const std::vector<std::int64_t>& classes);
+  StagedProblem staged_problem(const std::vector<std::int64_t>& classes, bool fine_tune_camera);
 
   InversionOptions options_;
   std::unique_ptr<prior::Generator> generator_;

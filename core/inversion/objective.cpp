@@ -20,6 +20,7 @@ render::RenderSettings inversion_render_settings(const InversionOptions& options
   // The reference's terms do not use the soft silhouette (the mask term compares vertices); its
   // pass costs more than the hard one, so it runs only for a silhouette term.
   settings.soft_silhouette = uses_soft_silhouette(options.losses);
+  settings.soft_sharpness = options.soft_silhouette_sharpness;
   settings.threads = options.threads;
   return settings;
 }

@@ -27,6 +27,8 @@ InversionOptions refinement_objective_options(const InversionOptions& options) {
   if (options.vgg_weights.empty()) refined.losses.chamfer_texture_feature.enabled = false;
   refined.losses.smoothness.enabled = options.refinement.smoothness_weight > 0;
   refined.losses.smoothness.weight = options.refinement.smoothness_weight;
+  const float pixels = float(options.image_size) / float(kInversionImageSize);
+  refined.soft_silhouette_sharpness = options.refinement.silhouette_sharpness * pixels * pixels;
   if (options.refinement.silhouette_weight > 0) {
     refined.losses.iou_mask = {true, options.refinement.silhouette_weight};
   }
@@ -94,7 +96,7 @@ void ShapeRefiner::refine(InversionResult& result, const ProgressCallback& progr
                    {&pose_adam,
                     {settings.pose_learning_rate},
                     &StageLog::pose_learning_rate,
-                    options.fine_tune_camera}};
+                    result.camera_fine_tuned}};
   problem.phase = kRefinePhase;
   PlanarMap offset(base.channels, base.height, base.width);
   problem.evaluate = [&](bool gradient) {

@@ -45,6 +45,10 @@ assert si['remaining'] == r['mesh_checks']['output']['self_intersections'], si
 assert si['status'] == f"remaining {si['remaining']}" if si['remaining'] else \
     si['status'] in ('none found', 'removed by refinement', 'repaired'), si
 assert r['camera_source'] == 'given' and r['class'] == 2
+# A given camera is kept by default (the refinement keeps it too); an estimated one is tuned (below).
+assert r['options']['camera_fine_tuning'] == 'automatic' and r['camera_fine_tuned'] is False
+start = [r['initial_camera']['scale'], *r['initial_camera']['translation']]
+assert start == [r['camera']['scale'], *r['camera']['translation']], (start, r['camera'])
 assert len(r['z']) == 8 and np.allclose(np.load('a/z.npy')[0], r['z'])
 for k in ('chamfer_mask', 'chamfer_texture_pixel', 'latent', 'total'):
     assert k in r['stages'][0]['losses'][0]
@@ -83,7 +87,7 @@ expect_error 'option --frame: must be upright, photo or canonical, got "sideways
   --mask-loss l1 --mask-weight 4 --silhouette-weight 2.5 --spatial-threshold 0.2 --fixed-camera \
   -o ablation --quiet > /dev/null 2> err.txt || fail "reconstruct with ablation options: $(cat err.txt)"
 "$meshinv" reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" --camera inputs/camera.json \
-  --mask-loss iou --texture-loss l1 -o ablation_iou --quiet > /dev/null 2> err.txt \
+  --mask-loss iou --texture-loss l1 --fine-tune-camera -o ablation_iou --quiet > /dev/null 2> err.txt \
   || fail "reconstruct with --mask-loss iou --texture-loss l1: $(cat err.txt)"
 "$py" - <<'PY' || fail "report.json of the ablation options"
 import json
@@ -92,7 +96,8 @@ def camera(c): return [c['scale'], *c['translation'], *c['rotation']]
 o = r['options']
 assert o['chamfer_mask']['enabled'] is False and o['l1_mask'] == {'enabled': True, 'weight': 4.0}, o
 assert o['iou_mask'] == {'enabled': True, 'weight': 2.5}, o
-assert o['fine_tune_camera'] is False and o['chamfer_texture_spatial_threshold'] == 0.2, o
+assert o['camera_fine_tuning'] == 'off' and r['camera_fine_tuned'] is False, o
+assert o['chamfer_texture_spatial_threshold'] == 0.2, o
 assert abs(o['chamfer_texture_spatial_offset'] - (1 - 0.4 ** 2)) < 1e-9, o
 # The camera as given, its quaternion normalised (the rotation the projection used).
 start = camera(r['initial_camera'])
@@ -105,7 +110,8 @@ r = json.load(open('ablation_iou/report.json'))
 o = r['options']
 assert o['iou_mask'] == {'enabled': True, 'weight': 10.0} and not o['chamfer_mask']['enabled'], o
 assert o['l1_texture'] == {'enabled': True, 'weight': 1.0}, o
-assert not o['chamfer_texture_pixel']['enabled'] and o['fine_tune_camera'] is True, o
+assert not o['chamfer_texture_pixel']['enabled'] and o['camera_fine_tuning'] == 'on', o
+assert r['camera_fine_tuned'] is True
 loss = r['stages'][0]['losses'][0]
 assert loss['l1_texture'] > 0 and loss['chamfer_texture_pixel'] == 0, loss
 assert max(abs(a - b) for a, b in zip(camera(r['camera']), camera(r['initial_camera']))) > 1e-4
@@ -122,6 +128,9 @@ expect_error "option --silhouette-weight must be ≥ 0" reconstruct inputs/photo
 expect_error "option --spatial-threshold applies to the Chamfer texture loss only" \
   reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" --texture-loss l1 \
   --spatial-threshold 0.1 -o x
+expect_error "the camera cannot be both kept fixed and fine-tuned" \
+  reconstruct inputs/photo.png --mask inputs/mask.png "${fast[@]}" --fixed-camera \
+  --fine-tune-camera -o x
 [ ! -e x ] || fail "a rejected option left output behind"
 
 # Subdivided output: one Loop level adds a vertex per edge (482 + 1440), texture kept.
@@ -155,6 +164,7 @@ phases = {l.get('phase') for l in lines}
 assert {'camera', 'init', 'stage 1', 'stage 2'} <= phases, phases
 r = json.load(open('c/report.json'))
 assert r['camera_source'] == 'estimated from the mask' and r['camera_estimate']['hypotheses'] > 0
+assert r['camera_fine_tuned'] is True and r['camera'] != r['initial_camera'], r['camera']
 PY
 
 # Batch: one Inverter for the list, items in shards, finished items skipped, a bad item fails alone.

@@ -75,6 +75,8 @@ r = json.load(open('reconstruction/report.json'))
 assert [s['iterations'] for s in r['stages']] == [3, 2, 3] and r['class'] == 2, r['stages']
 assert r['options']['refinement']['iterations'] == 3  # refine_iterations of the script
 assert r['options']['init_samples'] == 4 and r['options']['seed'] == 5
+# The script's given camera, not fine-tuned (fine_tune_camera false, the default).
+assert r['options']['camera_fine_tuning'] == 'automatic' and r['camera_fine_tuned'] is False, r['options']
 # The filter's default frame (upright, as reconstruct's), and the layer is the mesh as written.
 assert r['frame']['name'] == 'upright', r['frame']
 box = lambda f: [(min(c), max(c)) for c in zip(*[tuple(map(float, l.split()[1:4])) for l in open(f) if l.startswith('v ')])]

@@ -281,7 +281,7 @@ TEST_CASE("no-prior fit with the camera fixed keeps the given camera and still m
   const KnownPhoto known = known_photo(16);
   InversionOptions options = small_options();
   options.iterations = {6};
-  options.fine_tune_camera = false;
+  options.camera_fine_tuning = inversion::CameraFineTuning::off;
   DirectFitOptions direct;
   direct.texture_resolution = 16;
   direct.template_rings = 16;

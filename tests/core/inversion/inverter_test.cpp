@@ -50,6 +50,8 @@ InversionOptions fast_options() {
   options.init_samples = 8;
   options.iterations = {20, 20, 10, 10};
   options.refinement.iterations = 0;  // the paper's method: these tests check the latent stages
+  // The reference's tuning of a given camera: the tests start from perturbed cameras.
+  options.camera_fine_tuning = CameraFineTuning::on;
   return options;
 }
 
@@ -177,11 +179,15 @@ TEST_CASE("camera estimated from the mask alone fits the silhouette") {
   InversionOptions options = fast_options();
   options.init_samples = 4;
   options.iterations = {10, 10};
+  options.camera_fine_tuning = CameraFineTuning::automatic;
   Inverter inverter(std::move(generator), options);
   const InversionResult result =
       inverter.invert(prepare_photo(sample.photo, sample.mask, inverter.options().image_size),
                       kClass, std::nullopt);
   REQUIRE(result.camera_estimate);
+  // By default an estimated camera is fine-tuned through the stages.
+  CHECK(result.camera_fine_tuned);
+  CHECK((result.camera.to_vector() - result.initial_camera.to_vector()).norm() > 1e-4f);
   MESSAGE("estimated camera: " << result.camera_estimate->hypotheses << " hypotheses, mask loss "
                                << result.camera_estimate->search_loss << " -> "
                                << result.camera_estimate->refined_loss << ", final IoU "
@@ -241,25 +247,30 @@ TEST_CASE("mask IoU is intersection over union of the two masks") {
   CHECK_THROWS_AS(mask_iou(a, Image(3, 1, 1)), Error);
 }
 
-TEST_CASE("inversion with the camera fixed keeps the given camera and still moves z") {
-  auto generator = test::small_inversion_generator(6);
-  const Sample sample = render_sample(*generator, prior::sample_latent(1, 8, 78, std::nullopt));
+TEST_CASE("inversion keeps a given camera, fixed or by default, and still moves z") {
+  const Sample sample =
+      render_sample(*test::small_inversion_generator(6), prior::sample_latent(1, 8, 78, std::nullopt));
   const PreparedPhoto prepared = prepare_photo(sample.photo, sample.mask);
   const WeakPerspectiveCamera<float> start = perturbed(camera_in_crop(sample.camera, prepared));
-  InversionOptions options = fast_options();
-  options.init_samples = 2;
-  options.iterations = {3, 2};
-  options.fine_tune_camera = false;
-  options.losses.iou_mask = {true, 5.0};  // the silhouette term goes through the loop too
-  Inverter inverter(std::move(generator), options);
-  const InversionResult result = inverter.invert(
-      prepare_photo(sample.photo, sample.mask, inverter.options().image_size), kClass, start);
-  Eigen::Vector4f rotation = start.quaternion;
-  rotation.normalize();
-  CHECK(result.camera.scale == start.scale);
-  CHECK(result.camera.tx == start.tx);
-  CHECK(result.camera.ty == start.ty);
-  CHECK((result.camera.quaternion - rotation).norm() < 1e-6f);
-  CHECK(result.final_losses.iou_mask > 0);
-  CHECK(result.stages[0].losses.front().total != result.final_losses.total);
+  for (const CameraFineTuning policy : {CameraFineTuning::off, CameraFineTuning::automatic}) {
+    CAPTURE(camera_fine_tuning_name(policy));
+    InversionOptions options = fast_options();
+    options.init_samples = 2;
+    options.iterations = {3, 2};
+    options.camera_fine_tuning = policy;
+    options.losses.iou_mask = {true, 5.0};  // the silhouette term goes through the loop too
+    options.refinement.iterations = 3;      // the refinement keeps it too
+    Inverter inverter(test::small_inversion_generator(6), options);
+    const InversionResult result = inverter.invert(
+        prepare_photo(sample.photo, sample.mask, inverter.options().image_size), kClass, start);
+    CHECK_FALSE(result.camera_fine_tuned);
+    Eigen::Vector4f rotation = start.quaternion;
+    rotation.normalize();
+    CHECK(result.camera.scale == start.scale);
+    CHECK(result.camera.tx == start.tx);
+    CHECK(result.camera.ty == start.ty);
+    CHECK((result.camera.quaternion - rotation).norm() < 1e-6f);
+    CHECK(result.final_losses.iou_mask > 0);
+    CHECK(result.stages[0].losses.front().total != result.final_losses.total);
+  }
 }

@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
+#include <limits>
 #include <random>
 
 #include "core/reconstruction/default_model.h"
@@ -141,6 +142,24 @@ TEST_CASE("the refinement raises the mask IoU of a real car photo and keeps the 
   }
 }
 
+TEST_CASE("the refinement's sharp soft silhouette fits the outline closer than the reference's") {
+  // At the reference's σ (scaled to the same width in pixels) the soft IoU is best with the hard
+  // edge inside the mask (inversion_options.h, kRefineSilhouetteSharpness).
+  const PreparedPhoto photo = sample_car(128);
+  InversionOptions reference_edge = tiny_inversion(40);
+  reference_edge.refinement.silhouette_sharpness = render::kSoftSharpness;
+  reconstruction::ReconstructionMethod sharp(reconstruction::default_model_path(),
+                                             tiny_inversion(40));
+  reconstruction::ReconstructionMethod soft(reconstruction::default_model_path(), reference_edge);
+  const InversionResult a = sharp.run(photo, std::nullopt, std::nullopt);
+  const InversionResult b = soft.run(photo, std::nullopt, std::nullopt);
+  MESSAGE("mask IoU " << b.refinement->mask_iou_before << " -> " << b.mask_iou << " (σ "
+                      << render::kSoftSharpness << "), " << a.mask_iou << " (σ "
+                      << kRefineSilhouetteSharpness << ")");
+  CHECK(a.refinement->mask_iou_before == b.refinement->mask_iou_before);
+  CHECK(a.mask_iou > b.mask_iou + 0.005);
+}
+
 TEST_CASE("refinement options are checked") {
   InversionOptions options;
   CHECK_NOTHROW(validate(options));
@@ -155,6 +174,10 @@ TEST_CASE("refinement options are checked") {
   refuses([](RefinementOptions& r) { r.residual_weight = std::nan(""); });
   refuses([](RefinementOptions& r) { r.learning_rate = 0; });
   refuses([](RefinementOptions& r) { r.pose_learning_rate = -1e-3f; });
+  refuses([](RefinementOptions& r) { r.silhouette_sharpness = 0; });
+  refuses([](RefinementOptions& r) {
+    r.silhouette_sharpness = std::numeric_limits<float>::infinity();
+  });
   options.refinement.iterations = 0;
   CHECK_NOTHROW(validate(options));
   try {

@@ -315,7 +315,7 @@ TEST_CASE(
   const test::ScratchFolder folder;
   const JobInputs inputs = write_job_inputs(folder, 5);
   inversion::InversionOptions options = tiny_options();
-  options.fine_tune_camera = false;  // keep the given camera to the end
+  options.camera_fine_tuning = inversion::CameraFineTuning::off;  // keep the given camera to the end
   ReconstructionMethod method(inputs.model, options);
   ReconstructionJob job = job_for(inputs, folder.file("out"));
   job.class_index = 1;
