@@ -13,15 +13,14 @@ Runs with Debian's python3 (python3-torch, numpy); the meshinv tool itself never
 Usage: convert_checkpoint.py CHECKPOINT OUTPUT.safetensors [--state-dict generator_running_avg]
 """
 import argparse
-import json
 import math
 import os
-import struct
 import sys
-import tempfile
 
-import numpy as np
 import torch
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from safetensors_file import write_safetensors  # noqa: E402
 
 ARCHITECTURE = "convmesh_generator"
 BLOCKS = ["blk1", "blk2", "blk3a", "blk3b", "blk4", "blk5", "blk6"]
@@ -123,33 +122,6 @@ def convert_state(state):
         if not torch.isfinite(tensor).all():
             raise ConversionError(f"{name} holds non-finite values")
     return metadata, [(name, tensor.contiguous().numpy()) for name, tensor in tensors]
-
-
-def write_safetensors(path, metadata, tensors):
-    header = {"__metadata__": metadata}
-    offset = 0
-    for name, array in tensors:
-        header[name] = {"dtype": "F32", "shape": list(array.shape),
-                        "data_offsets": [offset, offset + array.nbytes]}
-        offset += array.nbytes
-    text = json.dumps(header, separators=(",", ":")).encode()
-    text += b" " * ((8 - len(text) % 8) % 8)
-    folder = os.path.dirname(os.path.abspath(path))
-    handle, temporary = tempfile.mkstemp(dir=folder, suffix=".partial")
-    try:
-        with os.fdopen(handle, "wb") as out:
-            out.write(struct.pack("<Q", len(text)))
-            out.write(text)
-            for _, array in tensors:
-                out.write(np.ascontiguousarray(array, dtype="<f4").tobytes())
-        # mkstemp creates the file 0600; a model file is as readable as any other output.
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(temporary, 0o666 & ~umask)
-        os.replace(temporary, path)
-    except BaseException:
-        os.unlink(temporary)
-        raise
 
 
 def checked_tensor(state, name, shape, architecture):
