@@ -50,6 +50,7 @@ add_library(meshinv_core STATIC
   nn/space_to_depth.cpp
   nn/padding.cpp
   nn/pooling.cpp
+  nn/resize_bilinear.cpp
   nn/safetensors.cpp
   nn/spectral_norm.cpp
   nn/state_dict.cpp

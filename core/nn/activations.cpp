@@ -60,4 +60,19 @@ void tanh_backward(const Tensor& y, const Tensor& dy, Tensor& dx) {
   for_each_element(y.size(), [=](Eigen::Index i) { result[i] = g[i] * (1.0f - out[i] * out[i]); });
 }
 
+void sigmoid(const Tensor& x, Tensor& y) {
+  if (&x != &y) y.resize(x.shape());
+  const float* in = x.data();
+  float* out = y.data();
+  for_each_element(x.size(), [=](Eigen::Index i) { out[i] = 1.0f / (1.0f + std::exp(-in[i])); });
+}
+
+void sigmoid_backward(const Tensor& y, const Tensor& dy, Tensor& dx) {
+  check_shape(dy, y.shape(), "sigmoid output gradient");
+  if (&dx != &dy) dx.resize(y.shape());
+  const float *out = y.data(), *g = dy.data();
+  float* result = dx.data();
+  for_each_element(y.size(), [=](Eigen::Index i) { result[i] = g[i] * out[i] * (1.0f - out[i]); });
+}
+
 }  // namespace meshinv::nn

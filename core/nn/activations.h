@@ -19,4 +19,9 @@ void tanh(const Tensor& x, Tensor& y);
 // dx = dy·(1 − y²), y: the forward output.
 void tanh_backward(const Tensor& y, const Tensor& dy, Tensor& dx);
 
+// y = 1 / (1 + e^−x) (IS-Net's output); in place is allowed.
+void sigmoid(const Tensor& x, Tensor& y);
+// dx = dy·y·(1 − y), y: the forward output.
+void sigmoid_backward(const Tensor& y, const Tensor& dy, Tensor& dx);
+
 }  // namespace meshinv::nn

@@ -21,6 +21,9 @@ constexpr Eigen::Index kBandColumnFloats = Eigen::Index(1) << 18;
 constexpr int kWinogradMinChannels = 16;
 constexpr Eigen::Index kWinogradMinPlane = 64 * 32;
 
+// Rows (or columns) a kernel of `size` taps spaced `dilation` apart spans.
+int extent(int size, int dilation) { return dilation * (size - 1) + 1; }
+
 using StridedMap = Eigen::Map<MatrixXfR, 0, Eigen::OuterStride<>>;
 using ConstStridedMap = Eigen::Map<const MatrixXfR, 0, Eigen::OuterStride<>>;
 
@@ -44,8 +47,10 @@ Conv2d::Conv2d(const std::string& name, int in_channels, int out_channels,
                const Conv2dOptions& options)
     : in_(in_channels), out_(out_channels), options_(options) {
   if (in_ < 1 || out_ < 1 || options.kernel_h < 1 || options.kernel_w < 1 || options.stride_h < 1 ||
-      options.stride_w < 1 || options.pad_h < 0 || options.pad_w < 0) {
-    throw Error(name + ": invalid convolution (channels, kernel and stride must be positive)");
+      options.stride_w < 1 || options.pad_h < 0 || options.pad_w < 0 || options.dilation_h < 1 ||
+      options.dilation_w < 1) {
+    throw Error(name +
+                ": invalid convolution (channels, kernel, stride and dilation must be positive)");
   }
   weight.name = name + ".weight";
   weight.resize({out_, in_, options.kernel_h, options.kernel_w});
@@ -59,8 +64,9 @@ Conv2d::Conv2d(const std::string& name, int in_channels, int out_channels,
 
 Shape Conv2d::output_shape(const Shape& input) const {
   const Conv2dOptions& o = options_;
-  return {input.n, out_, (input.h + 2 * o.pad_h - o.kernel_h) / o.stride_h + 1,
-          (input.w + 2 * o.pad_w - o.kernel_w) / o.stride_w + 1};
+  return {input.n, out_,
+          (input.h + 2 * o.pad_h - extent(o.kernel_h, o.dilation_h)) / o.stride_h + 1,
+          (input.w + 2 * o.pad_w - extent(o.kernel_w, o.dilation_w)) / o.stride_w + 1};
 }
 
 double Conv2d::forward_flops(const Shape& input) const {
@@ -79,11 +85,14 @@ bool Conv2d::is_pointwise() const {
          o.pad_w == 0;
 }
 
+bool Conv2d::is_dilated() const { return options_.dilation_h != 1 || options_.dilation_w != 1; }
+
 bool Conv2d::uses_winograd(const Shape& input) const {
   const Conv2dOptions& o = options_;
-  return o.kernel_h == 3 && o.kernel_w == 3 && o.stride_h == 1 && o.stride_w == 1 && o.pad_h == 1 &&
-         o.pad_w == 1 && o.mode_h == PaddingMode::zeros && in_ >= kWinogradMinChannels &&
-         out_ >= kWinogradMinChannels && Eigen::Index(input.h) * input.w >= kWinogradMinPlane;
+  return !is_dilated() && o.kernel_h == 3 && o.kernel_w == 3 && o.stride_h == 1 &&
+         o.stride_w == 1 && o.pad_h == 1 && o.pad_w == 1 && o.mode_h == PaddingMode::zeros &&
+         in_ >= kWinogradMinChannels && out_ >= kWinogradMinChannels &&
+         Eigen::Index(input.h) * input.w >= kWinogradMinPlane;
 }
 
 void Conv2d::plan_winograd(const Shape& input) {
@@ -124,7 +133,8 @@ void Conv2d::check_input(const Shape& input) const {
     throw Error(weight.name + ": input has " + std::to_string(input.c) +
                 " channels, the layer takes " + std::to_string(in_));
   }
-  if (input.h + 2 * o.pad_h < o.kernel_h || input.w + 2 * o.pad_w < o.kernel_w || input.n < 1) {
+  if (input.h + 2 * o.pad_h < extent(o.kernel_h, o.dilation_h) ||
+      input.w + 2 * o.pad_w < extent(o.kernel_w, o.dilation_w) || input.n < 1) {
     throw Error(weight.name + ": input " + input.to_string() + " is smaller than the kernel");
   }
   // Replicate and circular padding read real rows/columns: PyTorch requires pad < size for
@@ -151,16 +161,16 @@ void Conv2d::plan_bands(const Shape& input) {
   for (int kx = 0; kx < o.kernel_w; ++kx) {
     for (int x = 0; x < output_.w; ++x) {
       column_source_[size_t(kx) * output_.w + x] =
-          padded_source(x * o.stride_w - o.pad_w + kx, input.w, o.mode_w);
+          padded_source(x * o.stride_w - o.pad_w + kx * o.dilation_w, input.w, o.mode_w);
     }
   }
-  // Per kernel column, the output columns whose input column is c·stride − pad + kx, inside the
-  // input (stride 1 only): those copy/add as one contiguous run.
+  // Per kernel column, the output columns whose input column is c·stride − pad + kx·dilation,
+  // inside the input (stride 1 only): those copy/add as one contiguous run.
   interior_.assign(size_t(o.kernel_w), {0, 0});
   if (o.stride_w == 1) {
     for (int kx = 0; kx < o.kernel_w; ++kx) {
-      const int begin = std::clamp(o.pad_w - kx, 0, output_.w);
-      const int end = std::clamp(input.w + o.pad_w - kx, begin, output_.w);
+      const int begin = std::clamp(o.pad_w - kx * o.dilation_w, 0, output_.w);
+      const int end = std::clamp(input.w + o.pad_w - kx * o.dilation_w, begin, output_.w);
       interior_[size_t(kx)] = {begin, end};
     }
   }
@@ -182,8 +192,8 @@ void Conv2d::gather_columns(const Tensor& x, const Band& band, float* columns) c
         float* row = columns + (Eigen::Index(ci * o.kernel_h + ky) * o.kernel_w + kx) * band_size;
         const int* source = column_source_.data() + size_t(kx) * wo;
         for (int r = 0; r < band.rows; ++r, row += wo) {
-          const int sy =
-              padded_source((band.first_row + r) * o.stride_h - o.pad_h + ky, x.h(), o.mode_h);
+          const int sy = padded_source(
+              (band.first_row + r) * o.stride_h - o.pad_h + ky * o.dilation_h, x.h(), o.mode_h);
           if (sy < 0) {
             std::fill(row, row + wo, 0.0f);
             continue;
@@ -215,8 +225,8 @@ void Conv2d::scatter_columns(const float* column_gradient, const Band& band,
             column_gradient + (Eigen::Index(ci * o.kernel_h + ky) * o.kernel_w + kx) * band_size;
         const int* source = column_source_.data() + size_t(kx) * wo;
         for (int r = 0; r < band.rows; ++r, row += wo) {
-          const int sy =
-              padded_source((band.first_row + r) * o.stride_h - o.pad_h + ky, input.h, o.mode_h);
+          const int sy = padded_source(
+              (band.first_row + r) * o.stride_h - o.pad_h + ky * o.dilation_h, input.h, o.mode_h);
           if (sy < 0) continue;
           float* in = plane + Eigen::Index(sy) * input.w;
           const auto [begin, end] = interior_[size_t(kx)];
@@ -556,7 +566,7 @@ void Conv2d::backward(const Tensor& dy, Tensor* dx, bool weight_gradients) {
       }
     }
     narrow_conv2d(dy, adjoint_weight_, nullptr, options_, *dx);
-  } else if (options_.stride_h == 1 && options_.stride_w == 1) {
+  } else if (options_.stride_h == 1 && options_.stride_w == 1 && !is_dilated()) {
     input_gradient_gather(dy, *dx);
   } else {
     input_gradient_scatter(dy, *dx);

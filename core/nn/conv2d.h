@@ -33,6 +33,9 @@ struct Conv2dOptions {
   int pad_h = 0, pad_w = 0;  // rows / columns read beyond each side
   PaddingMode mode_h = PaddingMode::zeros, mode_w = PaddingMode::zeros;
   bool bias = true;
+  // Spacing of the kernel taps (PyTorch's dilation): IS-Net's 3×3 layers with 2, 4 and 8. Dilated
+  // layers run on the im2col product, forward and backward (input gradient in scatter form).
+  int dilation_h = 1, dilation_w = 1;
 };
 
 class Conv2d {
@@ -40,8 +43,9 @@ class Conv2d {
   // weight: out × in × kernel_h × kernel_w, bias: out; both start at zero.
   Conv2d(const std::string& name, int in_channels, int out_channels, const Conv2dOptions& options);
 
-  // x: N × in × H × W → y: N × out × Ho × Wo with Ho = (H + 2·pad_h − kernel_h)/stride_h + 1
-  // (likewise Wo). Caches &x for backward: x must stay alive and unchanged until then.
+  // x: N × in × H × W → y: N × out × Ho × Wo with
+  // Ho = (H + 2·pad_h − dilation_h·(kernel_h − 1) − 1)/stride_h + 1 (likewise Wo). Caches &x for
+  // backward: x must stay alive and unchanged until then.
   void forward(const Tensor& x, Tensor& y);
   // For dy (N × out × Ho × Wo): writes the input gradient into *dx (skipped when null) and, when
   // `weight_gradients`, adds dL/dW and dL/db to the parameters' gradients.
@@ -76,6 +80,7 @@ class Conv2d {
   void check_input(const Shape& input) const;
   void plan_bands(const Shape& input);
   bool is_pointwise() const;
+  bool is_dilated() const;
   // Whether forward and input gradient for this input run as Winograd correlations.
   bool uses_winograd(const Shape& input) const;
   void plan_winograd(const Shape& input);

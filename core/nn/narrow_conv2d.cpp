@@ -129,9 +129,9 @@ void backward(const Tensor& dy, const Tensor& weight, PaddingMode mode_w, Tensor
 
 bool narrow_conv2d_applies(const Conv2dOptions& o, int out_channels) {
   const bool odd_square = o.kernel_h == o.kernel_w && (o.kernel_h == 3 || o.kernel_h == 5);
-  return odd_square && o.stride_h == 1 && o.stride_w == 1 && o.pad_h == o.kernel_h / 2 &&
-         o.pad_w == o.kernel_w / 2 && o.mode_h == PaddingMode::zeros &&
-         out_channels <= kMaxNarrowOutputs;
+  return odd_square && o.dilation_h == 1 && o.dilation_w == 1 && o.stride_h == 1 &&
+         o.stride_w == 1 && o.pad_h == o.kernel_h / 2 && o.pad_w == o.kernel_w / 2 &&
+         o.mode_h == PaddingMode::zeros && out_channels <= kMaxNarrowOutputs;
 }
 
 void narrow_conv2d(const Tensor& x, const Tensor& weight, const float* bias,

@@ -104,9 +104,14 @@ int pooled_size(int size, int kernel, int stride, int padding, const char* what,
 
 }  // namespace
 
-void max_pool(const Tensor& x, int kernel, int stride, Tensor& y) {
-  const int ho = pooled_size(x.h(), kernel, stride, 0, "max pooling", x.shape());
-  const int wo = pooled_size(x.w(), kernel, stride, 0, "max pooling", x.shape());
+void max_pool(const Tensor& x, int kernel, int stride, Tensor& y, PoolRounding rounding) {
+  const auto windows = [&](int size) {
+    const int whole = pooled_size(size, kernel, stride, 0, "max pooling", x.shape());
+    if (rounding == PoolRounding::floor) return whole;
+    const int any = (size - kernel + stride - 1) / stride + 1;
+    return (any - 1) * stride < size ? any : any - 1;
+  };
+  const int ho = windows(x.h()), wo = windows(x.w());
   y.resize(x.n(), x.c(), ho, wo);
   const int planes = x.n() * x.c();
 #pragma omp parallel for schedule(static) if (x.size() > (1 << 16))
@@ -114,11 +119,13 @@ void max_pool(const Tensor& x, int kernel, int stride, Tensor& y) {
     const float* in = x.data() + Eigen::Index(p) * x.plane_size();
     float* out = y.data() + Eigen::Index(p) * ho * wo;
     for (int i = 0; i < ho; ++i) {
+      const int rows = std::min(kernel, x.h() - i * stride);
       for (int j = 0; j < wo; ++j) {
+        const int columns = std::min(kernel, x.w() - j * stride);
         float best = in[Eigen::Index(i * stride) * x.w() + j * stride];
-        for (int a = 0; a < kernel; ++a) {
+        for (int a = 0; a < rows; ++a) {
           const float* row = in + Eigen::Index(i * stride + a) * x.w() + j * stride;
-          for (int b = 0; b < kernel; ++b) best = std::max(best, row[b]);
+          for (int b = 0; b < columns; ++b) best = std::max(best, row[b]);
         }
         out[i * wo + j] = best;
       }

@@ -28,9 +28,16 @@ class MaxPool2x2 {
   std::vector<int> argmax_;  // per output element: index inside its input plane
 };
 
-// F.max_pool2d(x, kernel, stride) without padding: y is N × C × ((H − kernel)/stride + 1) ×
-// ((W − kernel)/stride + 1), each the maximum of its window.
-void max_pool(const Tensor& x, int kernel, int stride, Tensor& y);
+// How many windows a pooling counts along an axis: whole ones only (PyTorch's default), or also
+// a last one that hangs over the end (ceil_mode=True; IS-Net's 2 × 2 pools, ONNX MaxPool
+// ceil_mode = 1), which takes the maximum of the inputs it covers.
+enum class PoolRounding { floor, ceil };
+
+// F.max_pool2d(x, kernel, stride, ceil_mode) without padding: y is N × C × Ho × Wo with
+// Ho = ⌊(H − kernel)/stride⌋ + 1 (⌈…⌉ with `ceil`, PyTorch dropping a last window that would
+// start outside x), each the maximum of its window. Needs H, W ≥ kernel.
+void max_pool(const Tensor& x, int kernel, int stride, Tensor& y,
+              PoolRounding rounding = PoolRounding::floor);
 // F.avg_pool2d(x, kernel, stride, padding) with count_include_pad=True (PyTorch's default): the
 // zero padding counts, so every window is divided by kernel². y is N × C ×
 // ((H + 2·padding − kernel)/stride + 1) × (likewise for W).

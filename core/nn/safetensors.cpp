@@ -1,10 +1,12 @@
 #include "core/nn/safetensors.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -23,6 +25,20 @@ int dtype_size(const std::string& dtype) {
       {"I8", 1},  {"U64", 8}, {"U32", 4}, {"U16", 2},  {"U8", 1},  {"BOOL", 1}};
   const auto it = sizes.find(dtype);
   return it == sizes.end() ? 0 : it->second;
+}
+
+// IEEE 754 binary16 → binary32, exact (every half is a float): sign, then normal numbers rebias
+// the exponent, subnormals are m·2⁻²⁴, all-ones exponents are infinities and NaNs.
+float half_to_float(uint16_t bits) {
+  const float sign = (bits & 0x8000u) ? -1.0f : 1.0f;
+  const int exponent = (bits >> 10) & 0x1f;
+  const int mantissa = bits & 0x3ff;
+  if (exponent == 0) return sign * std::ldexp(float(mantissa), -24);
+  if (exponent == 31) {
+    return mantissa == 0 ? sign * std::numeric_limits<float>::infinity()
+                         : std::numeric_limits<float>::quiet_NaN();
+  }
+  return sign * std::ldexp(float(mantissa | 0x400), exponent - 25);
 }
 
 uint64_t little_endian_u64(const char* bytes) {
@@ -193,30 +209,64 @@ const std::vector<int64_t>& SafetensorsReader::shape(const std::string& name) co
   return it->second.shape;
 }
 
-void SafetensorsReader::read(const std::string& name, const std::vector<int64_t>& file_shape,
-                             Tensor& out, const Shape& out_shape) {
+SafetensorsReader::Entry& SafetensorsReader::checked_entry(const std::string& name,
+                                                           const std::vector<std::string>& dtypes,
+                                                           const std::vector<int64_t>& file_shape,
+                                                           const Shape& out_shape) {
   const auto it = entries_.find(name);
   if (it == entries_.end()) throw file_error(label_, "tensor \"" + name + "\" is missing");
   Entry& entry = it->second;
   const std::string where = "tensor \"" + name + "\": ";
-  if (entry.dtype != "F32")
-    throw file_error(label_, where + "dtype " + entry.dtype + ", expected F32");
+  if (std::find(dtypes.begin(), dtypes.end(), entry.dtype) == dtypes.end()) {
+    std::string expected;
+    for (const std::string& dtype : dtypes) expected += (expected.empty() ? "" : " or ") + dtype;
+    throw file_error(label_, where + "dtype " + entry.dtype + ", expected " + expected);
+  }
   if (entry.shape != file_shape) {
     throw file_error(label_, where + "shape " + shape_string(entry.shape) + ", expected " +
                                  shape_string(file_shape));
   }
-  if (uint64_t(out_shape.count()) * 4 != entry.end - entry.begin) {
+  if (uint64_t(out_shape.count()) * uint64_t(dtype_size(entry.dtype)) != entry.end - entry.begin) {
     throw file_error(label_, where + "does not fill " + out_shape.to_string());
   }
-  out.resize(out_shape);
-  std::memcpy(out.data(), bytes_.data() + data_start_ + entry.begin, entry.end - entry.begin);
+  return entry;
+}
+
+void SafetensorsReader::check_finite(const std::string& name, const Tensor& out) const {
   for (Eigen::Index i = 0; i < out.size(); ++i) {
     if (!std::isfinite(out.data()[i])) {
-      throw file_error(label_, where + "holds a non-finite value (" +
+      throw file_error(label_, "tensor \"" + name + "\": holds a non-finite value (" +
                                    std::to_string(out.data()[i]) + ") at element " +
                                    std::to_string(i));
     }
   }
+}
+
+void SafetensorsReader::read(const std::string& name, const std::vector<int64_t>& file_shape,
+                             Tensor& out, const Shape& out_shape) {
+  Entry& entry = checked_entry(name, {"F32"}, file_shape, out_shape);
+  out.resize(out_shape);
+  std::memcpy(out.data(), bytes_.data() + data_start_ + entry.begin, entry.end - entry.begin);
+  check_finite(name, out);
+  entry.read = true;
+}
+
+void SafetensorsReader::read_widened(const std::string& name,
+                                     const std::vector<int64_t>& file_shape, Tensor& out,
+                                     const Shape& out_shape) {
+  Entry& entry = checked_entry(name, {"F32", "F16"}, file_shape, out_shape);
+  if (entry.dtype == "F32") {
+    read(name, file_shape, out, out_shape);
+    return;
+  }
+  out.resize(out_shape);
+  const char* source = bytes_.data() + data_start_ + entry.begin;
+  for (Eigen::Index i = 0; i < out.size(); ++i) {
+    uint16_t bits = 0;
+    std::memcpy(&bits, source + 2 * i, 2);
+    out.data()[i] = half_to_float(bits);
+  }
+  check_finite(name, out);
   entry.read = true;
 }
 

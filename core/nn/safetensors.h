@@ -42,6 +42,10 @@ class SafetensorsReader {
   // holds only finite values. Marks it as read.
   void read(const std::string& name, const std::vector<int64_t>& file_shape, Tensor& out,
             const Shape& out_shape);
+  // The same for a tensor stored as F32 or F16 (IS-Net's weights ship in half precision): half
+  // values are widened to float32 exactly, infinities and NaNs refused as read() does.
+  void read_widened(const std::string& name, const std::vector<int64_t>& file_shape, Tensor& out,
+                    const Shape& out_shape);
   // Throws naming the first tensor that no read() asked for.
   void check_all_read() const;
 
@@ -56,6 +60,11 @@ class SafetensorsReader {
   };
   SafetensorsReader() = default;
   void parse();
+  // The entry `name` after checking that it exists, has one of `dtypes` and the shape
+  // `file_shape`, and that its data fill `out_shape`.
+  Entry& checked_entry(const std::string& name, const std::vector<std::string>& dtypes,
+                       const std::vector<int64_t>& file_shape, const Shape& out_shape);
+  void check_finite(const std::string& name, const Tensor& out) const;
 
   std::string label_;
   std::string bytes_;

@@ -20,8 +20,8 @@ std::vector<int> phase_sources(int stride, int size, int input_size, int pad, Pa
 }  // namespace
 
 bool space_to_depth_applies(const Conv2dOptions& o) {
-  return (o.stride_h > 1 || o.stride_w > 1) && o.kernel_h % o.stride_h == 0 &&
-         o.kernel_w % o.stride_w == 0;
+  return (o.stride_h > 1 || o.stride_w > 1) && o.dilation_h == 1 && o.dilation_w == 1 &&
+         o.kernel_h % o.stride_h == 0 && o.kernel_w % o.stride_w == 0;
 }
 
 Conv2dOptions space_to_depth_options(const Conv2dOptions& o) {

@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include "core/nn/pooling.h"
 #include "core/nn/upsample.h"
 #include "tests/core/nn/gradient_check.h"
@@ -58,6 +60,18 @@ TEST_CASE("pointwise activation backward passes match central differences") {
       [&] {
         Tensor out;
         tanh(x, out);
+        return test::dot(out, upstream);
+      },
+      rng);
+
+  sigmoid(x, y);
+  CHECK(y.data()[1] == doctest::Approx(1.0 / (1.0 + std::exp(-double(x.data()[1])))));
+  sigmoid_backward(y, upstream, dx);
+  test::check_directional_derivatives(
+      "sigmoid", x, dx,
+      [&] {
+        Tensor out;
+        sigmoid(x, out);
         return test::dot(out, upstream);
       },
       rng);

@@ -23,8 +23,10 @@ Tensor naive_conv(const Tensor& x, const Conv2d& conv) {
           for (int ci = 0; ci < x.c(); ++ci) {
             for (int ky = 0; ky < o.kernel_h; ++ky) {
               for (int kx = 0; kx < o.kernel_w; ++kx) {
-                const int sy = padded_source(i * o.stride_h - o.pad_h + ky, x.h(), o.mode_h);
-                const int sx = padded_source(j * o.stride_w - o.pad_w + kx, x.w(), o.mode_w);
+                const int sy =
+                    padded_source(i * o.stride_h - o.pad_h + ky * o.dilation_h, x.h(), o.mode_h);
+                const int sx =
+                    padded_source(j * o.stride_w - o.pad_w + kx * o.dilation_w, x.w(), o.mode_w);
                 if (sy < 0 || sx < 0) continue;
                 sum += double(w.at(co, ci, ky, kx)) * x.at(b, ci, sy, sx);
               }
@@ -94,6 +96,28 @@ const Case kCases[] = {
      {1, 3, 8, 7},
      5,
      {3, 3, 1, 1, 1, 1, PaddingMode::zeros, PaddingMode::zeros, false}},
+    // IS-Net's dilated layers (padding = dilation keeps the size), at sizes where the taps reach
+    // past both borders, and a wide one (16 in and out: not Winograd, not the few-output kernel).
+    {"3x3 dilation 2 zero",
+     {2, 5, 9, 8},
+     6,
+     {3, 3, 1, 1, 2, 2, PaddingMode::zeros, PaddingMode::zeros, true, 2, 2}},
+    {"3x3 dilation 8 zero on a 6 x 7 map",
+     {1, 4, 6, 7},
+     3,
+     {3, 3, 1, 1, 8, 8, PaddingMode::zeros, PaddingMode::zeros, true, 8, 8}},
+    {"3x3 dilation 4 sixteen channels",
+     {1, 16, 16, 16},
+     16,
+     {3, 3, 1, 1, 4, 4, PaddingMode::zeros, PaddingMode::zeros, true, 4, 4}},
+    {"3x3 dilation 3x2 stride 2 replicate x",
+     {2, 3, 11, 10},
+     4,
+     {3, 3, 2, 2, 1, 3, PaddingMode::zeros, PaddingMode::replicate, true, 3, 2}},
+    {"2x2 dilation 2 one output",
+     {1, 3, 7, 7},
+     1,
+     {2, 2, 1, 1, 1, 1, PaddingMode::zeros, PaddingMode::zeros, true, 2, 2}},
 };
 
 }  // namespace
@@ -175,4 +199,12 @@ TEST_CASE("conv2d rejects inputs it cannot read by name") {
   CHECK_THROWS_WITH_AS(conv.forward(Tensor(1, 4, 1, 8), y),
                        doctest::Contains("smaller than the kernel"), Error);
   CHECK_THROWS_AS(Conv2d("bad", 0, 4, {}), Error);
+  Conv2dOptions dilated;
+  dilated.dilation_h = 0;
+  CHECK_THROWS_WITH_AS(Conv2d("bad", 4, 4, dilated), doctest::Contains("dilation"), Error);
+  // A 3 × 3 kernel with dilation 4 spans 9 rows: an unpadded 8-row input is too small.
+  dilated.dilation_h = dilated.dilation_w = 4;
+  Conv2d wide("wide", 4, 4, dilated);
+  CHECK_THROWS_WITH_AS(wide.forward(Tensor(1, 4, 8, 9), y),
+                       doctest::Contains("smaller than the kernel"), Error);
 }

@@ -2,6 +2,7 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -154,4 +155,36 @@ TEST_CASE("safetensors writer refuses inconsistent tensors and leaves no file") 
   CHECK_THROWS_AS(
       write_safetensors(folder.file("m.safetensors"), {}, {{"a", {6}, &a}, {"a", {6}, &a}}), Error);
   CHECK(folder.entries().empty());
+}
+
+TEST_CASE("half-precision tensors are widened exactly, and their non-finite values refused") {
+  const test::ScratchFolder folder;
+  const std::string path = folder.file("half.safetensors");
+  // 1, −2, 65504 (the largest half), 2⁻²⁴ (the smallest subnormal), 0.333251953125 (0x3555), −0.
+  const uint16_t halves[] = {0x3c00, 0xc000, 0x7bff, 0x0001, 0x3555, 0x8000};
+  std::string data(sizeof halves, '\0');
+  std::memcpy(data.data(), halves, data.size());
+  write_raw(path, R"({"w":{"dtype":"F16","shape":[2,3],"data_offsets":[0,12]}})", data);
+  SafetensorsReader reader(path);
+  Tensor t;
+  reader.read_widened("w", {2, 3}, t, {2, 3, 1, 1});
+  const float expected[] = {1.0f, -2.0f, 65504.0f, 5.9604644775390625e-8f, 0.333251953125f, -0.0f};
+  for (int i = 0; i < 6; ++i) CHECK(t.data()[i] == expected[i]);
+  CHECK(std::signbit(t.data()[5]));
+  reader.check_all_read();
+  // read() itself keeps insisting on float32.
+  CHECK_THROWS_WITH_AS(reader.read("w", {2, 3}, t, {2, 3, 1, 1}),
+                       doctest::Contains("dtype F16, expected F32"), Error);
+
+  const uint16_t infinite[] = {0x3c00, 0x7c00};
+  data.assign(sizeof infinite, '\0');
+  std::memcpy(data.data(), infinite, data.size());
+  write_raw(path, R"({"w":{"dtype":"F16","shape":[2],"data_offsets":[0,4]}})", data);
+  SafetensorsReader bad(path);
+  CHECK_THROWS_WITH_AS(bad.read_widened("w", {2}, t, {2, 1, 1, 1}),
+                       doctest::Contains("non-finite value (inf) at element 1"), Error);
+  write_raw(path, R"({"w":{"dtype":"I16","shape":[2],"data_offsets":[0,4]}})", data);
+  SafetensorsReader integer(path);
+  CHECK_THROWS_WITH_AS(integer.read_widened("w", {2}, t, {2, 1, 1, 1}),
+                       doctest::Contains("dtype I16, expected F32 or F16"), Error);
 }
