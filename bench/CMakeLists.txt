@@ -39,3 +39,8 @@ target_link_libraries(pseudogt_bench PRIVATE meshinv::core benchmark::benchmark 
 add_executable(train_timing train_timing.cpp)
 meshinv_target_warnings(train_timing)
 target_link_libraries(train_timing PRIVATE meshinv::core meshinv::test_support)
+
+# IS-Net segmentation, warm and cold, and its load (docs/performance.md, docs/segmentation.md).
+add_executable(segment_bench segment_bench.cpp)
+meshinv_target_warnings(segment_bench)
+target_link_libraries(segment_bench PRIVATE meshinv::segment benchmark::benchmark)

@@ -152,6 +152,20 @@ target_link_libraries(meshinv_dataset_render
 target_compile_definitions(meshinv_dataset_render PRIVATE
   MESHINV_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
 
+# IS-Net, the segmenter that makes a mask from a photo (docs/segmentation.md), on meshinv::core's
+# layers; its model is fetched at set-up (scripts/fetch-segmenter.sh), never installed by the build.
+add_library(meshinv_segment STATIC
+  segment/default_segmenter.cpp
+  segment/isnet.cpp
+  segment/isnet_graph.cpp
+)
+add_library(meshinv::segment ALIAS meshinv_segment)
+meshinv_target_warnings(meshinv_segment)
+target_link_libraries(meshinv_segment PUBLIC meshinv::core
+  PRIVATE OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+set_source_files_properties(segment/default_segmenter.cpp PROPERTIES COMPILE_DEFINITIONS
+  "MESHINV_INSTALLED_MODELS_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/meshinv/models\";MESHINV_SOURCE_SEGMENTER_DIR=\"${PROJECT_SOURCE_DIR}/data/models\"")
+
 # Building a pseudo-GT set (`meshinv pseudogt`, docs/pseudogt.md): the inputs, the per-view and
 # per-asset fits, the items and the set's summary. Apart from meshinv::core because the shape
 # metrics use the CGAL metrics of geometry/metrics.

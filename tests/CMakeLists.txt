@@ -81,6 +81,7 @@ add_executable(meshinv_tests
   core/render/texture_splats_test.cpp
   core/render/turntable_test.cpp
   core/render/turntable_files_test.cpp
+  core/segment/isnet_test.cpp
   geometry/assets/canonical_frame_test.cpp
   geometry/assets/texture_atlas_test.cpp
   core/train/gan_losses_test.cpp
@@ -136,7 +137,8 @@ set_source_files_properties(plugin/meshinv_facade_test.cpp PROPERTIES COMPILE_DE
   "MESHINV_CLI=\"$<TARGET_FILE:meshinv>\"")
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(meshinv_tests PRIVATE meshinv::core meshinv::assets meshinv::postprocess meshinv::pseudogt meshinv::dataset_render
-  meshinv::reconstruction meshinv::evaluation meshinv_plugin_facade doctest::doctest nlohmann_json::nlohmann_json)
+  meshinv::reconstruction meshinv::evaluation meshinv::segment meshinv_plugin_facade doctest::doctest
+  nlohmann_json::nlohmann_json)
 # Only the renderer test opens parallel regions of its own (a backward nested in one); the other
 # files keep their flags (and their ccache entries).
 find_package(OpenMP REQUIRED)
@@ -296,6 +298,49 @@ set_tests_properties("oracle: run generator" PROPERTIES
   FIXTURES_REQUIRED oracle_model FIXTURES_SETUP oracle_outputs SKIP_RETURN_CODE 77)
 set_tests_properties("oracle: generator vs official outputs" PROPERTIES
   FIXTURES_REQUIRED oracle_outputs SKIP_RETURN_CODE 77)
+
+# IS-Net (docs/segmentation.md): a tiny random-weights network laid out like the real export,
+# built with python3-onnx and converted by tools/convert_isnet.py, against the ONNX graph evaluated
+# in PyTorch; then the real model (scripts/fetch-segmenter.sh) on a real photo, skipped (77) when it
+# has not been fetched.
+add_executable(isnet_parity_dump parity/isnet_parity_dump.cpp)
+meshinv_target_warnings(isnet_parity_dump)
+target_link_libraries(isnet_parity_dump PRIVATE meshinv::segment meshinv::reconstruction)
+set(isnet_dir ${MESHINV_TEST_SCRATCH_DIR}/isnet_parity)
+set(isnet_reference ${CMAKE_CURRENT_SOURCE_DIR}/parity/reference_isnet.py)
+add_test(NAME "parity: isnet folder" COMMAND ${CMAKE_COMMAND} -E make_directory ${isnet_dir})
+add_test(NAME "parity: tiny isnet onnx" COMMAND ${MESHINV_TORCH_PYTHON} ${isnet_reference}
+  make ${isnet_dir})
+add_test(NAME "parity: convert tiny isnet" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${PROJECT_SOURCE_DIR}/tools/convert_isnet.py ${isnet_dir}/model.onnx ${isnet_dir}/model.safetensors)
+add_test(NAME "parity: run tiny isnet" COMMAND isnet_parity_dump ${isnet_dir}/model.safetensors
+  ${isnet_dir}/input.npy ${isnet_dir}/ours.npy)
+add_test(NAME "parity: tiny isnet vs PyTorch" COMMAND ${MESHINV_TORCH_PYTHON} ${isnet_reference}
+  compare ${isnet_dir}/model.onnx ${isnet_dir}/input.npy ${isnet_dir}/ours.npy 1e-5)
+set_tests_properties("parity: isnet folder" PROPERTIES FIXTURES_SETUP isnet_folder)
+set_tests_properties("parity: tiny isnet onnx" PROPERTIES
+  FIXTURES_REQUIRED isnet_folder FIXTURES_SETUP isnet_onnx)
+set_tests_properties("parity: convert tiny isnet" PROPERTIES
+  FIXTURES_REQUIRED isnet_onnx FIXTURES_SETUP isnet_model)
+set_tests_properties("parity: run tiny isnet" PROPERTIES
+  FIXTURES_REQUIRED isnet_model FIXTURES_SETUP isnet_outputs)
+set_tests_properties("parity: tiny isnet vs PyTorch" PROPERTIES FIXTURES_REQUIRED isnet_outputs)
+
+set(MESHINV_SEGMENTER_DIR ${PROJECT_SOURCE_DIR}/data/models CACHE PATH
+  "Where scripts/fetch-segmenter.sh wrote isnet.safetensors and isnet.onnx; real-model tests skip without")
+add_test(NAME "parity: real isnet photo input" COMMAND isnet_parity_dump --photo
+  ${PROJECT_SOURCE_DIR}/samples/photos/torcs-car4-trb1_0006.png 1024 ${isnet_dir}/photo_input.npy)
+add_test(NAME "parity: run real isnet" COMMAND isnet_parity_dump
+  ${MESHINV_SEGMENTER_DIR}/isnet.safetensors ${isnet_dir}/photo_input.npy ${isnet_dir}/photo_ours.npy)
+add_test(NAME "parity: real isnet vs PyTorch" COMMAND ${MESHINV_TORCH_PYTHON} ${isnet_reference}
+  compare ${MESHINV_SEGMENTER_DIR}/isnet.onnx ${isnet_dir}/photo_input.npy
+  ${isnet_dir}/photo_ours.npy 1e-3)
+set_tests_properties("parity: real isnet photo input" PROPERTIES
+  FIXTURES_REQUIRED isnet_folder FIXTURES_SETUP isnet_photo)
+set_tests_properties("parity: run real isnet" PROPERTIES
+  FIXTURES_REQUIRED isnet_photo FIXTURES_SETUP isnet_real_outputs SKIP_RETURN_CODE 77)
+set_tests_properties("parity: real isnet vs PyTorch" PROPERTIES
+  FIXTURES_REQUIRED isnet_real_outputs SKIP_RETURN_CODE 77)
 
 # The UV discriminators and the PatchGAN against a PyTorch re-implementation of §2.2 / §2.3.
 add_executable(discriminator_parity_dump parity/discriminator_parity_dump.cpp)
