@@ -158,6 +158,7 @@ add_library(meshinv_segment STATIC
   segment/default_segmenter.cpp
   segment/isnet.cpp
   segment/isnet_graph.cpp
+  segment/photo_segmentation.cpp
 )
 add_library(meshinv::segment ALIAS meshinv_segment)
 meshinv_target_warnings(meshinv_segment)

@@ -82,6 +82,7 @@ add_executable(meshinv_tests
   core/render/turntable_test.cpp
   core/render/turntable_files_test.cpp
   core/segment/isnet_test.cpp
+  core/segment/photo_segmentation_test.cpp
   geometry/assets/canonical_frame_test.cpp
   geometry/assets/texture_atlas_test.cpp
   core/train/gan_losses_test.cpp
@@ -341,6 +342,12 @@ set_tests_properties("parity: run real isnet" PROPERTIES
   FIXTURES_REQUIRED isnet_photo FIXTURES_SETUP isnet_real_outputs SKIP_RETURN_CODE 77)
 set_tests_properties("parity: real isnet vs PyTorch" PROPERTIES
   FIXTURES_REQUIRED isnet_real_outputs SKIP_RETURN_CODE 77)
+add_test(NAME "cli: segment command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/segment_command.sh
+  $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${MESHINV_TORCH_PYTHON} ${PROJECT_SOURCE_DIR}/tools)
+add_test(NAME "cli: segment real photos" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/segment_real_photos.sh
+  $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${MESHINV_TORCH_PYTHON}
+  ${PROJECT_SOURCE_DIR}/samples/photos ${MESHINV_SEGMENTER_DIR}/isnet.safetensors)
+set_tests_properties("cli: segment real photos" PROPERTIES SKIP_RETURN_CODE 77)
 
 # The UV discriminators and the PatchGAN against a PyTorch re-implementation of §2.2 / §2.3.
 add_executable(discriminator_parity_dump parity/discriminator_parity_dump.cpp)

@@ -14,13 +14,14 @@ add_executable(meshinv
   pseudogt_command.cpp
   reconstruct_command.cpp
   render_command.cpp
+  segment_command.cpp
   template_command.cpp
   train_command.cpp
 )
 meshinv_target_warnings(meshinv)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP REQUIRED)
-target_link_libraries(meshinv PRIVATE meshinv::core meshinv::assets meshinv::dataset_render meshinv::pseudogt meshinv::postprocess meshinv::reconstruction meshinv::evaluation
+target_link_libraries(meshinv PRIVATE meshinv::core meshinv::assets meshinv::dataset_render meshinv::pseudogt meshinv::postprocess meshinv::reconstruction meshinv::evaluation meshinv::segment
   nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 install(TARGETS meshinv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # train draws its loss curves through meshinv::plot (no CGAL of its own).

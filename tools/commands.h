@@ -7,6 +7,7 @@ int run_render_command(int argc, char** argv);
 int run_generate_command(int argc, char** argv);
 int run_postprocess_command(int argc, char** argv);
 int run_reconstruct_command(int argc, char** argv);
+int run_segment_command(int argc, char** argv);
 int run_dataset_command(int argc, char** argv);
 int run_pseudogt_command(int argc, char** argv);
 int run_train_command(int argc, char** argv);

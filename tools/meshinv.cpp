@@ -21,6 +21,7 @@ constexpr char kUsage[] =
     "  render      render a textured mesh from a camera, or the 12-view evaluation turntable\n"
     "  generate    sample a textured mesh from a generator model\n"
     "  reconstruct fit the generator to a photo and its mask: a textured mesh and a report\n"
+    "  segment     a photo's object mask from the IS-Net segmenter (scripts/fetch-segmenter.sh)\n"
     "  postprocess weld, check (self-intersections, closed, oriented) and subdivide a mesh\n"
     "  dataset     dataset render: photos, masks and cameras of real 3D assets, with a manifest\n"
     "  pseudogt    pseudo-GT set of a rendered dataset: fitted mesh maps, partial textures\n"
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
     if (command == "generate") return meshinv::cli::run_generate_command(argc, argv);
     if (command == "postprocess") return meshinv::cli::run_postprocess_command(argc, argv);
     if (command == "reconstruct") return meshinv::cli::run_reconstruct_command(argc, argv);
+    if (command == "segment") return meshinv::cli::run_segment_command(argc, argv);
     if (command == "dataset") return meshinv::cli::run_dataset_command(argc, argv);
     if (command == "pseudogt") return meshinv::cli::run_pseudogt_command(argc, argv);
     if (command == "train") return meshinv::cli::run_train_command(argc, argv);
