@@ -4,7 +4,7 @@
 // batch runs) and cold (a freshly loaded network's first forward, as one `meshinv segment` runs),
 // and the load itself. The ONNX Runtime peer runs the same file in the same session:
 // bench/segment_speed.sh runs both (docs/performance.md has the figures).
-// Run: OMP_NUM_THREADS=2 build/bench/segment_bench --benchmark_min_time=1x
+// Run: OMP_NUM_THREADS=2 build/bench/segment_bench --benchmark_repetitions=3
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
@@ -82,8 +82,13 @@ void BM_IsNetLoad(benchmark::State& state) {
 
 }  // namespace
 
-// Cold first: before it, no freed memory the allocator could hand back without new pages.
-BENCHMARK(BM_IsNetForwardCold)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+// Cold first and once: before it, no freed memory the allocator could hand back without new pages
+// (it keeps what it is given back, see main).
+BENCHMARK(BM_IsNetForwardCold)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1)
+    ->Repetitions(1);
 BENCHMARK(BM_IsNetForwardWarm)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_IsNetLoad)->Unit(benchmark::kMillisecond)->UseRealTime();
 

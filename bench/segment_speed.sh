@@ -3,8 +3,8 @@
 # the real model's network input is made from the sample photo (isnet_parity_dump --photo), then
 # onnxruntime-node runs data/models/isnet.onnx (the fp16 export as shipped) RUNS times, then
 # segment_bench runs our converted model (cold: load + first forward with fresh buffers; warm:
-# buffers kept), then ONNX Runtime again, so that a change in the machine's load shows. Both use
-# 2 threads. Prints ONNX Runtime's JSON lines and Google Benchmark's table; the max |difference|
+# buffers kept), with OpenMP's default and its passive waiting, then ONNX Runtime again, so that a
+# change in the machine's load shows. Both use 2 threads. Prints ONNX Runtime's JSON lines and Google Benchmark's table; the max |difference|
 # of the two outputs comes last.
 #
 # Usage: bench/segment_speed.sh [BUILD_DIR] [RUNS]   (default build/, 3 runs)
@@ -33,9 +33,16 @@ peer() {
   NODE_PATH=$ort/node_modules node "$repo/bench/isnet_onnxruntime_peer.js" "$models/isnet.onnx" 2 \
     "$scratch/input.npy" "$scratch/onnxruntime.npy" "$runs"
 }
+ours() {  # ours [VAR=value]...: with OMP_WAIT_POLICY unset unless given
+  env -u OMP_WAIT_POLICY "$@" OMP_NUM_THREADS=2 MESHINV_SEGMENTER="$models/isnet.safetensors" \
+    "$build/bench/segment_bench" --benchmark_repetitions="$runs" --benchmark_min_time=0.01 \
+    --benchmark_report_aggregates_only=false
+}
 peer
-OMP_NUM_THREADS=2 MESHINV_SEGMENTER=$models/isnet.safetensors "$build/bench/segment_bench" \
-  --benchmark_min_time="${runs}x"
+ours
+# Passive waiting: what a shared machine needs (a spinning thread holds its core while its partner
+# waits for another, docs/performance.md).
+ours OMP_WAIT_POLICY=passive
 peer
 "$build/tests/isnet_parity_dump" "$models/isnet.safetensors" "$scratch/input.npy" "$scratch/ours.npy"
 /usr/bin/python3 - "$scratch" <<'PY'

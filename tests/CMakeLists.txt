@@ -326,6 +326,10 @@ set_tests_properties("parity: convert tiny isnet" PROPERTIES
 set_tests_properties("parity: run tiny isnet" PROPERTIES
   FIXTURES_REQUIRED isnet_model FIXTURES_SETUP isnet_outputs)
 set_tests_properties("parity: tiny isnet vs PyTorch" PROPERTIES FIXTURES_REQUIRED isnet_outputs)
+add_test(NAME "parity: convert_isnet refuses an unknown op" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${PROJECT_SOURCE_DIR}/tools/convert_isnet.py ${isnet_dir}/unknown_op.onnx ${isnet_dir}/refused.safetensors)
+set_tests_properties("parity: convert_isnet refuses an unknown op" PROPERTIES FIXTURES_REQUIRED isnet_onnx
+  PASS_REGULAR_EXPRESSION "unknown_op.onnx: node /stage1/leaky \\(LeakyRelu\\): op LeakyRelu is not one meshinv's IS-Net knows")
 
 set(MESHINV_SEGMENTER_DIR ${PROJECT_SOURCE_DIR}/data/models CACHE PATH
   "Where scripts/fetch-segmenter.sh wrote isnet.safetensors and isnet.onnx; real-model tests skip without")

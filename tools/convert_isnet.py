@@ -72,7 +72,7 @@ def needed_nodes(graph, output_name):
 
     if output_name not in producer:
         raise ConversionError(f"no node produces the graph output {output_name!r}")
-    # Iterative depth is fine: IS-Net's longest path is a few hundred nodes.
+    # Recursion as deep as the longest path: a few hundred nodes in IS-Net, under this limit.
     sys.setrecursionlimit(max(10000, 4 * len(graph.node)))
     visit(output_name)
     return order

@@ -9,7 +9,8 @@ stride-2 input convolution, 2 x 2 ceil-mode pools on odd sizes, dilated 3 x 3 co
 which is wrapped in Casts to float32, channel concatenations, a residual Add, side outputs that
 must be pruned, and Cast nodes appended after their readers (the file's order is not topological).
 
-Usage: reference_isnet.py make FOLDER            tiny model.onnx + input.npy in FOLDER
+Usage: reference_isnet.py make FOLDER            tiny model.onnx + input.npy in FOLDER, and
+                                                  unknown_op.onnx (one ReLU a LeakyRelu)
        reference_isnet.py compare MODEL.onnx INPUT.npy OURS.npy [TOLERANCE]
                                                   max |ours - torch| on the output, exit 1 above
        reference_isnet.py fp32 MODEL.onnx OUT.onnx the same graph with float32 weights and casts
@@ -200,6 +201,11 @@ class TinyNet:
 def make(folder):
     rng = np.random.default_rng(20)
     onnx.save(TinyNet(rng).build(), f"{folder}/model.onnx")
+    # The same with one ReLU a LeakyRelu: the converter must refuse it, naming the node.
+    model = TinyNet(np.random.default_rng(20)).build()
+    relu = next(n for n in model.graph.node if n.op_type == "Relu")
+    relu.op_type, relu.name = "LeakyRelu", "/stage1/leaky"
+    onnx.save(model, f"{folder}/unknown_op.onnx")
     np.save(f"{folder}/input.npy",
             ((rng.uniform(0, 255, (1, 3, SIZE, SIZE)) - 128) / 256).astype(np.float32))
 
