@@ -3,7 +3,8 @@
 # channel, then the sigmoid: the photo's red discs are the objects), on photos read through OIIO:
 # writes the mask (and --soft map) at the photo's size, keeps the largest object, warns when it
 # splits, and refuses cleanly (message, non-zero exit, no files) a photo with no object, a tiny
-# photo, a missing or broken model, a bad threshold.
+# photo, a photo too large to hold in memory (from its header, saying how much it would take), a
+# missing or broken model, a bad threshold.
 # Usage: segment_command.sh MESHINV_BINARY SCRATCH_DIR PYTHON TOOLS_DIR
 set -u
 source "$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/cli_checks.sh"
@@ -37,6 +38,9 @@ photo("inputs/one.ppm", 240, 160, [(100, 80, 50), (210, 30, 10)])
 photo("inputs/two.ppm", 240, 160, [(60, 80, 45), (175, 80, 42)])
 photo("inputs/none.ppm", 240, 160, [])
 photo("inputs/tiny.ppm", 40, 30, [(20, 15, 10)])
+# Headers claiming huge photos (no pixels follow): refused from the header, before allocating.
+open("inputs/wide.ppm", "wb").write(b"P6 20000 300 255\n")
+open("inputs/huge.ppm", "wb").write(b"P6 10000 10000 255\n")
 PY
 seg() { "$meshinv" segment --model inputs/red.safetensors "$@"; }
 
@@ -57,6 +61,8 @@ grep -q "above 0.9" out.txt || fail "threshold not applied: $(cat out.txt)"
 
 expect_error "inputs/none.ppm: no object found" segment --model inputs/red.safetensors inputs/none.ppm -o m.png --soft s.png
 expect_error "is too small to segment: at least 64 pixels a side" segment --model inputs/red.safetensors inputs/tiny.ppm -o m.png
+expect_error "sides of at most 16384 pixels are read" segment --model inputs/red.safetensors inputs/wide.ppm -o m.png
+expect_error "10000x10000x3 (width x height x channels); at most 2^28 values (1 GiB as floats)" segment --model inputs/red.safetensors inputs/huge.ppm -o m.png
 expect_error "run scripts/fetch-segmenter.sh" segment --model inputs/absent.safetensors inputs/one.ppm -o m.png
 head -c 300 inputs/red.safetensors > inputs/broken.safetensors
 expect_error "inputs/broken.safetensors: not a safetensors file or truncated" segment --model inputs/broken.safetensors inputs/one.ppm -o m.png
