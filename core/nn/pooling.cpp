@@ -104,14 +104,24 @@ int pooled_size(int size, int kernel, int stride, int padding, const char* what,
 
 }  // namespace
 
+int pooled_windows(int size, int kernel, int stride, PoolRounding rounding) {
+  if (kernel < 1 || stride < 1 || size < kernel) {
+    throw Error("pooling: window " + std::to_string(kernel) + " with stride " +
+                std::to_string(stride) + " does not fit an axis of " + std::to_string(size));
+  }
+  const int whole = (size - kernel) / stride + 1;
+  if (rounding == PoolRounding::floor) return whole;
+  const int any = (size - kernel + stride - 1) / stride + 1;
+  return (any - 1) * stride < size ? any : any - 1;
+}
+
 void max_pool(const Tensor& x, int kernel, int stride, Tensor& y, PoolRounding rounding) {
-  const auto windows = [&](int size) {
-    const int whole = pooled_size(size, kernel, stride, 0, "max pooling", x.shape());
-    if (rounding == PoolRounding::floor) return whole;
-    const int any = (size - kernel + stride - 1) / stride + 1;
-    return (any - 1) * stride < size ? any : any - 1;
-  };
-  const int ho = windows(x.h()), wo = windows(x.w());
+  if (kernel < 1 || stride < 1 || x.h() < kernel || x.w() < kernel) {
+    throw Error("max pooling: window " + std::to_string(kernel) + ", stride " +
+                std::to_string(stride) + " does not fit " + x.shape().to_string());
+  }
+  const int ho = pooled_windows(x.h(), kernel, stride, rounding);
+  const int wo = pooled_windows(x.w(), kernel, stride, rounding);
   y.resize(x.n(), x.c(), ho, wo);
   const int planes = x.n() * x.c();
 #pragma omp parallel for schedule(static) if (x.size() > (1 << 16))

@@ -33,6 +33,10 @@ class MaxPool2x2 {
 // ceil_mode = 1), which takes the maximum of the inputs it covers.
 enum class PoolRounding { floor, ceil };
 
+// Windows of `kernel` moved by `stride` along an axis of `size` ≥ kernel entries, counted with
+// `rounding` (below). Throws meshinv::Error when none fits.
+int pooled_windows(int size, int kernel, int stride, PoolRounding rounding);
+
 // F.max_pool2d(x, kernel, stride, ceil_mode) without padding: y is N × C × Ho × Wo with
 // Ho = ⌊(H − kernel)/stride⌋ + 1 (⌈…⌉ with `ceil`, PyTorch dropping a last window that would
 // start outside x), each the maximum of its window. Needs H, W ≥ kernel.

@@ -18,11 +18,8 @@ namespace {
   throw file_error(path, "segmenter graph: " + node.name + ": " + problem);
 }
 
-int pooled_size(int size, const IsNetNode& node) {
-  const int whole = (size - node.kernel) / node.stride + 1;
-  if (!node.ceil) return whole;
-  const int any = (size - node.kernel + node.stride - 1) / node.stride + 1;
-  return (any - 1) * node.stride < size ? any : any - 1;
+nn::PoolRounding rounding(const IsNetNode& node) {
+  return node.ceil ? nn::PoolRounding::ceil : nn::PoolRounding::floor;
 }
 
 }  // namespace
@@ -91,8 +88,8 @@ void IsNet::load_layers(nn::SafetensorsReader& reader) {
       case IsNetOp::max_pool:
         if (in.h < node.kernel || in.w < node.kernel)
           node_error(path_, node, "input " + in.to_string() + " is smaller than the window");
-        out.h = pooled_size(in.h, node);
-        out.w = pooled_size(in.w, node);
+        out.h = nn::pooled_windows(in.h, node.kernel, node.stride, rounding(node));
+        out.w = nn::pooled_windows(in.w, node.kernel, node.stride, rounding(node));
         break;
       case IsNetOp::resize:
         out.h = node.size_h;
@@ -194,8 +191,7 @@ const nn::Tensor& IsNet::forward(const nn::Tensor& x) {
         nn::sigmoid(a, y);
         break;
       case IsNetOp::max_pool:
-        nn::max_pool(a, node.kernel, node.stride, y,
-                     node.ceil ? nn::PoolRounding::ceil : nn::PoolRounding::floor);
+        nn::max_pool(a, node.kernel, node.stride, y, rounding(node));
         break;
       case IsNetOp::resize:
         nn::resize_bilinear(a, node.size_h, node.size_w, y);
