@@ -26,9 +26,9 @@ for photo in torcs-car4-trb1_0006 assimp-jeep1_0003 assimp-jeep1_0007; do
 import numpy as np
 def pgm(path):
     data = open(path, "rb").read()
-    parts = data.split(maxsplit=4)
+    parts = data[:32].split()  # P5, width, height, 255: the pixels are the file's last bytes
     width, height = int(parts[1]), int(parts[2])
-    return np.frombuffer(parts[4][-width * height:], np.uint8).reshape(height, width) > 127
+    return np.frombuffer(data[-width * height:], np.uint8).reshape(height, width) > 127
 ours, exact = pgm("ours.pgm"), pgm("exact.pgm")
 print(f"{(ours & exact).sum() / (ours | exact).sum():.4f}")
 PY
