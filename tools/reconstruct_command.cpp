@@ -28,7 +28,9 @@ using OutputOptions = reconstruction::ReconstructionOutputOptions;
 
 // The method's options (tools/inversion_arguments.h) come after these.
 const std::vector<OptionSpec> kCommandOptions = {
-    {"mask", true, "silhouette image (default: the photo's alpha channel)"},
+    {"mask", true,
+     "silhouette image (default: the photo's alpha channel if not opaque, else segmented)"},
+    {"segmenter", true, "IS-Net model for photos without a mask (default: as `meshinv segment`)"},
     {"class", true, "class index (required for a class-conditional model)"},
     {"camera", true, "camera JSON of the 256² crop (method-reference §3; default: from the mask)"},
     {"photo-camera", true, "camera JSON of the whole photo (as `dataset render` writes)"},
@@ -44,7 +46,7 @@ const std::vector<OptionSpec> kCommandOptions = {
 };
 
 constexpr char kUsage[] =
-    "usage: meshinv reconstruct PHOTO [--mask M] [--model MODEL] [--class K] [--camera cam.json]\n"
+    "usage: meshinv reconstruct PHOTO [--mask M | --segmenter S] [--model MODEL] [--class K] [--camera cam.json]\n"
     "       [--seed S] [--iterations a,b,c,d] [...] [--quiet | --json-progress] -o out/\n"
     "       meshinv reconstruct PHOTO --no-prior [--rings 31|16] [...] -o out/\n"
     "       meshinv reconstruct --batch list.csv [--shard i/N] [--model MODEL] [...] -o outdir/\n";
@@ -144,6 +146,7 @@ int run_reconstruct_command(int argc, char** argv) {
       batch ? reconstruction::read_batch_list(*args.get("batch"), output)
             : std::vector<reconstruction::BatchRow>();
   ReconstructionMethod method(chosen.model_path, chosen.options, chosen.direct);
+  method.segmenter().set_model(args.get("segmenter"));
   ProgressBar progress = ProgressBar::for_phases(args.has("quiet"), args.has("json-progress"));
   if (batch) return run_batch(method, args, shard, rows, output_options, progress);
 

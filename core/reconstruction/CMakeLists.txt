@@ -1,4 +1,4 @@
-# meshinv::reconstruction — the files of a reconstruction (mesh, texture, report, pictures) and the
+# meshinv::reconstruction — the job's mask (given, alpha or segmented), the files of a reconstruction (mesh, texture, report, pictures) and the
 # bundled model's location, shared by `meshinv reconstruct` and the MeshLab plugin. Apart from
 # meshinv::core because the output mesh is post-processed (meshinv::postprocess, CGAL).
 find_package(nlohmann_json 3 REQUIRED)
@@ -9,6 +9,7 @@ add_library(meshinv_reconstruction STATIC
   default_model.cpp
   file_hash.cpp
   input_view.cpp
+  job_mask.cpp
   job_progress.cpp
   output_frame.cpp
   overlay.cpp
@@ -29,6 +30,7 @@ add_library(meshinv::reconstruction ALIAS meshinv_reconstruction)
 meshinv_target_warnings(meshinv_reconstruction)
 target_link_libraries(meshinv_reconstruction
   PUBLIC meshinv::core meshinv::postprocess
+  PUBLIC meshinv::segment  # job_mask.h: the segmenter for photos without a mask
   PUBLIC nlohmann_json::nlohmann_json  # input_view.h's JSON
   PRIVATE meshinv::plot
   PRIVATE OpenImageIO::OpenImageIO)

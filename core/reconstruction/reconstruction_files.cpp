@@ -74,7 +74,7 @@ PhotoTexture output_texture(const Mesh& template_mesh, const inversion::Inversio
 
 FolderContents reconstruction_folder_contents() {
   return {{"mesh.obj", "mesh.mtl", "mesh.png", "mesh.ply", "texture_sources.png", "turntable.png",
-           "overlay.png", "camera.json", "z.npy", "loss.svg", "report.json"},
+           "overlay.png", "camera.json", "z.npy", "loss.svg", "mask.png", "report.json"},
           "report.json"};
 }
 
@@ -103,7 +103,8 @@ ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& te
                                           const std::string& photo, const PhotoAndMask& original,
                                           const ModelIdentity& model,
                                           const ReconstructionOutputOptions& output_options,
-                                          const inversion::DirectFitOptions* no_prior) {
+                                          const inversion::DirectFitOptions* no_prior,
+                                          const MaskOrigin* mask_origin) {
   validate(output_options);
   ReconstructionOutput output;
   output.mesh = template_mesh;
@@ -137,6 +138,9 @@ ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& te
   write_image(staging.file("overlay.png"),
               overlay_picture(result.input.image, result.input.mask, output.input_view));
   write_camera_json(staging.file("camera.json"), written_camera);
+  if (mask_origin && mask_origin->source == MaskSource::segmented) {
+    write_image(staging.file("mask.png"), original.mask);
+  }
   if (result.z.size() > 0) {
     write_npy(staging.file("z.npy"),
               {{1, size_t(result.z.size())},
@@ -154,6 +158,7 @@ ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& te
                                            &self_intersections);
     json["frame"] = frame_json(output_options.frame, model.config.axes, rotation, written_camera);
     json["input_view"] = input_view_json(output.input_view.fidelity);
+    if (mask_origin) add_mask_origin_json(json, *mask_origin);
     report << json.dump(2) << "\n";
     if (!svg || !report) throw file_error(staging.output().string(), "cannot write the report");
   }

@@ -2,12 +2,14 @@
 // The files of one reconstruction (docs/reconstruction.md), shared by `meshinv reconstruct` and
 // the MeshLab plugin: the output mesh (the template with the inverted vertices, welded, checked,
 // optionally subdivided, wedge UVs kept) as mesh.obj + mesh.mtl + mesh.png and mesh.ply, then
-// report.json, turntable.png, overlay.png, loss.svg, camera.json and z.npy.
+// report.json, turntable.png, overlay.png, loss.svg, camera.json, z.npy and, for a segmented
+// mask, mask.png.
 #include <string>
 
 #include "core/inversion/direct_fit.h"
 #include "core/inversion/inverter.h"
 #include "core/reconstruction/input_view.h"
+#include "core/reconstruction/job_mask.h"
 #include "core/reconstruction/output_frame.h"
 #include "core/reconstruction/photo_texture.h"
 #include "core/reconstruction/reconstruction_report.h"
@@ -50,7 +52,9 @@ void validate(const ReconstructionOutputOptions& options);
 // writes every file into `staging` (report.json last; z.npy only for a result with a z) without
 // committing it: the caller commits, after adding files of its own if it has any. `original`: the
 // photo and mask as read (full resolution), which the photo texture is projected from. `no_prior`:
-// the baseline's options for a no-prior result (the report has no model then). Throws
+// the baseline's options for a no-prior result (the report has no model then). `mask_origin`:
+// report.json's mask_source, and a segmented mask is written as mask.png (the user has it in no
+// other file). Throws
 // meshinv::Error naming the file that could not be written, or from post-processing.
 ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& template_mesh,
                                           const inversion::InversionResult& result,
@@ -58,6 +62,7 @@ ReconstructionOutput write_reconstruction(StagingFolder& staging, const Mesh& te
                                           const std::string& photo, const PhotoAndMask& original,
                                           const ModelIdentity& model,
                                           const ReconstructionOutputOptions& output_options,
-                                          const inversion::DirectFitOptions* no_prior = nullptr);
+                                          const inversion::DirectFitOptions* no_prior = nullptr,
+                                          const MaskOrigin* mask_origin = nullptr);
 
 }  // namespace meshinv::reconstruction

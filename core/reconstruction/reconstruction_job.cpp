@@ -1,5 +1,7 @@
 #include "core/reconstruction/reconstruction_job.h"
 
+#include <algorithm>
+
 #include "core/inversion/phase_profile.h"
 #include "core/inversion/prepare_photo.h"
 #include "geometry/camera_json.h"
@@ -12,6 +14,7 @@ namespace {
 // The job's input as the method takes it. Errors name the user's files.
 struct PreparedJob {
   PhotoAndMask original;  // as read: the photo texture is projected from its full resolution
+  MaskOrigin mask_origin;
   inversion::PreparedPhoto photo;
   std::optional<std::int64_t> class_index;
   std::optional<WeakPerspectiveCamera<float>> camera;  // of the crop
@@ -23,9 +26,11 @@ WeakPerspectiveCamera<float> read_job_camera(const JobCamera& camera) {
 }
 
 // Reads and checks everything before the long inversion: photo, mask, camera, class.
-PreparedJob prepare_job(const ReconstructionMethod& method, const ReconstructionJob& job) {
+PreparedJob prepare_job(ReconstructionMethod& method, const ReconstructionJob& job) {
   PreparedJob prepared;
-  prepared.original = read_photo_and_mask(job.photo, job.mask);
+  JobMask mask = read_job_mask(job.photo, job.mask, method.segmenter());
+  prepared.original = std::move(mask.images);
+  prepared.mask_origin = std::move(mask.origin);
   const PhotoAndMask& input = prepared.original;
   std::optional<WeakPerspectiveCamera<float>> given;
   if (job.camera) given = read_job_camera(*job.camera);
@@ -70,8 +75,14 @@ JobOutcome reconstruct_prepared(ReconstructionMethod& method, const Reconstructi
   control.cancellation.throw_if_requested();
   outcome.written = write_reconstruction(staging, method.template_mesh(), outcome.result,
                                          method.options(), job.photo, prepared.original,
-                                         method.model(), output, method.direct_options());
-  outcome.warnings = outcome.result.warnings;
+                                         method.model(), output, method.direct_options(),
+                                         &prepared.mask_origin);
+  outcome.mask = prepared.mask_origin;
+  for (const std::string& warning : prepared.mask_origin.warnings) {
+    outcome.warnings.push_back("mask: " + warning);
+  }
+  outcome.warnings.insert(outcome.warnings.end(), outcome.result.warnings.begin(),
+                          outcome.result.warnings.end());
   if (outcome.written.texture_summary.warning) {
     outcome.warnings.push_back(*outcome.written.texture_summary.warning);
   }
@@ -113,7 +124,15 @@ JobOutcome run_reconstruction_job(ReconstructionMethod& method, const Reconstruc
   control.cancellation.throw_if_requested();
   // The input is checked before the output folder is made, so bad input leaves nothing behind.
   const PreparedJob prepared = prepare_job(method, job);
-  StagingFolder staging(job.output, reconstruction_folder_contents());
+  FolderContents contents = reconstruction_folder_contents();
+  // A given mask that is the output folder's mask.png is the user's, not an earlier segmented
+  // one: the folder must not be replaced (and the mask removed) as if it were ours.
+  std::error_code ignored;
+  if (job.mask && std::filesystem::equivalent(*job.mask, job.output / "mask.png", ignored)) {
+    contents.files.erase(std::remove(contents.files.begin(), contents.files.end(), "mask.png"),
+                         contents.files.end());
+  }
+  StagingFolder staging(job.output, contents);
   JobOutcome outcome = reconstruct_prepared(method, job, prepared, output, staging, control);
   control.cancellation.throw_if_requested();
   staging.commit();

@@ -1,7 +1,7 @@
 #pragma once
 // One reconstruction job, the same for every front end (`meshinv reconstruct`, single and
 // --batch; `meshinv evaluate`; the MeshLab facade): read the photo and its mask, pre-process them
-// once (prepare_photo), resolve the class (core/prior/class_rule.h), bring a given camera into the
+// once (prepare_photo; the mask given, from the alpha channel or segmented: job_mask.h), resolve the class (core/prior/class_rule.h), bring a given camera into the
 // crop's frame, run the method (the GAN inversion or the no-prior baseline) and write every file
 // of docs/reconstruction.md into a staging folder, committed together or not at all.
 #include <filesystem>
@@ -34,7 +34,9 @@ struct JobCamera {
 
 struct ReconstructionJob {
   std::string photo;                // RGB(A) image file
-  std::optional<std::string> mask;  // silhouette image; none: the photo's alpha channel
+  // Silhouette image; none: the photo's alpha channel when it is not fully opaque, else segmented
+  // by the method's segmenter (job_mask.h).
+  std::optional<std::string> mask;
   std::optional<JobCamera> camera;  // none: estimated from the mask
   std::optional<std::int64_t> class_index;
   std::string class_source = "the class";  // where class_index comes from, for errors: "--class"
@@ -52,7 +54,9 @@ struct JobControl {
 struct JobOutcome {
   inversion::InversionResult result;
   ReconstructionOutput written;
-  // The method's warnings, then the output mesh's (prefixed "output mesh: "), to show the user.
+  MaskOrigin mask;  // where the mask came from (report.json's mask_source)
+  // The segmentation's warnings (prefixed "mask: "), the method's, then the output mesh's
+  // (prefixed "output mesh: "), to show the user.
   std::vector<std::string> warnings;
 };
 

@@ -9,6 +9,7 @@
 
 #include "core/inversion/direct_fit.h"
 #include "core/inversion/inverter.h"
+#include "core/reconstruction/job_mask.h"
 #include "core/reconstruction/reconstruction_report.h"
 
 namespace meshinv::reconstruction {
@@ -44,10 +45,14 @@ class ReconstructionMethod {
                                  const std::optional<WeakPerspectiveCamera<float>>& camera,
                                  const inversion::ProgressCallback& progress = {});
 
+  // The segmenter for photos without a mask (job_mask.h), kept here so that a batch loads it once.
+  JobSegmenter& segmenter() { return segmenter_; }
+
  private:
   ModelIdentity model_;
   std::optional<inversion::Inverter> inverter_;    // set for the GAN inversion
   std::optional<inversion::DirectFitter> direct_;  // set for the no-prior baseline
+  JobSegmenter segmenter_;
 };
 
 }  // namespace meshinv::reconstruction
