@@ -356,6 +356,12 @@ add_test(NAME "cli: reconstruct without a mask" COMMAND bash
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct_auto_mask.sh $<TARGET_FILE:meshinv>
   ${MESHINV_TEST_SCRATCH_DIR} ${MESHINV_TORCH_PYTHON} ${PROJECT_SOURCE_DIR}/tools)
 set_tests_properties("cli: reconstruct without a mask" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
+add_test(NAME "cli: reconstruct without a mask, real segmenter" COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct_auto_mask_real.sh $<TARGET_FILE:meshinv>
+  ${MESHINV_TEST_SCRATCH_DIR} ${MESHINV_TORCH_PYTHON} ${PROJECT_SOURCE_DIR}/samples/photos
+  ${PROJECT_SOURCE_DIR}/samples/models/cars_small.safetensors ${MESHINV_SEGMENTER_DIR}/isnet.safetensors)
+set_tests_properties("cli: reconstruct without a mask, real segmenter" PROPERTIES
+  SKIP_RETURN_CODE 77 ENVIRONMENT OMP_WAIT_POLICY=passive)
 
 # The UV discriminators and the PatchGAN against a PyTorch re-implementation of §2.2 / §2.3.
 add_executable(discriminator_parity_dump parity/discriminator_parity_dump.cpp)
