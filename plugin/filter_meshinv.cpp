@@ -165,7 +165,9 @@ void FilterMeshinvPlugin::initParameterSet(QAction* action, MeshDocument&,
                                        "silhouette in alpha)."));
       parameters.addParam(RichOpenFile(kMask, "", kImageFiles, "Mask",
                                        "The object's silhouette (white = object), the photo's "
-                                       "size. Empty: the photo's alpha channel."));
+                                       "size. Empty: the photo's alpha channel if it is not "
+                                       "fully opaque, else segmented by IS-Net "
+                                       "(scripts/fetch-segmenter.sh) and written as mask.png."));
       parameters.addParam(RichOpenFile(
           kModel, "", QStringList{"*.safetensors"}, "Model",
           QString::fromStdString(

@@ -25,7 +25,9 @@ struct TexturedMesh {
 
 struct ReconstructRequest {
   std::string photo;     // RGB(A) image file
-  std::string mask;      // silhouette image; empty: the photo's alpha channel
+  // Silhouette image; empty: the photo's alpha channel if not fully opaque, else segmented
+  // (core/reconstruction/job_mask.h, the segmenter's default lookup).
+  std::string mask;
   std::string model;     // generator model (.safetensors); empty: default_model_path()
   int class_index = -1;  // −1: none (an unconditional model, or a single-class one: 0)
   std::string camera;    // camera JSON of the pre-processed crop; empty: estimated

@@ -83,6 +83,7 @@ add_executable(meshinv_tests
   core/render/turntable_files_test.cpp
   core/segment/isnet_test.cpp
   core/segment/photo_segmentation_test.cpp
+  core/segment/red_segmenter.cpp
   geometry/assets/canonical_frame_test.cpp
   geometry/assets/texture_atlas_test.cpp
   core/train/gan_losses_test.cpp

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,9 +15,11 @@
 #include "core/prior/latent_sampling.h"
 #include "core/reconstruction/default_model.h"
 #include "core/render/turntable.h"
+#include "core/segment/default_segmenter.h"
 #include "geometry/camera_json.h"
 #include "geometry/image_io.h"
 #include "tests/core/inversion/small_generator.h"
+#include "tests/core/segment/red_segmenter.h"
 #include "tests/test_support.h"
 
 using namespace meshinv;
@@ -173,6 +176,49 @@ TEST_CASE("default model comes from MESHINV_MODEL when it names a file") {
     ::setenv(reconstruction::kModelEnvironmentVariable, previous.c_str(), 1);
   } else {
     ::unsetenv(reconstruction::kModelEnvironmentVariable);
+  }
+}
+
+TEST_CASE("facade segments the mask when none is given and the photo is opaque") {
+  const test::ScratchFolder folder;
+  const Inputs inputs = write_inputs(folder);
+  // A red disc on grey-blue: the known-output segmenter's object (red_segmenter.h).
+  Image photo(128, 128, 3);
+  for (int y = 0; y < 128; ++y) {
+    for (int x = 0; x < 128; ++x) {
+      photo.at(x, y, 0) = std::hypot(x + 0.5 - 64, y + 0.5 - 66) < 30 ? 1.0f : 0.0f;
+      photo.at(x, y, 1) = 0.4f;
+      photo.at(x, y, 2) = 0.6f;
+    }
+  }
+  const std::string disc = folder.file("disc.png");
+  write_image(disc, photo);
+  const char* saved = std::getenv(segment::kSegmenterEnvironmentVariable);
+  const std::string previous = saved != nullptr ? saved : "";
+  // The filter has no segmenter parameter: the default lookup, here MESHINV_SEGMENTER.
+  ::setenv(segment::kSegmenterEnvironmentVariable, test::write_red_segmenter(folder).c_str(), 1);
+  facade::ReconstructRequest request = fast_request(inputs, folder.file("out"));
+  request.photo = disc;
+  request.mask.clear();
+  const facade::ReconstructResult result = facade::reconstruct_textured_mesh(request);
+  CHECK_MESSAGE(result.ok(), result.error);
+  const Image mask = read_image(folder.file("out/mask.png"));
+  CHECK(mask.width == 128);
+  std::ifstream report_file(folder.file("out/report.json"));
+  const nlohmann::json report = nlohmann::json::parse(report_file);
+  CHECK(report["mask_source"] == "segmented");
+  CHECK(report["segmentation"]["segmenter"] == folder.file("red.safetensors"));
+  // Without the weights: refused, saying how to fetch them or to give a mask; nothing written.
+  ::setenv(segment::kSegmenterEnvironmentVariable, folder.file("nowhere.safetensors").c_str(), 1);
+  request.output_folder = folder.file("refused");
+  const facade::ReconstructResult refused = facade::reconstruct_textured_mesh(request);
+  CHECK(refused.error.find("scripts/fetch-segmenter.sh") != std::string::npos);
+  CHECK(refused.error.find("or give a mask instead") != std::string::npos);
+  CHECK(!fs::exists(folder.file("refused")));
+  if (saved != nullptr) {
+    ::setenv(segment::kSegmenterEnvironmentVariable, previous.c_str(), 1);
+  } else {
+    ::unsetenv(segment::kSegmenterEnvironmentVariable);
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include "core/nn/safetensors.h"
 #include "geometry/error.h"
+#include "tests/core/segment/red_segmenter.h"
 #include "tests/test_support.h"
 
 using namespace meshinv;
@@ -14,35 +15,10 @@ using nlohmann::json;
 
 namespace {
 
-// A segmenter file whose output is known: a 1 × 1 convolution reading the red channel, then the
-// sigmoid, on a 64² input. A pure red pixel ((255 − 128)/256 ≈ 0.5 after normalisation) comes out
-// at sigmoid(20·0.5 − 0.3) ≈ 1, a black one at sigmoid(−10.3) ≈ 0: the photo's red channel draws
-// the mask, and the stage (resizing both ways, threshold, components, warnings) is what is tested.
+// The known-output segmenter (red_segmenter.h): the photo's red channel draws the mask, and the
+// stage (resizing both ways, threshold, components, warnings) is what is tested.
 std::string write_red_model(const test::ScratchFolder& folder) {
-  const json graph = {{"values", 3},
-                      {"input", 0},
-                      {"input_shape", {1, 3, 64, 64}},
-                      {"output", 2},
-                      {"nodes",
-                       {{{"op", "conv"},
-                         {"name", "red"},
-                         {"inputs", {0}},
-                         {"output", 1},
-                         {"weight", "red.weight"},
-                         {"bias", "red.bias"},
-                         {"stride", 1},
-                         {"padding", 0},
-                         {"dilation", 1},
-                         {"relu", false}},
-                        {{"op", "sigmoid"}, {"name", "out"}, {"inputs", {1}}, {"output", 2}}}}};
-  nn::Tensor weight(1, 3, 1, 1), bias(1, 1);
-  weight.flat() << 20.0f, 0.0f, 0.0f;
-  bias.flat() << -0.3f;
-  const std::string path = folder.file("red.safetensors");
-  nn::write_safetensors(path,
-                        {{"architecture", segment::kIsNetArchitecture}, {"graph", graph.dump()}},
-                        {{"red.weight", {1, 3, 1, 1}, &weight}, {"red.bias", {1}, &bias}});
-  return path;
+  return test::write_red_segmenter(folder);
 }
 
 struct Disc {
