@@ -3,15 +3,12 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <nlohmann/json.hpp>
 
-#include "core/nn/safetensors.h"
 #include "geometry/error.h"
 #include "tests/core/segment/red_segmenter.h"
 #include "tests/test_support.h"
 
 using namespace meshinv;
-using nlohmann::json;
 
 namespace {
 
