@@ -51,6 +51,7 @@ add_library(meshinv_core STATIC
   nn/space_to_depth.cpp
   nn/padding.cpp
   nn/pooling.cpp
+  nn/resize_bilinear.cpp
   nn/safetensors.cpp
   nn/spectral_norm.cpp
   nn/state_dict.cpp
@@ -151,6 +152,21 @@ target_link_libraries(meshinv_dataset_render
 # The committed asset tables (samples/datasets/), the default of `meshinv dataset render --table`.
 target_compile_definitions(meshinv_dataset_render PRIVATE
   MESHINV_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+
+# IS-Net, the segmenter that makes a mask from a photo (docs/segmentation.md), on meshinv::core's
+# layers; its model is fetched at set-up (scripts/fetch-segmenter.sh), never installed by the build.
+add_library(meshinv_segment STATIC
+  segment/default_segmenter.cpp
+  segment/isnet.cpp
+  segment/isnet_graph.cpp
+  segment/photo_segmentation.cpp
+)
+add_library(meshinv::segment ALIAS meshinv_segment)
+meshinv_target_warnings(meshinv_segment)
+target_link_libraries(meshinv_segment PUBLIC meshinv::core
+  PRIVATE OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+set_source_files_properties(segment/default_segmenter.cpp PROPERTIES COMPILE_DEFINITIONS
+  "MESHINV_INSTALLED_MODELS_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/meshinv/models\";MESHINV_SOURCE_SEGMENTER_DIR=\"${PROJECT_SOURCE_DIR}/data/models\"")
 
 # Building a pseudo-GT set (`meshinv pseudogt`, docs/pseudogt.md): the inputs, the per-view and
 # per-asset fits, the items and the set's summary. Apart from meshinv::core because the shape
