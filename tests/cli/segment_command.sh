@@ -7,25 +7,18 @@
 # missing or broken model, a bad threshold.
 # Usage: segment_command.sh MESHINV_BINARY SCRATCH_DIR PYTHON TOOLS_DIR
 set -u
-source "$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/cli_checks.sh"
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+source "$here/cli_checks.sh"
 meshinv=$1
 scratch=$2/segment_command
 python=$3
 tools=$4
 rm -rf "$scratch" && mkdir -p "$scratch/inputs" && cd "$scratch" || exit 1
 
-"$python" - "$tools" <<'PY' || fail "making the inputs"
-import json, sys
+"$python" "$here/red_segmenter.py" "$tools" inputs/red.safetensors \
+  || fail "writing the known-output segmenter"
+"$python" - <<'PY' || fail "making the inputs"
 import numpy as np
-sys.path.insert(0, sys.argv[1])
-from safetensors_file import write_safetensors
-graph = {"values": 3, "input": 0, "input_shape": [1, 3, 64, 64], "output": 2, "nodes": [
-    {"op": "conv", "name": "red", "inputs": [0], "output": 1, "weight": "red.weight",
-     "bias": "red.bias", "stride": 1, "padding": 0, "dilation": 1, "relu": False},
-    {"op": "sigmoid", "name": "out", "inputs": [1], "output": 2}]}
-write_safetensors("inputs/red.safetensors", {"architecture": "isnet", "graph": json.dumps(graph)},
-                  [("red.weight", np.array([20, 0, 0], np.float32).reshape(1, 3, 1, 1)),
-                   ("red.bias", np.array([-0.3], np.float32))])
 def photo(path, width, height, discs):
     y, x = np.mgrid[0:height, 0:width] + 0.5
     red = np.zeros((height, width), bool)
