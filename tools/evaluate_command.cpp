@@ -35,6 +35,7 @@ const std::vector<OptionSpec> kOptions = {
     {"limit", true, "only the first N rows of the split (before sharding)"},
     {"shard", true, "run only rows k with k mod N = i (i/N); the report covers all done rows"},
     {"camera", true, "given (default: the dataset camera starts) or estimate (from the mask)"},
+    {"mask", true, "given (default: the manifest's) or auto (segmented, as reconstruct's)"},
     {"surface-samples", true, "points per surface for Chamfer / F-score (default 10000)"},
     {"thresholds", true, "F-score thresholds, comma-separated (default 0.01,0.02,0.05)"},
     {"voxels", true, "N of the N³ grid of the 3D IoU (default 64)"},
@@ -121,6 +122,11 @@ int run_evaluation(const Arguments& args) {
   }
   evaluation::ItemSettings settings;
   settings.dataset_camera = selection.camera == "given";
+  selection.mask = args.get("mask").value_or("given");
+  if (selection.mask != "given" && selection.mask != "auto") {
+    throw Error("option --mask must be given or auto, got '" + selection.mask + "'");
+  }
+  settings.dataset_mask = selection.mask == "given";
   settings.cancellation = cli_cancellation();
   settings.output = chosen.output_options();
   read_metric_options(args, chosen.options, settings.metrics);

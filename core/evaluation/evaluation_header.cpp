@@ -26,6 +26,7 @@ Json options_json(const reconstruction::ReconstructionMethod& method, const RunS
   Json json = {{"split", dataset::split_name(selection.split)},
                {"limit", selection.limit},
                {"camera", selection.camera},
+               {"mask", selection.mask},
                {"seed", options.seed}};
   if (method.kind() == inversion::InversionMethod::gan_inversion) {
     json["init_samples"] = options.init_samples;

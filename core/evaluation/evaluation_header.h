@@ -18,6 +18,7 @@ struct RunSelection {
   int limit = 0;                 // 0: every row of the split
   int shard = 0, shards = 1;     // this run does rows k with k mod shards = shard
   std::string camera = "given";  // given (the dataset camera) or estimate
+  std::string mask = "given";    // given (the manifest's masks) or auto (segmented, job_mask.h)
 };
 
 // What this run did.

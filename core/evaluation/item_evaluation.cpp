@@ -23,16 +23,16 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 using Clock = std::chrono::steady_clock;
 
-// The job of a row: its photo and mask, the dataset camera (of the whole photo) unless the run
-// estimates it, the row's class for a model that has classes (the manifest gives 0 for a
+// The job of a row: its photo, its mask unless the run takes the photo's own (--mask auto), the
+// dataset camera (of the whole photo) unless the run estimates it, the row's class for a model that has classes (the manifest gives 0 for a
 // one-category set; the baseline and unconditional models take none).
 reconstruction::ReconstructionJob item_job(const reconstruction::ReconstructionMethod& method,
                                            const dataset::DatasetRow& row, const fs::path& root,
-                                           bool dataset_camera) {
+                                           const ItemSettings& settings) {
   reconstruction::ReconstructionJob job;
   job.photo = (root / row.photo).string();
-  job.mask = (root / row.mask).string();
-  if (dataset_camera) {
+  if (settings.dataset_mask) job.mask = (root / row.mask).string();
+  if (settings.dataset_camera) {
     job.camera = reconstruction::JobCamera::from_file(reconstruction::CameraFrame::photo,
                                                       (root / row.camera).string());
   }
@@ -87,6 +87,7 @@ Json item_record(const reconstruction::ReconstructionMethod& method, const datas
   record["class"] = row.class_index;
   record["photo"] = row.photo;
   record["camera_source"] = settings.dataset_camera ? "dataset" : "estimated";
+  record["mask_source"] = settings.dataset_mask ? "dataset" : "automatic";
   record["metrics"] = metrics_json(scores);
   if (!inception.is_null()) record["inception"] = inception;
   record["warnings"] = result.warnings;
@@ -119,7 +120,7 @@ Json evaluate_item(reconstruction::ReconstructionMethod& method, const MeshArray
   reconstruction::StagingFolder staging(folder, item_folder_contents());
   const auto job_start = Clock::now();
   const reconstruction::JobOutcome outcome = reconstruction::stage_reconstruction_job(
-      method, item_job(method, row, root, settings.dataset_camera), settings.output, staging,
+      method, item_job(method, row, root, settings), settings.output, staging,
       {{}, settings.cancellation});
   const inversion::InversionResult& result = outcome.result;
   // The job's time beyond the method's phases: writing the reconstruction's files.

@@ -21,6 +21,9 @@ inline constexpr int kGridViews[] = {0, 4, 8};
 
 struct ItemSettings {
   bool dataset_camera = true;  // the dataset camera starts the inversion; else estimated
+  // The reconstruction's mask: the manifest's; else the photo's own (alpha or segmented, as
+  // reconstruct without --mask). The ground-truth metrics always use the manifest's.
+  bool dataset_mask = true;
   ReconstructionMetricsOptions metrics;
   reconstruction::ReconstructionOutputOptions output;
   std::optional<FidNetwork> fid;  // with --inception: the items' features

@@ -131,6 +131,24 @@ item = r['items'][0]
 assert item['camera_source'] == 'estimated' and item['metrics']['chamfer_l2'] > 0, item
 PY
 
+# --mask auto: the reconstruction takes the photo's own mask (these rendered photos carry it in
+# their alpha channel, so no segmenter is needed), the metrics still the manifest's.
+"$meshinv" evaluate ds/manifest.csv "${fast[@]}" --mask auto --limit 1 --quiet -o automask \
+  2> err.txt || fail "evaluate --mask auto exited $?: $(cat err.txt)"
+"$py" - <<'PY' || fail "--mask auto report"
+import json
+r = json.load(open('automask/report.json'))
+assert r['evaluated'] == 1 and r['options']['mask'] == 'auto', r['options']
+item = r['items'][0]
+assert item['mask_source'] == 'automatic', item['mask_source']
+own = json.load(open('automask/items/a/report.json'))
+assert own['mask_source'] == 'alpha', own['mask_source']
+given = json.load(open('eval/items/a/item.json'))['metrics']['mask_iou_ground_truth']
+assert abs(item['metrics']['mask_iou_ground_truth'] - given) < 0.02, (item['metrics'], given)
+PY
+expect_error "option --mask must be given or auto, got 'none'" \
+  evaluate ds/manifest.csv "${fast[@]}" --mask none -o x
+
 # FID with Inception weights: the 26 pictures' features per item, FID_1/10/12 over the 2 items.
 "$meshinv" evaluate ds/manifest.csv "${fast[@]}" --limit 3 --inception "$inception" \
   --inception-size 75 -o eval_fid > out.txt 2> err.txt ||
