@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <utility>
 
 #include "geometry/atomic_output.h"
 #include "geometry/error.h"
@@ -158,9 +159,23 @@ Image alpha_mask(const Image& image, const std::string& path) {
 PhotoAndMask read_photo_and_mask(const std::string& photo_path,
                                  const std::optional<std::string>& mask_path) {
   const Image photo = read_image(photo_path);
-  PhotoAndMask result{drop_to_rgb(photo),
-                      mask_path ? read_mask(*mask_path) : alpha_mask(photo, photo_path)};
-  const std::string& mask_name = mask_path ? *mask_path : photo_path;
+  return checked_photo_and_mask(photo, photo_path,
+                                mask_path ? read_mask(*mask_path) : alpha_mask(photo, photo_path),
+                                mask_path ? *mask_path : photo_path);
+}
+
+bool has_transparency(const Image& image) {
+  const int alpha = alpha_channel_of(image);
+  if (alpha < 0) return false;
+  for (size_t i = size_t(alpha); i < image.pixels.size(); i += size_t(image.channels)) {
+    if (image.pixels[i] < 1.0f) return true;
+  }
+  return false;
+}
+
+PhotoAndMask checked_photo_and_mask(const Image& photo, const std::string& photo_path, Image mask,
+                                    const std::string& mask_name) {
+  PhotoAndMask result{drop_to_rgb(photo), std::move(mask)};
   if (result.mask.width != photo.width || result.mask.height != photo.height) {
     throw file_error(mask_name, "mask is " + std::to_string(result.mask.width) + "x" +
                                     std::to_string(result.mask.height) + " but the photo " +

@@ -48,4 +48,13 @@ struct PhotoAndMask {
 PhotoAndMask read_photo_and_mask(const std::string& photo_path,
                                  const std::optional<std::string>& mask_path);
 
+// The same pair from a photo already read (`photo_path` names it in messages) and a mask from
+// elsewhere (`mask_name`: its file, or the photo's when it is the photo's alpha or segmented from
+// it): the photo dropped to RGB, the same checks.
+PhotoAndMask checked_photo_and_mask(const Image& photo, const std::string& photo_path, Image mask,
+                                    const std::string& mask_name);
+
+// Whether `image` has an alpha channel (the last of 2 or 4) with a pixel below 1.
+bool has_transparency(const Image& image);
+
 }  // namespace meshinv

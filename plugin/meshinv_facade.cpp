@@ -36,7 +36,8 @@ inversion::InversionOptions inversion_options(const ReconstructRequest& request)
   options.seed = std::uint64_t(request.seed);
   options.init_samples = request.init_samples;
   options.refinement.iterations = request.refine_iterations;
-  options.camera_fine_tuning = inversion::camera_fine_tuning_of(false, request.fine_tune_given_camera);
+  options.camera_fine_tuning =
+      inversion::camera_fine_tuning_of(false, request.fine_tune_given_camera);
   try {
     options.iterations = inversion::parse_stage_iterations(request.iterations);
   } catch (const Error& error) {

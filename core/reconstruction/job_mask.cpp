@@ -1,34 +1,9 @@
 #include "core/reconstruction/job_mask.h"
 
-#include <algorithm>
-
 #include "core/segment/default_segmenter.h"
 #include "geometry/error.h"
 
 namespace meshinv::reconstruction {
-namespace {
-
-// A photo's alpha, as geometry/image_io reads it: the last of 2 or 4 channels.
-bool has_transparency(const Image& photo) {
-  if (photo.channels != 2 && photo.channels != 4) return false;
-  for (size_t i = size_t(photo.channels) - 1; i < photo.pixels.size(); i += photo.channels) {
-    if (photo.pixels[i] < 1.0f) return true;
-  }
-  return false;
-}
-
-Image rgb_of(const Image& photo) {
-  if (photo.channels == 3) return photo;
-  Image rgb(photo.width, photo.height, 3);
-  for (int y = 0; y < photo.height; ++y) {
-    for (int x = 0; x < photo.width; ++x) {
-      for (int c = 0; c < 3; ++c) rgb.at(x, y, c) = photo.at(x, y, photo.channels < 3 ? 0 : c);
-    }
-  }
-  return rgb;
-}
-
-}  // namespace
 
 const char* mask_source_name(MaskSource source) {
   switch (source) {
@@ -71,8 +46,7 @@ JobMask read_job_mask(const std::string& photo, const std::optional<std::string>
   }
   const Image image = read_image(photo);
   if (has_transparency(image)) {
-    // read_photo_and_mask checks the alpha silhouette as it checks a mask file.
-    result.images = read_photo_and_mask(photo, std::nullopt);
+    result.images = checked_photo_and_mask(image, photo, alpha_mask(image, photo), photo);
     result.origin.source = MaskSource::alpha;
     return result;
   }
@@ -89,8 +63,7 @@ JobMask read_job_mask(const std::string& photo, const std::optional<std::string>
   }
   const segment::SegmentationOptions options;
   segment::PhotoSegmentation segmented = network->segment(image, photo, options);
-  result.images.photo = rgb_of(image);
-  result.images.mask = std::move(segmented.mask);
+  result.images = checked_photo_and_mask(image, photo, std::move(segmented.mask), photo);
   MaskOrigin& origin = result.origin;
   origin.source = MaskSource::segmented;
   origin.segmenter = network->network().path();

@@ -59,7 +59,8 @@ struct JobMask {
   MaskOrigin origin;
 };
 
-// The photo and its mask by the precedence above. Throws meshinv::Error naming the photo or mask for bad input, for a photo in which the
+// The photo and its mask by the precedence above, checked as read_photo_and_mask checks them.
+// Throws meshinv::Error naming the photo or mask for bad input, for a photo in which the
 // segmenter finds no object (with its reason), and, when the mask must be segmented but the
 // weights are missing, saying so, naming scripts/fetch-segmenter.sh and that a mask may be given
 // instead.

@@ -77,7 +77,6 @@ JobOutcome reconstruct_prepared(ReconstructionMethod& method, const Reconstructi
                                          method.options(), job.photo, prepared.original,
                                          method.model(), output, method.direct_options(),
                                          &prepared.mask_origin);
-  outcome.mask = prepared.mask_origin;
   for (const std::string& warning : prepared.mask_origin.warnings) {
     outcome.warnings.push_back("mask: " + warning);
   }

@@ -1,9 +1,10 @@
 #pragma once
 // One reconstruction job, the same for every front end (`meshinv reconstruct`, single and
-// --batch; `meshinv evaluate`; the MeshLab facade): read the photo and its mask, pre-process them
-// once (prepare_photo; the mask given, from the alpha channel or segmented: job_mask.h), resolve the class (core/prior/class_rule.h), bring a given camera into the
-// crop's frame, run the method (the GAN inversion or the no-prior baseline) and write every file
-// of docs/reconstruction.md into a staging folder, committed together or not at all.
+// --batch; `meshinv evaluate`; the MeshLab facade): read the photo and its mask (given, the
+// alpha channel or segmented: job_mask.h), pre-process them once (prepare_photo), resolve the
+// class (core/prior/class_rule.h), bring a given camera into the crop's frame, run the method
+// (the GAN inversion or the no-prior baseline) and write every file of docs/reconstruction.md
+// into a staging folder, committed together or not at all.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -54,7 +55,6 @@ struct JobControl {
 struct JobOutcome {
   inversion::InversionResult result;
   ReconstructionOutput written;
-  MaskOrigin mask;  // where the mask came from (report.json's mask_source)
   // The segmentation's warnings (prefixed "mask: "), the method's, then the output mesh's
   // (prefixed "output mesh: "), to show the user.
   std::vector<std::string> warnings;

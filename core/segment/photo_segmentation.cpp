@@ -58,6 +58,102 @@ std::vector<int64_t> label_components(const std::vector<uint8_t>& foreground, in
   return sizes;
 }
 
+// The photo resized (bilinear, half-pixel) to the network's input and normalised, into `input`.
+void fill_network_input(const Image& photo, const nn::Shape& shape, nn::Tensor& input) {
+  input.resize(shape);
+  const nn::BilinearTaps rows = nn::bilinear_taps(photo.height, shape.h);
+  const nn::BilinearTaps columns = nn::bilinear_taps(photo.width, shape.w);
+  const int channels = photo.channels;
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < shape.h; ++i) {
+    const float wy = rows.weight[size_t(i)];
+    const float* top =
+        photo.pixels.data() + size_t(rows.first[size_t(i)]) * photo.width * channels;
+    const float* bottom =
+        photo.pixels.data() + size_t(rows.second[size_t(i)]) * photo.width * channels;
+    for (int j = 0; j < shape.w; ++j) {
+      const size_t a = size_t(columns.first[size_t(j)]) * channels,
+                   b = size_t(columns.second[size_t(j)]) * channels;
+      const float wx = columns.weight[size_t(j)];
+      for (int c = 0; c < 3; ++c) {
+        const float upper = top[a + c] + wx * (top[b + c] - top[a + c]);
+        const float lower = bottom[a + c] + wx * (bottom[b + c] - bottom[a + c]);
+        const float value = 255.0f * (upper + wy * (lower - upper));
+        input.at(0, c, i, j) = (value - kInputMean) * kInputScale;
+      }
+    }
+  }
+}
+
+// The network's map resized back to the photo's size into `probability` (photo.width ×
+// photo.height, one channel), `foreground` the pixels above `threshold`; returns the highest
+// probability.
+float photo_probability(const nn::Tensor& output, const Image& photo, float threshold,
+                        Image& probability, std::vector<uint8_t>& foreground) {
+  probability = Image(photo.width, photo.height, 1);
+  foreground.assign(size_t(photo.width) * photo.height, 0);
+  float highest = 0.0f;
+  const nn::BilinearTaps rows = nn::bilinear_taps(output.h(), photo.height);
+  const nn::BilinearTaps columns = nn::bilinear_taps(output.w(), photo.width);
+  const float* map = output.data();
+#pragma omp parallel for schedule(static) reduction(max : highest)
+  for (int y = 0; y < photo.height; ++y) {
+    const float wy = rows.weight[size_t(y)];
+    const float* top = map + size_t(rows.first[size_t(y)]) * output.w();
+    const float* bottom = map + size_t(rows.second[size_t(y)]) * output.w();
+    float* out = probability.pixels.data() + size_t(y) * photo.width;
+    uint8_t* inside = foreground.data() + size_t(y) * photo.width;
+    for (int x = 0; x < photo.width; ++x) {
+      const int a = columns.first[size_t(x)], b = columns.second[size_t(x)];
+      const float wx = columns.weight[size_t(x)];
+      const float upper = top[a] + wx * (top[b] - top[a]);
+      const float lower = bottom[a] + wx * (bottom[b] - bottom[a]);
+      out[x] = upper + wy * (lower - upper);
+      inside[x] = out[x] > threshold;
+      highest = std::max(highest, out[x]);
+    }
+  }
+  return highest;
+}
+
+// The warnings of a chosen piece: one that touches most of the photo's border, and other pieces
+// nearly as large. Sets result.border_fraction.
+void add_mask_warnings(const std::vector<int32_t>& labels, const std::vector<int64_t>& sizes,
+                       int32_t chosen, int width, int height, PhotoSegmentation& result) {
+  const int64_t largest = sizes[size_t(chosen)];
+  int64_t border = 0, border_inside = 0;
+  const auto count_border = [&](int x, int y) {
+    ++border;
+    border_inside += labels[size_t(y) * width + x] == chosen;
+  };
+  for (int x = 0; x < width; ++x) {
+    count_border(x, 0);
+    count_border(x, height - 1);
+  }
+  for (int y = 1; y + 1 < height; ++y) {
+    count_border(0, y);
+    count_border(width - 1, y);
+  }
+  result.border_fraction = double(border_inside) / double(border);
+  if (result.border_fraction > kBorderWarningFraction) {
+    result.warnings.push_back("the mask touches " + percent(result.border_fraction) +
+                              " of the photo's border: the object may be cut off by the frame, "
+                              "or the background taken for the object");
+  }
+  std::vector<int64_t> others(sizes);
+  others.erase(others.begin() + chosen);
+  const int large_pieces = 1 + int(std::count_if(others.begin(), others.end(), [&](int64_t size) {
+                             return double(size) >= kSecondPieceWarningRatio * double(largest);
+                           }));
+  if (large_pieces > 1) {
+    const int64_t second = *std::max_element(others.begin(), others.end());
+    result.warnings.push_back("the mask splits into " + std::to_string(large_pieces) +
+                              " large pieces: the largest (" + percent(result.object_fraction) +
+                              " of the photo) is kept, the next is " +
+                              percent(double(second) / double(largest)) + " of its size");
+  }
+}
+
 }  // namespace
 
 PhotoSegmenter::PhotoSegmenter(const std::string& model_path) : net_(model_path) {
@@ -84,60 +180,13 @@ PhotoSegmentation PhotoSegmenter::segment(const Image& photo, const std::string&
     throw Error("segmentation threshold " + std::to_string(options.threshold) +
                 " is not in (0, 1)");
   }
-  const nn::Shape& shape = net_.input_shape();
-  input_.resize(shape);
-  {
-    const nn::BilinearTaps rows = nn::bilinear_taps(photo.height, shape.h);
-    const nn::BilinearTaps columns = nn::bilinear_taps(photo.width, shape.w);
-    const int channels = photo.channels;
-#pragma omp parallel for schedule(static)
-    for (int i = 0; i < shape.h; ++i) {
-      const float wy = rows.weight[size_t(i)];
-      const float* top =
-          photo.pixels.data() + size_t(rows.first[size_t(i)]) * photo.width * channels;
-      const float* bottom =
-          photo.pixels.data() + size_t(rows.second[size_t(i)]) * photo.width * channels;
-      for (int j = 0; j < shape.w; ++j) {
-        const size_t a = size_t(columns.first[size_t(j)]) * channels,
-                     b = size_t(columns.second[size_t(j)]) * channels;
-        const float wx = columns.weight[size_t(j)];
-        for (int c = 0; c < 3; ++c) {
-          const float upper = top[a + c] + wx * (top[b + c] - top[a + c]);
-          const float lower = bottom[a + c] + wx * (bottom[b + c] - bottom[a + c]);
-          const float value = 255.0f * (upper + wy * (lower - upper));
-          input_.at(0, c, i, j) = (value - kInputMean) * kInputScale;
-        }
-      }
-    }
-  }
+  fill_network_input(photo, net_.input_shape(), input_);
   const nn::Tensor& output = net_.forward(input_);
 
   PhotoSegmentation result;
-  result.probability = Image(photo.width, photo.height, 1);
-  std::vector<uint8_t> foreground(size_t(photo.width) * photo.height);
-  float highest = 0.0f;
-  {
-    const nn::BilinearTaps rows = nn::bilinear_taps(output.h(), photo.height);
-    const nn::BilinearTaps columns = nn::bilinear_taps(output.w(), photo.width);
-    const float* map = output.data();
-#pragma omp parallel for schedule(static) reduction(max : highest)
-    for (int y = 0; y < photo.height; ++y) {
-      const float wy = rows.weight[size_t(y)];
-      const float* top = map + size_t(rows.first[size_t(y)]) * output.w();
-      const float* bottom = map + size_t(rows.second[size_t(y)]) * output.w();
-      float* out = result.probability.pixels.data() + size_t(y) * photo.width;
-      uint8_t* inside = foreground.data() + size_t(y) * photo.width;
-      for (int x = 0; x < photo.width; ++x) {
-        const int a = columns.first[size_t(x)], b = columns.second[size_t(x)];
-        const float wx = columns.weight[size_t(x)];
-        const float upper = top[a] + wx * (top[b] - top[a]);
-        const float lower = bottom[a] + wx * (bottom[b] - bottom[a]);
-        out[x] = upper + wy * (lower - upper);
-        inside[x] = out[x] > options.threshold;
-        highest = std::max(highest, out[x]);
-      }
-    }
-  }
+  std::vector<uint8_t> foreground;
+  const float highest =
+      photo_probability(output, photo, options.threshold, result.probability, foreground);
 
   std::vector<int32_t> labels;
   const std::vector<int64_t> sizes =
@@ -159,37 +208,7 @@ PhotoSegmentation PhotoSegmenter::segment(const Image& photo, const std::string&
   for (size_t p = 0; p < labels.size(); ++p) result.mask.pixels[p] = labels[p] == chosen;
   result.object_fraction = double(*largest) / double(labels.size());
 
-  int64_t border = 0, border_inside = 0;
-  const auto count_border = [&](int x, int y) {
-    ++border;
-    border_inside += labels[size_t(y) * photo.width + x] == chosen;
-  };
-  for (int x = 0; x < photo.width; ++x) {
-    count_border(x, 0);
-    count_border(x, photo.height - 1);
-  }
-  for (int y = 1; y + 1 < photo.height; ++y) {
-    count_border(0, y);
-    count_border(photo.width - 1, y);
-  }
-  result.border_fraction = double(border_inside) / double(border);
-  if (result.border_fraction > kBorderWarningFraction) {
-    result.warnings.push_back("the mask touches " + percent(result.border_fraction) +
-                              " of the photo's border: the object may be cut off by the frame, "
-                              "or the background taken for the object");
-  }
-  std::vector<int64_t> others(sizes);
-  others.erase(others.begin() + chosen);
-  const int large_pieces = 1 + int(std::count_if(others.begin(), others.end(), [&](int64_t size) {
-                             return double(size) >= kSecondPieceWarningRatio * double(*largest);
-                           }));
-  if (large_pieces > 1) {
-    const int64_t second = *std::max_element(others.begin(), others.end());
-    result.warnings.push_back("the mask splits into " + std::to_string(large_pieces) +
-                              " large pieces: the largest (" + percent(result.object_fraction) +
-                              " of the photo) is kept, the next is " +
-                              percent(double(second) / double(*largest)) + " of its size");
-  }
+  add_mask_warnings(labels, sizes, chosen, photo.width, photo.height, result);
   return result;
 }
 
