@@ -1,5 +1,6 @@
 #include "core/reconstruction/job_mask.h"
 
+#include "core/inversion/phase_profile.h"
 #include "core/segment/default_segmenter.h"
 #include "geometry/error.h"
 
@@ -24,7 +25,11 @@ void add_mask_origin_json(nlohmann::ordered_json& report, const MaskOrigin& orig
                             {"object_fraction", origin.object_fraction},
                             {"border_fraction", origin.border_fraction},
                             {"warnings", origin.warnings},
-                            {"mask", "mask.png"}};
+                            {"mask", "mask.png"},
+                            {"seconds", origin.seconds},
+                            {"model_load_seconds", origin.load_seconds}};
+  report["timings_seconds"]["segmentation"] = origin.seconds;
+  report["cpu_seconds"]["segmentation"] = origin.cpu_seconds;
 }
 
 segment::PhotoSegmenter& JobSegmenter::get() {
@@ -50,6 +55,7 @@ JobMask read_job_mask(const std::string& photo, const std::optional<std::string>
     result.origin.source = MaskSource::alpha;
     return result;
   }
+  const inversion::Stopwatch watch;
   segment::PhotoSegmenter* network = nullptr;
   try {
     network = &segmenter.get();
@@ -61,6 +67,7 @@ JobMask read_job_mask(const std::string& photo, const std::optional<std::string>
                          "; fetch it with scripts/fetch-segmenter.sh, or give a mask instead "
                          "(--mask, the batch list's mask column, the filter's mask parameter)");
   }
+  const double load_seconds = watch.wall();
   const segment::SegmentationOptions options;
   segment::PhotoSegmentation segmented = network->segment(image, photo, options);
   result.images = checked_photo_and_mask(image, photo, std::move(segmented.mask), photo);
@@ -72,6 +79,9 @@ JobMask read_job_mask(const std::string& photo, const std::optional<std::string>
   origin.object_fraction = segmented.object_fraction;
   origin.border_fraction = segmented.border_fraction;
   origin.warnings = std::move(segmented.warnings);
+  origin.seconds = watch.wall();
+  origin.cpu_seconds = watch.cpu();
+  origin.load_seconds = load_seconds;
   return result;
 }
 

@@ -31,9 +31,13 @@ struct MaskOrigin {
   int components = 0;
   double object_fraction = 0.0, border_fraction = 0.0;
   std::vector<std::string> warnings;
+  // Wall and CPU seconds of the segmentation, the model's loading included when this photo loaded
+  // it (load_seconds: the loading alone, 0 when a batch's earlier photo did).
+  double seconds = 0.0, cpu_seconds = 0.0, load_seconds = 0.0;
 };
 
-// report.json's "mask_source" and, when segmented, its "segmentation" section.
+// report.json's "mask_source" and, when segmented, its "segmentation" section and the
+// segmentation's seconds in "timings_seconds" and "cpu_seconds" (whose totals include them).
 void add_mask_origin_json(nlohmann::ordered_json& report, const MaskOrigin& origin);
 
 // The segmenter of a run, loaded on the first photo that needs it (a run with masks never reads

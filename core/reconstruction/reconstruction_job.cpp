@@ -67,11 +67,13 @@ JobOutcome reconstruct_prepared(ReconstructionMethod& method, const Reconstructi
   };
   JobOutcome outcome;
   outcome.result = method.run(prepared.photo, prepared.class_index, prepared.camera, progress);
-  // The photo was prepared here, not in the method: its time counts as the method's would.
+  // The photo was prepared and segmented here, not in the method: their time counts as the
+  // method's would (the segmentation's has its own entry, job_mask.h).
   outcome.result.timings.prepare += prepared.prepare_seconds;
-  outcome.result.timings.total += prepared.prepare_seconds;
+  outcome.result.timings.total += prepared.prepare_seconds + prepared.mask_origin.seconds;
   outcome.result.cpu_timings.prepare += prepared.prepare_cpu_seconds;
-  outcome.result.cpu_timings.total += prepared.prepare_cpu_seconds;
+  outcome.result.cpu_timings.total +=
+      prepared.prepare_cpu_seconds + prepared.mask_origin.cpu_seconds;
   control.cancellation.throw_if_requested();
   outcome.written = write_reconstruction(staging, method.template_mesh(), outcome.result,
                                          method.options(), job.photo, prepared.original,

@@ -60,8 +60,13 @@ if source == "segmented":
     assert s["segmenter"] == "inputs/red.safetensors" and s["threshold"] == 0.5, s
     assert s["component"] == "largest 8-connected component" and s["components"] == 1, s
     assert s["warnings"] == [] and s["mask"] == "mask.png", s
+    # The first photo of a run loads the model: its time is within the segmentation's, and the
+    # segmentation's within the job's total.
+    t = r["timings_seconds"]
+    assert 0 < s["model_load_seconds"] <= s["seconds"] == t["segmentation"] < t["total"], (s, t)
+    assert r["cpu_seconds"]["segmentation"] > 0, r["cpu_seconds"]
 else:
-    assert "segmentation" not in r
+    assert "segmentation" not in r and "segmentation" not in r["timings_seconds"]
 PY
 }
 
