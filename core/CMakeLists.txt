@@ -80,6 +80,7 @@ add_library(meshinv_core STATIC
   render/tile_bins.cpp
   render/turntable.cpp
   render/turntable_files.cpp
+  scaleout/shard.cpp
   train/batch_renderer.cpp
   train/fitted_template.cpp
   train/gan_losses.cpp
@@ -119,6 +120,8 @@ file(GLOB pseudogt_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pseudog
 install(FILES ${pseudogt_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/pseudogt)
 file(GLOB train_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/train/*.h)
 install(FILES ${train_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/train)
+file(GLOB scaleout_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scaleout/*.h)
+install(FILES ${scaleout_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/scaleout)
 file(GLOB prior_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/prior/*.h)
 install(FILES ${prior_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/meshinv/core/prior)
 

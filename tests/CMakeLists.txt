@@ -81,6 +81,7 @@ add_executable(meshinv_tests
   core/render/texture_splats_test.cpp
   core/render/turntable_test.cpp
   core/render/turntable_files_test.cpp
+  core/scaleout/shard_test.cpp
   core/segment/isnet_test.cpp
   core/segment/photo_segmentation_test.cpp
   core/segment/red_segmenter.cpp

@@ -139,15 +139,10 @@ std::optional<std::vector<double>> Arguments::get_positive_numbers(const std::st
   return values;
 }
 
-std::pair<int, int> Arguments::get_shard() const {
+scaleout::Shard Arguments::get_shard() const {
   const auto text = get("shard");
-  if (!text) return {0, 1};
-  const size_t slash = text->find('/');
-  if (slash != std::string::npos) {
-    const auto i = whole_int(text->substr(0, slash)), n = whole_int(text->substr(slash + 1));
-    if (i && n && *n >= 1 && *i >= 0 && *i < *n) return {*i, *n};
-  }
-  throw Error("option --shard expects i/N with 0 <= i < N, got '" + *text + "'");
+  if (!text) return {};
+  return scaleout::parse_shard(*text, scaleout::environment_variable);
 }
 
 std::string usage_lines(const std::vector<OptionSpec>& options) {

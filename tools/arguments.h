@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/scaleout/shard.h"
 #include "geometry/error.h"
 
 namespace meshinv::cli {
@@ -44,9 +45,9 @@ class Arguments {
   double get_number(const std::string& name, double fallback, double minimum, double maximum) const;
   // One or more finite positive numbers separated by commas (--thresholds, --etas).
   std::optional<std::vector<double>> get_positive_numbers(const std::string& name) const;
-  // `--shard i/N` of the batch commands (this process runs the items k with k mod N = i): (i, N)
-  // with 0 ≤ i < N; (0, 1) without the option.
-  std::pair<int, int> get_shard() const;
+  // `--shard i/N` or `--shard slurm` of the batch commands (core/scaleout/shard.h); the whole
+  // batch without the option.
+  scaleout::Shard get_shard() const;
   // The value read by `parse` (its meshinv::Error then names the option); `fallback` without it.
   template <typename Value>
   Value get_parsed(const std::string& name, Value (*parse)(const std::string&),

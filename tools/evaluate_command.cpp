@@ -60,7 +60,9 @@ evaluation::RunSelection read_selection(const Arguments& args) {
   selection.manifest = args.positionals()[0];
   selection.split = dataset::parse_split(args.get("split").value_or("val"));
   selection.limit = args.get_int("limit", 0, 0);
-  std::tie(selection.shard, selection.shards) = args.get_shard();
+  const scaleout::Shard shard = args.get_shard();
+  selection.shard = shard.index;
+  selection.shards = shard.count;
   return selection;
 }
 

@@ -104,11 +104,10 @@ void print_warnings(const reconstruction::JobOutcome& outcome) {
   }
 }
 
-int run_batch(ReconstructionMethod& method, const Arguments& args, std::pair<int, int> shard_of,
+int run_batch(ReconstructionMethod& method, const Arguments& args, scaleout::Shard shard,
               const std::vector<reconstruction::BatchRow>& rows,
               const OutputOptions& output_options, ProgressBar& progress) {
   const std::string list = *args.get("batch");
-  const auto [shard, shards] = shard_of;
   const bool quiet = args.has("quiet");
   const reconstruction::BatchEvents events{
       [quiet](size_t k, const reconstruction::BatchRow& row,
@@ -122,9 +121,9 @@ int run_batch(ReconstructionMethod& method, const Arguments& args, std::pair<int
         std::cerr << "meshinv reconstruct: error: " << what << ": " << reason << "\n";
       }};
   const reconstruction::BatchCounts counts =
-      reconstruction::run_batch(method, list, rows, output_options, shard, shards,
+      reconstruction::run_batch(method, list, rows, output_options, shard,
                                 {std::ref(progress), cli_cancellation()}, events);
-  std::cout << "batch shard " << shard << "/" << shards << ": " << counts.done << " reconstructed, "
+  std::cout << "batch shard " << shard.name() << ": " << counts.done << " reconstructed, "
             << counts.skipped << " already done, " << counts.failed << " failed\n";
   return counts.failed > 0 ? 1 : 0;
 }
@@ -141,7 +140,7 @@ int run_reconstruct_command(int argc, char** argv) {
   const MethodArguments chosen = read_method_arguments(args);
   const OutputOptions output_options = read_output_options(args, chosen);
   // A bad --shard or list fails before the model loads.
-  const std::pair<int, int> shard = args.get_shard();
+  const scaleout::Shard shard = args.get_shard();
   const std::vector<reconstruction::BatchRow> rows =
       batch ? reconstruction::read_batch_list(*args.get("batch"), output)
             : std::vector<reconstruction::BatchRow>();

@@ -24,10 +24,11 @@ ReconstructionJob batch_job(const BatchRow& row) {
 
 BatchCounts run_batch(ReconstructionMethod& method, const std::string& list,
                       const std::vector<BatchRow>& rows, const ReconstructionOutputOptions& output,
-                      int shard, int shards, const JobControl& control, const BatchEvents& events) {
+                      scaleout::Shard shard, const JobControl& control,
+                      const BatchEvents& events) {
   const FolderContents contents = reconstruction_folder_contents();
   BatchCounts counts;
-  for (size_t k = size_t(shard); k < rows.size(); k += size_t(shards)) {
+  for (size_t k = size_t(shard.index); k < rows.size(); k += size_t(shard.count)) {
     control.cancellation.throw_if_requested();
     const BatchRow& row = rows[k];
     const std::string item = "item " + std::to_string(k);

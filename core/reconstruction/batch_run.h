@@ -11,6 +11,7 @@
 
 #include "core/reconstruction/batch_list.h"
 #include "core/reconstruction/reconstruction_job.h"
+#include "core/scaleout/shard.h"
 
 namespace meshinv::reconstruction {
 
@@ -29,6 +30,7 @@ struct BatchEvents {
 // Throws Cancelled when `control` asks for it (the item in progress leaves nothing behind).
 BatchCounts run_batch(ReconstructionMethod& method, const std::string& list,
                       const std::vector<BatchRow>& rows, const ReconstructionOutputOptions& output,
-                      int shard, int shards, const JobControl& control, const BatchEvents& events);
+                      scaleout::Shard shard, const JobControl& control,
+                      const BatchEvents& events);
 
 }  // namespace meshinv::reconstruction

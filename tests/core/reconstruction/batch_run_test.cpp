@@ -40,7 +40,7 @@ TEST_CASE("a batch runs its shard's items, keeps finished ones, and goes on afte
         failures.push_back(what + ": " + reason);
       }};
 
-  const BatchCounts first = run_batch(method, list, rows, {}, 0, 1, {}, events);
+  const BatchCounts first = run_batch(method, list, rows, {}, scaleout::Shard{0, 1}, {}, events);
   CHECK(first.done == 2);
   CHECK(first.skipped == 0);
   CHECK(first.failed == 2);
@@ -56,7 +56,7 @@ TEST_CASE("a batch runs its shard's items, keeps finished ones, and goes on afte
   // A rerun keeps the finished items; shard 1/2 sees items 1 and 3 only.
   finished.clear();
   failures.clear();
-  const BatchCounts rerun = run_batch(method, list, rows, {}, 1, 2, {}, events);
+  const BatchCounts rerun = run_batch(method, list, rows, {}, scaleout::Shard{1, 2}, {}, events);
   CHECK(rerun.done == 0);
   CHECK(rerun.skipped == 1);
   CHECK(rerun.failed == 1);
@@ -75,6 +75,6 @@ TEST_CASE("a cancelled batch stops before its next item") {
   control.cancellation = Cancellation(requested);
   const BatchEvents events{[](size_t, const BatchRow&, const JobOutcome&) {},
                            [](const std::string&, const std::string&) {}};
-  CHECK_THROWS_AS(run_batch(method, list, rows, {}, 0, 1, control, events), Cancelled);
+  CHECK_THROWS_AS(run_batch(method, list, rows, {}, scaleout::Shard{0, 1}, control, events), Cancelled);
   CHECK_FALSE(fs::exists(rows[0].output));
 }
