@@ -5,6 +5,7 @@ add_executable(meshinv
   dataset_command.cpp
   evaluate_command.cpp
   evaluate_compare_command.cpp
+  evaluate_join_command.cpp
   evaluate_sensitivity_command.cpp
   generate_command.cpp
   inversion_arguments.cpp

@@ -12,6 +12,7 @@
 #include "core/dataset/dataset_manifest.h"
 #include "core/dataset/split.h"
 #include "core/evaluation/evaluation_run.h"
+#include "core/evaluation/evaluation_shards.h"
 #include "core/evaluation/fid_report.h"
 #include "core/evaluation/item_record.h"
 #include "geometry/elapsed.h"
@@ -33,7 +34,7 @@ const std::vector<OptionSpec> kOptions = {
     {"output", true, "output folder (items/<id>/, report.json, report.md, grid.png)"},
     {"split", true, "manifest rows to evaluate: val (default), train or all"},
     {"limit", true, "only the first N rows of the split (before sharding)"},
-    {"shard", true, "run only rows k with k mod N = i (i/N); the report covers all done rows"},
+    {"shard", true, "i/N or slurm: rows k with k mod N = i, a record for `evaluate join`"},
     {"camera", true, "given (default: the dataset camera starts) or estimate (from the mask)"},
     {"mask", true, "given (default: the manifest's) or auto (segmented, as reconstruct's)"},
     {"surface-samples", true, "points per surface for Chamfer / F-score (default 10000)"},
@@ -50,7 +51,8 @@ constexpr char kUsage[] =
     "       [--camera given|estimate] [--threads T] [...]\n"
     "       meshinv evaluate MANIFEST --no-prior [--rings 31|16] [...] -o eval_np/\n"
     "       meshinv evaluate sensitivity --model M -o dir/ [--samples 100] [...]\n"
-    "       meshinv evaluate compare A/ B/ [-o comparison.md]\n";
+    "       meshinv evaluate compare A/ B/ [-o comparison.md]\n"
+    "       meshinv evaluate join eval/ [--allow-missing]   # after --shard i/N runs\n";
 
 constexpr int kDefaultGridItems = 8;  // items in grid.png
 
@@ -151,6 +153,13 @@ int run_evaluation(const Arguments& args) {
       evaluation::report_evaluation(method, rows, selection, settings, outcome,
                                     seconds_since(start), output.string(), grid_items);
   const evaluation::DoneRows& done = report.done;
+  if (selection.shards > 1) {
+    std::cout << "shard " << selection.shard << "/" << selection.shards << ": evaluated "
+              << outcome.evaluated << " items, " << outcome.failures.size() << " failed; wrote "
+              << evaluation::shard_record_path(output.string(), selection.shard, selection.shards)
+              << "; when every shard is done: meshinv evaluate join " << output.string() << "\n";
+    return outcome.evaluated == 0 && !outcome.failures.empty() ? 1 : 0;
+  }
   if (!quiet) {
     std::cout << "evaluated " << outcome.evaluated << " items (" << done.records.size()
               << " done in all, " << done.skipped.size() << " skipped, " << done.pending
@@ -166,6 +175,7 @@ int run_evaluate_command(int argc, char** argv) {
   if (argc >= 3 && std::string(argv[2]) == "compare") {
     return run_evaluate_compare(argc, argv, kUsage);
   }
+  if (argc >= 3 && std::string(argv[2]) == "join") return run_evaluate_join(argc, argv, kUsage);
   if (argc >= 3 && std::string(argv[2]) == "sensitivity") {
     return run_evaluate_sensitivity(argc, argv, kUsage);
   }

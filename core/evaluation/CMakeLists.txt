@@ -13,6 +13,7 @@ add_library(meshinv_evaluation STATIC
   evaluation_header.cpp
   evaluation_report.cpp
   evaluation_run.cpp
+  evaluation_shards.cpp
   fid_protocol.cpp
   fid_report.cpp
   frechet_distance.cpp

@@ -2,7 +2,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
+#include "core/evaluation/evaluation_shards.h"
 #include "core/evaluation/fid_report.h"
 #include "core/evaluation/item_record.h"
 #include "geometry/atomic_output.h"
@@ -111,14 +113,23 @@ RunReport report_evaluation(const reconstruction::ReconstructionMethod& method,
   const std::string items_folder = (std::filesystem::path(output) / "items").string();
   RunReport report;
   report.done = collect_done_rows(rows, items_folder, outcome.failures, grid_items);
-  report.fid =
-      fid_report(settings.fid ? &*settings.fid : nullptr, report.done.records, items_folder);
-  const nlohmann::ordered_json header = evaluation_header(
+  const bool sharded = selection.shards > 1;
+  const std::optional<FidWeights> fid =
+      settings.fid ? std::optional<FidWeights>(settings.fid->weights()) : std::nullopt;
+  report.fid = sharded ? Json{{"computed", false},
+                              {"note", "FID of a sharded run: computed by `meshinv evaluate "
+                                       "join` over every shard's items"}}
+                       : fid_report(fid ? &*fid : nullptr, report.done.records, items_folder);
+  const Json header = evaluation_header(
       method, selection, settings, report.fid,
       {rows.size(), report.done.pending, outcome.evaluated, outcome.failures.size(), seconds});
-  write_evaluation_report(output,
-                          evaluation_report_json(header, report.done.records, report.done.skipped),
-                          report.done.grid);
+  if (sharded) {
+    write_shard_record(output, selection, header, outcome, fid ? &*fid : nullptr);
+  } else {
+    write_evaluation_report(
+        output, evaluation_report_json(header, report.done.records, report.done.skipped),
+        report.done.grid);
+  }
   return report;
 }
 

@@ -66,6 +66,7 @@ void write_evaluation_report(const std::string& output, const nlohmann::ordered_
 
 // The report of a run over `rows` (the selection) after this run's `outcome`, written into
 // `output` (items in output/items): every done row, the FID over them (fid_report.h), the header.
+// A sharded run writes its shard record instead (evaluation_shards.h), without the FID.
 struct RunReport {
   DoneRows done;
   nlohmann::ordered_json fid;

@@ -19,11 +19,18 @@ constexpr char kFidSkippedNote[] =
 
 }  // namespace
 
-Json FidNetwork::identity() const {
-  return {{"weights_hash", hash}, {"input_size", network.input_size()}};
+Json FidWeights::identity() const { return {{"weights_hash", hash}, {"input_size", input_size}}; }
+
+Json FidWeights::json() const {
+  return {{"path", path}, {"hash", hash}, {"input_size", input_size}};
 }
 
-Json fid_report(const FidNetwork* fid, const std::vector<Json>& records,
+FidWeights FidWeights::from_json(const Json& json) {
+  return {json.at("path").get<std::string>(), json.at("hash").get<std::string>(),
+          json.at("input_size").get<int>()};
+}
+
+Json fid_report(const FidWeights* fid, const std::vector<Json>& records,
                 const std::string& items_folder) {
   if (!fid) return {{"computed", false}, {"note", kFidSkippedNote}};
   std::vector<Eigen::MatrixXf> features;
@@ -31,7 +38,7 @@ Json fid_report(const FidNetwork* fid, const std::vector<Json>& records,
   for (const Json& record : records) {
     const Json* inception = record.contains("inception") ? &record["inception"] : nullptr;
     if (!inception || inception->value("weights_hash", "") != fid->hash ||
-        inception->value("input_size", 0) != fid->network.input_size()) {
+        inception->value("input_size", 0) != fid->input_size) {
       ++other_weights;
       continue;
     }
@@ -40,8 +47,7 @@ Json fid_report(const FidNetwork* fid, const std::vector<Json>& records,
         (std::filesystem::path(items_folder) / id / kItemFeaturesFile).string()));
   }
   Json report = {
-      {"weights",
-       {{"path", fid->path}, {"hash", fid->hash}, {"input_size", fid->network.input_size()}}},
+      {"weights", fid->json()},
       {"items", features.size()},
       {"items_without_features", other_weights}};
   if (features.size() < 2) {

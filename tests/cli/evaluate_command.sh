@@ -117,8 +117,36 @@ grep -q "evaluated 0 items (3 done in all" out2.txt || fail "resume redid items:
   fail "sharded evaluate exited $?"
 [ -e sharded/items/a/item.json ] && [ -e sharded/items/b/item.json ] && [ ! -e sharded/items/chicken ] ||
   fail "shard 0/2 ran the wrong rows: $(ls sharded/items)"
+[ -s sharded/shards/0-of-2.json ] && [ ! -e sharded/report.json ] ||
+  fail "shard 0/2 wrote the run's report instead of its own record: $(ls sharded sharded/shards)"
+# Joining before shard 1/2 is done is refused, naming it; with --allow-missing its rows are pending.
+expect_error "shard(s) 1/2 are missing" evaluate join sharded
+"$meshinv" evaluate join sharded --allow-missing > join.txt 2>&1 || fail "join --allow-missing: $(cat join.txt)"
+grep -q "shard 1/2 has no record" join.txt || fail "join --allow-missing: $(cat join.txt)"
 "$py" -c "import json; r = json.load(open('sharded/report.json')); assert r['pending'] == 2, r['pending']" ||
-  fail "sharded report pending count"
+  fail "partly joined report's pending count"
+# Shard 1/2 with the shard taken from a Slurm array task's environment, then the join: the report
+# of one unsharded run (eval/), apart from what says how it ran.
+SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_COUNT=2 "$meshinv" evaluate ds/manifest.csv "${fast[@]}" \
+  --shard slurm --quiet -o sharded > shard1.txt 2> /dev/null || fail "shard 1/2 exited $?"
+grep -q "wrote sharded/shards/1-of-2.json" shard1.txt || fail "shard 1/2: $(cat shard1.txt)"
+"$meshinv" evaluate join sharded > join.txt 2>&1 || fail "join exited $?: $(cat join.txt)"
+"$py" - <<'PY' || fail "the joined report differs from the unsharded one"
+import json
+joined, whole = (json.load(open(f"{d}/report.json")) for d in ("sharded", "eval"))
+assert joined["this_run"]["shards"] == ["0/2", "1/2"], joined["this_run"]
+def figures(value):  # the report without its timings
+    if isinstance(value, dict):
+        return {k: figures(v) for k, v in value.items()
+                if k not in ("this_run", "seconds", "seconds_per_item")}
+    return [figures(v) for v in value] if isinstance(value, list) else value
+assert figures(joined) == figures(whole), (json.dumps(figures(joined))[:1500],
+                                           json.dumps(figures(whole))[:1500])
+PY
+# Shards of another run (here another seed) are not joined with these.
+"$meshinv" evaluate ds/manifest.csv "${fast[@]}" --seed 6 --shard 2/3 --quiet -o sharded \
+  > /dev/null 2>&1 || fail "shard 2/3 exited $?"
+expect_error "are of different runs" evaluate join sharded
 
 # The camera estimated from the mask instead of the dataset's: aligned through the estimate.
 "$meshinv" evaluate ds/manifest.csv "${fast[@]}" --camera estimate --limit 1 --quiet -o estimated \
