@@ -35,10 +35,9 @@ int run_evaluate_join(int argc, char** argv, const char* usage) {
               << " has no record: its rows are pending\n";
   }
   std::cout << "joined " << joined.shards.size() << " shard(s): " << joined.done.records.size()
-            << " items done, " << joined.done.skipped.size() << " skipped, "
-            << joined.done.pending << " pending; "
-            << evaluation::fid_summary_line(joined.report["fid"]) << "\nwrote " << output
-            << "/report.md\n";
+            << " items done, " << joined.done.skipped.size() << " skipped, " << joined.done.pending
+            << " pending; " << evaluation::fid_summary_line(joined.report["fid"]) << "\nwrote "
+            << output << "/report.md\n";
   return joined.done.records.empty() ? 1 : 0;
 }
 

@@ -117,8 +117,9 @@ RunReport report_evaluation(const reconstruction::ReconstructionMethod& method,
   const std::optional<FidWeights> fid =
       settings.fid ? std::optional<FidWeights>(settings.fid->weights()) : std::nullopt;
   report.fid = sharded ? Json{{"computed", false},
-                              {"note", "FID of a sharded run: computed by `meshinv evaluate "
-                                       "join` over every shard's items"}}
+                              {"note",
+                               "FID of a sharded run: computed by `meshinv evaluate "
+                               "join` over every shard's items"}}
                        : fid_report(fid ? &*fid : nullptr, report.done.records, items_folder);
   const Json header = evaluation_header(
       method, selection, settings, report.fid,

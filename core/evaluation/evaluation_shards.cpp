@@ -36,8 +36,9 @@ std::vector<ShardRecord> read_shard_records(const fs::path& folder) {
     }
   }
   if (records.empty()) {
-    throw file_error(folder.string(), "no shard record (<i>-of-<N>.json) to join: run "
-                                      "`meshinv evaluate --shard i/N -o` into this folder first");
+    throw file_error(folder.string(),
+                     "no shard record (<i>-of-<N>.json) to join: run "
+                     "`meshinv evaluate --shard i/N -o` into this folder first");
   }
   std::sort(records.begin(), records.end(), [](const ShardRecord& a, const ShardRecord& b) {
     return a.json.value("index", 0) < b.json.value("index", 0);
@@ -102,13 +103,13 @@ void write_shard_record(const std::string& output, const RunSelection& selection
                         const Json& header, const RunOutcome& outcome, const FidWeights* fid) {
   Json failures = Json::object();
   for (const auto& [id, reason] : outcome.failures) failures[id] = reason;
-  const Json record = {{"shard", std::to_string(selection.shard) + "/" +
-                                     std::to_string(selection.shards)},
-                       {"index", selection.shard},
-                       {"count", selection.shards},
-                       {"header", header},
-                       {"fid_weights", fid ? fid->json() : Json()},
-                       {"failures", failures}};
+  const Json record = {
+      {"shard", std::to_string(selection.shard) + "/" + std::to_string(selection.shards)},
+      {"index", selection.shard},
+      {"count", selection.shards},
+      {"header", header},
+      {"fid_weights", fid ? fid->json() : Json()},
+      {"failures", failures}};
   const std::string path = shard_record_path(output, selection.shard, selection.shards);
   fs::create_directories(fs::path(path).parent_path());
   StagedOutput file;
@@ -125,7 +126,8 @@ JoinedEvaluation join_evaluation_shards(const std::string& output, int grid_item
   std::map<std::string, std::string> failures;
   for (int index = 0, next = 0; index < count; ++index) {
     const std::string name = std::to_string(index) + "/" + std::to_string(count);
-    const bool found = next < int(records.size()) && records[size_t(next)].json.value("index", -1) == index;
+    const bool found =
+        next < int(records.size()) && records[size_t(next)].json.value("index", -1) == index;
     (found ? joined.shards : joined.missing).push_back(name);
     if (!found) continue;
     for (const auto& [id, reason] : records[size_t(next++)].json["failures"].items()) {

@@ -46,10 +46,9 @@ Json fid_report(const FidWeights* fid, const std::vector<Json>& records,
     features.push_back(read_item_features(
         (std::filesystem::path(items_folder) / id / kItemFeaturesFile).string()));
   }
-  Json report = {
-      {"weights", fid->json()},
-      {"items", features.size()},
-      {"items_without_features", other_weights}};
+  Json report = {{"weights", fid->json()},
+                 {"items", features.size()},
+                 {"items_without_features", other_weights}};
   if (features.size() < 2) {
     report["computed"] = false;
     report["note"] = "FID skipped: " + std::to_string(features.size()) +

@@ -8,9 +8,12 @@ namespace meshinv::reconstruction {
 
 const char* mask_source_name(MaskSource source) {
   switch (source) {
-    case MaskSource::given: return "given";
-    case MaskSource::alpha: return "alpha";
-    case MaskSource::segmented: return "segmented";
+    case MaskSource::given:
+      return "given";
+    case MaskSource::alpha:
+      return "alpha";
+    case MaskSource::segmented:
+      return "segmented";
   }
   return "given";
 }

@@ -50,14 +50,14 @@ Shard slurm_array_shard(const EnvironmentLookup& environment) {
   if (step < 1) throw Error("--shard slurm: SLURM_ARRAY_TASK_STEP=" + std::to_string(step));
   const bool has_count = environment("SLURM_ARRAY_TASK_COUNT").has_value();
   const bool has_max = environment("SLURM_ARRAY_TASK_MAX").has_value();
-  const long count = has_count
-                         ? slurm_number(environment, "SLURM_ARRAY_TASK_COUNT", std::nullopt)
-                         : (slurm_number(environment, "SLURM_ARRAY_TASK_MAX", std::nullopt) -
-                            min) / step + 1;
+  const long count =
+      has_count
+          ? slurm_number(environment, "SLURM_ARRAY_TASK_COUNT", std::nullopt)
+          : (slurm_number(environment, "SLURM_ARRAY_TASK_MAX", std::nullopt) - min) / step + 1;
   // A list such as --array=1,4,7 has a count but no range from MIN to MAX.
-  const bool range = !has_count || !has_max ||
-                     (slurm_number(environment, "SLURM_ARRAY_TASK_MAX", std::nullopt) - min) /
-                                 step + 1 == count;
+  const bool range =
+      !has_count || !has_max ||
+      (slurm_number(environment, "SLURM_ARRAY_TASK_MAX", std::nullopt) - min) / step + 1 == count;
   const long offset = id - min;
   if (!range || count < 1 || offset < 0 || offset % step != 0 || offset / step >= count) {
     throw Error("--shard slurm: task " + std::to_string(id) + " of an array of " +

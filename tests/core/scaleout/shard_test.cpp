@@ -66,8 +66,8 @@ TEST_CASE("--shard slurm outside an array task, or in an array with gaps, is ref
         std::string::npos);
   CHECK(error_of("slurm", environment({{"SLURM_ARRAY_TASK_ID", "1"}}))
             .find("SLURM_ARRAY_TASK_MAX is not set") != std::string::npos);
-  CHECK(error_of("slurm", environment({{"SLURM_ARRAY_TASK_ID", "x"},
-                                       {"SLURM_ARRAY_TASK_COUNT", "2"}}))
+  CHECK(error_of("slurm",
+                 environment({{"SLURM_ARRAY_TASK_ID", "x"}, {"SLURM_ARRAY_TASK_COUNT", "2"}}))
             .find("not a whole number") != std::string::npos);
   // sbatch --array=1,4,7: three tasks, no range from 1 to 7 in steps of 1.
   for (const char* id : {"1", "4", "7"}) {
