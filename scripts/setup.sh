@@ -21,6 +21,9 @@ packages=(
   # converters and parity tests only (never used by the product at run time); python3-onnx reads
   # the segmentation model (tools/convert_isnet.py); curl fetches it where npm is absent
   python3 python3-numpy python3-torch python3-onnx curl openssl
+  # a single-node Slurm for the test of the sbatch scripts (scripts/slurm/); the product itself
+  # only reads Slurm's environment
+  slurm-wlm munge
   # MeshLab: the tests load our files in the real meshlabserver; the plugin builds against it
   # (its headers come from scripts/fetch-meshlab-sdk.sh; xz-utils unpacks them)
   meshlab xvfb xauth qtbase5-dev libqt5opengl5-dev libglew-dev xz-utils
