@@ -235,7 +235,9 @@ void FilterMeshinvPlugin::initParameterSet(QAction* action, MeshDocument&,
                                        "silhouette in alpha)."));
       parameters.addParam(RichOpenFile(kMask, "", kImageFiles, "Mask",
                                        "The object's silhouette (white = object), the photo's "
-                                       "size. Empty: the photo's alpha channel."));
+                                       "size. Empty: the photo's alpha channel if it is not "
+                                       "fully opaque, else segmented by IS-Net "
+                                       "(scripts/fetch-segmenter.sh)."));
       parameters.addParam(RichOpenFile(kCamera, "", QStringList{"*.json"}, "Camera",
                                        "Camera JSON (the 7-vector convention) that maps this "
                                        "mesh onto the photo's NDC."));

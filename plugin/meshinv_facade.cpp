@@ -109,10 +109,10 @@ void project(const ProjectRequest& request, const ProgressFunction& progress, Pr
   projection.texture_size = request.texture_size;
   projection.output = request.output_texture.empty() ? default_projection_path(request.photo)
                                                      : request.output_texture;
-  const ProjectedTexture projected = reconstruction::project_photo_file(
+  const reconstruction::PhotoProjection projected = reconstruction::project_photo_file(
       mesh_from_arrays(mesh_arrays(request.mesh)), projection, Cancellation(stop));
   out.texture_path = fs::absolute(projection.output).lexically_normal().string();
-  out.visible_fraction = projected.visible_fraction();
+  out.visible_fraction = projected.texture.visible_fraction();
   out.summary =
       reconstruction::projection_summary(projected, request.texture_size, out.texture_path);
   report(100, "done");

@@ -74,7 +74,7 @@ ReconstructResult reconstruct_textured_mesh(
 struct ProjectRequest {
   TexturedMesh mesh;   // positions, faces and wedge UVs of the mesh to texture (no texture needed)
   std::string photo;   // RGB(A) image file
-  std::string mask;    // silhouette image; empty: the photo's alpha channel
+  std::string mask;    // silhouette image; empty: the alpha if not fully opaque, else segmented
   std::string camera;  // camera JSON that maps the mesh onto the photo's NDC (required)
   int texture_size = 512;      // side of the projected texture in pixels
   std::string output_texture;  // PNG to write; empty: default_projection_path(photo)

@@ -8,8 +8,8 @@
 
 namespace meshinv::reconstruction {
 
-ProjectedTexture project_photo_file(const Mesh& mesh, const PhotoProjectionRequest& request,
-                                    const Cancellation& cancellation) {
+PhotoProjection project_photo_file(const Mesh& mesh, const PhotoProjectionRequest& request,
+                                   const Cancellation& cancellation) {
   cancellation.throw_if_requested();
   if (request.photo.empty()) throw Error("no photo given");
   if (request.camera.empty()) {
@@ -19,18 +19,20 @@ ProjectedTexture project_photo_file(const Mesh& mesh, const PhotoProjectionReque
     throw Error("texture size must be in [2, " + std::to_string(kMaxTextureSize) + "], got " +
                 std::to_string(request.texture_size));
   }
-  const PhotoAndMask input = read_photo_and_mask(request.photo, request.mask);
   const WeakPerspectiveCamera<float> camera = read_camera_json(request.camera);
+  JobSegmenter segmenter;  // loaded only when the photo has neither a mask nor alpha
+  const JobMask input = read_job_mask(request.photo, request.mask, segmenter);
   cancellation.throw_if_requested();
   TextureProjectionOptions options;
   options.width = options.height = request.texture_size;
-  const ProjectedTexture projected =
-      project_photo_to_texture(mesh, camera, input.photo, input.mask, options);
+  PhotoProjection projection{
+      project_photo_to_texture(mesh, camera, input.images.photo, input.images.mask, options),
+      input.origin};
   cancellation.throw_if_requested();
   StagedOutput staged;
-  write_image(staged.stage(request.output), projected.texture);
+  write_image(staged.stage(request.output), projection.texture.texture);
   staged.commit();
-  return projected;
+  return projection;
 }
 
 }  // namespace meshinv::reconstruction

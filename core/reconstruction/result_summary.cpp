@@ -60,15 +60,27 @@ std::vector<std::string> reconstruction_summary(const JobOutcome& outcome,
   return lines;
 }
 
-std::vector<std::string> projection_summary(const ProjectedTexture& projected, int texture_size,
+std::vector<std::string> projection_summary(const PhotoProjection& projection, int texture_size,
                                             const std::string& path) {
-  return {
+  const ProjectedTexture& projected = projection.texture;
+  const MaskOrigin& mask = projection.mask;
+  std::vector<std::string> lines = {
       format("visible fraction %.4f: %d of the %d texels inside the UV atlas take the photo's "
              "colour (%d seen, the rest outside the mask)",
              projected.visible_fraction(), projected.filled_texels, projected.covered_texels,
              projected.visible_texels),
       format("texture %dx%d RGBA (alpha 255 = seen): ", texture_size, texture_size) + path,
   };
+  if (mask.source == MaskSource::segmented) {
+    lines.push_back(format("mask: segmented (%.1f %% of the photo, %d piece(s)) by ",
+                           100.0 * mask.object_fraction, mask.components) +
+                    mask.segmenter);
+  } else {
+    lines.push_back(std::string("mask: ") +
+                    (mask.source == MaskSource::alpha ? "the photo's alpha" : "given"));
+  }
+  for (const std::string& warning : mask.warnings) lines.push_back("warning: mask: " + warning);
+  return lines;
 }
 
 }  // namespace meshinv::reconstruction

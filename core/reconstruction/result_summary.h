@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "core/reconstruction/photo_projection.h"
 #include "core/reconstruction/reconstruction_job.h"
-#include "geometry/texture_projection.h"
 
 namespace meshinv::reconstruction {
 
@@ -13,8 +13,9 @@ namespace meshinv::reconstruction {
 std::vector<std::string> reconstruction_summary(const JobOutcome& outcome,
                                                 const std::string& folder);
 
-// The visible fraction and the texture written (`texture_size`² at `path`).
-std::vector<std::string> projection_summary(const ProjectedTexture& projected, int texture_size,
+// The visible fraction, the texture written (`texture_size`² at `path`), where the mask came
+// from and the segmentation's warnings.
+std::vector<std::string> projection_summary(const PhotoProjection& projection, int texture_size,
                                             const std::string& path);
 
 }  // namespace meshinv::reconstruction

@@ -208,6 +208,18 @@ TEST_CASE("facade segments the mask when none is given and the photo is opaque")
   const nlohmann::json report = nlohmann::json::parse(report_file);
   CHECK(report["mask_source"] == "segmented");
   CHECK(report["segmentation"]["segmenter"] == folder.file("red.safetensors"));
+  // The projection filter takes its mask the same way, and says so.
+  facade::ProjectRequest projection;
+  projection.mesh = result.mesh;
+  projection.photo = disc;
+  projection.camera = inputs.camera;
+  projection.texture_size = 32;
+  projection.output_texture = folder.file("projected.png");
+  const facade::ProjectResult projected = facade::project_photo_onto_mesh(projection);
+  REQUIRE_MESSAGE(projected.ok(), projected.error);
+  CHECK(std::count_if(
+            projected.summary.begin(), projected.summary.end(),
+            [](const std::string& line) { return line.rfind("mask: segmented", 0) == 0; }) == 1);
   // Without the weights: refused, saying how to fetch them or to give a mask; nothing written.
   ::setenv(segment::kSegmenterEnvironmentVariable, folder.file("nowhere.safetensors").c_str(), 1);
   request.output_folder = folder.file("refused");
