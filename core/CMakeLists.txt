@@ -175,6 +175,7 @@ set_source_files_properties(segment/default_segmenter.cpp PROPERTIES COMPILE_DEF
 # per-asset fits, the items and the set's summary. Apart from meshinv::core because the shape
 # metrics use the CGAL metrics of geometry/metrics.
 add_library(meshinv_pseudogt STATIC
+  pseudogt/asset_shards.cpp
   pseudogt/asset_shapes.cpp
   pseudogt/pseudogt_builder.cpp
   pseudogt/pseudogt_inputs.cpp

@@ -60,6 +60,7 @@ add_executable(meshinv_tests
   core/prior/model_axes_test.cpp
   core/prior/res_block_up_test.cpp
   core/prior/template_rings_test.cpp
+  core/pseudogt/asset_shards_test.cpp
   core/pseudogt/gradient_visibility_test.cpp
   core/pseudogt/mesh_fit_test.cpp
   core/reconstruction/output_frame_test.cpp
