@@ -180,6 +180,7 @@ add_library(meshinv_pseudogt STATIC
   pseudogt/pseudogt_builder.cpp
   pseudogt/pseudogt_inputs.cpp
   pseudogt/pseudogt_item.cpp
+  pseudogt/pseudogt_join.cpp
   pseudogt/pseudogt_summary.cpp
   pseudogt/shape_fits.cpp
 )

@@ -466,6 +466,10 @@ add_test(NAME "cli: pseudogt per-asset shapes" COMMAND bash
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/pseudogt_per_asset.sh $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties("cli: pseudogt per-asset shapes" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
+add_test(NAME "cli: pseudogt shards and join" COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/pseudogt_shards.sh $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties("cli: pseudogt shards and join" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
 # Fault campaign 2026-12-18, the findings and notes of pseudogt and dataset render (tests/faults/):
 # each fails before its fix.
 foreach(fault f02_pseudogt_bad_camera f11_pseudogt_option_bounds f16_pseudogt_skip_reasons

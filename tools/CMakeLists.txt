@@ -12,6 +12,7 @@ add_executable(meshinv
   postprocess_command.cpp
   progress_bar.cpp
   pseudogt_command.cpp
+  pseudogt_join_command.cpp
   reconstruct_command.cpp
   render_command.cpp
   segment_command.cpp

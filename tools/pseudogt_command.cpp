@@ -1,6 +1,6 @@
 // meshinv pseudogt: the pseudo-ground-truth set of a rendered dataset (method-reference §7,
 // docs/pseudogt.md), built by core/pseudogt (pseudogt_builder.h, pseudogt_summary.h); this file
-// parses the options, shows progress and prints.
+// parses the options, shows progress and prints. Its subcommand join has a file of its own.
 #include <omp.h>
 
 #include <iostream>
@@ -8,6 +8,7 @@
 
 #include "core/dataset/split.h"
 #include "core/prior/template_rings.h"
+#include "core/pseudogt/asset_shards.h"
 #include "core/pseudogt/pseudogt_builder.h"
 #include "core/pseudogt/pseudogt_inputs.h"
 #include "core/pseudogt/pseudogt_summary.h"
@@ -35,6 +36,8 @@ const std::vector<OptionSpec> kOptions = {
     {"seed", true, "per-asset: seed of the views drawn per step (default 1)"},
     {"shape-metrics", false, "Chamfer-L2 and F-score of the meshes against gt_mesh (shapes.png)"},
     {"threads", true, "items processed in parallel (default: all cores)"},
+    {"shard", true,
+     "run only the assets a with a mod N = i (i/N, or slurm); `pseudogt join` makes the set"},
     {"compare-visibility", false,
      "also the reference's gradient visibility (1024²), and the agreement"},
     {"sheet-items", true, "items on the contact sheet (default 16)"},
@@ -45,7 +48,8 @@ const std::vector<OptionSpec> kOptions = {
 constexpr char kUsage[] =
     "usage: meshinv pseudogt MANIFEST.csv -o pgt/ [--resolution 512] [--split train]\n"
     "       [--shape-fit per-asset|per-view] [--fit-iterations N] [--threads N]\n"
-    "       [--compare-visibility] [--shape-metrics]\n";
+    "       [--compare-visibility] [--shape-metrics] [--shard i/N|slurm]\n"
+    "       meshinv pseudogt join pgt/ [--threads N]\n";
 
 // Per-asset fits draw fit-views views per step, so one iteration costs that many per-view ones;
 // more iterations than a per-view fit settle the shared outline (docs/pseudogt.md).
@@ -91,14 +95,17 @@ pseudogt::PseudoGtSettings read_settings(const Arguments& args, pseudogt::Summar
 }  // namespace
 
 int run_pseudogt_command(int argc, char** argv) {
+  if (argc >= 3 && std::string(argv[2]) == "join") return run_pseudogt_join(argc, argv, kUsage);
   const Arguments args(argc, argv, 2, kOptions);
   if (printed_help(args, kUsage, kOptions)) return 0;
   if (args.positionals().size() != 1) throw Error(std::string("give one MANIFEST\n") + kUsage);
   pseudogt::SummaryOptions options;
   options.manifest = args.positionals()[0];
   const pseudogt::PseudoGtSettings s = read_settings(args, options);
-  const std::vector<pseudogt::PseudoGtInput> inputs =
+  if (args.has("shard")) options.shard = args.get_shard();
+  std::vector<pseudogt::PseudoGtInput> inputs =
       pseudogt::read_pseudogt_inputs(options.manifest, options.split);
+  if (options.shard) inputs = pseudogt::shard_inputs(inputs, *options.shard);
   std::filesystem::create_directories(s.output / "items");
 
   ProgressBar progress("pseudogt", int(inputs.size()), args.has("quiet"));
@@ -125,12 +132,17 @@ int run_pseudogt_command(int argc, char** argv) {
     std::cout << "pseudogt shapes: " << summary.shape_assets << " assets, mean Chamfer-L2 "
               << summary.mean_chamfer_l2 << "\n";
   }
-  std::cout << "pseudogt: " << summary.ok << " ok (" << summary.resumed
-            << " kept from an earlier run), " << summary.skipped << " skipped; mean fit IoU "
-            << summary.mean_fit_iou << "; " << build.wall_seconds << " s\n";
+  std::cout << "pseudogt" << (options.shard ? " shard " + options.shard->name() : "") << ": "
+            << summary.ok << " ok (" << summary.resumed << " kept from an earlier run), "
+            << summary.skipped << " skipped; mean fit IoU " << summary.mean_fit_iou << "; "
+            << build.wall_seconds << " s\n";
+  if (options.shard) {
+    std::cout << "when every shard is done: meshinv pseudogt join " << s.output.string() << "\n";
+  }
   // Something was attempted and nothing came of it: a failure (a rerun of a finished set keeps
-  // its items as ok).
-  if (summary.ok == 0 && !inputs.empty()) {
+  // its items as ok). A shard whose rows the dataset skipped attempted nothing: the join judges
+  // the set.
+  if (summary.ok == 0 && (options.shard ? build.attempted > 0 : !inputs.empty())) {
     std::cerr << "meshinv pseudogt: error: no item could be made (see the skipped reasons)\n";
     return 1;
   }

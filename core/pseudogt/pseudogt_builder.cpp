@@ -101,6 +101,7 @@ PseudoGtBuild build_pseudogt_items(const PseudoGtSettings& s,
     build.outcomes[i].reason = refusal(inputs[i], s.shape_fit);
     (build.outcomes[i].reason.empty() ? work : refused).push_back(i);
   }
+  build.attempted = work.size();
   std::vector<std::vector<size_t>> asset_items;
   if (s.shape_fit == ShapeFit::per_asset) group_by_asset(inputs, work, build.assets, asset_items);
 

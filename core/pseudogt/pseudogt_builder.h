@@ -17,6 +17,7 @@ struct PseudoGtBuild {
   std::vector<ItemOutcome> outcomes;  // one per input
   std::vector<AssetFit> assets;       // per-asset fits, in order of first appearance
   double wall_seconds = 0;            // of the fits (after the refusals)
+  size_t attempted = 0;               // inputs not refused before any fit
 };
 
 // Called once per decided group of inputs (the refused ones first, then each item or asset) with

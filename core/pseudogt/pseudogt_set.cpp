@@ -74,6 +74,10 @@ std::string item_file(const std::string& id, const std::string& name) {
   return "items/" + id + "/" + name;
 }
 
+std::string shard_record_folder(int index, int count) {
+  return "shards/" + std::to_string(index) + "-of-" + std::to_string(count);
+}
+
 PseudoGtRow finished_row(const std::string& id, const std::string& asset, int64_t class_index,
                          double fit_iou, double visible_fraction) {
   PseudoGtRow row;

@@ -10,6 +10,8 @@
 //                 last: it marks the item finished)
 //   assets/<asset>.json  a per-asset fit's record
 //   report.json, contact_sheet.png, shapes.png (with --shape-metrics)
+//   shards/<i>-of-<N>/  a shard's record (`--shard i/N`): its rows' manifest.csv and report.json
+//                 (report.json written last), which `meshinv pseudogt join` makes the set's from
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -32,6 +34,9 @@ struct PseudoGtRow {
 
 // The files of an item, relative to the set's folder: items/<id>/<name>.
 std::string item_file(const std::string& id, const std::string& name);
+
+// A shard's record folder, relative to the set's folder: shards/<i>-of-<N>.
+std::string shard_record_folder(int index, int count);
 
 // The row of a finished item, its files where the layout puts them.
 PseudoGtRow finished_row(const std::string& id, const std::string& asset, int64_t class_index,

@@ -16,7 +16,7 @@ using Json = nlohmann::json;
 
 constexpr int kShapeCell = 96;  // pixels per view on shapes.png
 
-void stage_manifest(StagedOutput& staged, const PseudoGtSettings& s,
+void stage_manifest(StagedOutput& staged, const fs::path& folder,
                     const std::vector<PseudoGtInput>& inputs,
                     const std::vector<ItemOutcome>& outcomes) {
   std::vector<PseudoGtRow> rows;
@@ -27,7 +27,7 @@ void stage_manifest(StagedOutput& staged, const PseudoGtSettings& s,
         o.ok ? finished_row(input.id, input.asset, input.class_index, o.fit_iou, o.visible_fraction)
              : skipped_row(input.id, input.asset, input.class_index, o.reason));
   }
-  const std::string path = (s.output / "manifest.csv").string();
+  const std::string path = (folder / "manifest.csv").string();
   write_pseudogt_manifest(staged.stage(path), path, rows);
 }
 
@@ -146,15 +146,29 @@ void stage_contact_sheet(StagedOutput& staged, const PseudoGtSettings& s,
   }
 }
 
+// What the join needs of a shard's run besides the report's settings.
+Json shard_json(const scaleout::Shard& shard, const SummaryOptions& options) {
+  return {{"index", shard.index},
+          {"count", shard.count},
+          {"dataset_manifest", fs::absolute(options.manifest).lexically_normal().string()},
+          {"shape_metrics", options.shape_metrics},
+          {"sheet_items", options.sheet_items}};
+}
+
 }  // namespace
 
 PseudoGtSummary write_pseudogt_summary(const PseudoGtSettings& s,
                                        const std::vector<PseudoGtInput>& inputs,
                                        const PseudoGtBuild& build, const SummaryOptions& options) {
+  const fs::path folder =
+      options.shard ? s.output / shard_record_folder(options.shard->index, options.shard->count)
+                    : s.output;
+  fs::create_directories(folder);
   StagedOutput staged;
-  stage_manifest(staged, s, inputs, build.outcomes);
+  stage_manifest(staged, folder, inputs, build.outcomes);
   const ItemFigures figures = item_figures(inputs, build.outcomes);
   Json report = report_json(s, options, figures, build.wall_seconds);
+  if (options.shard) report["shard"] = shard_json(*options.shard, options);
   if (s.shape_fit == ShapeFit::per_asset) {
     Json assets = Json::array();
     for (const AssetFit& fit : build.assets) {
@@ -166,7 +180,7 @@ PseudoGtSummary write_pseudogt_summary(const PseudoGtSettings& s,
     report["assets"] = assets;
   }
   PseudoGtSummary summary;
-  if (options.shape_metrics) {
+  if (options.shape_metrics && !options.shard) {
     summary.shapes = stage_shapes(staged, s, inputs, build.outcomes, options.threads);
     report["shapes"] = asset_shapes_json(summary.shapes);
     const Json& mean = report["shapes"]["mean_over_assets"];
@@ -174,11 +188,11 @@ PseudoGtSummary write_pseudogt_summary(const PseudoGtSettings& s,
     summary.mean_chamfer_l2 = mean["chamfer_l2"].get<double>();
   }
   {
-    std::ofstream out(staged.stage((s.output / "report.json").string()));
+    std::ofstream out(staged.stage((folder / "report.json").string()));
     out << report.dump(2) << "\n";
-    if (!out) throw file_error((s.output / "report.json").string(), "cannot write");
+    if (!out) throw file_error((folder / "report.json").string(), "cannot write");
   }
-  stage_contact_sheet(staged, s, inputs, figures.ok_items, options.sheet_items);
+  if (!options.shard) stage_contact_sheet(staged, s, inputs, figures.ok_items, options.sheet_items);
   staged.commit();
   summary.ok = figures.ok;
   summary.skipped = figures.skipped;

@@ -3,13 +3,17 @@
 // manifest.csv (pseudogt_set.h), report.json (settings, summary, per item and per asset figures,
 // with shape metrics the comparison against each asset's gt_mesh), contact_sheet.png (photo |
 // fitted mesh | partial texture of items spread over the set) and, with shape metrics,
-// shapes.png.
+// shapes.png. Or a shard's record (pseudogt_set.h's shards/<i>-of-<N>/): the manifest and report
+// of the shard's rows only, from which `meshinv pseudogt join` (pseudogt_join.h) writes the
+// set's files with this same function.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/dataset/split.h"
 #include "core/pseudogt/asset_shapes.h"
 #include "core/pseudogt/pseudogt_builder.h"
+#include "core/scaleout/shard.h"
 
 namespace meshinv::pseudogt {
 
@@ -21,6 +25,10 @@ struct SummaryOptions {
   int threads = 1;
   bool shape_metrics = false;
   int sheet_items = 16;
+  // A shard's record instead of the set's files: no contact sheet and no shape metrics (they
+  // span the set: the join makes them), and the report records the shard, the dataset manifest's
+  // absolute path and the two options above for the join.
+  std::optional<scaleout::Shard> shard;
 };
 
 struct PseudoGtSummary {
