@@ -2,7 +2,8 @@
 # meshinv pseudogt --shard i/N and pseudogt join (issue 21) on a small rendered dataset of four
 # assets (the template sphere from three cameras, the CC0 chicken with one unreadable row, a
 # one-view ball and an asset the dataset skipped), rows interleaved: two shards and their join
-# give the unsharded run's manifest, report (timings apart), pictures, asset records and items.
+# give the unsharded run's manifest, report (timings apart), pictures, asset records and items,
+# per asset and per view.
 # Also: a shard keeps its finished assets on a rerun; a shard without an asset (N beyond the
 # assets) succeeds and writes its record, and a five-shard join of it gives the same manifest;
 # the join refuses missing shards, records of two shard counts and a shard run with other
@@ -47,9 +48,13 @@ CSV
 run=(cars/manifest.csv --resolution 32 --fit-iterations 20 --fit-views 2 --fit-size 32 --threads 2
      --shape-metrics --sheet-items 4 --quiet)
 "$meshinv" pseudogt "${run[@]}" -o whole > /dev/null 2> err.txt || fail "unsharded run: $(cat err.txt)"
+# The two shards side by side in one folder, as the tasks of an array job run.
 for i in 0 1; do
-  "$meshinv" pseudogt "${run[@]}" -o sharded --shard $i/2 > out_$i.txt 2> err.txt ||
-    fail "shard $i/2: $(cat err.txt)"
+  "$meshinv" pseudogt "${run[@]}" -o sharded --shard $i/2 > out_$i.txt 2> err_$i.txt &
+  pids[$i]=$!
+done
+for i in 0 1; do
+  wait ${pids[$i]} || fail "shard $i/2: $(cat err_$i.txt)"
   grep -q "pseudogt shard $i/2:" out_$i.txt || fail "shard $i/2 output: $(cat out_$i.txt)"
 done
 [ ! -e sharded/manifest.csv ] && [ ! -e sharded/report.json ] && [ ! -e sharded/contact_sheet.png ] ||
@@ -95,6 +100,16 @@ joined = json.load(open('sharded/report.json'))
 assert 'shard' not in joined and joined['summary']['ok'] == 5, joined['summary']
 assert [a['asset'] for a in joined['assets']] == ['sphere', 'chicken', 'ball'], joined['assets']
 PY
+
+# Per view: the same rule, the same join.
+"$meshinv" pseudogt "${run[@]}" --shape-fit per-view -o view_whole > /dev/null 2>&1 || fail "per-view run"
+for i in 0 1; do
+  "$meshinv" pseudogt "${run[@]}" --shape-fit per-view -o view --shard $i/2 > /dev/null 2>&1 ||
+    fail "per-view shard $i/2"
+done
+"$meshinv" pseudogt join view --threads 2 > /dev/null 2> err.txt || fail "per-view join: $(cat err.txt)"
+cmp -s view_whole/manifest.csv view/manifest.csv || fail "per-view manifest differs"
+"$py" same.py view_whole/report.json view/report.json || fail "per-view report.json differs"
 
 # Resume per shard: shard 0 keeps both its assets, nothing rewritten; the join still works.
 before=$(md5sum sharded/items/*/*)
