@@ -5,7 +5,6 @@
 #include <regex>
 
 #include "core/pseudogt/asset_shards.h"
-#include "core/pseudogt/pseudogt_set.h"
 #include "geometry/error.h"
 #include "geometry/template_sphere.h"
 
@@ -178,8 +177,7 @@ PseudoGtBuild joined_build(const std::vector<ShardRecord>& records,
   const std::vector<size_t> numbers = asset_numbers(inputs);
   const size_t count = records.size();
   std::vector<size_t> next_item(count, 0), next_asset(count, 0);
-  std::vector<bool> seen(inputs.empty() ? 0
-                                        : *std::max_element(numbers.begin(), numbers.end()) + 1);
+  std::vector<bool> seen(inputs.size(), false);  // per asset number (fewer than the inputs)
   PseudoGtBuild build;
   for (size_t i = 0; i < inputs.size(); ++i) {
     const size_t shard = numbers[i] % count;
@@ -195,8 +193,9 @@ PseudoGtBuild joined_build(const std::vector<ShardRecord>& records,
     }
     build.outcomes.push_back(outcome_of(items.at(next_item[shard]++)));
     if (shape_fit != ShapeFit::per_asset || seen[numbers[i]] ||
-        !refusal(inputs[i], shape_fit).empty())
+        !refusal(inputs[i], shape_fit).empty()) {
       continue;
+    }
     seen[numbers[i]] = true;
     const Json& record = r.json.at("assets").at(next_asset[shard]++);
     build.assets.push_back(
