@@ -135,6 +135,9 @@ for i in 0 1 2 3; do
 done
 "$meshinv" pseudogt join five --threads 2 > /dev/null 2> err.txt || fail "five-shard join: $(cat err.txt)"
 cmp -s whole/manifest.csv five/manifest.csv || fail "the five-shard join's manifest differs"
+"$py" -c "
+import json; s = json.load(open('five/report.json'))['summary']
+assert s['resumed'] == 5 and s['computed'] == 0, s" || fail "the items did not carry over to five shards"
 [ -z "$(find sharded five -name '*partial*')" ] || fail "temporary files left behind"
 
 # Refusals, naming the shards or files; the set's files are not written.
