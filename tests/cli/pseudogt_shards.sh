@@ -3,7 +3,7 @@
 # assets (the template sphere from three cameras, the CC0 chicken with one unreadable row, a
 # one-view ball and an asset the dataset skipped), rows interleaved: two shards and their join
 # give the unsharded run's manifest, report (timings apart), pictures, asset records and items,
-# per asset and per view.
+# per asset and per view (the per-view shards given by Slurm's array variables, --shard slurm).
 # Also: a shard keeps its finished assets on a rerun; a shard without an asset (N beyond the
 # assets) succeeds and writes its record, and a five-shard join of it gives the same manifest;
 # the join refuses missing shards, records of two shard counts and a shard run with other
@@ -101,12 +101,15 @@ assert 'shard' not in joined and joined['summary']['ok'] == 5, joined['summary']
 assert [a['asset'] for a in joined['assets']] == ['sphere', 'chicken', 'ball'], joined['assets']
 PY
 
-# Per view: the same rule, the same join.
+# Per view: the same rule, the same join; the shards as the tasks of `sbatch --array=0-1`.
 "$meshinv" pseudogt "${run[@]}" --shape-fit per-view -o view_whole > /dev/null 2>&1 || fail "per-view run"
 for i in 0 1; do
-  "$meshinv" pseudogt "${run[@]}" --shape-fit per-view -o view --shard $i/2 > /dev/null 2>&1 ||
-    fail "per-view shard $i/2"
+  SLURM_ARRAY_TASK_ID=$i SLURM_ARRAY_TASK_MIN=0 SLURM_ARRAY_TASK_MAX=1 SLURM_ARRAY_TASK_COUNT=2 \
+    "$meshinv" pseudogt "${run[@]}" --shape-fit per-view -o view --shard slurm > /dev/null 2>&1 ||
+    fail "per-view shard $i of the array"
 done
+[ -s view/shards/1-of-2/report.json ] || fail "--shard slurm wrote no record of shard 1/2"
+
 "$meshinv" pseudogt join view --threads 2 > /dev/null 2> err.txt || fail "per-view join: $(cat err.txt)"
 cmp -s view_whole/manifest.csv view/manifest.csv || fail "per-view manifest differs"
 "$py" same.py view_whole/report.json view/report.json || fail "per-view report.json differs"
