@@ -20,7 +20,7 @@ skip() { echo "SKIPPED: $*"; exit 77; }
 for daemon in munged slurmctld slurmd sbatch; do
   command -v "$daemon" > /dev/null || skip "$daemon not found: apt-get install slurm-wlm munge"
 done
-rm -rf "$scratch" && mkdir -p "$scratch/ds" && cd "$scratch" || exit 1
+rm -rf "$scratch" && mkdir -p "$scratch/ds" "$scratch/pgt_ds" && cd "$scratch" || exit 1
 trap 'stop_single_node_slurm "$scratch/cluster"' EXIT
 start_single_node_slurm "$scratch/cluster" || skip "the single-node Slurm did not come up"
 
@@ -65,5 +65,38 @@ assert [i["id"] for i in joined["items"]] == ["a", "b"], joined["items"]
 assert figures(joined) == figures(whole), (json.dumps(figures(joined))[:1500],
                                            json.dumps(figures(whole))[:1500])
 PY
+# pseudogt by asset: two assets (the template sphere under two names), one per task.
+"$meshinv" template -o pgt_ds/template.obj > /dev/null || fail "template"
+cp ds/cam_a.json ds/cam_b.json pgt_ds/
+for view in a b; do
+  "$meshinv" render pgt_ds/template.obj --camera "pgt_ds/cam_$view.json" --size 64 \
+    -o "pgt_ds/$view.png" --mask-out "pgt_ds/${view}_mask.png" > /dev/null || fail "render $view"
+done
+cat > pgt_ds/manifest.csv <<'CSV'
+id,split,asset,class,photo,mask,camera,gt_mesh,status,reason
+s1,train,sphere,0,a.png,a_mask.png,cam_a.json,template.obj,ok,
+b1,train,ball,1,b.png,b_mask.png,cam_b.json,template.obj,ok,
+s2,train,sphere,0,b.png,b_mask.png,cam_b.json,template.obj,ok,
+CSV
+pgt=(--resolution 32 --fit-iterations 10 --fit-views 2 --fit-size 32 --sheet-items 2)
+MESHINV=$meshinv WAIT=1 SBATCH_OPTIONS="--cpus-per-task=1" \
+  "$source_dir/scripts/slurm/submit.sh" pseudogt 2 pgt_ds/manifest.csv pgt_sharded "${pgt[@]}" \
+  > submit_pgt.txt 2>&1 || fail "submit.sh pseudogt exited $?: $(cat submit_pgt.txt slurm-*pseudogt*.out)"
+"$meshinv" pseudogt pgt_ds/manifest.csv "${pgt[@]}" --threads 1 --quiet -o pgt_whole > /dev/null 2>&1 ||
+  fail "the unsharded pseudogt exited $?"
+cmp -s pgt_whole/manifest.csv pgt_sharded/manifest.csv ||
+  fail "the joined pseudo-GT manifest differs from the unsharded one: $(ls pgt_sharded)"
+"$py" - <<'PY' || fail "the joined pseudo-GT report differs from the unsharded one"
+import json
+def untimed(x):
+    if isinstance(x, dict):
+        return {k: untimed(v) for k, v in x.items()
+                if k not in ("seconds", "wall_seconds", "seconds_per_computed_item",
+                             "items_per_second", "threads")}
+    return [untimed(v) for v in x] if isinstance(x, list) else x
+joined, whole = (untimed(json.load(open(f"{d}/report.json"))) for d in ("pgt_sharded", "pgt_whole"))
+assert joined == whole, [k for k in set(joined) | set(whole) if joined.get(k) != whole.get(k)]
+PY
+
 echo "slurm array: $failures failure(s)"
 [ "$failures" = 0 ]
