@@ -8,7 +8,6 @@
 #include <climits>
 
 namespace meshinv {
-namespace {
 
 std::string host_name() {
   char name[HOST_NAME_MAX + 1] = {};
@@ -19,8 +18,6 @@ std::string host_name() {
   }
   return host.empty() ? "unknown-host" : host;
 }
-
-}  // namespace
 
 std::string process_tag() {
   // The host is read once: it names this process's files for its whole life.

@@ -7,8 +7,11 @@
 
 namespace meshinv {
 
-// `<host>-<pid>` of this process; the host name's characters other than letters, digits, '.' and
-// '_' become '_' so that the tag is one path component.
+// This machine's name, its characters other than letters, digits, '.' and '_' as '_' so that it
+// fits in one path component ("unknown-host" when it has none).
+std::string host_name();
+
+// `<host_name()>-<pid>` of this process.
 std::string process_tag();
 
 // Whether `tag` (as process_tag() writes it) names a process of this host that no longer exists

@@ -70,6 +70,7 @@ add_executable(meshinv_tests
   core/pseudogt/pseudogt_set_test.cpp
   core/pseudogt/shape_fits_test.cpp
   core/reconstruction/batch_list_test.cpp
+  core/reconstruction/batch_report_test.cpp
   core/reconstruction/batch_run_test.cpp
   core/reconstruction/job_progress_test.cpp
   core/reconstruction/staging_folder_test.cpp
@@ -408,6 +409,11 @@ add_test(NAME "cli: reconstruct --no-prior" COMMAND bash
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct_no_prior.sh $<TARGET_FILE:meshinv>
   ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors ${PROJECT_SOURCE_DIR}/samples/photos)
 set_tests_properties("cli: reconstruct --no-prior" PROPERTIES FIXTURES_REQUIRED generator_model
+  ENVIRONMENT OMP_WAIT_POLICY=passive)
+add_test(NAME "cli: reconstruct --batch shards and join" COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct_batch_join.sh $<TARGET_FILE:meshinv>
+  ${MESHINV_TEST_SCRATCH_DIR} ${PROJECT_SOURCE_DIR}/samples/photos)
+set_tests_properties("cli: reconstruct --batch shards and join" PROPERTIES
   ENVIRONMENT OMP_WAIT_POLICY=passive)
 add_test(NAME "cli: reconstruct and evaluate --vgg" COMMAND bash
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct_vgg.sh $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR}

@@ -13,6 +13,7 @@ add_executable(meshinv
   progress_bar.cpp
   pseudogt_command.cpp
   reconstruct_command.cpp
+  reconstruct_join_command.cpp
   render_command.cpp
   segment_command.cpp
   template_command.cpp

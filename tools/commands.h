@@ -15,5 +15,7 @@ int run_evaluate_command(int argc, char** argv);
 // evaluate's subcommands (`usage`: evaluate's usage text): the Appendix C study, and compare A/ B/.
 int run_evaluate_sensitivity(int argc, char** argv, const char* usage);
 int run_evaluate_compare(int argc, char** argv, const char* usage);
+// reconstruct's subcommand join: the batch report of a list run as shards.
+int run_reconstruct_join(int argc, char** argv, const char* usage);
 
 }  // namespace meshinv::cli

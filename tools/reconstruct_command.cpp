@@ -1,5 +1,6 @@
 // meshinv reconstruct: one photo (or a --batch list) into a textured mesh with its report and
 // pictures, by the job of core/reconstruction/reconstruction_job.h (GAN inversion or --no-prior).
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -8,6 +9,7 @@
 
 #include "core/reconstruction/batch_run.h"
 #include "core/reconstruction/reconstruction_job.h"
+#include "geometry/elapsed.h"
 #include "geometry/error.h"
 #include "tools/arguments.h"
 #include "tools/cancellation_signals.h"
@@ -49,7 +51,8 @@ constexpr char kUsage[] =
     "usage: meshinv reconstruct PHOTO [--mask M | --segmenter S] [--model MODEL] [--class K] [--camera cam.json]\n"
     "       [--seed S] [--iterations a,b,c,d] [...] [--quiet | --json-progress] -o out/\n"
     "       meshinv reconstruct PHOTO --no-prior [--rings 31|16] [...] -o out/\n"
-    "       meshinv reconstruct --batch list.csv [--shard i/N] [--model MODEL] [...] -o outdir/\n";
+    "       meshinv reconstruct --batch list.csv [--shard i/N] [--model MODEL] [...] -o outdir/\n"
+    "       meshinv reconstruct join outdir/ [--allow-missing]\n";
 
 // Refuses options that do not go together, before anything is read.
 void check_combinations(const Arguments& args, bool batch, bool no_prior) {
@@ -104,9 +107,11 @@ void print_warnings(const reconstruction::JobOutcome& outcome) {
   }
 }
 
+// `started`: when the command started (the shard record's wall seconds count the model's loading).
 int run_batch(ReconstructionMethod& method, const Arguments& args, scaleout::Shard shard,
               const std::vector<reconstruction::BatchRow>& rows,
-              const OutputOptions& output_options, ProgressBar& progress) {
+              const OutputOptions& output_options, ProgressBar& progress,
+              std::chrono::steady_clock::time_point started) {
   const std::string list = *args.get("batch");
   const bool quiet = args.has("quiet");
   const reconstruction::BatchEvents events{
@@ -125,12 +130,22 @@ int run_batch(ReconstructionMethod& method, const Arguments& args, scaleout::Sha
                                 {std::ref(progress), cli_cancellation()}, events);
   std::cout << "batch shard " << shard.name() << ": " << counts.done << " reconstructed, "
             << counts.skipped << " already done, " << counts.failed << " failed\n";
+  const std::string output = *args.get("output");
+  const fs::path report =
+      reconstruction::record_batch_run(list, rows, output, shard, counts, seconds_since(started));
+  if (!report.empty()) {
+    std::cout << "wrote " << report.string() << "\n";
+  } else {
+    std::cout << "once every shard has run: meshinv reconstruct join " << output << "\n";
+  }
   return counts.failed > 0 ? 1 : 0;
 }
 
 }  // namespace
 
 int run_reconstruct_command(int argc, char** argv) {
+  if (argc >= 3 && std::string(argv[2]) == "join") return run_reconstruct_join(argc, argv, kUsage);
+  const auto started = std::chrono::steady_clock::now();
   const std::vector<OptionSpec> options_table = with_inversion_options(kCommandOptions);
   const Arguments args(argc, argv, 2, options_table);
   if (printed_help(args, kUsage, options_table)) return 0;
@@ -147,7 +162,7 @@ int run_reconstruct_command(int argc, char** argv) {
   ReconstructionMethod method(chosen.model_path, chosen.options, chosen.direct);
   method.segmenter().set_model(args.get("segmenter"));
   ProgressBar progress = ProgressBar::for_phases(args.has("quiet"), args.has("json-progress"));
-  if (batch) return run_batch(method, args, shard, rows, output_options, progress);
+  if (batch) return run_batch(method, args, shard, rows, output_options, progress, started);
 
   const reconstruction::JobOutcome outcome = reconstruction::run_reconstruction_job(
       method, single_job(args, output), output_options, {std::ref(progress), cli_cancellation()});

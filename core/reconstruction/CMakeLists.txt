@@ -4,7 +4,9 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(meshinv_reconstruction STATIC
+  batch_join.cpp
   batch_list.cpp
+  batch_report.cpp
   batch_run.cpp
   default_model.cpp
   file_hash.cpp
@@ -24,6 +26,7 @@ add_library(meshinv_reconstruction STATIC
   resize_image.cpp
   result_summary.cpp
   self_intersection_record.cpp
+  shard_record.cpp
   staging_folder.cpp
 )
 add_library(meshinv::reconstruction ALIAS meshinv_reconstruction)

@@ -2,6 +2,8 @@
 
 #include <new>
 
+#include "core/reconstruction/batch_report.h"
+#include "core/reconstruction/shard_record.h"
 #include "geometry/error.h"
 #include "geometry/user_paths.h"
 
@@ -32,9 +34,13 @@ BatchCounts run_batch(ReconstructionMethod& method, const std::string& list,
     control.cancellation.throw_if_requested();
     const BatchRow& row = rows[k];
     const std::string item = "item " + std::to_string(k);
-    if (!row.error.empty()) {
+    const auto fail = [&](const std::string& what, const std::string& reason) {
       ++counts.failed;
-      events.failed(item + " (" + list + " row " + std::to_string(row.row) + ")", row.error);
+      counts.failures.push_back({k, row.row, row.photo, reason});
+      events.failed(what, reason);
+    };
+    if (!row.error.empty()) {
+      fail(item + " (" + list + " row " + std::to_string(row.row) + ")", row.error);
       continue;
     }
     if (holds_finished_output(row.output, contents)) {
@@ -48,13 +54,20 @@ BatchCounts run_batch(ReconstructionMethod& method, const std::string& list,
     } catch (const Cancelled&) {
       throw;
     } catch (const std::exception& error) {
-      ++counts.failed;
       const bool memory = dynamic_cast<const std::bad_alloc*>(&error) != nullptr;
-      events.failed(item + " (" + row.photo + ")",
-                    memory ? "out of memory" : with_user_paths(error.what()));
+      fail(item + " (" + row.photo + ")", memory ? "out of memory" : with_user_paths(error.what()));
     }
   }
   return counts;
+}
+
+std::filesystem::path record_batch_run(const std::string& list, const std::vector<BatchRow>& rows,
+                                       const std::filesystem::path& output, scaleout::Shard shard,
+                                       const BatchCounts& counts, double wall_seconds) {
+  const ShardRecord record = make_shard_record(list, shard, counts, wall_seconds);
+  write_shard_record(output, record);
+  if (!shard.whole()) return {};
+  return write_batch_report(output, batch_report_json(list, rows, output, {record}, shard.count));
 }
 
 }  // namespace meshinv::reconstruction
