@@ -35,6 +35,7 @@ std::vector<RecordFile> read_records(const fs::path& output) {
   }
   std::sort(paths.begin(), paths.end());
   std::vector<RecordFile> records;
+  records.reserve(paths.size());
   for (const fs::path& path : paths) records.push_back({path, read_shard_record(path)});
   return records;
 }
@@ -70,7 +71,7 @@ void check_one_batch(const std::vector<RecordFile>& records) {
 // then read as in the shards' messages), else its absolute path. Throws when it changed since.
 std::string list_to_read(const ShardRecord& record) {
   const bool same = fs::absolute(record.list).lexically_normal().string() == record.list_path;
-  const std::string list = same ? record.list : record.list_path;
+  std::string list = same ? record.list : record.list_path;
   if (file_hash(list) != record.list_hash) {
     throw Error(list + " changed since its shards ran (its items may have moved): rerun them");
   }

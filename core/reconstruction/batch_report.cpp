@@ -181,7 +181,7 @@ std::string batch_report_markdown(const Json& report) {
 fs::path write_batch_report(const fs::path& output, const Json& report) {
   fs::create_directories(output);
   StagedOutput files;
-  const fs::path json_path = output / (std::string(kReportName) + ".json");
+  fs::path json_path = output / (std::string(kReportName) + ".json");
   const fs::path md_path = output / (std::string(kReportName) + ".md");
   {
     std::ofstream json(files.stage(json_path.string()));

@@ -22,13 +22,14 @@ namespace meshinv::reconstruction {
 // photo, output (its folder, relative to `output`), status, reason (failed), and from its
 // report.json mask_source, mask_iou, input_view (pixels, psnr, ssim, mean_colour_error) and
 // seconds (its timings_seconds.total); then a summary (counts, the mean mask IoU of the done
-// items, the sum of their seconds) and the shards (count, reported, missing, each record's host,
-// counts and wall seconds). Throws meshinv::Error naming an item's report.json that is not JSON.
+// items, the sum of their seconds) and the shards (count, reported, missing, and as "runs" each
+// record's host, counts and wall seconds). Throws meshinv::Error naming an item's report.json that
+// is not JSON.
 nlohmann::ordered_json batch_report_json(const std::string& list, const std::vector<BatchRow>& rows,
                                          const std::filesystem::path& output,
                                          const std::vector<ShardRecord>& records, int shard_count);
 
-// A markdown table of the report: one line per item, then the summary.
+// The report as markdown: the summary, then a table of one line per item.
 std::string batch_report_markdown(const nlohmann::ordered_json& report);
 
 // Writes batch_report.json and batch_report.md into `output`, together (atomic_output.h), and
