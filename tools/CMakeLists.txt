@@ -15,6 +15,7 @@ add_executable(meshinv
   pseudogt_command.cpp
   pseudogt_join_command.cpp
   reconstruct_command.cpp
+  reconstruct_join_command.cpp
   render_command.cpp
   segment_command.cpp
   template_command.cpp

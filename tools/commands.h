@@ -19,5 +19,7 @@ int run_evaluate_compare(int argc, char** argv, const char* usage);
 int run_evaluate_join(int argc, char** argv, const char* usage);
 // pseudogt's subcommand join: the set's files from the records of its shards.
 int run_pseudogt_join(int argc, char** argv, const char* usage);
+// reconstruct's subcommand join: the batch report of a list run as shards.
+int run_reconstruct_join(int argc, char** argv, const char* usage);
 
 }  // namespace meshinv::cli
