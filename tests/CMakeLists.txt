@@ -542,8 +542,8 @@ foreach(fault f01_evaluate_bad_row f03_evaluate_huge_gt f07_evaluate_no_half_ite
 endforeach()
 
 # Issue 21: sharded runs on a real single-node Slurm (skipped without root or slurm-wlm + munge).
-add_test(NAME "cli: slurm array evaluate" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm_array.sh
+add_test(NAME "cli: slurm arrays" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm_array.sh
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors
   ${PROJECT_SOURCE_DIR})
-set_tests_properties("cli: slurm array evaluate" PROPERTIES FIXTURES_REQUIRED generator_model
+set_tests_properties("cli: slurm arrays" PROPERTIES FIXTURES_REQUIRED generator_model
   SKIP_RETURN_CODE 77 ENVIRONMENT OMP_WAIT_POLICY=passive)

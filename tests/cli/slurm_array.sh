@@ -98,5 +98,33 @@ joined, whole = (untimed(json.load(open(f"{d}/report.json"))) for d in ("pgt_sha
 assert joined == whole, [k for k in set(joined) | set(whole) if joined.get(k) != whole.get(k)]
 PY
 
+# reconstruct --batch: two sample photos, one per task (the no-prior baseline, to stay fast).
+mkdir -p batch
+for car in assimp-jeep1_0003 assimp-jeep1_0007; do
+  cp "$source_dir/samples/photos/$car.png" "$source_dir/samples/photos/${car}_mask.png" batch/
+done
+printf 'photo,mask,class,camera\n%s\n%s\n' assimp-jeep1_0003.png,assimp-jeep1_0003_mask.png,, \
+  assimp-jeep1_0007.png,assimp-jeep1_0007_mask.png,, > batch/list.csv
+baseline=(--no-prior --rings 16 --texture-size 16 --iterations 4)
+MESHINV=$meshinv WAIT=1 SBATCH_OPTIONS="--cpus-per-task=1" \
+  "$source_dir/scripts/slurm/submit.sh" reconstruct 2 batch/list.csv batch_sharded "${baseline[@]}" \
+  > submit_batch.txt 2>&1 ||
+  fail "submit.sh reconstruct exited $?: $(cat submit_batch.txt slurm-*reconstruct*.out)"
+"$meshinv" reconstruct --batch batch/list.csv "${baseline[@]}" --threads 1 --quiet -o batch_whole \
+  > /dev/null 2>&1 || fail "the unsharded reconstruct --batch exited $?"
+"$py" - <<'PY' || fail "the joined batch report differs from the unsharded one"
+import json
+def comparable(path):
+    r = json.load(open(path))
+    assert r["summary"]["done"] == 2, r["summary"]
+    del r["shards"], r["summary"]["item_seconds"]
+    for item in r["items"]:
+        del item["seconds"]
+    return r
+joined = comparable("batch_sharded/batch_report.json")
+assert joined == comparable("batch_whole/batch_report.json"), joined
+assert json.load(open("batch_sharded/batch_report.json"))["shards"]["reported"] == ["0/2", "1/2"]
+PY
+
 echo "slurm array: $failures failure(s)"
 [ "$failures" = 0 ]
