@@ -546,4 +546,4 @@ add_test(NAME "cli: slurm arrays" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/s
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors
   ${PROJECT_SOURCE_DIR})
 set_tests_properties("cli: slurm arrays" PROPERTIES FIXTURES_REQUIRED generator_model
-  SKIP_RETURN_CODE 77 ENVIRONMENT OMP_WAIT_POLICY=passive)
+  SKIP_RETURN_CODE 77 TIMEOUT 1200 ENVIRONMENT OMP_WAIT_POLICY=passive)

@@ -30,3 +30,26 @@ JSON
   render --camera inputs/camera.json -o inputs/photo.png --mask-out inputs/mask.png
   render --camera inputs/far.json -o inputs/empty.png --mask-out inputs/empty_mask.png
 }
+
+# render_pseudogt_pictures SIZE DATA: cars/ with three cameras (c1-c3.json), the template sphere
+# (cars/template.obj) photographed from each (t_c1.png … with masks) and the CC0 chicken of DATA
+# from c1 (k_c1.png): the pictures of the pseudo-GT tests' manifests, SIZE² each. Sets $chicken.
+render_pseudogt_pictures() {
+  local size=$1 c
+  chicken=$2/real/chicken/chicken.obj
+  mkdir -p cars
+  camera() {  # camera NAME SCALE QW QX QY QZ
+    printf '{"scale": %s, "translation": [0.02, -0.01], "rotation": [%s, %s, %s, %s]}\n' \
+      "$2" "$3" "$4" "$5" "$6" > "cars/$1.json"
+  }
+  camera c1 0.7 0.6124 0.3536 -0.6124 0.3536
+  camera c2 0.6 0.9239 0.0 0.3827 0.0
+  camera c3 0.65 0.7071 0.7071 0.0 0.0
+  "$meshinv" template -o cars/template.obj > /dev/null || fail "template"
+  for c in c1 c2 c3; do
+    "$meshinv" render cars/template.obj --camera cars/$c.json --size "$size" -o cars/t_$c.png \
+      --mask-out cars/t_${c}_mask.png > /dev/null || fail "render the sphere from $c"
+  done
+  "$meshinv" render "$chicken" --fit --camera cars/c1.json --size "$size" -o cars/k_c1.png \
+    --mask-out cars/k_c1_mask.png > /dev/null || fail "render the chicken"
+}

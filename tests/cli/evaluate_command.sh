@@ -131,18 +131,10 @@ SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_COUNT=2 "$meshinv" evaluate ds/manifest.c
   --shard slurm --quiet -o sharded > shard1.txt 2> /dev/null || fail "shard 1/2 exited $?"
 grep -q "wrote sharded/shards/1-of-2.json" shard1.txt || fail "shard 1/2: $(cat shard1.txt)"
 "$meshinv" evaluate join sharded > join.txt 2>&1 || fail "join exited $?: $(cat join.txt)"
-"$py" - <<'PY' || fail "the joined report differs from the unsharded one"
-import json
-joined, whole = (json.load(open(f"{d}/report.json")) for d in ("sharded", "eval"))
-assert joined["this_run"]["shards"] == ["0/2", "1/2"], joined["this_run"]
-def figures(value):  # the report without its timings
-    if isinstance(value, dict):
-        return {k: figures(v) for k, v in value.items()
-                if k not in ("this_run", "seconds", "seconds_per_item")}
-    return [figures(v) for v in value] if isinstance(value, list) else value
-assert figures(joined) == figures(whole), (json.dumps(figures(joined))[:1500],
-                                           json.dumps(figures(whole))[:1500])
-PY
+"$py" "$(dirname "${BASH_SOURCE[0]}")/same_figures.py" sharded/report.json eval/report.json ||
+  fail "the joined report differs from the unsharded one"
+"$py" -c "import json; r = json.load(open('sharded/report.json'))
+assert r['this_run']['shards'] == ['0/2', '1/2'], r['this_run']" || fail "the joined shards"
 # Shards of another run (here another seed) are not joined with these.
 "$meshinv" evaluate ds/manifest.csv "${fast[@]}" --seed 6 --shard 2/3 --quiet -o sharded \
   > /dev/null 2>&1 || fail "shard 2/3 exited $?"

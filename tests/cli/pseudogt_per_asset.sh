@@ -13,20 +13,7 @@ data=$3
 rm -rf "$scratch" && mkdir -p "$scratch/cars" && cd "$scratch" || exit 1
 py=/usr/bin/python3
 
-camera() {  # camera NAME SCALE QW QX QY QZ
-  printf '{"scale": %s, "translation": [0.02, -0.01], "rotation": [%s, %s, %s, %s]}\n' \
-    "$2" "$3" "$4" "$5" "$6" > "cars/$1.json"
-}
-camera c1 0.7 0.6124 0.3536 -0.6124 0.3536
-camera c2 0.6 0.9239 0.0 0.3827 0.0
-camera c3 0.65 0.7071 0.7071 0.0 0.0
-render() { "$meshinv" render "$@" > /dev/null || fail "render $*"; }
-chicken=$data/real/chicken/chicken.obj
-"$meshinv" template -o cars/template.obj > /dev/null || fail "template"
-for c in c1 c2 c3; do
-  render cars/template.obj --camera cars/$c.json --size 96 -o cars/t_$c.png --mask-out cars/t_${c}_mask.png
-done
-render "$chicken" --fit --camera cars/c1.json --size 96 -o cars/k_c1.png --mask-out cars/k_c1_mask.png
+render_pseudogt_pictures 96 "$data"
 
 cat > cars/manifest.csv <<CSV
 id,split,asset,class,photo,mask,camera,gt_mesh,status,reason

@@ -17,20 +17,7 @@ data=$3
 rm -rf "$scratch" && mkdir -p "$scratch/cars" && cd "$scratch" || exit 1
 py=/usr/bin/python3
 
-camera() {  # camera NAME SCALE QW QX QY QZ
-  printf '{"scale": %s, "translation": [0.02, -0.01], "rotation": [%s, %s, %s, %s]}\n' \
-    "$2" "$3" "$4" "$5" "$6" > "cars/$1.json"
-}
-camera c1 0.7 0.6124 0.3536 -0.6124 0.3536
-camera c2 0.6 0.9239 0.0 0.3827 0.0
-camera c3 0.65 0.7071 0.7071 0.0 0.0
-render() { "$meshinv" render "$@" > /dev/null || fail "render $*"; }
-chicken=$data/real/chicken/chicken.obj
-"$meshinv" template -o cars/template.obj > /dev/null || fail "template"
-for c in c1 c2 c3; do
-  render cars/template.obj --camera cars/$c.json --size 64 -o cars/t_$c.png --mask-out cars/t_${c}_mask.png
-done
-render "$chicken" --fit --camera cars/c1.json --size 64 -o cars/k_c1.png --mask-out cars/k_c1_mask.png
+render_pseudogt_pictures 64 "$data"
 
 # Assets by first appearance: sphere 0, chicken 1, ball 2, gone 3; of two shards, 0 runs sphere
 # and ball, 1 chicken and gone.
@@ -72,20 +59,10 @@ done
 # item.json holds the item's timings: compared below without them.
 items() { (cd "$1" && md5sum $(ls items/*/* | grep -v item.json)); }
 [ "$(items whole)" = "$(items sharded)" ] || fail "items differ"
-cat > same.py <<'PY'
-import json, sys
-def untimed(x):
-    if isinstance(x, dict):
-        return {k: untimed(v) for k, v in x.items()
-                if k not in ('seconds', 'wall_seconds', 'seconds_per_computed_item',
-                             'items_per_second', 'threads')}
-    return [untimed(v) for v in x] if isinstance(x, list) else x
-a, b = (untimed(json.load(open(f))) for f in sys.argv[1:3])
-assert a == b, (sys.argv[1:3], [k for k in set(a) | set(b) if a.get(k) != b.get(k)])
-PY
-"$py" same.py whole/report.json sharded/report.json || fail "report.json differs"
+same() { "$py" "$(dirname "${BASH_SOURCE[0]}")/same_figures.py" "$@"; }
+same whole/report.json sharded/report.json || fail "report.json differs"
 for f in assets/sphere.json assets/chicken.json assets/ball.json $(cd whole && ls items/*/item.json); do
-  "$py" same.py whole/$f sharded/$f || fail "$f differs"
+  same whole/$f sharded/$f || fail "$f differs"
 done
 "$py" - <<'PY' || fail "shard records"
 import csv, json
@@ -112,7 +89,7 @@ done
 
 "$meshinv" pseudogt join view --threads 2 > /dev/null 2> err.txt || fail "per-view join: $(cat err.txt)"
 cmp -s view_whole/manifest.csv view/manifest.csv || fail "per-view manifest differs"
-"$py" same.py view_whole/report.json view/report.json || fail "per-view report.json differs"
+same view_whole/report.json view/report.json || fail "per-view report.json differs"
 
 # Resume per shard: shard 0 keeps both its assets, nothing rewritten; the join still works.
 before=$(md5sum sharded/items/*/*)

@@ -41,7 +41,7 @@ CSV
 fast=(--model "$model" --init-samples 4 --init-finalists 2 --iterations 3,2 --surface-samples 800
       --voxels 20 --seed 5)
 
-MESHINV=$meshinv WAIT=1 SBATCH_OPTIONS="--cpus-per-task=1" \
+MESHINV=$meshinv WAIT=1 SBATCH_OPTIONS="--cpus-per-task=1" timeout 300 \
   "$source_dir/scripts/slurm/submit.sh" evaluate 2 ds/manifest.csv sharded "${fast[@]}" \
   > submit.txt 2>&1 || fail "submit.sh (waiting for the join) exited $?: $(cat submit.txt slurm-*.out)"
 grep -q "array job .*: 2 tasks of meshinv evaluate" submit.txt || fail "submit.sh: $(cat submit.txt)"
@@ -52,19 +52,11 @@ grep -q "joined 2 shard(s): 2 items done, 1 skipped, 0 pending" slurm-meshinv-jo
 
 "$meshinv" evaluate ds/manifest.csv "${fast[@]}" --threads 1 --quiet -o whole 2> /dev/null ||
   fail "the unsharded evaluate exited $?"
-"$py" - <<'PY' || fail "the joined report differs from the unsharded one"
-import json
-joined, whole = (json.load(open(f"{d}/report.json")) for d in ("sharded", "whole"))
-assert joined["this_run"]["shards"] == ["0/2", "1/2"], joined["this_run"]
-def figures(value):  # the report without its timings
-    if isinstance(value, dict):
-        return {k: figures(v) for k, v in value.items()
-                if k not in ("this_run", "seconds", "seconds_per_item")}
-    return [figures(v) for v in value] if isinstance(value, list) else value
-assert [i["id"] for i in joined["items"]] == ["a", "b"], joined["items"]
-assert figures(joined) == figures(whole), (json.dumps(figures(joined))[:1500],
-                                           json.dumps(figures(whole))[:1500])
-PY
+same() { "$py" "$here/same_figures.py" "$@"; }
+same sharded/report.json whole/report.json || fail "the joined report differs from the unsharded one"
+"$py" -c "import json; r = json.load(open('sharded/report.json'))
+assert [i['id'] for i in r['items']] == ['a', 'b'] and r['this_run']['shards'] == ['0/2', '1/2'], r" ||
+  fail "the joined items and shards"
 # pseudogt by asset: two assets (the template sphere under two names), one per task.
 "$meshinv" template -o pgt_ds/template.obj > /dev/null || fail "template"
 cp ds/cam_a.json ds/cam_b.json pgt_ds/
@@ -79,24 +71,15 @@ b1,train,ball,1,b.png,b_mask.png,cam_b.json,template.obj,ok,
 s2,train,sphere,0,b.png,b_mask.png,cam_b.json,template.obj,ok,
 CSV
 pgt=(--resolution 32 --fit-iterations 10 --fit-views 2 --fit-size 32 --sheet-items 2)
-MESHINV=$meshinv WAIT=1 SBATCH_OPTIONS="--cpus-per-task=1" \
+MESHINV=$meshinv WAIT=1 SBATCH_OPTIONS="--cpus-per-task=1" timeout 300 \
   "$source_dir/scripts/slurm/submit.sh" pseudogt 2 pgt_ds/manifest.csv pgt_sharded "${pgt[@]}" \
   > submit_pgt.txt 2>&1 || fail "submit.sh pseudogt exited $?: $(cat submit_pgt.txt slurm-*pseudogt*.out)"
 "$meshinv" pseudogt pgt_ds/manifest.csv "${pgt[@]}" --threads 1 --quiet -o pgt_whole > /dev/null 2>&1 ||
   fail "the unsharded pseudogt exited $?"
 cmp -s pgt_whole/manifest.csv pgt_sharded/manifest.csv ||
   fail "the joined pseudo-GT manifest differs from the unsharded one: $(ls pgt_sharded)"
-"$py" - <<'PY' || fail "the joined pseudo-GT report differs from the unsharded one"
-import json
-def untimed(x):
-    if isinstance(x, dict):
-        return {k: untimed(v) for k, v in x.items()
-                if k not in ("seconds", "wall_seconds", "seconds_per_computed_item",
-                             "items_per_second", "threads")}
-    return [untimed(v) for v in x] if isinstance(x, list) else x
-joined, whole = (untimed(json.load(open(f"{d}/report.json"))) for d in ("pgt_sharded", "pgt_whole"))
-assert joined == whole, [k for k in set(joined) | set(whole) if joined.get(k) != whole.get(k)]
-PY
+same pgt_sharded/report.json pgt_whole/report.json ||
+  fail "the joined pseudo-GT report differs from the unsharded one"
 
 # reconstruct --batch: two sample photos, one per task (the no-prior baseline, to stay fast).
 mkdir -p batch
@@ -106,7 +89,7 @@ done
 printf 'photo,mask,class,camera\n%s\n%s\n' assimp-jeep1_0003.png,assimp-jeep1_0003_mask.png,, \
   assimp-jeep1_0007.png,assimp-jeep1_0007_mask.png,, > batch/list.csv
 baseline=(--no-prior --rings 16 --texture-size 16 --iterations 4)
-MESHINV=$meshinv WAIT=1 SBATCH_OPTIONS="--cpus-per-task=1" \
+MESHINV=$meshinv WAIT=1 SBATCH_OPTIONS="--cpus-per-task=1" timeout 300 \
   "$source_dir/scripts/slurm/submit.sh" reconstruct 2 batch/list.csv batch_sharded "${baseline[@]}" \
   > submit_batch.txt 2>&1 ||
   fail "submit.sh reconstruct exited $?: $(cat submit_batch.txt slurm-*reconstruct*.out)"
