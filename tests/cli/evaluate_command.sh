@@ -191,6 +191,17 @@ for item in r['items']:
     x = np.load(f"eval_fid/items/{item['id']}/inception_features.npy")
     assert x.shape == (26, 2048) and np.isfinite(x).all() and x.std() > 0, x.shape
 PY
+# Sharded, the FID comes from the join, over every shard's stored features: the same figures.
+# Shard 1/2 holds only the missing photo: it exits 1, and its record gives the reason.
+fid_shard() {
+  "$meshinv" evaluate ds/manifest.csv "${fast[@]}" --limit 3 --inception "$inception" \
+    --inception-size 75 --shard "$1" --quiet -o fid_sharded > /dev/null 2>&1
+}
+fid_shard 0/2 || fail "evaluate --inception --shard 0/2 exited $?"
+fid_shard 1/2 && fail "shard 1/2, whose only row fails, exited 0"
+"$meshinv" evaluate join fid_sharded > /dev/null 2> err.txt || fail "FID join: $(cat err.txt)"
+"$py" "$(dirname "${BASH_SOURCE[0]}")/same_figures.py" fid_sharded/report.json eval_fid/report.json ||
+  fail "the joined FID report differs from the unsharded one"
 # Features of another input size are not mixed into a FID: the resumed run has none to use.
 "$meshinv" evaluate ds/manifest.csv "${fast[@]}" --limit 3 --inception "$inception" \
   --inception-size 80 --quiet -o eval_fid 2> err.txt || fail "resumed evaluate --inception exited $?"
