@@ -80,6 +80,8 @@ add_library(meshinv_core STATIC
   render/tile_bins.cpp
   render/turntable.cpp
   render/turntable_files.cpp
+  scaleout/communicator.cpp
+  scaleout/rank_agreement.cpp
   scaleout/shard.cpp
   train/batch_renderer.cpp
   train/fitted_template.cpp
@@ -134,6 +136,41 @@ add_library(meshinv_training_run STATIC train/training_run.cpp)
 add_library(meshinv::training_run ALIAS meshinv_training_run)
 meshinv_target_warnings(meshinv_training_run)
 target_link_libraries(meshinv_training_run PUBLIC meshinv::plot)
+
+# Data-parallel training over MPI (issue 21; docs/training.md), optional at build time:
+# MESHINV_WITH_MPI AUTO (when Open MPI is found), ON (fail without it) or OFF. The MPI
+# communicator is its own library; meshinv::launched_communicator picks it at run time under
+# mpirun, so meshinv::core and the installed package never depend on MPI.
+set(MESHINV_WITH_MPI AUTO CACHE STRING
+  "Data-parallel training over MPI: ON, OFF, or AUTO (when MPI is found)")
+set_property(CACHE MESHINV_WITH_MPI PROPERTY STRINGS AUTO ON OFF)
+set(MESHINV_MPI_BUILT OFF)
+if(NOT MESHINV_WITH_MPI STREQUAL "OFF")
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    set(MESHINV_MPI_BUILT ON)
+  elseif(MESHINV_WITH_MPI STREQUAL "ON")
+    message(FATAL_ERROR "MESHINV_WITH_MPI is ON but no MPI was found (install libopenmpi-dev)")
+  endif()
+endif()
+set(MESHINV_MPI_BUILT ${MESHINV_MPI_BUILT} PARENT_SCOPE)
+add_library(meshinv_launched_communicator STATIC scaleout/launched_communicator.cpp)
+add_library(meshinv::launched_communicator ALIAS meshinv_launched_communicator)
+meshinv_target_warnings(meshinv_launched_communicator)
+target_link_libraries(meshinv_launched_communicator PUBLIC meshinv::core)
+if(MESHINV_MPI_BUILT)
+  message(STATUS "MPI training: built (MPI ${MPI_CXX_VERSION}, ${MPIEXEC_EXECUTABLE})")
+  add_library(meshinv_mpi_communicator STATIC scaleout/mpi_communicator.cpp)
+  meshinv_target_warnings(meshinv_mpi_communicator)
+  target_link_libraries(meshinv_mpi_communicator PUBLIC meshinv::core PRIVATE MPI::MPI_CXX)
+  target_link_libraries(meshinv_launched_communicator PRIVATE meshinv_mpi_communicator)
+  target_compile_definitions(meshinv_launched_communicator PRIVATE MESHINV_WITH_MPI)
+elseif(MESHINV_WITH_MPI STREQUAL "OFF")
+  message(STATUS "MPI training: NOT built (MESHINV_WITH_MPI is OFF): meshinv train is one process")
+else()
+  message(STATUS "MPI training: NOT built (no MPI found; libopenmpi-dev): meshinv train is one "
+    "process")
+endif()
 
 # Reconstruction output files, shared by the CLI and the MeshLab plugin (links CGAL through postprocess).
 add_subdirectory(reconstruction)

@@ -24,6 +24,9 @@ packages=(
   # a single-node Slurm for the test of the sbatch scripts (scripts/slurm/); the product itself
   # only reads Slurm's environment
   slurm-wlm munge
+  # Open MPI: optional at build time (MESHINV_WITH_MPI=AUTO), for the data-parallel training
+  # (`mpirun -np R meshinv train`) and its test
+  libopenmpi-dev openmpi-bin
   # MeshLab: the tests load our files in the real meshlabserver; the plugin builds against it
   # (its headers come from scripts/fetch-meshlab-sdk.sh; xz-utils unpacks them)
   meshlab xvfb xauth qtbase5-dev libqt5opengl5-dev libglew-dev xz-utils

@@ -83,6 +83,7 @@ add_executable(meshinv_tests
   core/render/texture_splats_test.cpp
   core/render/turntable_test.cpp
   core/render/turntable_files_test.cpp
+  core/scaleout/communicator_test.cpp
   core/scaleout/shard_test.cpp
   core/segment/isnet_test.cpp
   core/segment/photo_segmentation_test.cpp
@@ -135,7 +136,8 @@ add_executable(meshinv_tests
   plugin/meshinv_facade_test.cpp
 )
 meshinv_target_warnings(meshinv_tests)
-target_link_libraries(meshinv_tests PRIVATE meshinv::plot meshinv::training_run meshinv::test_support)
+target_link_libraries(meshinv_tests PRIVATE meshinv::plot meshinv::training_run meshinv::test_support
+  meshinv::launched_communicator)
 # The facade test runs the command line too (the same answer from both front ends).
 add_dependencies(meshinv_tests meshinv)
 set_source_files_properties(plugin/meshinv_facade_test.cpp PROPERTIES COMPILE_DEFINITIONS

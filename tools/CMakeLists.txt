@@ -28,4 +28,5 @@ target_link_libraries(meshinv PRIVATE meshinv::core meshinv::assets meshinv::dat
   nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 install(TARGETS meshinv RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # train draws its loss curves through meshinv::plot (no CGAL of its own).
-target_link_libraries(meshinv PRIVATE meshinv::plot meshinv::training_run)
+target_link_libraries(meshinv PRIVATE meshinv::plot meshinv::training_run
+  meshinv::launched_communicator)
