@@ -88,6 +88,7 @@ add_library(meshinv_core STATIC
   train/gan_losses.cpp
   train/gan_trainer.cpp
   train/generator_average.cpp
+  train/gradient_sum.cpp
   train/patch_discriminator.cpp
   train/pseudogt_dataset.cpp
   train/sample_grid.cpp

@@ -1,13 +1,19 @@
 // meshinv train: GAN pre-training of the generator on a pseudo-GT set, run by
-// core/train/training_run.h (checkpoints, exact resume, curves, samples, report).
+// core/train/training_run.h (checkpoints, exact resume, curves, samples, report); under
+// `mpirun -np R` data-parallel over R ranks (core/train/gan_trainer.h), rank 0 printing.
 #include <cstdio>
+#include <exception>
 #include <iostream>
+#include <memory>
 #include <optional>
 
+#include "core/scaleout/launched_communicator.h"
+#include "core/scaleout/rank_agreement.h"
 #include "core/train/fitted_template.h"
 #include "core/train/training_run.h"
 #include "geometry/error.h"
 #include "geometry/template_sphere.h"
+#include "geometry/user_paths.h"
 #include "tools/arguments.h"
 #include "tools/cancellation_signals.h"
 #include "tools/commands.h"
@@ -39,13 +45,19 @@ constexpr char kUsage[] =
     "       [--batch B] [--iterations N] [--seed S] [--resume] [--checkpoint-every K]\n";
 
 // What the progress bar shows after the bar: the latest UV discriminator and generator losses
-// (each from the latest step of its kind) and the throughput of this run.
+// (each from the latest step of its kind) and the throughput of this run, per rank with more
+// than one.
 std::string progress_note(const train::IterationLog& d, const train::IterationLog& g,
-                          const train::TrainingTimings& t) {
+                          const train::TrainingTimings& t, int ranks) {
   const double images_per_second = t.total() > 0 ? double(t.generated_images) / t.total() : 0;
-  char note[96];
-  std::snprintf(note, sizeof note, "D uv %.3f/%.3f  G uv %.3f  %.2f img/s", d.uv_real, d.uv_fake,
-                g.generator_uv, images_per_second);
+  char note[128];
+  if (ranks > 1) {
+    std::snprintf(note, sizeof note, "D uv %.3f/%.3f  G uv %.3f  %d ranks × %.2f img/s", d.uv_real,
+                  d.uv_fake, g.generator_uv, ranks, images_per_second);
+  } else {
+    std::snprintf(note, sizeof note, "D uv %.3f/%.3f  G uv %.3f  %.2f img/s", d.uv_real, d.uv_fake,
+                  g.generator_uv, images_per_second);
+  }
   return note;
 }
 
@@ -76,32 +88,105 @@ train::TrainingConfig training_config(const Arguments& args, const train::Pseudo
   return config;
 }
 
+// What a run needs, made on every rank.
+struct Training {
+  train::TrainingRunSettings run;
+  std::unique_ptr<train::PseudoGtDataset> dataset;
+  train::TrainingConfig config;
+  Mesh template_mesh;
+  std::unique_ptr<train::GanTrainer> trainer;
+};
+
+std::unique_ptr<Training> prepare(const Arguments& args, scaleout::Communicator& communicator) {
+  auto training = std::make_unique<Training>();
+  training->run = training_run(args);
+  training->dataset = std::make_unique<train::PseudoGtDataset>(training->run.pseudogt);
+  training->config = training_config(args, *training->dataset, training->run.pseudogt);
+  training->template_mesh = make_template_sphere(training->config.generator.template_rings);
+  training->trainer = std::make_unique<train::GanTrainer>(
+      training->config, *training->dataset, training->template_mesh, uint64_t(training->run.seed),
+      communicator);
+  train::start_or_resume(*training->trainer, training->run);
+  return training;
+}
+
+// Every rank must run the same command: ranks with other arguments would train another model
+// and wait forever in sums of other sizes. Rank 0 throws naming them; the others get false (to
+// exit non-zero quietly).
+bool same_arguments(int argc, char** argv, scaleout::Communicator& communicator) {
+  std::string arguments;
+  for (int i = 1; i < argc; ++i) arguments += std::string(argv[i]) + '\0';
+  const std::vector<int> differing = scaleout::ranks_differing_from_first(communicator, arguments);
+  if (differing.empty()) return true;
+  std::string ranks;
+  for (int r : differing) ranks += (ranks.empty() ? "" : ", ") + std::to_string(r);
+  if (communicator.rank() == 0) {
+    throw Error("the ranks of this mpirun disagree on the arguments: rank" +
+                std::string(differing.size() > 1 ? "s " : " ") + ranks +
+                " got other arguments than rank 0 (every rank must run the same command)");
+  }
+  return false;
+}
+
+// Steps the prepared run, with the progress on rank 0. A rank that fails here may leave the
+// others waiting in a sum, so with more than one rank a failure ends the whole job.
+void train_prepared(Training& training, bool quiet, scaleout::Communicator& communicator) {
+  train::GanTrainer& trainer = *training.trainer;
+  const int ranks = communicator.size();
+  if (!quiet) {
+    std::cerr << "meshinv train: "
+              << train::run_description(trainer, training.config, *training.dataset) << "\n";
+  }
+  ProgressBar progress("train", training.run.iterations, quiet);
+  train::IterationLog discriminator, generator;  // the latest step of each kind
+  try {
+    train::run_training(trainer, training.run, training.dataset->size(), training.template_mesh,
+                        [&](const train::IterationLog& l) {
+                          (l.generator_step ? generator : discriminator) = l;
+                          progress.update(
+                              int(trainer.iteration()),
+                              progress_note(discriminator, generator, trainer.timings(), ranks));
+                        });
+  } catch (const std::exception& error) {
+    if (ranks == 1) throw;
+    std::cerr << "meshinv train: rank " << communicator.rank() << " of " << ranks
+              << ": error: " << with_user_paths(error.what()) << "; ending every rank\n";
+    communicator.abort(1);
+  }
+}
+
 }  // namespace
 
 int run_train_command(int argc, char** argv) {
-  const Arguments args(argc, argv, 2, kOptions);
-  if (printed_help(args, kUsage, kOptions)) return 0;
-  const train::TrainingRunSettings run = training_run(args);
-  const bool quiet = args.has("quiet");
-  const train::PseudoGtDataset dataset(run.pseudogt);
-  const train::TrainingConfig config = training_config(args, dataset, run.pseudogt);
-  const Mesh template_mesh = make_template_sphere(config.generator.template_rings);
-  train::GanTrainer trainer(config, dataset, template_mesh, uint64_t(run.seed));
-  train::start_or_resume(trainer, run);
-  if (!quiet)
-    std::cerr << "meshinv train: " << train::run_description(trainer, config, dataset) << "\n";
-
-  ProgressBar progress("train", run.iterations, quiet);
-  train::IterationLog discriminator, generator;  // the latest step of each kind
-  train::run_training(trainer, run, dataset.size(), template_mesh,
-                      [&](const train::IterationLog& l) {
-                        (l.generator_step ? generator : discriminator) = l;
-                        progress.update(int(trainer.iteration()),
-                                        progress_note(discriminator, generator, trainer.timings()));
-                      });
+  const std::unique_ptr<scaleout::Communicator> communicator =
+      scaleout::launched_communicator(scaleout::environment_variable);
+  const bool first_rank = communicator->rank() == 0;
+  if (!same_arguments(argc, argv, *communicator)) return 1;
+  // Set-up problems (options, files, checkpoint) reach every rank alike: the first rank that
+  // has one reports it, every rank exits non-zero.
+  std::unique_ptr<Training> training;
+  std::exception_ptr failure;
+  bool help = false, quiet = false;
+  try {
+    const Arguments args(argc, argv, 2, kOptions);
+    help = args.has("help");
+    quiet = args.has("quiet") || !first_rank;
+    if (!help) training = prepare(args, *communicator);
+    if (help && first_rank) printed_help(args, kUsage, kOptions);
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  const std::vector<int> failed = scaleout::ranks_where(*communicator, failure != nullptr);
+  if (!failed.empty()) {
+    if (communicator->rank() == failed.front()) std::rethrow_exception(failure);
+    return 1;
+  }
+  if (help) return 0;
+  train_prepared(*training, quiet, *communicator);
   if (!quiet) {
-    std::cout << "wrote " << run.output << " (averaged generator after " << trainer.iteration()
-              << " iterations); curves, samples and report in " << run.work << "\n";
+    std::cout << "wrote " << training->run.output << " (averaged generator after "
+              << training->trainer->iteration() << " iterations); curves, samples and report in "
+              << training->run.work << "\n";
   }
   return 0;
 }

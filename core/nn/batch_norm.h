@@ -2,9 +2,12 @@
 // Batch normalisation over N, H, W per channel (PyTorch's BatchNorm2d / BatchNorm1d with
 // h = w = 1): batch statistics in training (and a running-statistics update with momentum),
 // running statistics at inference. Optional per-channel affine weight and bias.
+// With a communicator, the batch is the union of every rank's (data-parallel training, issue 21):
+// the statistics' sums in forward and the gradient sums in backward are summed over the ranks.
 #include <vector>
 
 #include "core/nn/tensor.h"
+#include "core/scaleout/communicator.h"
 
 namespace meshinv::nn {
 
@@ -35,6 +38,8 @@ class BatchNorm {
   std::vector<Parameter*> parameters();
 
   bool training = false;
+  // The ranks that share the batch in training; null: this process's batch alone.
+  scaleout::Communicator* communicator = nullptr;
   Tensor running_mean, running_var;  // C × 1 × 1 × 1
   std::string running_mean_name, running_var_name;
   Parameter weight, bias;
@@ -45,6 +50,11 @@ class BatchNorm {
   bool forward_was_training_ = false;
   Tensor normalized_;
   Eigen::VectorXf inverse_std_;  // per channel, of the statistics the last forward used
+  double count_ = 0;             // values per channel in the last training forward, every rank's
+
+  // Per channel Σ x, or Σ (x − shift)² with a shift, over this rank's batch.
+  Eigen::VectorXd channel_sums(const Tensor& x, const Eigen::VectorXd* shift) const;
+  void sum_over_ranks(Eigen::VectorXd& sums) const;
 };
 
 }  // namespace meshinv::nn

@@ -217,6 +217,16 @@ void Generator::set_training(bool training) {
   }
 }
 
+std::vector<nn::BatchNorm*> Generator::batch_norms() {
+  std::vector<nn::BatchNorm*> result;
+  for (ResBlockUp* block :
+       {&blk1_, &blk2_, &blk3a_, &blk3b_, &blk4_, &blk5_, &blk6_, &blk3_mesh_}) {
+    result.push_back(&block->norm1.norm);
+    result.push_back(&block->norm2.norm);
+  }
+  return result;
+}
+
 std::vector<nn::Parameter*> Generator::parameters() {
   std::vector<nn::Parameter*> result;
   if (emb_class_) result.push_back(&emb_class_->weight);

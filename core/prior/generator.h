@@ -58,6 +58,8 @@ class Generator {
 
   const GeneratorConfig& config() const { return config_; }
   std::vector<nn::Parameter*> parameters();
+  // The batch norms of every CBN (the only layers that mix the samples of a batch).
+  std::vector<nn::BatchNorm*> batch_norms();
   // The block convolutions the reference spectral-normalises (20 in the official model, §9):
   // training keeps W_orig, u, v for them (core/train) and folds W_orig/σ into their weights.
   std::vector<nn::Conv2d*> spectral_normalized_convolutions();

@@ -81,11 +81,11 @@ void BatchRenderer::backward(const nn::Tensor& image_gradient, nn::Tensor& textu
   }
 }
 
-double BatchRenderer::flatness(const nn::Tensor& mesh_maps, float weight,
+double BatchRenderer::flatness(const nn::Tensor& mesh_maps, float weight, int batch_samples,
                                nn::Tensor* mesh_gradient) const {
-  const int n = mesh_maps.n();
+  const int n = batch_samples;
   double total = 0.0;
-  for (int b = 0; b < n; ++b) {
+  for (int b = 0; b < mesh_maps.n(); ++b) {
     const loss::SmoothnessValue flat =
         smoothness_.evaluate(decoder_.vertices(sample_map(mesh_maps, b)));
     total += flat.value / n;

@@ -27,9 +27,11 @@ class BatchRenderer {
   void backward(const nn::Tensor& image_gradient, nn::Tensor& texture_gradient,
                 nn::Tensor& mesh_gradient);
 
-  // The mean over samples of L_flat (method-reference §5.5) of the mesh maps' vertices; adds
-  // weight · dL/dmesh_maps into *mesh_gradient when given (shaped like mesh_maps).
-  double flatness(const nn::Tensor& mesh_maps, float weight, nn::Tensor* mesh_gradient) const;
+  // The mean over a batch of `batch_samples` samples of L_flat (method-reference §5.5) of the
+  // mesh maps' vertices (the mesh maps: some or all of the batch, as one rank's share holds);
+  // adds weight · dL/dmesh_maps into *mesh_gradient when given (shaped like mesh_maps).
+  double flatness(const nn::Tensor& mesh_maps, float weight, int batch_samples,
+                  nn::Tensor* mesh_gradient) const;
 
   int image_size() const { return image_size_; }
 

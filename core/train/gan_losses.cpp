@@ -4,18 +4,23 @@
 
 namespace meshinv::train {
 
+int samples_with_mask(const nn::Tensor& mask) {
+  int counted = 0;
+  for (int b = 0; b < mask.n(); ++b) {
+    const double mask_sum =
+        Eigen::Map<const Eigen::VectorXf>(mask.sample(b), mask.sample_size()).cast<double>().sum();
+    if (mask_sum > 0) ++counted;
+  }
+  return counted;
+}
+
 double masked_hinge_loss(const nn::Tensor& output, const nn::Tensor& mask, HingeTarget target,
-                         nn::Tensor& gradient) {
+                         int masked_samples, nn::Tensor& gradient) {
   nn::check_shape(mask, output.shape(), "hinge loss mask");
   gradient.resize(output.shape());
   gradient.set_zero();
   const Eigen::Index cells = output.sample_size();
-  int counted = 0;
-  for (int b = 0; b < output.n(); ++b) {
-    const double mask_sum =
-        Eigen::Map<const Eigen::VectorXf>(mask.sample(b), cells).cast<double>().sum();
-    if (mask_sum > 0) ++counted;
-  }
+  const int counted = masked_samples;
   if (counted == 0) return 0.0;
   double total = 0.0;
   for (int b = 0; b < output.n(); ++b) {
@@ -48,10 +53,11 @@ double masked_hinge_loss(const nn::Tensor& output, const nn::Tensor& mask, Hinge
   return total;
 }
 
-double least_squares_loss(const nn::Tensor& output, float label, nn::Tensor& gradient) {
+double least_squares_loss(const nn::Tensor& output, float label, int batch_samples,
+                          nn::Tensor& gradient) {
   if (output.size() == 0) throw Error("least-squares GAN loss of an empty output");
   gradient.resize(output.shape());
-  const double count = double(output.size());
+  const double count = double(batch_samples) * double(output.sample_size());
   double sum = 0.0;
   for (Eigen::Index i = 0; i < output.size(); ++i) {
     const double r = double(output.data()[i]) - label;

@@ -10,6 +10,7 @@
 #include "core/prior/generator_file.h"
 #include "core/train/gan_losses.h"
 #include "core/train/generator_average.h"
+#include "core/train/gradient_sum.h"
 #include "core/train/seeding.h"
 #include "core/train/virtual_mirroring.h"
 #include "geometry/error.h"
@@ -79,6 +80,13 @@ nn::AdamOptions adam_options(float learning_rate) {
   return options;
 }
 
+// The engine of sample `sample` (its index in the whole batch) of iteration `iteration`: keyed by
+// the sample rather than drawn in sequence, so a rank draws its share alone and any rank count
+// draws the same batch.
+std::mt19937_64 sample_engine(uint64_t seed, int64_t iteration, int sample) {
+  return std::mt19937_64(derived_seed(derived_seed(seed, uint64_t(iteration)), uint64_t(sample)));
+}
+
 std::string format_double(double x) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.17g", x);
@@ -93,10 +101,12 @@ double TrainingTimings::total() const {
 }
 
 GanTrainer::GanTrainer(const TrainingConfig& config, const PseudoGtDataset& dataset,
-                       const Mesh& template_mesh, uint64_t seed)
+                       const Mesh& template_mesh, uint64_t seed,
+                       scaleout::Communicator& communicator)
     : config_(config),
       dataset_(dataset),
       seed_(seed),
+      communicator_(communicator),
       generator_(fresh_generator(config.generator, seed), uint32_t(derived_seed(seed, kNormSeed))),
       average_(fresh_generator(config.generator, seed), uint32_t(derived_seed(seed, kNormSeed))),
       uv_(config, config.generator.class_count, lvalue(seeded(seed, kUvSeed))),
@@ -111,6 +121,19 @@ GanTrainer::GanTrainer(const TrainingConfig& config, const PseudoGtDataset& data
   if (config.generator.class_count > 0 && dataset.class_count() > config.generator.class_count) {
     throw file_error(dataset.folder(), "the set has more classes than the configuration");
   }
+  const int ranks = communicator.size(), rank = communicator.rank();
+  if (config.batch_size < ranks) {
+    throw Error("the batch of " + std::to_string(config.batch_size) +
+                " samples cannot be shared by " + std::to_string(ranks) +
+                " ranks (each needs at least one sample): use --batch " + std::to_string(ranks) +
+                " or more, or fewer ranks");
+  }
+  share_first_ = int(int64_t(rank) * config.batch_size / ranks);
+  share_size_ = int(int64_t(rank + 1) * config.batch_size / ranks) - share_first_;
+  if (ranks > 1) {
+    for (nn::BatchNorm* norm : generator_.generator().batch_norms())
+      norm->communicator = &communicator;
+  }
   copy_state(average_.state(), generator_.state());
   generator_adam_ = std::make_unique<nn::Adam>(generator_.parameters(),
                                                adam_options(config.generator_learning_rate));
@@ -120,20 +143,25 @@ GanTrainer::GanTrainer(const TrainingConfig& config, const PseudoGtDataset& data
                                            adam_options(config.discriminator_learning_rate));
 }
 
-GanTrainer::RealBatch GanTrainer::load_batch(std::mt19937_64& rng) {
+GanTrainer::RealBatch GanTrainer::load_batch() {
   Stopwatch watch(timings_.data);
   const std::vector<int> indices =
       batch_indices(dataset_.size(), config_.batch_size, seed_, iteration_);
-  const int n = int(indices.size()), t = config_.generator.texture_resolution;
+  const int n = share_size_, t = config_.generator.texture_resolution;
   const int m = config_.generator.mesh_resolution, s = config_.image_size;
   RealBatch batch;
   batch.textured.resize(n, kTextureAlphaChannels, t, t);
   batch.mesh_map.resize(n, 3, m, m);
   batch.photos.resize(n, 3, s, s);
+  z_.resize(n, config_.generator.latent_dim);
   std::uniform_real_distribution<double> coin(0.0, 1.0);
+  std::normal_distribution<float> normal;
   for (int b = 0; b < n; ++b) {
-    PseudoGtSample sample = dataset_.load(indices[size_t(b)], s);
-    if (coin(rng) < kMirrorProbability) {
+    std::mt19937_64 rng = sample_engine(seed_, iteration_, share_first_ + b);
+    const bool mirrored = coin(rng) < kMirrorProbability;
+    for (Eigen::Index i = 0; i < z_.sample_size(); ++i) z_.sample(b)[i] = normal(rng);
+    PseudoGtSample sample = dataset_.load(indices[size_t(share_first_ + b)], s);
+    if (mirrored) {
       sample.texture = mirror_uv_map(sample.texture);
       sample.alpha = mirror_uv_map(sample.alpha);
       sample.photo = flip_image_horizontally(sample.photo);
@@ -150,12 +178,8 @@ GanTrainer::RealBatch GanTrainer::load_batch(std::mt19937_64& rng) {
 }
 
 IterationLog GanTrainer::step() {
-  std::mt19937_64 rng(derived_seed(seed_, uint64_t(iteration_)));
-  const RealBatch real = load_batch(rng);
+  const RealBatch real = load_batch();
   const int n = real.textured.n();
-  z_.resize(n, config_.generator.latent_dim);
-  std::normal_distribution<float> normal;
-  for (float& v : z_.flat()) v = normal(rng);
 
   IterationLog log;
   log.iteration = iteration_;
@@ -166,6 +190,7 @@ IterationLog GanTrainer::step() {
     fake = &generator_.forward(z_, real.classes, true);
   }
   timings_.generated_images += n;
+  timings_.batch_images += config_.batch_size;
   // Generated textures seen through the real samples' visibility (method-reference §2.2).
   fake_textured_.resize(real.textured.shape());
   const Eigen::Index plane = real.textured.plane_size();
@@ -183,6 +208,7 @@ IterationLog GanTrainer::step() {
   } else {
     discriminator_step(real, *fake, log);
   }
+  sum_losses_over_ranks(log);
   ++iteration_;
   log_.push_back(log);
   return log;
@@ -203,16 +229,24 @@ void GanTrainer::discriminator_step(const RealBatch& real, const prior::Generato
     Stopwatch watch(timings_.uv_forward);
     uv_.forward(combined_textured_, combined_mesh_, classes, true);
   }
-  std::array<nn::Tensor, UvDiscriminators::kCount> gradients;
+  std::array<nn::Tensor, UvDiscriminators::kCount> gradients, real_masks, fake_masks;
   for (int k = 0; k < UvDiscriminators::kCount; ++k) {
-    nn::Tensor real_out, fake_out, real_mask, fake_mask, real_grad, fake_grad;
+    slice(uv_.mask(k), 0, n, real_masks[size_t(k)]);
+    slice(uv_.mask(k), n, n, fake_masks[size_t(k)]);
+  }
+  // The fakes are seen through the real samples' α: one count serves both halves.
+  const std::array<int, UvDiscriminators::kCount> masked =
+      masked_samples({&real_masks[0], &real_masks[1]});
+  for (int k = 0; k < UvDiscriminators::kCount; ++k) {
+    nn::Tensor real_out, fake_out, real_grad, fake_grad;
     slice(uv_.output(k), 0, n, real_out);
     slice(uv_.output(k), n, n, fake_out);
-    slice(uv_.mask(k), 0, n, real_mask);
-    slice(uv_.mask(k), n, n, fake_mask);
     const float w = uv_.weight(k);
-    log.uv_real += w * masked_hinge_loss(real_out, real_mask, HingeTarget::real, real_grad);
-    log.uv_fake += w * masked_hinge_loss(fake_out, fake_mask, HingeTarget::fake, fake_grad);
+    const int m = masked[size_t(k)];
+    log.uv_real +=
+        w * masked_hinge_loss(real_out, real_masks[size_t(k)], HingeTarget::real, m, real_grad);
+    log.uv_fake +=
+        w * masked_hinge_loss(fake_out, fake_masks[size_t(k)], HingeTarget::fake, m, fake_grad);
     concatenate(real_grad, fake_grad, gradients[size_t(k)]);
     gradients[size_t(k)].flat() *= w;
   }
@@ -235,8 +269,8 @@ void GanTrainer::discriminator_step(const RealBatch& real, const prior::Generato
   nn::Tensor real_out, fake_out, real_grad, fake_grad, gradient;
   slice(*scores, 0, n, real_out);
   slice(*scores, n, n, fake_out);
-  log.patch_real = least_squares_loss(real_out, kRealLabel, real_grad);
-  log.patch_fake = least_squares_loss(fake_out, kFakeLabel, fake_grad);
+  log.patch_real = least_squares_loss(real_out, kRealLabel, config_.batch_size, real_grad);
+  log.patch_fake = least_squares_loss(fake_out, kFakeLabel, config_.batch_size, fake_grad);
   concatenate(real_grad, fake_grad, gradient);
   gradient.flat() *= float(kPatchDiscriminatorScale);
   {
@@ -244,6 +278,8 @@ void GanTrainer::discriminator_step(const RealBatch& real, const prior::Generato
     patch_.backward(gradient, nullptr, true);
   }
   Stopwatch watch(timings_.optimiser);
+  sum_gradients_over_ranks(uv_.parameters(), communicator_, gradient_buffer_);
+  sum_gradients_over_ranks(patch_.parameters(), communicator_, gradient_buffer_);
   uv_adam_->step();
   patch_adam_->step();
 }
@@ -257,10 +293,12 @@ void GanTrainer::generator_step(const RealBatch& real, const prior::GeneratorOut
     uv_.forward(fake_textured_, fake.mesh_map, real.classes, true);
   }
   std::array<nn::Tensor, UvDiscriminators::kCount> gradients;
+  const std::array<int, UvDiscriminators::kCount> masked =
+      masked_samples({&uv_.mask(0), &uv_.mask(1)});
   for (int k = 0; k < UvDiscriminators::kCount; ++k) {
     const float w = uv_.weight(k);
     log.generator_uv += w * masked_hinge_loss(uv_.output(k), uv_.mask(k), HingeTarget::generator,
-                                              gradients[size_t(k)]);
+                                              masked[size_t(k)], gradients[size_t(k)]);
     gradients[size_t(k)].flat() *= w;
   }
   {
@@ -290,7 +328,7 @@ void GanTrainer::generator_step(const RealBatch& real, const prior::GeneratorOut
     scores = &patch_.forward(*images);
   }
   nn::Tensor score_gradient;
-  log.generator_patch = least_squares_loss(*scores, kRealLabel, score_gradient);
+  log.generator_patch = least_squares_loss(*scores, kRealLabel, config_.batch_size, score_gradient);
   score_gradient.flat() *= config_.patch_weight;
   {
     Stopwatch watch(timings_.patch_backward);
@@ -301,16 +339,40 @@ void GanTrainer::generator_step(const RealBatch& real, const prior::GeneratorOut
     renderer_.backward(image_gradient_, render_texture_gradient_, render_mesh_gradient_);
     texture_gradient_.flat() += render_texture_gradient_.flat();
     mesh_gradient_.flat() += render_mesh_gradient_.flat();
-    log.flatness = renderer_.flatness(fake.mesh_map, config_.flatness_weight, &mesh_gradient_);
+    log.flatness = renderer_.flatness(fake.mesh_map, config_.flatness_weight, config_.batch_size,
+                                      &mesh_gradient_);
   }
   {
     Stopwatch watch(timings_.generator_backward);
     generator_.backward(texture_gradient_, mesh_gradient_);
   }
   Stopwatch watch(timings_.optimiser);
+  sum_gradients_over_ranks(generator_.parameters(), communicator_, gradient_buffer_);
   generator_adam_->step();
   const int64_t epoch = batch_epoch(dataset_.size(), config_.batch_size, iteration_);
   update_average(average_.state(), generator_.state(), average_decay(epoch));
+}
+
+std::array<int, UvDiscriminators::kCount> GanTrainer::masked_samples(
+    const std::array<const nn::Tensor*, UvDiscriminators::kCount>& masks) {
+  std::array<double, UvDiscriminators::kCount> counts{};
+  for (size_t k = 0; k < counts.size(); ++k) counts[k] = samples_with_mask(*masks[k]);
+  communicator_.all_reduce_sum(counts.data(), counts.size());
+  std::array<int, UvDiscriminators::kCount> result{};
+  for (size_t k = 0; k < counts.size(); ++k) result[k] = int(counts[k]);
+  return result;
+}
+
+// Each rank's terms are its share's part of the whole batch's losses (gan_losses.h): their sums
+// are the losses every rank logs.
+void GanTrainer::sum_losses_over_ranks(IterationLog& log) {
+  std::array<double*, 7> terms = {&log.uv_real,    &log.uv_fake,      &log.patch_real,
+                                  &log.patch_fake, &log.generator_uv, &log.generator_patch,
+                                  &log.flatness};
+  std::array<double, 7> values{};
+  for (size_t i = 0; i < terms.size(); ++i) values[i] = *terms[i];
+  communicator_.all_reduce_sum(values.data(), values.size());
+  for (size_t i = 0; i < terms.size(); ++i) *terms[i] = values[i];
 }
 
 std::vector<nn::StateEntry> GanTrainer::checkpoint_entries(std::vector<nn::Tensor>& adam_tensors) {

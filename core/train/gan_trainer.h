@@ -10,9 +10,18 @@
 // accumulation (it zeroes the wrong optimiser, §7) is not reproduced: every step starts from
 // zero gradients.
 //
-// Everything random comes from generators seeded by (seed, iteration) and the batches are a
-// function of the iteration (pseudogt_dataset.h), so a trainer restored from a checkpoint
-// continues bit for bit as the uninterrupted one (same build and thread count).
+// Everything random comes from generators seeded by (seed, iteration, sample in the batch) and
+// the batches are a function of the iteration (pseudogt_dataset.h), so a trainer restored from a
+// checkpoint continues bit for bit as the uninterrupted one (same build and thread count).
+//
+// Data-parallel (issue 21, `mpirun -np R meshinv train`): rank r of R runs samples
+// [⌊rB/R⌋, ⌊(r+1)B/R⌋) of each global batch of B, drawing each sample's mirroring coin and z from
+// its index in the batch; the generator's batch norms use the whole batch's statistics (summed
+// over the ranks in forward and backward), the losses divide by the whole batch's counts, and each
+// network's gradients are summed over the ranks before its Adam step. So every rank keeps the same
+// weights, and R ranks train what one process with batch B trains, up to float summation order.
+// The state is the same on every rank: a checkpoint resumes on any rank count.
+#include <array>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -21,6 +30,7 @@
 #include <vector>
 
 #include "core/nn/adam.h"
+#include "core/scaleout/communicator.h"
 #include "core/train/batch_renderer.h"
 #include "core/train/patch_discriminator.h"
 #include "core/train/pseudogt_dataset.h"
@@ -43,17 +53,21 @@ struct IterationLog {
 struct TrainingTimings {
   double data = 0, generator_forward = 0, generator_backward = 0, uv_forward = 0, uv_backward = 0,
          render = 0, render_backward = 0, patch_forward = 0, patch_backward = 0, optimiser = 0;
-  int64_t generated_images = 0;  // samples the generator produced
+  int64_t generated_images = 0;  // samples the generator produced (this rank's)
+  int64_t batch_images = 0;      // samples of the batches (every rank's)
   double total() const;
 };
 
 class GanTrainer {
  public:
   // Fresh weights from `seed` (generator: PyTorch's default init with the zero mesh head,
-  // §2.1; PatchGAN N(0, 0.02), §2.3). `dataset` must outlive the trainer. Throws
-  // meshinv::Error when the set's texture resolution differs from the configuration's.
+  // §2.1; PatchGAN N(0, 0.02), §2.3). `dataset` and `communicator` (this rank among the ranks
+  // that share each batch) must outlive the trainer. Throws meshinv::Error when the set's
+  // texture resolution differs from the configuration's, or the batch has fewer samples than
+  // there are ranks.
   GanTrainer(const TrainingConfig& config, const PseudoGtDataset& dataset,
-             const Mesh& template_mesh, uint64_t seed);
+             const Mesh& template_mesh, uint64_t seed,
+             scaleout::Communicator& communicator = scaleout::single_process_communicator());
 
   // Runs iteration iteration() and returns its losses.
   IterationLog step();
@@ -76,6 +90,10 @@ class GanTrainer {
   UvDiscriminators& uv_discriminators() { return uv_; }
   PatchDiscriminator& patch_discriminator() { return patch_; }
   const TrainingConfig& config() const { return config_; }
+  scaleout::Communicator& communicator() { return communicator_; }
+  // This rank's samples of each batch: [share_first(), share_first() + share_size()).
+  int share_first() const { return share_first_; }
+  int share_size() const { return share_size_; }
 
  private:
   struct RealBatch {
@@ -83,7 +101,12 @@ class GanTrainer {
     std::vector<WeakPerspectiveCamera<float>> cameras;
     std::vector<int64_t> classes;  // empty for an unconditional model
   };
-  RealBatch load_batch(std::mt19937_64& rng);
+  // This rank's share of the iteration's batch, mirrored by each sample's coin, and its z in z_.
+  RealBatch load_batch();
+  // The samples with a visible mask under each UV discriminator, over the whole batch.
+  std::array<int, UvDiscriminators::kCount> masked_samples(
+      const std::array<const nn::Tensor*, UvDiscriminators::kCount>& masks);
+  void sum_losses_over_ranks(IterationLog& log);
   void discriminator_step(const RealBatch& real, const prior::GeneratorOutput& fake,
                           IterationLog& log);
   void generator_step(const RealBatch& real, const prior::GeneratorOutput& fake, IterationLog& log);
@@ -93,6 +116,9 @@ class GanTrainer {
   TrainingConfig config_;
   const PseudoGtDataset& dataset_;
   uint64_t seed_;
+  scaleout::Communicator& communicator_;
+  int share_first_ = 0, share_size_ = 0;
+  std::vector<float> gradient_buffer_;
   TrainableGenerator generator_, average_;
   UvDiscriminators uv_;
   PatchDiscriminator patch_;

@@ -8,7 +8,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json timings_json(const TrainingTimings& t) {
+Json timings_json(const TrainingTimings& t, const scaleout::Communicator& communicator) {
   const double images = double(std::max<int64_t>(1, t.generated_images));
   Json seconds_per_image = {{"data", t.data / images},
                             {"generator_forward", t.generator_forward / images},
@@ -20,10 +20,16 @@ Json timings_json(const TrainingTimings& t) {
                             {"patch_discriminator_forward", t.patch_forward / images},
                             {"patch_discriminator_backward", t.patch_backward / images},
                             {"optimiser", t.optimiser / images}};
-  return {{"generated_images", t.generated_images},
+  const auto rate = [&](int64_t count) { return t.total() > 0 ? double(count) / t.total() : 0.0; };
+  const scaleout::CommunicationCounters& sums = communicator.counters();
+  return {{"ranks", communicator.size()},
+          {"generated_images", t.batch_images},
           {"seconds", t.total()},
-          {"images_per_second", t.total() > 0 ? double(t.generated_images) / t.total() : 0.0},
-          {"seconds_per_image", seconds_per_image}};
+          {"images_per_second", rate(t.batch_images)},
+          {"images_per_second_per_rank", rate(t.generated_images)},
+          {"seconds_per_image", seconds_per_image},
+          {"communication",
+           {{"reductions", sums.reductions}, {"bytes", sums.bytes}, {"seconds", sums.seconds}}}};
 }
 
 }  // namespace
@@ -39,7 +45,7 @@ std::string training_report_json(GanTrainer& trainer, const TrainingRunFacts& ru
                         {{"generator", trainer.generator().generator().parameter_count()},
                          {"uv_discriminators", trainer.uv_discriminators().parameter_count()},
                          {"patch_discriminator", trainer.patch_discriminator().parameter_count()}}},
-                       {"this_run", timings_json(trainer.timings())}};
+                       {"this_run", timings_json(trainer.timings(), trainer.communicator())}};
   return report.dump(2) + "\n";
 }
 

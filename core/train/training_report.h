@@ -2,7 +2,8 @@
 // The report.json of a training run, which `meshinv train` rewrites at every checkpoint: the
 // configuration, the pseudo-GT set as the user named it (never made absolute, so a report made
 // from the repository names it relative to the repository), the iteration, the networks' sizes
-// and this run's throughput by component.
+// and this run's throughput by component; in a data-parallel run also the rank count, the
+// throughput per rank and rank 0's communication (the sums over the ranks).
 #include <string>
 
 #include "core/train/gan_trainer.h"

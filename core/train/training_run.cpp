@@ -103,17 +103,18 @@ void start_or_resume(GanTrainer& trainer, const TrainingRunSettings& settings) {
 void run_training(GanTrainer& trainer, const TrainingRunSettings& settings, int items,
                   const Mesh& template_mesh,
                   const std::function<void(const IterationLog&)>& on_iteration) {
+  const bool writes = trainer.communicator().rank() == 0;
   while (trainer.iteration() < settings.iterations) {
     settings.cancellation.throw_if_requested();
     const IterationLog l = trainer.step();
     check_finite(l, checkpoint_path(settings.work));
     on_iteration(l);
-    if (trainer.iteration() % settings.checkpoint_every == 0 ||
-        trainer.iteration() == settings.iterations) {
+    if (writes && (trainer.iteration() % settings.checkpoint_every == 0 ||
+                   trainer.iteration() == settings.iterations)) {
       write_products(trainer, settings, items, template_mesh);
     }
   }
-  trainer.save_model(settings.output);
+  if (writes) trainer.save_model(settings.output);
 }
 
 std::string run_description(GanTrainer& trainer, const TrainingConfig& config,
@@ -124,6 +125,13 @@ std::string run_description(GanTrainer& trainer, const TrainingConfig& config,
        << trainer.uv_discriminators().parameter_count() << ", PatchGAN "
        << trainer.patch_discriminator().parameter_count() << ", from iteration "
        << trainer.iteration();
+  const int ranks = trainer.communicator().size();
+  if (ranks > 1) {
+    line << ", " << ranks << " ranks sharing each batch of " << config.batch_size << " ("
+         << config.batch_size / ranks;
+    if (config.batch_size % ranks != 0) line << "–" << config.batch_size / ranks + 1;
+    line << " samples each)";
+  }
   return line.str();
 }
 

@@ -3,7 +3,8 @@
 // trainer to the requested iteration, stop at the first non-finite loss, and at every checkpoint
 // (and at the end) write the checkpoint with, beside it, the loss log, the loss curves, the
 // iteration's sample grid and the report; finally the averaged generator as the model. Apart from
-// meshinv::core because it draws the curves through meshinv::plot.
+// meshinv::core because it draws the curves through meshinv::plot. In a data-parallel run every
+// rank trains, rank 0 alone writes (the ranks hold the same state).
 #include <functional>
 #include <string>
 #include <vector>
@@ -36,15 +37,15 @@ plot::TrainingLosses training_losses(const std::vector<IterationLog>& log);
 // there is none to resume, one not to overwrite, or one past `settings.iterations`.
 void start_or_resume(GanTrainer& trainer, const TrainingRunSettings& settings);
 
-// One line for the user: the configuration, the set's size, the networks' parameter counts and
-// the iteration the run starts from.
+// One line for the user: the configuration, the set's size, the networks' parameter counts, the
+// iteration the run starts from, and with more than one rank the rank count and batch shares.
 std::string run_description(GanTrainer& trainer, const TrainingConfig& config,
                             const PseudoGtDataset& dataset);
 
 // Steps `trainer` to `settings.iterations`, calling `on_iteration` after each step (for the
-// progress), writes the products at every checkpoint and at the end, then the model. `items` is
-// the set's size (for the report). Throws meshinv::Error naming the last checkpoint when a loss
-// is not finite, meshinv::Cancelled when cancelled.
+// progress), writes the products at every checkpoint and at the end, then the model (on rank 0).
+// `items` is the set's size (for the report). Throws meshinv::Error naming the last checkpoint when
+// a loss is not finite, meshinv::Cancelled when cancelled.
 void run_training(GanTrainer& trainer, const TrainingRunSettings& settings, int items,
                   const Mesh& template_mesh,
                   const std::function<void(const IterationLog&)>& on_iteration);

@@ -66,10 +66,10 @@ TEST_CASE("batch_renderer backward and flatness match central differences") {
                                                rng, 1e-2f, 1e-3);
   nn::Tensor flat_gradient(maps.shape());
   flat_gradient.set_zero();
-  renderer.flatness(maps, 1.0f, &flat_gradient);
+  renderer.flatness(maps, 1.0f, 1, &flat_gradient);
   meshinv::test::check_directional_derivatives(
-      "flatness", maps, flat_gradient, [&] { return renderer.flatness(maps, 1.0f, nullptr); }, rng,
-      1e-4f, 1e-2);
+      "flatness", maps, flat_gradient, [&] { return renderer.flatness(maps, 1.0f, 1, nullptr); },
+      rng, 1e-4f, 1e-2);
   CHECK(mesh_gradient.flat().cwiseAbs().maxCoeff() > 0);  // edges move with the mesh map
 }
 
