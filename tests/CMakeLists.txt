@@ -388,6 +388,12 @@ target_link_libraries(make_tiny_pseudogt PRIVATE meshinv::test_support)
 add_test(NAME "cli: train command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_command.sh
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} $<TARGET_FILE:make_tiny_pseudogt>)
 set_tests_properties("cli: train command" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
+# Issue 21: data-parallel training under mpirun (skipped, 77, when MPI is not built).
+add_test(NAME "cli: train over MPI" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_mpi.sh
+  $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} $<TARGET_FILE:make_tiny_pseudogt>
+  ${MESHINV_MPI_BUILT} "${MPIEXEC_EXECUTABLE}")
+set_tests_properties("cli: train over MPI" PROPERTIES SKIP_RETURN_CODE 77
+  ENVIRONMENT OMP_WAIT_POLICY=passive)
 
 # find_package(meshinv) works for a downstream project (install, configure, build, run).
 add_test(NAME "package: find_package(meshinv) consumer" COMMAND ${CMAKE_COMMAND}
