@@ -42,7 +42,8 @@ const std::vector<OptionSpec> kOptions = {
 
 constexpr char kUsage[] =
     "usage: meshinv train --pseudogt PGT/ -o model.safetensors [--config small|official]\n"
-    "       [--batch B] [--iterations N] [--seed S] [--resume] [--checkpoint-every K]\n";
+    "       [--batch B] [--iterations N] [--seed S] [--resume] [--checkpoint-every K]\n"
+    "under mpirun -np R: R ranks share each batch of B (docs/training.md)\n";
 
 // What the progress bar shows after the bar: the latest UV discriminator and generator losses
 // (each from the latest step of its kind) and the throughput of this run, per rank with more
