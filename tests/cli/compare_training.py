@@ -8,10 +8,14 @@ sign of its gradient, so a component whose gradient is near zero may step the ot
 rounding difference; the norm weighs such a flip by its share of the tensor, while a real fault
 (a gradient from one rank's share alone, unsynchronised batch statistics) moves whole tensors.
 
-Left out: the biases of the PatchGAN's layers 1–3 and their Adam moments. An InstanceNorm follows
-each of those layers and removes the bias exactly, so its exact gradient is 0 and what either run
-computes is rounding noise, which Adam (β1 = 0) normalises into steps of ±lr: those biases walk
-apart without changing any output. (Parameter order: weight, bias per layer; Adam index 2k + 1.)
+Left out, with their Adam moments: biases whose exact gradient is 0, so that what either run
+computes for them is rounding noise, which Adam (β1 = 0) normalises into steps of up to ±lr:
+- the PatchGAN's layer 1–3 biases: an InstanceNorm follows each of those layers and removes them;
+- the UV discriminators' output biases while every output lies in (−1, 1), as early in training:
+  their gradient is the sum of the hinge gradients over all cells, −1 for the real half plus +1
+  for the fake half.
+Adam keeps one moment per parameter in the order weight, bias per layer (the UV discriminators:
+the texture D's 5 layers, then the mesh D's 4, as the small configuration has them).
 Usage: compare_training.py WORK_A WORK_B [loss tolerance, default 1e-4] [tensor tolerance, 1e-2]"""
 import csv
 import json
@@ -33,8 +37,23 @@ def read_safetensors(path):
     return metadata, tensors
 
 
-NOISE_DRIVEN = {f"patch/patch_d.conv{k}.bias" for k in (1, 2, 3)} | {
-    f"adam_patch/{moment}/{2 * k + 1}" for moment in ("first", "second") for k in (1, 2, 3)}
+NOISE_DRIVEN_BIASES = {  # bias → its Adam moments' index
+    **{f"patch/patch_d.conv{k}.bias": ("patch", 2 * k + 1) for k in (1, 2, 3)},
+    "uv/texture_d.output.bias": ("uv", 9),
+    "uv/mesh_d.output.bias": ("uv", 17),
+}
+
+
+def noise_driven(tensors):
+    names = set()
+    for bias, (network, index) in NOISE_DRIVEN_BIASES.items():
+        for moment in ("first", "second"):
+            name = f"adam_{network}/{moment}/{index}"
+            if tensors[name].size != tensors[bias].size:
+                sys.exit(f"{name} is not the moment of {bias}: another layer count?")
+            names.add(name)
+        names.add(bias)
+    return names
 
 
 def main():
@@ -56,8 +75,9 @@ def main():
     if meta_a["iteration"] != meta_b["iteration"] or tensors_a.keys() != tensors_b.keys():
         sys.exit("the checkpoints hold other iterations or tensors")
     worst_tensor, worst_name = 0.0, ""
+    left_out = noise_driven(tensors_a)
     for name, a in tensors_a.items():
-        if name in NOISE_DRIVEN:
+        if name in left_out:
             continue
         b = tensors_b[name]
         a, b = a.astype(np.float64), b.astype(np.float64)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Data-parallel `meshinv train` under Open MPI (issue 21): 2 ranks sharing a global batch of 8
 # train what one process with batch 8 trains, within float summation-order tolerance after 3
-# iterations (a generator step, two discriminator steps: losses and every checkpoint tensor); a
+# iterations (a generator step, two discriminator steps: losses and every checkpoint tensor), and
+# 3 ranks with unequal shares of a batch of 5 what one process does after 2 iterations; a
 # 2-rank checkpoint resumes on 1 process and a 1-process one on 2 ranks; bad input ends every rank
 # non-zero with one clear message: more ranks than the batch, ranks that disagree on the
 # arguments, a rank killed mid-run (the last checkpoint stays intact and resumable).
@@ -42,6 +43,13 @@ assert r["ranks"] == 2 and r["generated_images"] == 24, r
 assert 0 < r["images_per_second_per_rank"] < r["images_per_second"], r
 assert r["communication"]["reductions"] > 0 and r["communication"]["bytes"] > 0, r
 PY
+# Unequal shares (1, 2, 2 of a batch of 5) on 3 ranks, over a generator and a discriminator step.
+"$meshinv" train "${common[@]}" --batch 5 --iterations 2 -o one5.safetensors --work one5.work \
+  || fail "1 process, batch 5 exited $?"
+ranks 3 "${common[@]}" --batch 5 --iterations 2 -o three5.safetensors --work three5.work \
+  || fail "3 ranks, batch 5 exited $?"
+"$py" "$here/compare_training.py" one5.work three5.work 1e-4 1e-2 \
+  || fail "3 ranks sharing a batch of 5 differ from 1 process beyond summation-order tolerance"
 ls two.work/samples_*.png > /dev/null 2>&1 || fail "rank 0 wrote no sample grid"
 [ -s two.safetensors ] || fail "rank 0 wrote no model"
 
