@@ -392,7 +392,8 @@ set_tests_properties("cli: train command" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY
 add_test(NAME "cli: train over MPI" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_mpi.sh
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} $<TARGET_FILE:make_tiny_pseudogt>
   ${MESHINV_MPI_BUILT} "${MPIEXEC_EXECUTABLE}")
-set_tests_properties("cli: train over MPI" PROPERTIES SKIP_RETURN_CODE 77
+# PROCESSORS 2: its ranks take both cores of the 2-core machines that run ctest -j2.
+set_tests_properties("cli: train over MPI" PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2
   ENVIRONMENT OMP_WAIT_POLICY=passive)
 
 # find_package(meshinv) works for a downstream project (install, configure, build, run).
