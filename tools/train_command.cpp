@@ -148,6 +148,8 @@ void train_prepared(Training& training, bool quiet, scaleout::Communicator& comm
                               int(trainer.iteration()),
                               progress_note(discriminator, generator, trainer.timings(), ranks));
                         });
+  } catch (const Cancelled&) {
+    throw;  // every rank at once (run_training), none left waiting
   } catch (const std::exception& error) {
     if (ranks == 1) throw;
     std::cerr << "meshinv train: rank " << communicator.rank() << " of " << ranks
@@ -183,7 +185,12 @@ int run_train_command(int argc, char** argv) {
     return 1;
   }
   if (help) return 0;
-  train_prepared(*training, quiet, *communicator);
+  try {
+    train_prepared(*training, quiet, *communicator);
+  } catch (const Cancelled&) {
+    if (first_rank) throw;
+    return 128 + cancellation_signal();  // rank 0 says it
+  }
   if (!quiet) {
     std::cout << "wrote " << training->run.output << " (averaged generator after "
               << training->trainer->iteration() << " iterations); curves, samples and report in "

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/scaleout/rank_agreement.h"
 #include "core/train/sample_grid.h"
 #include "core/train/training_report.h"
 #include "geometry/atomic_output.h"
@@ -105,7 +106,11 @@ void run_training(GanTrainer& trainer, const TrainingRunSettings& settings, int 
                   const std::function<void(const IterationLog&)>& on_iteration) {
   const bool writes = trainer.communicator().rank() == 0;
   while (trainer.iteration() < settings.iterations) {
-    settings.cancellation.throw_if_requested();
+    // All ranks stop at the same iteration: one that stopped alone would leave the others
+    // waiting in a sum (Slurm's scancel signals every rank, each sees it in its own time).
+    if (!scaleout::ranks_where(trainer.communicator(), settings.cancellation.requested()).empty()) {
+      throw Cancelled();
+    }
     const IterationLog l = trainer.step();
     check_finite(l, checkpoint_path(settings.work));
     on_iteration(l);

@@ -23,7 +23,7 @@ struct TrainingRunSettings {
   int checkpoint_every = 0;
   int seed = 0;
   bool resume = false;
-  Cancellation cancellation;  // polled before every iteration
+  Cancellation cancellation;  // polled before every iteration (by every rank, together)
 };
 
 // The checkpoint in `work`.
@@ -45,7 +45,7 @@ std::string run_description(GanTrainer& trainer, const TrainingConfig& config,
 // Steps `trainer` to `settings.iterations`, calling `on_iteration` after each step (for the
 // progress), writes the products at every checkpoint and at the end, then the model (on rank 0).
 // `items` is the set's size (for the report). Throws meshinv::Error naming the last checkpoint when
-// a loss is not finite, meshinv::Cancelled when cancelled.
+// a loss is not finite, meshinv::Cancelled when cancelled (on any rank: then on every rank).
 void run_training(GanTrainer& trainer, const TrainingRunSettings& settings, int items,
                   const Mesh& template_mesh,
                   const std::function<void(const IterationLog&)>& on_iteration);

@@ -5,7 +5,8 @@
 # 3 ranks with unequal shares of a batch of 5 what one process does after 2 iterations; a
 # 2-rank checkpoint resumes on 1 process and a 1-process one on 2 ranks; bad input ends every rank
 # non-zero with one clear message: more ranks than the batch, ranks that disagree on the
-# arguments, a rank killed mid-run (the last checkpoint stays intact and resumable).
+# arguments, a rank killed mid-run (the last checkpoint stays intact and resumable); a SIGTERM to
+# every rank stops them together.
 # Skipped (77), saying why, when meshinv was built without MPI or mpirun is missing.
 # Usage: train_mpi.sh MESHINV SCRATCH MAKE_TINY_PSEUDOGT MPI_BUILT MPIEXEC
 set -u
@@ -28,6 +29,15 @@ rm -rf "$scratch" && mkdir -p "$scratch" && cd "$scratch" || exit 1
 "$make_pgt" pgt 128 3 || fail "make_tiny_pseudogt exited $?"
 common=(--pseudogt pgt --batch 8 --checkpoint-every 3 --quiet)
 ranks() { "$mpirun" --oversubscribe -np "$1" "$meshinv" train "${@:2}"; }
+# rank_pids JOB [RANK]: the processes of the mpirun job started as JOB (its children or theirs)
+# that are ranks (rank RANK only, when given).
+rank_pids() {
+  local pid
+  for pid in $(pgrep -P "$1"; for p in $(pgrep -P "$1"); do pgrep -P "$p"; done); do
+    tr '\0' '\n' < "/proc/$pid/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=${2:-[0-9]*}" \
+      && echo "$pid"
+  done
+}
 
 "$meshinv" train "${common[@]}" --iterations 3 -o one.safetensors --work one.work \
   || fail "1 process, 3 iterations exited $?"
@@ -83,10 +93,7 @@ ranks 2 --pseudogt pgt --batch 8 --checkpoint-every 1 --quiet --iterations 50 -o
 job=$!
 for _ in $(seq 600); do [ -s killed.work/log.csv ] && break; sleep 0.1; done
 [ -s killed.work/log.csv ] || fail "the 2-rank run wrote no checkpoint"
-rank0=""
-for child in $(pgrep -P "$job" 2>/dev/null; for p in $(pgrep -P "$job"); do pgrep -P "$p"; done); do
-  tr '\0' '\n' < "/proc/$child/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=0" && rank0=$child
-done
+rank0=$(rank_pids "$job" 0)
 [ -n "$rank0" ] || fail "rank 0 of the job not found among mpirun's children"
 kill -9 "$rank0"
 wait "$job" && fail "the job with a killed rank exited 0"
@@ -98,4 +105,19 @@ print(json.loads(b[8:8 + struct.unpack('<Q', b[:8])[0]])['__metadata__']['iterat
 "$meshinv" train --pseudogt pgt --batch 8 --quiet --iterations $((iteration + 1)) -o k.safetensors \
   --work killed.work --resume || fail "the killed run's checkpoint (iteration $iteration) did not resume"
 [ -s k.safetensors ] || fail "the resumed run wrote no model"
+
+# SIGTERM to every rank, as Slurm's scancel sends it: all stop at the same iteration, rank 0 says
+# "cancelled" once, every rank exits 128 + 15, the checkpoint resumes.
+ranks 2 --pseudogt pgt --batch 8 --checkpoint-every 1 --quiet --iterations 50 -o t.safetensors \
+  --work term.work > term.txt 2>&1 &
+job=$!
+for _ in $(seq 600); do [ -s term.work/log.csv ] && break; sleep 0.1; done
+members=$(rank_pids "$job")
+[ "$(echo $members | wc -w)" = 2 ] || fail "the 2 ranks of the job not found: $members"
+kill -TERM $members
+wait "$job"
+[ $? = 143 ] || fail "the signalled job should exit 143: $(cat term.txt)"
+[ "$(grep -c "meshinv train: cancelled" term.txt)" = 1 ] || fail "cancelled should be said once: $(cat term.txt)"
+"$meshinv" train --pseudogt pgt --batch 8 --quiet -o t.safetensors --work term.work \
+  --resume --iterations "$(( $(wc -l < term.work/log.csv) ))" || fail "the signalled run did not resume"
 exit $((failures > 0))
