@@ -83,6 +83,7 @@ add_executable(meshinv_tests
   core/render/texture_splats_test.cpp
   core/render/turntable_test.cpp
   core/render/turntable_files_test.cpp
+  core/scaleout/communicator_test.cpp
   core/scaleout/shard_test.cpp
   core/segment/isnet_test.cpp
   core/segment/photo_segmentation_test.cpp
@@ -135,7 +136,8 @@ add_executable(meshinv_tests
   plugin/meshinv_facade_test.cpp
 )
 meshinv_target_warnings(meshinv_tests)
-target_link_libraries(meshinv_tests PRIVATE meshinv::plot meshinv::training_run meshinv::test_support)
+target_link_libraries(meshinv_tests PRIVATE meshinv::plot meshinv::training_run meshinv::test_support
+  meshinv::launched_communicator)
 # The facade test runs the command line too (the same answer from both front ends).
 add_dependencies(meshinv_tests meshinv)
 set_source_files_properties(plugin/meshinv_facade_test.cpp PROPERTIES COMPILE_DEFINITIONS
@@ -386,6 +388,13 @@ target_link_libraries(make_tiny_pseudogt PRIVATE meshinv::test_support)
 add_test(NAME "cli: train command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_command.sh
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} $<TARGET_FILE:make_tiny_pseudogt>)
 set_tests_properties("cli: train command" PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
+# Issue 21: data-parallel training under mpirun (skipped, 77, when MPI is not built).
+add_test(NAME "cli: train over MPI" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_mpi.sh
+  $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} $<TARGET_FILE:make_tiny_pseudogt>
+  ${MESHINV_MPI_BUILT} "${MPIEXEC_EXECUTABLE}")
+# PROCESSORS 2: its ranks take both cores of the 2-core machines that run ctest -j2.
+set_tests_properties("cli: train over MPI" PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2
+  ENVIRONMENT OMP_WAIT_POLICY=passive)
 
 # find_package(meshinv) works for a downstream project (install, configure, build, run).
 add_test(NAME "package: find_package(meshinv) consumer" COMMAND ${CMAKE_COMMAND}
