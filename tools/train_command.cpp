@@ -111,24 +111,6 @@ std::unique_ptr<Training> prepare(const Arguments& args, scaleout::Communicator&
   return training;
 }
 
-// Every rank must run the same command: ranks with other arguments would train another model
-// and wait forever in sums of other sizes. Rank 0 throws naming them; the others get false (to
-// exit non-zero quietly).
-bool same_arguments(int argc, char** argv, scaleout::Communicator& communicator) {
-  std::string arguments;
-  for (int i = 1; i < argc; ++i) arguments += std::string(argv[i]) + '\0';
-  const std::vector<int> differing = scaleout::ranks_differing_from_first(communicator, arguments);
-  if (differing.empty()) return true;
-  std::string ranks;
-  for (int r : differing) ranks += (ranks.empty() ? "" : ", ") + std::to_string(r);
-  if (communicator.rank() == 0) {
-    throw Error("the ranks of this mpirun disagree on the arguments: rank" +
-                std::string(differing.size() > 1 ? "s " : " ") + ranks +
-                " got other arguments than rank 0 (every rank must run the same command)");
-  }
-  return false;
-}
-
 // Steps the prepared run, with the progress on rank 0. A rank that fails here may leave the
 // others waiting in a sum, so with more than one rank a failure ends the whole job.
 void train_prepared(Training& training, bool quiet, scaleout::Communicator& communicator) {
@@ -164,7 +146,7 @@ int run_train_command(int argc, char** argv) {
   const std::unique_ptr<scaleout::Communicator> communicator =
       scaleout::launched_communicator(scaleout::environment_variable);
   const bool first_rank = communicator->rank() == 0;
-  if (!same_arguments(argc, argv, *communicator)) return 1;
+  if (!scaleout::same_arguments_on_every_rank(*communicator, argc, argv)) return 1;
   // Set-up problems (options, files, checkpoint) reach every rank alike: the first rank that
   // has one reports it, every rank exits non-zero.
   std::unique_ptr<Training> training;

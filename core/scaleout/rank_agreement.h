@@ -14,4 +14,9 @@ std::vector<int> ranks_where(Communicator& communicator, bool flag);
 // The ranks whose `text` differs from rank 0's.
 std::vector<int> ranks_differing_from_first(Communicator& communicator, const std::string& text);
 
+// Whether every rank runs the same command line (argv[1..argc-1]): ranks with other arguments
+// would train another model and wait forever in sums of other sizes. When they differ, rank 0
+// throws meshinv::Error naming them and the others return false (to exit non-zero quietly).
+bool same_arguments_on_every_rank(Communicator& communicator, int argc, char** argv);
+
 }  // namespace meshinv::scaleout
