@@ -7,7 +7,8 @@
 # non-zero with one clear message: more ranks than the batch, ranks that disagree on the
 # arguments, a rank killed mid-run (the last checkpoint stays intact and resumable); a SIGTERM to
 # every rank stops them together.
-# Skipped (77), saying why, when meshinv was built without MPI or mpirun is missing.
+# Skipped (77), saying why, when meshinv was built without MPI, mpirun is missing or cannot start
+# two processes of /bin/true here.
 # Usage: train_mpi.sh MESHINV SCRATCH MAKE_TINY_PSEUDOGT MPI_BUILT MPIEXEC
 set -u
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -26,6 +27,10 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 # One thread per rank: 2 ranks on a 2-core machine (and the 1-process baseline alike).
 export OMP_NUM_THREADS=1
 rm -rf "$scratch" && mkdir -p "$scratch" && cd "$scratch" || exit 1
+# A machine where Open MPI cannot start two processes at all (no usable transport in a container,
+# say) is not a fault of meshinv's: skip, with Open MPI's own words.
+"$mpirun" --oversubscribe -np 2 true > probe.txt 2>&1 ||
+  skip "mpirun cannot start 2 ranks of /bin/true here: $(head -c 600 probe.txt)"
 "$make_pgt" pgt 128 3 || fail "make_tiny_pseudogt exited $?"
 common=(--pseudogt pgt --batch 8 --checkpoint-every 3 --quiet)
 ranks() { "$mpirun" --oversubscribe -np "$1" "$meshinv" train "${@:2}"; }
