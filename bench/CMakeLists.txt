@@ -44,3 +44,9 @@ target_link_libraries(train_timing PRIVATE meshinv::core meshinv::test_support)
 add_executable(segment_bench segment_bench.cpp)
 meshinv_target_warnings(segment_bench)
 target_link_libraries(segment_bench PRIVATE meshinv::segment benchmark::benchmark)
+
+# Per-layer, per-operation profile of the official generator's forward and VJP (issue 23,
+# docs/performance.md "Per-operation profile").
+add_executable(generator_profile generator_profile.cpp)
+meshinv_target_warnings(generator_profile)
+target_link_libraries(generator_profile PRIVATE meshinv::core)
