@@ -10,9 +10,12 @@
 
 #include <random>
 
+#include "bench/generator_inputs.h"
 #include "core/prior/generator.h"
 
 using namespace meshinv;
+using bench::classes;
+using bench::random_tensor;
 
 namespace {
 
@@ -30,20 +33,6 @@ prior::Generator& official_generator() {
     return g;
   }();
   return generator;
-}
-
-nn::Tensor random_tensor(nn::Shape shape, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<float> normal;
-  nn::Tensor t(shape);
-  for (Eigen::Index i = 0; i < t.size(); ++i) t.data()[i] = normal(rng);
-  return t;
-}
-
-std::vector<int64_t> classes(int batch) {
-  std::vector<int64_t> result;
-  for (int b = 0; b < batch; ++b) result.push_back((17 * b) % 200);
-  return result;
 }
 
 void report(benchmark::State& state, double flops) {

@@ -35,11 +35,14 @@
 #include "core/nn/embedding.h"
 #include "core/nn/linear.h"
 #include "core/nn/upsample.h"
+#include "bench/generator_inputs.h"
 #include "core/prior/generator.h"
 #include "core/prior/res_block_up.h"
 #include "geometry/half_map.h"
 
 using namespace meshinv;
+using bench::classes;
+using bench::random_tensor;
 
 namespace {
 
@@ -345,20 +348,6 @@ class Replay {
   nn::Tensor embedding, code, fc_out, texture_half, texture, mesh_half, mesh;
   nn::Tensor code_gradient, trunk_gradient, ga, gb;
 };
-
-nn::Tensor random_tensor(nn::Shape shape, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<float> normal;
-  nn::Tensor t(shape);
-  for (Eigen::Index i = 0; i < t.size(); ++i) t.data()[i] = normal(rng);
-  return t;
-}
-
-std::vector<int64_t> classes(int batch) {
-  std::vector<int64_t> result;
-  for (int b = 0; b < batch; ++b) result.push_back((17 * b) % 200);
-  return result;
-}
 
 // Minimum CPU and wall seconds of the real Generator over `repeats` calls.
 std::pair<double, double> real_generator(int batch, bool vjp, int repeats) {
