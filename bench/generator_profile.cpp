@@ -31,11 +31,11 @@
 #include <string>
 #include <vector>
 
+#include "bench/generator_inputs.h"
 #include "core/nn/activations.h"
 #include "core/nn/embedding.h"
 #include "core/nn/linear.h"
 #include "core/nn/upsample.h"
-#include "bench/generator_inputs.h"
 #include "core/prior/generator.h"
 #include "core/prior/res_block_up.h"
 #include "geometry/half_map.h"
@@ -52,8 +52,7 @@ double cpu_seconds() {
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 double wall_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 double bytes(const nn::Tensor& t) { return 4.0 * double(t.size()); }
 double bytes(const nn::Shape& s) { return 4.0 * double(s.n) * s.c * s.h * s.w; }
@@ -195,7 +194,8 @@ class Replay {
     randomize(fc->weight.value, 1.0f / std::sqrt(float(code_size)), rng);
     randomize(fc->bias.value, 1.0f / std::sqrt(float(code_size)), rng);
     const char* names[] = {"blk1", "blk2", "blk3a", "blk3b", "blk4", "blk5", "blk6"};
-    for (int i = 0; i < 7; ++i) blocks.emplace_back(new Block(names[i], w[i], w[i + 1], code_size, rng));
+    for (int i = 0; i < 7; ++i)
+      blocks.emplace_back(new Block(names[i], w[i], w[i + 1], code_size, rng));
     mesh_block.reset(new Block("blk3_mesh", w[2], w[8], code_size, rng));
     nn::Conv2dOptions head;
     head.kernel_h = head.kernel_w = 5;
@@ -259,7 +259,8 @@ class Replay {
       mesh.resize(n, 3, mesh_half.h(), 2 * mesh_half.w());
       for (int s = 0; s < n; ++s) {
         PlanarMap map(3, mesh_half.h(), mesh_half.w());
-        map.values = Eigen::Map<const Eigen::VectorXf>(mesh_half.sample(s), mesh_half.sample_size());
+        map.values =
+            Eigen::Map<const Eigen::VectorXf>(mesh_half.sample(s), mesh_half.sample_size());
         adjust_poles(map);
         symmetrize_half_map(map.values.data(), 3, mesh_half.h(), mesh_half.w(), mesh.sample(s));
       }
@@ -300,8 +301,7 @@ class Replay {
       }
       b.backward(p, gb, ga, code_gradient);
     }
-    p.time("trunk", "residual add dx", 3 * bytes(ga),
-           [&] { trunk_gradient.flat() += ga.flat(); });
+    p.time("trunk", "residual add dx", 3 * bytes(ga), [&] { trunk_gradient.flat() += ga.flat(); });
     Block& bm = *mesh_block;
     p.time("head (mesh)", "symmetrize dx", 3 * bytes(mesh_gradient), [&] {
       ga.resize(n, 3, mesh_gradient.h(), mesh_gradient.w() / 2);
@@ -320,8 +320,7 @@ class Replay {
     p.time("head (mesh)", "LeakyReLU dx", 3 * bytes(gb),
            [&] { nn::leaky_relu_backward(bm.y, gb, nn::kLeakyReluSlope, gb); });
     bm.backward(p, gb, ga, code_gradient);
-    p.time("trunk", "residual add dx", 3 * bytes(ga),
-           [&] { trunk_gradient.flat() += ga.flat(); });
+    p.time("trunk", "residual add dx", 3 * bytes(ga), [&] { trunk_gradient.flat() += ga.flat(); });
     for (int i = 1; i >= 0; --i) {
       Block& b = *blocks[size_t(i)];
       nn::Tensor& dy = i == 1 ? trunk_gradient : ga;
@@ -376,8 +375,7 @@ void print_table(const std::string& title, const std::map<std::string, Entry>& r
   std::sort(sorted.begin(), sorted.end(),
             [](const auto& a, const auto& b) { return a.second.cpu > b.second.cpu; });
   std::printf("\n%s\n", title.c_str());
-  std::printf("| %-44s | %10s | %7s | %10s | %9s |\n", "", "CPU ms", "share", "MB moved",
-              "GB/s");
+  std::printf("| %-44s | %10s | %7s | %10s | %9s |\n", "", "CPU ms", "share", "MB moved", "GB/s");
   std::printf("|%s|%s|%s|%s|%s|\n", std::string(46, '-').c_str(), std::string(12, '-').c_str(),
               std::string(9, '-').c_str(), std::string(12, '-').c_str(),
               std::string(11, '-').c_str());
@@ -400,14 +398,16 @@ int main(int argc, char** argv) {
   if (argc > 2) {
     batches.clear();
     std::stringstream list(argv[2]);
-    for (std::string item; std::getline(list, item, ',');) batches.push_back(std::atoi(item.c_str()));
+    for (std::string item; std::getline(list, item, ',');)
+      batches.push_back(std::atoi(item.c_str()));
   }
   // "replay-only": skip the real Generator (for perf, whose samples it would mix in).
   const bool real = !(argc > 3 && std::string(argv[3]) == "replay-only");
   const char* threads = std::getenv("OMP_NUM_THREADS");
-  std::printf("generator_profile: official config, %d timed repeats (after one warm-up), "
-              "OMP_NUM_THREADS=%s\n",
-              repeats, threads ? threads : "(unset)");
+  std::printf(
+      "generator_profile: official config, %d timed repeats (after one warm-up), "
+      "OMP_NUM_THREADS=%s\n",
+      repeats, threads ? threads : "(unset)");
   Replay replay{prior::GeneratorConfig()};
   for (int batch : batches) {
     const nn::Tensor z = random_tensor({batch, 64, 1, 1}, 3);
@@ -442,11 +442,12 @@ int main(int argc, char** argv) {
           real ? real_generator(batch, vjp, repeats) : std::pair<double, double>(0.0, 0.0);
       const std::string what =
           std::string(vjp ? "forward + VJP(z)" : "forward") + ", batch " + std::to_string(batch);
-      std::printf("\n=== %s: replay %.1f ms CPU (%.1f ms wall, %.0f MB moved) per call; real "
-                  "Generator min %.1f ms CPU (%.1f ms wall; 0: skipped); replay mean / real min %.3f ===\n",
-                  what.c_str(), 1e3 * total / repeats, 1e3 * total_wall / repeats,
-                  1e-6 * total_bytes / repeats, 1e3 * real_cpu, 1e3 * real_wall,
-                  real ? total / repeats / real_cpu : 0.0);
+      std::printf(
+          "\n=== %s: replay %.1f ms CPU (%.1f ms wall, %.0f MB moved) per call; real "
+          "Generator min %.1f ms CPU (%.1f ms wall; 0: skipped); replay mean / real min %.3f ===\n",
+          what.c_str(), 1e3 * total / repeats, 1e3 * total_wall / repeats,
+          1e-6 * total_bytes / repeats, 1e3 * real_cpu, 1e3 * real_wall,
+          real ? total / repeats / real_cpu : 0.0);
       print_table("by operation (" + what + ")", by_op, total, repeats, 100);
       print_table("by layer (" + what + ")", by_layer, total, repeats, 100);
       print_table("top 15 layer / operation (" + what + ")", by_pair, total, repeats, 15);
