@@ -62,9 +62,7 @@ evaluation::RunSelection read_selection(const Arguments& args) {
   selection.manifest = args.positionals()[0];
   selection.split = dataset::parse_split(args.get("split").value_or("val"));
   selection.limit = args.get_int("limit", 0, 0);
-  const scaleout::Shard shard = args.get_shard();
-  selection.shard = shard.index;
-  selection.shards = shard.count;
+  selection.shard = args.get_shard();
   return selection;
 }
 
@@ -95,7 +93,7 @@ evaluation::RunOutcome run_rows(reconstruction::ReconstructionMethod& method,
                                 const fs::path& items_folder, evaluation::ItemSettings& settings,
                                 bool quiet) {
   const std::vector<size_t> todo =
-      evaluation::rows_to_evaluate(rows, selection.shard, selection.shards, items_folder.string());
+      evaluation::rows_to_evaluate(rows, selection.shard, items_folder.string());
   ProgressBar bar("evaluate", int(todo.size()), quiet);
   int finished = 0;
   const auto on_item = [&](const dataset::DatasetRow& row, const Json* record,
@@ -153,10 +151,10 @@ int run_evaluation(const Arguments& args) {
       evaluation::report_evaluation(method, rows, selection, settings, outcome,
                                     seconds_since(start), output.string(), grid_items);
   const evaluation::DoneRows& done = report.done;
-  if (selection.shards > 1) {
-    std::cout << "shard " << selection.shard << "/" << selection.shards << ": evaluated "
-              << outcome.evaluated << " items, " << outcome.failures.size() << " failed; wrote "
-              << evaluation::shard_record_path(output.string(), selection.shard, selection.shards)
+  if (!selection.shard.whole()) {
+    std::cout << "shard " << selection.shard.name() << ": evaluated " << outcome.evaluated
+              << " items, " << outcome.failures.size() << " failed; wrote "
+              << evaluation::shard_record_path(output.string(), selection.shard)
               << "; when every shard is done: meshinv evaluate join " << output.string() << "\n";
     return outcome.evaluated == 0 && !outcome.failures.empty() ? 1 : 0;
   }

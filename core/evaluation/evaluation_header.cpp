@@ -71,11 +71,10 @@ Json evaluation_header(const reconstruction::ReconstructionMethod& method,
   }
   header["rows"] = counts.rows;
   header["pending"] = counts.pending;
-  header["this_run"] = {
-      {"shard", std::to_string(selection.shard) + "/" + std::to_string(selection.shards)},
-      {"evaluated", counts.evaluated},
-      {"failed", counts.failed},
-      {"seconds", counts.seconds}};
+  header["this_run"] = {{"shard", selection.shard.name()},
+                        {"evaluated", counts.evaluated},
+                        {"failed", counts.failed},
+                        {"seconds", counts.seconds}};
   return header;
 }
 

@@ -8,6 +8,7 @@
 
 #include "core/dataset/split.h"
 #include "core/evaluation/item_evaluation.h"
+#include "core/scaleout/shard.h"
 
 namespace meshinv::evaluation {
 
@@ -16,7 +17,7 @@ struct RunSelection {
   std::string manifest;  // the manifest file as given
   dataset::Split split = dataset::Split::val;
   int limit = 0;                 // 0: every row of the split
-  int shard = 0, shards = 1;     // this run does rows k with k mod shards = shard
+  scaleout::Shard shard;         // this run does the rows k the shard owns
   std::string camera = "given";  // given (the dataset camera) or estimate
   std::string mask = "given";    // given (the manifest's masks) or auto (segmented, job_mask.h)
 };

@@ -28,10 +28,10 @@ std::vector<dataset::DatasetRow> select_rows(const std::vector<dataset::DatasetR
   return selected;
 }
 
-std::vector<size_t> rows_to_evaluate(const std::vector<dataset::DatasetRow>& rows, int shard,
-                                     int shards, const std::string& items_folder) {
+std::vector<size_t> rows_to_evaluate(const std::vector<dataset::DatasetRow>& rows,
+                                     scaleout::Shard shard, const std::string& items_folder) {
   std::vector<size_t> todo;
-  for (size_t k = size_t(shard); k < rows.size(); k += size_t(shards)) {
+  for (size_t k = size_t(shard.index); k < rows.size(); k += size_t(shard.count)) {
     if (rows[k].status == "ok" &&
         !fs::exists(fs::path(items_folder) / rows[k].id / kItemRecordFile)) {
       todo.push_back(k);
@@ -113,7 +113,7 @@ RunReport report_evaluation(const reconstruction::ReconstructionMethod& method,
   const std::string items_folder = (std::filesystem::path(output) / "items").string();
   RunReport report;
   report.done = collect_done_rows(rows, items_folder, outcome.failures, grid_items);
-  const bool sharded = selection.shards > 1;
+  const bool sharded = !selection.shard.whole();
   const std::optional<FidWeights> fid =
       settings.fid ? std::optional<FidWeights>(settings.fid->weights()) : std::nullopt;
   report.fid = sharded ? Json{{"computed", false},

@@ -23,10 +23,10 @@ namespace meshinv::evaluation {
 std::vector<dataset::DatasetRow> select_rows(const std::vector<dataset::DatasetRow>& rows,
                                              dataset::Split split, int limit);
 
-// The indices into `rows` this run evaluates: those k with k mod shards = shard whose status is
-// ok and that have no items_folder/<id>/item.json yet.
-std::vector<size_t> rows_to_evaluate(const std::vector<dataset::DatasetRow>& rows, int shard,
-                                     int shards, const std::string& items_folder);
+// The indices into `rows` this run evaluates: those k the shard owns whose status is ok and
+// that have no items_folder/<id>/item.json yet.
+std::vector<size_t> rows_to_evaluate(const std::vector<dataset::DatasetRow>& rows,
+                                     scaleout::Shard shard, const std::string& items_folder);
 
 struct RunOutcome {
   int evaluated = 0;

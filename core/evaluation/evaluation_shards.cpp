@@ -93,24 +93,21 @@ Json joined_header(const std::vector<ShardRecord>& records, const Json& fid, siz
 
 }  // namespace
 
-std::string shard_record_path(const std::string& output, int shard, int shards) {
-  return (fs::path(output) / "shards" /
-          (std::to_string(shard) + "-of-" + std::to_string(shards) + ".json"))
-      .string();
+std::string shard_record_path(const std::string& output, scaleout::Shard shard) {
+  return (fs::path(output) / "shards" / (shard.record_name() + ".json")).string();
 }
 
 void write_shard_record(const std::string& output, const RunSelection& selection,
                         const Json& header, const RunOutcome& outcome, const FidWeights* fid) {
   Json failures = Json::object();
   for (const auto& [id, reason] : outcome.failures) failures[id] = reason;
-  const Json record = {
-      {"shard", std::to_string(selection.shard) + "/" + std::to_string(selection.shards)},
-      {"index", selection.shard},
-      {"count", selection.shards},
-      {"header", header},
-      {"fid_weights", fid ? fid->json() : Json()},
-      {"failures", failures}};
-  const std::string path = shard_record_path(output, selection.shard, selection.shards);
+  const Json record = {{"shard", selection.shard.name()},
+                       {"index", selection.shard.index},
+                       {"count", selection.shard.count},
+                       {"header", header},
+                       {"fid_weights", fid ? fid->json() : Json()},
+                       {"failures", failures}};
+  const std::string path = shard_record_path(output, selection.shard);
   fs::create_directories(fs::path(path).parent_path());
   StagedOutput file;
   std::ofstream(file.stage(path)) << record.dump(2) << "\n";
@@ -125,7 +122,7 @@ JoinedEvaluation join_evaluation_shards(const std::string& output, int grid_item
   const int count = records.front().json.value("count", 0);
   std::map<std::string, std::string> failures;
   for (int index = 0, next = 0; index < count; ++index) {
-    const std::string name = std::to_string(index) + "/" + std::to_string(count);
+    const std::string name = scaleout::Shard{index, count}.name();
     const bool found =
         next < int(records.size()) && records[size_t(next)].json.value("index", -1) == index;
     (found ? joined.shards : joined.missing).push_back(name);

@@ -15,7 +15,7 @@
 namespace meshinv::evaluation {
 
 // output/shards/<i>-of-<N>.json.
-std::string shard_record_path(const std::string& output, int shard, int shards);
+std::string shard_record_path(const std::string& output, scaleout::Shard shard);
 
 // Writes this shard's record (atomically). `header`: evaluation_header of this run; `fid`: the
 // run's Inception weights, null without --inception.

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "core/scaleout/shard.h"
 #include "geometry/csv.h"
 #include "geometry/error.h"
 
@@ -75,7 +76,7 @@ std::string item_file(const std::string& id, const std::string& name) {
 }
 
 std::string shard_record_folder(int index, int count) {
-  return "shards/" + std::to_string(index) + "-of-" + std::to_string(count);
+  return "shards/" + scaleout::Shard{index, count}.record_name();
 }
 
 PseudoGtRow finished_row(const std::string& id, const std::string& asset, int64_t class_index,

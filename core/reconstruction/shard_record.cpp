@@ -56,8 +56,7 @@ ShardRecord make_shard_record(const std::string& list, scaleout::Shard shard,
 }
 
 fs::path shard_record_path(const fs::path& output, scaleout::Shard shard) {
-  return output / "shards" /
-         (std::to_string(shard.index) + "-of-" + std::to_string(shard.count) + ".json");
+  return output / "shards" / (shard.record_name() + ".json");
 }
 
 Json shard_record_json(const ShardRecord& record) {

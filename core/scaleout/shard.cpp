@@ -37,6 +37,10 @@ long slurm_number(const EnvironmentLookup& environment, const std::string& name,
 
 std::string Shard::name() const { return std::to_string(index) + "/" + std::to_string(count); }
 
+std::string Shard::record_name() const {
+  return std::to_string(index) + "-of-" + std::to_string(count);
+}
+
 std::optional<std::string> environment_variable(const std::string& name) {
   const char* value = std::getenv(name.c_str());
   if (!value || !*value) return std::nullopt;

@@ -15,6 +15,9 @@ struct Shard {
   bool whole() const { return count == 1; }
   bool owns(size_t item) const { return item % size_t(count) == size_t(index); }
   std::string name() const;  // "i/N"
+  // "i-of-N": the name of this shard's record in a sharded run's shards/ folder (evaluate,
+  // reconstruct --batch and pseudogt each write theirs there, a file or a folder).
+  std::string record_name() const;
 };
 
 // A variable of the process's environment, or none when unset or empty.

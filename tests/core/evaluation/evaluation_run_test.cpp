@@ -76,10 +76,13 @@ TEST_CASE("evaluation rows: the split and limit in manifest order, then shard an
   // Done: b has item.json. A folder without item.json (an interrupted item) is not done.
   write_record(fs::path(scratch.file("items")) / "b", "{}");
   fs::create_directories(fs::path(scratch.file("items")) / "c");
-  CHECK(rows_to_evaluate(rows, 0, 1, scratch.file("items")) == std::vector<size_t>{0, 3, 4});
+  CHECK(rows_to_evaluate(rows, scaleout::Shard{0, 1}, scratch.file("items")) ==
+        std::vector<size_t>{0, 3, 4});
   // Shard 0/2 takes rows 0, 2, 4 (a, s, d): s is skipped in the manifest.
-  CHECK(rows_to_evaluate(rows, 0, 2, scratch.file("items")) == std::vector<size_t>{0, 4});
-  CHECK(rows_to_evaluate(rows, 1, 2, scratch.file("items")) == std::vector<size_t>{3});
+  CHECK(rows_to_evaluate(rows, scaleout::Shard{0, 2}, scratch.file("items")) ==
+        std::vector<size_t>{0, 4});
+  CHECK(rows_to_evaluate(rows, scaleout::Shard{1, 2}, scratch.file("items")) ==
+        std::vector<size_t>{3});
 }
 
 TEST_CASE("evaluation method check: one output folder holds one method's items") {
@@ -156,14 +159,15 @@ TEST_CASE("evaluation run on a real tiny manifest: good rows done, a bad row onl
   settings.metrics.voxel_resolution = 8;
   const std::string items = scratch.file("items");
   int reported = 0;
-  const RunOutcome outcome = evaluate_rows(
-      method, rows, rows_to_evaluate(rows, 0, 1, items), scratch.file(""), items, settings,
-      [&](const dataset::DatasetRow& r, const nlohmann::ordered_json* record,
-          const std::string* failure) {
-        ++reported;
-        CHECK((r.id == "good") == (record != nullptr));
-        CHECK((r.id == "nomask") == (failure != nullptr));
-      });
+  const RunOutcome outcome =
+      evaluate_rows(method, rows, rows_to_evaluate(rows, scaleout::Shard{0, 1}, items),
+                    scratch.file(""), items, settings,
+                    [&](const dataset::DatasetRow& r, const nlohmann::ordered_json* record,
+                        const std::string* failure) {
+                      ++reported;
+                      CHECK((r.id == "good") == (record != nullptr));
+                      CHECK((r.id == "nomask") == (failure != nullptr));
+                    });
   CHECK(reported == 2);
   CHECK(outcome.evaluated == 1);
   REQUIRE(outcome.failures.count("nomask") == 1);
@@ -192,7 +196,7 @@ TEST_CASE("evaluation run on a real tiny manifest: good rows done, a bad row onl
   CHECK(report["summary"]["input_view_psnr"]["count"] == 1);
   CHECK(report["summary"]["input_view_colour_error"]["mean"] == input_view["mean_colour_error"]);
   // Resume: the done row is not redone; the report covers it and the failure.
-  CHECK(rows_to_evaluate(rows, 0, 1, items) == std::vector<size_t>{1});
+  CHECK(rows_to_evaluate(rows, scaleout::Shard{0, 1}, items) == std::vector<size_t>{1});
   const DoneRows done = collect_done_rows(rows, items, outcome.failures, 8);
   CHECK(done.records.size() == 1);
   REQUIRE(done.skipped.size() == 1);
