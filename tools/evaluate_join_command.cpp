@@ -30,8 +30,8 @@ int run_evaluate_join(int argc, char** argv, const char* usage) {
   const std::string output = args.positionals()[0];
   const evaluation::JoinedEvaluation joined = evaluation::join_evaluation_shards(
       output, args.get_int("grid", kDefaultGridItems, 0), args.has("allow-missing"));
-  for (const std::string& shard : joined.missing) {
-    std::cerr << "meshinv evaluate join: warning: shard " << shard
+  for (const scaleout::Shard& shard : joined.missing) {
+    std::cerr << "meshinv evaluate join: warning: shard " << shard.name()
               << " has no record: its rows are pending\n";
   }
   std::cout << "joined " << joined.shards.size() << " shard(s): " << joined.done.records.size()

@@ -121,21 +121,19 @@ JoinedEvaluation join_evaluation_shards(const std::string& output, int grid_item
   JoinedEvaluation joined;
   const int count = records.front().json.value("count", 0);
   std::map<std::string, std::string> failures;
-  for (int index = 0, next = 0; index < count; ++index) {
-    const std::string name = scaleout::Shard{index, count}.name();
-    const bool found =
-        next < int(records.size()) && records[size_t(next)].json.value("index", -1) == index;
-    (found ? joined.shards : joined.missing).push_back(name);
-    if (!found) continue;
-    for (const auto& [id, reason] : records[size_t(next++)].json["failures"].items()) {
+  std::vector<int> present;
+  for (const ShardRecord& record : records) {
+    const int index = record.json.value("index", -1);
+    present.push_back(index);
+    joined.shards.push_back(scaleout::Shard{index, count}.name());
+    for (const auto& [id, reason] : record.json["failures"].items()) {
       failures[id] = reason.get<std::string>();
     }
   }
+  joined.missing = scaleout::missing_shards(count, present);
   if (!joined.missing.empty() && !allow_missing) {
-    std::string names;
-    for (const std::string& name : joined.missing) names += (names.empty() ? "" : ", ") + name;
     throw file_error((fs::path(output) / "shards").string(),
-                     "the records of shard(s) " + names +
+                     "the records of shard(s) " + scaleout::shard_names(joined.missing) +
                          " are missing: run them (resume skips their finished items), or join "
                          "with --allow-missing to report their rows as pending");
   }

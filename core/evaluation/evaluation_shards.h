@@ -11,6 +11,7 @@
 #include "core/evaluation/evaluation_header.h"
 #include "core/evaluation/evaluation_run.h"
 #include "core/evaluation/fid_report.h"
+#include "core/scaleout/shard.h"
 
 namespace meshinv::evaluation {
 
@@ -26,7 +27,8 @@ void write_shard_record(const std::string& output, const RunSelection& selection
 struct JoinedEvaluation {
   nlohmann::ordered_json report;  // as written to report.json
   DoneRows done;
-  std::vector<std::string> shards, missing;  // "i/N" of the records found, and of those absent
+  std::vector<std::string> shards;       // "i/N" of the records found
+  std::vector<scaleout::Shard> missing;  // the shards without a record
 };
 
 // Reads output/shards/*.json and writes output/report.json, report.md and grid.png (up to

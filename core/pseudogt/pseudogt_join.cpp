@@ -60,22 +60,13 @@ void check_complete(const std::vector<ShardRecord>& records, const fs::path& set
                      "holds the records of runs with different shard counts (" + names +
                          "): remove the other runs' records");
   }
-  std::vector<bool> present(size_t(count), false);
-  for (const ShardRecord& r : records) present[size_t(r.shard.index)] = true;
-  std::string missing;
-  size_t named = 0, unnamed = 0;
-  for (int i = 0; i < count; ++i) {
-    if (present[size_t(i)]) continue;
-    if (named++ < kNamedShards) {
-      missing += (missing.empty() ? "" : ", ") + scaleout::Shard{i, count}.name();
-    } else {
-      ++unnamed;
-    }
-  }
-  if (unnamed) missing += " and " + std::to_string(unnamed) + " more";
+  std::vector<int> present;
+  for (const ShardRecord& r : records) present.push_back(r.shard.index);
+  const std::vector<scaleout::Shard> missing = scaleout::missing_shards(count, present);
   if (!missing.empty()) {
     throw file_error((set / "shards").string(),
-                     "missing shard" + std::string(named > 1 ? "s " : " ") + missing +
+                     "missing shard" + std::string(missing.size() > 1 ? "s " : " ") +
+                         scaleout::shard_names(missing, kNamedShards) +
                          " (no finished record): run them with --shard i/" + std::to_string(count) +
                          ", then join again");
   }

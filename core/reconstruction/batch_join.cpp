@@ -85,21 +85,16 @@ JoinedBatch join_batch(const fs::path& output, bool allow_missing) {
   check_one_batch(files);
   const ShardRecord& first = files.front().record;
   std::vector<ShardRecord> records;
-  std::vector<bool> present(size_t(first.shard.count), false);
+  std::vector<int> present;
   for (const RecordFile& file : files) {
     records.push_back(file.record);
-    present[size_t(file.record.shard.index)] = true;
+    present.push_back(file.record.shard.index);
   }
   JoinedBatch joined;
-  std::string names;
-  for (int i = 0; i < first.shard.count; ++i) {
-    if (present[size_t(i)]) continue;
-    joined.missing.push_back({i, first.shard.count});
-    names += (names.empty() ? "" : ", ") + joined.missing.back().name();
-  }
+  joined.missing = scaleout::missing_shards(first.shard.count, present);
   if (!joined.missing.empty() && !allow_missing) {
-    throw Error("shards " + names + " of " + first.list + " have no record in " +
-                (output / "shards").string() +
+    throw Error("shards " + scaleout::shard_names(joined.missing) + " of " + first.list +
+                " have no record in " + (output / "shards").string() +
                 ": run them (--shard i/N), or join with --allow-missing (their items are "
                 "then pending)");
   }

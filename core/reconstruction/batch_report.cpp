@@ -71,10 +71,10 @@ Json item_json(size_t k, const BatchRow& row, const fs::path& output,
 }
 
 Json shards_json(const std::vector<ShardRecord>& records, int shard_count) {
-  std::vector<bool> reported(size_t(shard_count), false);
+  std::vector<int> reported;
   Json names = Json::array(), missing = Json::array(), runs = Json::array();
   for (const ShardRecord& record : records) {
-    reported[size_t(record.shard.index)] = true;
+    reported.push_back(record.shard.index);
     names.push_back(record.shard.name());
     runs.push_back({{"shard", record.shard.name()},
                     {"host", record.host},
@@ -83,8 +83,8 @@ Json shards_json(const std::vector<ShardRecord>& records, int shard_count) {
                     {"failed", record.counts.failed},
                     {"wall_seconds", record.wall_seconds}});
   }
-  for (int i = 0; i < shard_count; ++i) {
-    if (!reported[size_t(i)]) missing.push_back(scaleout::Shard{i, shard_count}.name());
+  for (const scaleout::Shard& shard : scaleout::missing_shards(shard_count, reported)) {
+    missing.push_back(shard.name());
   }
   return {{"count", shard_count}, {"reported", names}, {"missing", missing}, {"runs", runs}};
 }

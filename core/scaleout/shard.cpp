@@ -41,6 +41,27 @@ std::string Shard::record_name() const {
   return std::to_string(index) + "-of-" + std::to_string(count);
 }
 
+std::vector<Shard> missing_shards(int count, const std::vector<int>& present) {
+  std::vector<bool> reported(size_t(count), false);
+  for (int index : present) {
+    if (index >= 0 && index < count) reported[size_t(index)] = true;
+  }
+  std::vector<Shard> missing;
+  for (int i = 0; i < count; ++i) {
+    if (!reported[size_t(i)]) missing.push_back({i, count});
+  }
+  return missing;
+}
+
+std::string shard_names(const std::vector<Shard>& shards, size_t at_most) {
+  std::string names;
+  for (size_t k = 0; k < shards.size() && k < at_most; ++k) {
+    names += (names.empty() ? "" : ", ") + shards[k].name();
+  }
+  if (shards.size() > at_most) names += " and " + std::to_string(shards.size() - at_most) + " more";
+  return names;
+}
+
 std::optional<std::string> environment_variable(const std::string& name) {
   const char* value = std::getenv(name.c_str());
   if (!value || !*value) return std::nullopt;

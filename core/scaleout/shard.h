@@ -3,9 +3,12 @@
 // `--shard i/N`, or `--shard slurm` for a task of an `sbatch --array` job, whose index and count
 // come from Slurm's environment (SLURM_ARRAY_TASK_ID, _COUNT, _MIN, _MAX, _STEP), so one sbatch
 // script serves any array size.
+#include <cstddef>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace meshinv::scaleout {
 
@@ -19,6 +22,14 @@ struct Shard {
   // reconstruct --batch and pseudogt each write theirs there, a file or a folder).
   std::string record_name() const;
 };
+
+// The shards of `count` that are not among `present` (their indices), in index order: what a
+// join of a sharded run reports missing.
+std::vector<Shard> missing_shards(int count, const std::vector<int>& present);
+
+// "0/4, 2/4" for a message; past `at_most` names, " and K more".
+std::string shard_names(const std::vector<Shard>& shards,
+                        size_t at_most = std::numeric_limits<size_t>::max());
 
 // A variable of the process's environment, or none when unset or empty.
 std::optional<std::string> environment_variable(const std::string& name);

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <map>
+#include <vector>
 
 #include "geometry/error.h"
 
@@ -78,4 +79,15 @@ TEST_CASE("--shard slurm outside an array task, or in an array with gaps, is ref
                                                              {"SLURM_ARRAY_TASK_STEP", "1"}}));
     CHECK_MESSAGE(error.find("not in one contiguous range") != std::string::npos, id);
   }
+}
+
+TEST_CASE("a join's missing shards are those of the count without a record, named in order") {
+  const std::vector<Shard> missing = meshinv::scaleout::missing_shards(5, {3, 0, 2});
+  REQUIRE(missing.size() == 2);
+  CHECK(missing[0].name() == "1/5");
+  CHECK(missing[1].name() == "4/5");
+  CHECK(meshinv::scaleout::missing_shards(2, {1, 0}).empty());
+  CHECK(meshinv::scaleout::shard_names(missing) == "1/5, 4/5");
+  CHECK(meshinv::scaleout::shard_names(meshinv::scaleout::missing_shards(30, {}), 2) ==
+        "0/30, 1/30 and 28 more");
 }
