@@ -11,6 +11,7 @@
 #include <random>
 
 #include "bench/generator_inputs.h"
+#include "core/nn/precision.h"
 #include "core/prior/generator.h"
 
 using namespace meshinv;
@@ -35,6 +36,17 @@ prior::Generator& official_generator() {
   return generator;
 }
 
+// The benchmark's precision argument: 0 fp32, 1 bf16 (skipped where the CPU has no bf16).
+bool set_precision(benchmark::State& state, int argument, nn::Precision& precision) {
+  precision = state.range(argument) ? nn::Precision::bf16 : nn::Precision::fp32;
+  if (precision == nn::Precision::bf16 && !nn::bf16_products_available()) {
+    state.SkipWithError("no AVX512_BF16 on this CPU");
+    return false;
+  }
+  state.SetLabel(nn::precision_name(precision));
+  return true;
+}
+
 void report(benchmark::State& state, double flops) {
   state.counters["GFLOP/s"] =
       benchmark::Counter(flops * double(state.iterations()) * 1e-9, benchmark::Counter::kIsRate);
@@ -43,6 +55,9 @@ void report(benchmark::State& state, double flops) {
 void BM_GeneratorForward(benchmark::State& state) {
   const int batch = int(state.range(0));
   prior::Generator& g = official_generator();
+  nn::Precision precision;
+  if (!set_precision(state, 1, precision)) return;
+  g.set_precision(precision);
   const nn::Tensor z = random_tensor({batch, 64, 1, 1}, 3);
   g.forward(z, classes(batch));  // buffers
   for (auto _ : state) benchmark::DoNotOptimize(g.forward(z, classes(batch)).texture.data());
@@ -52,6 +67,9 @@ void BM_GeneratorForward(benchmark::State& state) {
 void BM_GeneratorForwardVjp(benchmark::State& state) {
   const int batch = int(state.range(0));
   prior::Generator& g = official_generator();
+  nn::Precision precision;
+  if (!set_precision(state, 1, precision)) return;
+  g.set_precision(precision);
   const nn::Tensor z = random_tensor({batch, 64, 1, 1}, 4);
   const prior::GeneratorOutput& out = g.forward(z, classes(batch));
   const nn::Tensor texture_gradient = random_tensor(out.texture.shape(), 5);
@@ -67,7 +85,7 @@ void BM_GeneratorForwardVjp(benchmark::State& state) {
   report(state, 2.0 * g.forward_flops_per_sample() * batch);
 }
 
-// One convolution: args = in, out, kernel, height, width, batch.
+// One convolution: args = in, out, kernel, height, width, batch, precision.
 void BM_Conv(benchmark::State& state) {
   const int in = int(state.range(0)), out = int(state.range(1)), k = int(state.range(2));
   nn::Conv2dOptions options;
@@ -76,6 +94,9 @@ void BM_Conv(benchmark::State& state) {
   options.mode_w = nn::PaddingMode::replicate;
   options.bias = false;
   nn::Conv2d conv("conv", in, out, options);
+  nn::Precision precision;
+  if (!set_precision(state, 6, precision)) return;
+  conv.set_precision(precision);
   conv.weight.value = random_tensor(conv.weight.value.shape(), 7);
   const nn::Tensor x =
       random_tensor({int(state.range(5)), in, int(state.range(3)), int(state.range(4))}, 8);
@@ -97,6 +118,9 @@ void BM_ConvInputGradient(benchmark::State& state) {
   options.mode_w = nn::PaddingMode::replicate;
   options.bias = false;
   nn::Conv2d conv("conv", in, out, options);
+  nn::Precision precision;
+  if (!set_precision(state, 6, precision)) return;
+  conv.set_precision(precision);
   conv.weight.value = random_tensor(conv.weight.value.shape(), 7);
   const nn::Tensor x =
       random_tensor({int(state.range(5)), in, int(state.range(3)), int(state.range(4))}, 8);
@@ -114,29 +138,35 @@ void BM_ConvInputGradient(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_GeneratorForward)
-    ->Arg(1)
-    ->Arg(8)
+    ->ArgsProduct({{1, 8}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2)
     ->UseRealTime();
 BENCHMARK(BM_GeneratorForwardVjp)
-    ->Arg(1)
-    ->Arg(8)
+    ->ArgsProduct({{1, 8}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2)
     ->UseRealTime();
 BENCHMARK(BM_Conv)
-    ->Args({128, 128, 3, 256, 128, 1})  // blk5 convs
-    ->Args({256, 256, 3, 64, 32, 1})    // blk3b
-    ->Args({128, 64, 3, 512, 256, 1})   // blk6 conv1
-    ->Args({64, 3, 5, 512, 256, 1})     // conv_final: small-channel, high-resolution
+    ->Args({128, 128, 3, 256, 128, 1, 0})  // blk5 convs
+    ->Args({128, 128, 3, 256, 128, 1, 1})
+    ->Args({256, 256, 3, 64, 32, 1, 0})   // blk3b
+    ->Args({256, 256, 3, 64, 32, 1, 1})   // blk3b
+    ->Args({128, 64, 3, 512, 256, 1, 0})  // blk6 conv1
+    ->Args({128, 64, 3, 512, 256, 1, 1})  // blk6 conv1
+    ->Args({64, 3, 5, 512, 256, 1, 0})    // conv_final: small-channel, high-resolution
+    ->Args({64, 3, 5, 512, 256, 1, 1})    // conv_final: small-channel, high-resolution
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_ConvInputGradient)
-    ->Args({128, 128, 3, 256, 128, 1})
-    ->Args({256, 256, 3, 64, 32, 1})
-    ->Args({128, 64, 3, 512, 256, 1})
-    ->Args({64, 3, 5, 512, 256, 1})
+    ->Args({128, 128, 3, 256, 128, 1, 0})
+    ->Args({128, 128, 3, 256, 128, 1, 1})
+    ->Args({256, 256, 3, 64, 32, 1, 0})
+    ->Args({256, 256, 3, 64, 32, 1, 1})
+    ->Args({128, 64, 3, 512, 256, 1, 0})
+    ->Args({128, 64, 3, 512, 256, 1, 1})
+    ->Args({64, 3, 5, 512, 256, 1, 0})
+    ->Args({64, 3, 5, 512, 256, 1, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -51,6 +51,7 @@ add_library(meshinv_core STATIC
   nn/space_to_depth.cpp
   nn/padding.cpp
   nn/pooling.cpp
+  nn/precision.cpp
   nn/resize_bilinear.cpp
   nn/safetensors.cpp
   nn/spectral_norm.cpp
@@ -102,6 +103,20 @@ add_library(meshinv_core STATIC
   train/virtual_mirroring.cpp
 )
 add_library(meshinv::core ALIAS meshinv_core)
+# The bf16 products (nn/bf16_products.h) are compiled for AVX-512 + BF16 in their own translation
+# unit whatever MESHINV_NATIVE says, and chosen at run time (nn/precision.cpp).
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-mavx512f -mavx512bw -mavx512vl -mavx512bf16" MESHINV_COMPILER_HAS_AVX512BF16)
+if(MESHINV_COMPILER_HAS_AVX512BF16 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_sources(meshinv_core PRIVATE nn/bf16_products.cpp)
+  set_source_files_properties(nn/bf16_products.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512vl;-mavx512bf16")
+  # PUBLIC: the tests of the kernels themselves are built only with them.
+  target_compile_definitions(meshinv_core PUBLIC MESHINV_BF16_KERNELS)
+  message(STATUS "bf16 products: built (AVX512_BF16, chosen at run time)")
+else()
+  message(STATUS "bf16 products: not built (the compiler or target has no AVX512_BF16)")
+endif()
 set_target_properties(meshinv_core PROPERTIES EXPORT_NAME core)
 meshinv_target_warnings(meshinv_core)
 target_link_libraries(meshinv_core PUBLIC meshinv::geometry

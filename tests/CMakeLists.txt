@@ -50,6 +50,7 @@ add_executable(meshinv_tests
   core/nn/safetensors_test.cpp
   core/nn/spectral_norm_test.cpp
   core/nn/winograd3x3_test.cpp
+  core/nn/bf16_products_test.cpp
   core/plot/curves_svg_test.cpp
   core/plot/loss_curves_svg_test.cpp
   core/plot/training_curves_svg_test.cpp
@@ -305,6 +306,17 @@ set_tests_properties("oracle: run generator" PROPERTIES
   FIXTURES_REQUIRED oracle_model FIXTURES_SETUP oracle_outputs SKIP_RETURN_CODE 77)
 set_tests_properties("oracle: generator vs official outputs" PROPERTIES
   FIXTURES_REQUIRED oracle_outputs SKIP_RETURN_CODE 77)
+# The same with bf16 products: its error against the official outputs, stated and bounded.
+add_test(NAME "oracle: run generator, bf16" COMMAND generator_parity_dump
+  ${oracle_out}/model.safetensors ${MESHINV_ORACLE_DIR} ${oracle_out}/ours_bf16
+  ${CMAKE_CURRENT_SOURCE_DIR}/data/oracle/templates/uvsphere_16rings.obj bf16)
+add_test(NAME "oracle: bf16 generator vs official outputs" COMMAND ${MESHINV_TORCH_PYTHON}
+  ${CMAKE_CURRENT_SOURCE_DIR}/parity/generator_parity.py ${MESHINV_ORACLE_DIR} ${oracle_out}/ours_bf16
+  --bf16)
+set_tests_properties("oracle: run generator, bf16" PROPERTIES
+  FIXTURES_REQUIRED oracle_model FIXTURES_SETUP oracle_bf16_outputs SKIP_RETURN_CODE 77)
+set_tests_properties("oracle: bf16 generator vs official outputs" PROPERTIES
+  FIXTURES_REQUIRED oracle_bf16_outputs SKIP_RETURN_CODE 77)
 
 # IS-Net (docs/segmentation.md): a tiny random-weights network laid out like the real export,
 # built with python3-onnx and converted by tools/convert_isnet.py, against the ONNX graph evaluated

@@ -266,7 +266,7 @@ void Conv2d::forward(const Tensor& x, Tensor& y) {
   y.resize(output_);
   if (uses_winograd(x.shape())) {
     plan_winograd(x.shape());
-    winograd_forward_.set_kernel(weight.value, false);
+    winograd_forward_.set_kernel(weight.value, false, precision_);
     winograd_forward_.correlate(x, forward_plan_, y);
     if (options_.bias) {
       for (int b = 0; b < y.n(); ++b)
@@ -547,7 +547,7 @@ void Conv2d::backward(const Tensor& dy, Tensor* dx, bool weight_gradients) {
   dx->resize(input_->shape());
   if (uses_winograd(input_->shape())) {
     plan_winograd(input_->shape());
-    winograd_adjoint_.set_kernel(weight.value, true);
+    winograd_adjoint_.set_kernel(weight.value, true, precision_);
     winograd_adjoint_.correlate(dy, adjoint_plan_, *dx);
   } else if (narrow_conv2d_applies(options_, out_)) {
     narrow_conv2d_backward(dy, weight.value, options_, *dx);

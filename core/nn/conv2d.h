@@ -58,6 +58,10 @@ class Conv2d {
   // Multiply-adds ×2 of one forward for an input of this shape.
   double forward_flops(const Shape& input) const;
   std::vector<Parameter*> parameters();
+  // The number format of the Winograd correlations' channel sums (core/nn/precision.h); the
+  // other paths are fp32 whatever it says. fp32 until set.
+  void set_precision(Precision precision) { precision_ = precision; }
+  Precision precision() const { return precision_; }
 
   Parameter weight, bias;
 
@@ -103,6 +107,7 @@ class Conv2d {
 
   int in_, out_;
   Conv2dOptions options_;
+  Precision precision_ = Precision::fp32;
   const Tensor* input_ = nullptr;
   Shape output_;
   std::vector<Band> bands_;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "core/nn/bf16_products.h"
 #include "geometry/error.h"
 
 namespace meshinv::nn {
@@ -55,18 +56,78 @@ inline void input_1d(const Input& d, const Output& v) {
   v(5) = 4.0f * d(1) - 5.0f * d(3) + d(5);
 }
 
+// 16 tiles side by side, one per lane (GCC vector extension: one AVX-512 register with
+// -march=native, emulated with narrower ones otherwise).
+constexpr int kGroup = 16;
+using Lanes = float __attribute__((vector_size(kGroup * sizeof(float))));
+using LaneIndex = int __attribute__((vector_size(kGroup * sizeof(int))));
+
+inline Lanes load_lanes(const float* p) {
+  Lanes v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+inline void store_lanes(float* p, const Lanes& v) { std::memcpy(p, &v, sizeof v); }
+
+// Aᵀ m for six values m → four outputs.
+inline void output_1d(const Lanes* m, Lanes* out) {
+  const Lanes a = m[1] + m[2], b = m[1] - m[2], c = m[3] + m[4], d = m[3] - m[4];
+  out[0] = m[0] + a + c;
+  out[1] = b + 2.0f * d;
+  out[2] = a + 4.0f * c;
+  out[3] = b + 8.0f * d + m[5];
+}
+
+// The 4 × 4 outputs Aᵀ M A of 16 consecutive tiles, M(k1, k2) at products + (6 k1 + k2)·stride,
+// written as the tiles' four output rows: row r to lines + r·line_w, 64 columns each (tile t's
+// columns 4t … 4t + 3). The transposes run in registers: lane t of output (r, s) goes to column
+// 4t + s.
+void output_tiles(const float* products, Eigen::Index stride, float* lines, int line_w) {
+  Lanes z[kInputTile][kTile];  // Aᵀ along k2, per k1
+  for (int k1 = 0; k1 < kInputTile; ++k1) {
+    Lanes m[kInputTile];
+    for (int k2 = 0; k2 < kInputTile; ++k2)
+      m[k2] = load_lanes(products + (k1 * kInputTile + k2) * stride);
+    output_1d(m, z[k1]);
+  }
+  Lanes out[kTile][kTile];  // (r, s)
+  for (int s = 0; s < kTile; ++s) {
+    Lanes column[kInputTile], rows[kTile];
+    for (int k1 = 0; k1 < kInputTile; ++k1) column[k1] = z[k1][s];
+    output_1d(column, rows);
+    for (int r = 0; r < kTile; ++r) out[r][s] = rows[r];
+  }
+  const LaneIndex pairs_low = {0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23};
+  const LaneIndex pairs_high = {8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31};
+  const LaneIndex quads_low = {0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23};
+  const LaneIndex quads_high = {8, 9, 24, 25, 10, 11, 26, 27, 12, 13, 28, 29, 14, 15, 30, 31};
+  for (int r = 0; r < kTile; ++r) {
+    const Lanes s01_low = __builtin_shuffle(out[r][0], out[r][1], pairs_low);
+    const Lanes s01_high = __builtin_shuffle(out[r][0], out[r][1], pairs_high);
+    const Lanes s23_low = __builtin_shuffle(out[r][2], out[r][3], pairs_low);
+    const Lanes s23_high = __builtin_shuffle(out[r][2], out[r][3], pairs_high);
+    float* line = lines + r * line_w;
+    store_lanes(line, __builtin_shuffle(s01_low, s23_low, quads_low));
+    store_lanes(line + kGroup, __builtin_shuffle(s01_low, s23_low, quads_high));
+    store_lanes(line + 2 * kGroup, __builtin_shuffle(s01_high, s23_high, quads_low));
+    store_lanes(line + 3 * kGroup, __builtin_shuffle(s01_high, s23_high, quads_high));
+  }
+}
+
 }  // namespace
 
-void Winograd3x3::set_kernel(const Tensor& weight, bool adjoint) {
+void Winograd3x3::set_kernel(const Tensor& weight, bool adjoint, Precision precision) {
   const Shape s = weight.shape();
   if (s.h != 3 || s.w != 3) throw Error("winograd: the kernel must be 3 × 3, got " + s.to_string());
   const size_t count = size_t(weight.size());
-  if (adjoint == adjoint_ && source_weights_.size() == count &&
+  if (adjoint == adjoint_ && precision == precision_ && source_weights_.size() == count &&
       std::memcmp(source_weights_.data(), weight.data(), count * sizeof(float)) == 0) {
     return;
   }
   source_weights_.assign(weight.data(), weight.data() + count);
   adjoint_ = adjoint;
+  precision_ = precision;
   out_ = adjoint ? s.c : s.n;
   in_ = adjoint ? s.n : s.c;
   kernel_.resize(size_t(kPoints) * out_ * in_);
@@ -80,6 +141,38 @@ void Winograd3x3::set_kernel(const Tensor& weight, bool adjoint) {
       const size_t entry = adjoint ? size_t(c) * in_ + o : size_t(o) * in_ + c;
       for (int k = 0; k < kPoints; ++k) kernel_[k * matrix + entry] = float(u[k]);
     }
+  }
+  packed_kernel_.clear();
+  if (precision == Precision::bf16) {
+#if defined(MESHINV_BF16_KERNELS)
+    packed_kernel_words_ = bf16::packed_left_words(out_, in_);
+    packed_kernel_.resize(kPoints * packed_kernel_words_);
+    for (int k = 0; k < kPoints; ++k) {
+      bf16::pack_left(kernel_.data() + k * matrix, out_, in_, in_,
+                      packed_kernel_.data() + k * packed_kernel_words_);
+    }
+#else
+    throw Error("winograd: this build has no bf16 products");
+#endif
+  }
+}
+
+void Winograd3x3::channel_sums(Eigen::Index tiles, Workspace& work) const {
+  const size_t matrix = size_t(out_) * in_;
+  for (int k = 0; k < kPoints; ++k) {
+    float* products = work.products.data() + k * out_ * tiles;
+    const float* transformed = work.transformed.data() + k * in_ * tiles;
+#if defined(MESHINV_BF16_KERNELS)
+    if (precision_ == Precision::bf16) {
+      bf16::pack_right(transformed, in_, int(tiles), int(tiles), work.packed_transformed.data());
+      bf16::multiply(packed_kernel_.data() + k * packed_kernel_words_, out_, in_,
+                     work.packed_transformed.data(), int(tiles), products, int(tiles));
+      continue;
+    }
+#endif
+    MatrixMap(products, out_, tiles).noalias() =
+        ConstMatrixMap(kernel_.data() + k * matrix, out_, in_) *
+        ConstMatrixMap(transformed, in_, tiles);
   }
 }
 
@@ -142,76 +235,51 @@ void Winograd3x3::input_transform(const Tensor& x, const Band& band, Workspace& 
 
 void Winograd3x3::output_transform(const Band& band, Workspace& work, Tensor& y) const {
   const WinogradPlan& plan = *plan_;
-  const int line_w = tiles_w_ * kTile;
   const Eigen::Index tiles = Eigen::Index(band.tile_rows) * tiles_w_;
   const Eigen::Index point_stride = Eigen::Index(out_) * tiles;
-  bool identity = true;
-  for (int j = 0; j < plan.out_w && identity; ++j)
-    identity = plan.destination[size_t(j)] == j && !plan.accumulate[size_t(j)];
-  float* z = work.deinterleaved.data();  // 6 × 4 × tiles_w: Aᵀ along the second index
-  float* lines = work.lines.data();      // 4 × line_w
+  // Groups of 16 tiles; the last reads past its tile row (the buffer has the slack) and its
+  // extra columns are not stored.
+  const int groups = (tiles_w_ + kGroup - 1) / kGroup;
+  const int line_w = groups * kGroup * kTile;
+  float* lines = work.lines.data();  // 4 × line_w
   for (int o = 0; o < out_; ++o) {
     for (int tr = 0; tr < band.tile_rows; ++tr) {
       const float* products =
           work.products.data() + Eigen::Index(o) * tiles + Eigen::Index(tr) * tiles_w_;
-      for (int k1 = 0; k1 < kInputTile; ++k1) {
-        const float* p = products + Eigen::Index(k1 * kInputTile) * point_stride;
-        float* zk = z + k1 * kTile * tiles_w_;
-        const auto m = [&](int k2) { return ConstArrayMap(p + k2 * point_stride, tiles_w_); };
-        const auto out = [&](int s) { return ArrayMap(zk + s * tiles_w_, tiles_w_); };
-        out(0) = m(0) + m(1) + m(2) + m(3) + m(4);
-        out(1) = (m(1) - m(2)) + 2.0f * (m(3) - m(4));
-        out(2) = (m(1) + m(2)) + 4.0f * (m(3) + m(4));
-        out(3) = (m(1) - m(2)) + 8.0f * (m(3) - m(4)) + m(5);
-      }
-      // Aᵀ along k1 for each column s: the output rows r of every tile, as arrays over t.
-      float* outputs = work.tile_outputs.data();  // (r, s) × tiles_w
-      const int zs = kTile * tiles_w_;            // stride between k1 in z
-      for (int s = 0; s < kTile; ++s) {
-        const auto m = [&](int k1) { return ConstArrayMap(z + k1 * zs + s * tiles_w_, tiles_w_); };
-        const auto out = [&](int r) {
-          return ArrayMap(outputs + (r * kTile + s) * tiles_w_, tiles_w_);
-        };
-        out(0) = m(0) + m(1) + m(2) + m(3) + m(4);
-        out(1) = (m(1) - m(2)) + 2.0f * (m(3) - m(4));
-        out(2) = (m(1) + m(2)) + 4.0f * (m(3) + m(4));
-        out(3) = (m(1) - m(2)) + 8.0f * (m(3) - m(4)) + m(5);
-      }
-      // Interleave the four columns of each tile into the output lines (a group of four
-      // stores, vectorised like the input's de-interleave).
-      for (int r = 0; r < kTile; ++r) {
-        const float* __restrict q0 = outputs + r * kTile * tiles_w_;
-        const float* __restrict q1 = q0 + tiles_w_;
-        const float* __restrict q2 = q1 + tiles_w_;
-        const float* __restrict q3 = q2 + tiles_w_;
-        float* __restrict line = lines + r * line_w;
-        for (int t = 0; t < tiles_w_; ++t) {
-          line[4 * t] = q0[t];
-          line[4 * t + 1] = q1[t];
-          line[4 * t + 2] = q2[t];
-          line[4 * t + 3] = q3[t];
-        }
-      }
+      for (int g = 0; g < groups; ++g)
+        output_tiles(products + g * kGroup, point_stride, lines + g * kGroup * kTile, line_w);
       for (int r = 0; r < kTile; ++r) {
         const int i = (band.first_tile_row + tr) * kTile + r;
         if (i >= plan.out_h) break;
         const float* line = lines + r * line_w;
         float* destination = y.plane(band.sample, o) + Eigen::Index(i) * y.w();
-        if (identity) {
-          std::memcpy(destination, line, sizeof(float) * size_t(plan.out_w));
-          continue;
-        }
-        for (int j = 0; j < plan.out_w; ++j) {
-          const int d = plan.destination[size_t(j)];
-          if (d >= 0 && !plan.accumulate[size_t(j)]) destination[d] = line[j];
-        }
-        for (int j = 0; j < plan.out_w; ++j) {
-          const int d = plan.destination[size_t(j)];
-          if (d >= 0 && plan.accumulate[size_t(j)]) destination[d] += line[j];
+        for (const StoreRun& run : store_runs_) {
+          if (run.accumulate) {
+            for (int j = 0; j < run.length; ++j) destination[run.to + j] += line[run.from + j];
+          } else {
+            std::memcpy(destination + run.to, line + run.from, sizeof(float) * size_t(run.length));
+          }
         }
       }
     }
   }
+}
+
+std::vector<Winograd3x3::StoreRun> Winograd3x3::store_runs(const WinogradPlan& plan) {
+  std::vector<StoreRun> runs;
+  for (bool accumulate : {false, true}) {
+    for (int j = 0; j < plan.out_w; ++j) {
+      const int d = plan.destination[size_t(j)];
+      if (d < 0 || bool(plan.accumulate[size_t(j)]) != accumulate) continue;
+      if (!runs.empty() && runs.back().accumulate == accumulate &&
+          runs.back().from + runs.back().length == j && runs.back().to + runs.back().length == d) {
+        ++runs.back().length;
+      } else {
+        runs.push_back({j, d, 1, accumulate});
+      }
+    }
+  }
+  return runs;
 }
 
 void Winograd3x3::correlate(const Tensor& x, const WinogradPlan& plan, Tensor& y) {
@@ -221,6 +289,7 @@ void Winograd3x3::correlate(const Tensor& x, const WinogradPlan& plan, Tensor& y
                 std::to_string(in_) + ") and plan");
   }
   plan_ = &plan;
+  store_runs_ = store_runs(plan);
   tiles_h_ = (plan.out_h + kTile - 1) / kTile;
   tiles_w_ = (plan.out_w + kTile - 1) / kTile;
   const auto extend = [](const std::vector<int>& map, int size) {
@@ -256,7 +325,6 @@ void Winograd3x3::correlate(const Tensor& x, const WinogradPlan& plan, Tensor& y
   }
   const size_t band_tiles = size_t(tile_rows) * tiles_w_;
   const size_t phase_stride = size_t(tiles_w_ + 1) * kTile;
-  const size_t matrix = size_t(out_) * in_;
 #pragma omp parallel for schedule(dynamic) if (bands_.size() > 1)
   for (size_t j = 0; j < bands_.size(); ++j) {
     const Band& band = bands_[j];
@@ -269,18 +337,18 @@ void Winograd3x3::correlate(const Tensor& x, const WinogradPlan& plan, Tensor& y
     };
     grow(work.rows, kInputTile * phase_stride);
     grow(work.row_transform, kInputTile * phase_stride);
-    grow(work.deinterleaved, kInputTile * std::max<size_t>(kTile, kInputTile) * tiles_w_);
+    grow(work.deinterleaved, kTile * size_t(tiles_w_ + 1));
     grow(work.transformed, kPoints * size_t(in_) * band_tiles);
-    grow(work.products, kPoints * size_t(out_) * band_tiles);
-    grow(work.lines, kTile * size_t(tiles_w_) * kTile);
-    grow(work.tile_outputs, kTile * size_t(tiles_w_) * kTile);
+    grow(work.products, kPoints * size_t(out_) * band_tiles + kGroup);
+    grow(work.lines, kTile * size_t((tiles_w_ + kGroup - 1) / kGroup * kGroup) * kTile);
     const Eigen::Index tiles = Eigen::Index(band.tile_rows) * tiles_w_;
+#if defined(MESHINV_BF16_KERNELS)
+    if (precision_ == Precision::bf16 &&
+        work.packed_transformed.size() < bf16::packed_right_words(in_, int(band_tiles)))
+      work.packed_transformed.resize(bf16::packed_right_words(in_, int(band_tiles)));
+#endif
     input_transform(x, band, work);
-    for (int k = 0; k < kPoints; ++k) {
-      MatrixMap(work.products.data() + k * out_ * tiles, out_, tiles).noalias() =
-          ConstMatrixMap(kernel_.data() + k * matrix, out_, in_) *
-          ConstMatrixMap(work.transformed.data() + k * in_ * tiles, in_, tiles);
-    }
+    channel_sums(tiles, work);
     output_transform(band, work, y);
   }
 }

@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/nn/precision.h"
 #include "core/nn/tensor.h"
 
 namespace meshinv::nn {
@@ -39,8 +40,10 @@ class Winograd3x3 {
   // weight: out × in × 3 × 3 (PyTorch layout). Keeps the 36 transformed matrices U_k: out × in,
   // or, with `adjoint`, in × out of the flipped kernel g'(c, o, a, e) = g(o, c, 2 − a, 2 − e),
   // which correlates an output gradient into an input gradient. Recomputes them only when the
-  // weights differ (bitwise) from those of the last call: an inference run transforms once.
-  void set_kernel(const Tensor& weight, bool adjoint);
+  // weights (bitwise) or the precision differ from those of the last call: an inference run
+  // transforms once. With bf16 the channel sums take bf16 operands (nn/bf16_products.h): U_k is
+  // packed once here, each band's V_k per product.
+  void set_kernel(const Tensor& weight, bool adjoint, Precision precision = Precision::fp32);
 
   // x: N × C × H × W with C the kernel's input count → y(b, o, i, destination[j]) =
   // Σ_c Σ_{a,e<3} g(o, c, a, e) · x(b, c, rows[i + a], columns[j + e]) for i < out_h, j < out_w.
@@ -53,25 +56,39 @@ class Winograd3x3 {
 
  private:
   struct Workspace {
-    std::vector<float> rows, row_transform, deinterleaved, transformed, products, tile_outputs,
-        lines;
+    std::vector<float> rows, row_transform, deinterleaved, transformed, products, lines;
+    std::vector<uint32_t> packed_transformed;  // one V_k in bf16 pairs
   };
   struct Band {
     int sample, first_tile_row, tile_rows;
   };
+  // Result columns [from, from + length) go to y columns [to, to + length): the plan's destination
+  // map as runs, assigning runs before adding ones.
+  struct StoreRun {
+    int from, to, length;
+    bool accumulate;
+  };
+  static std::vector<StoreRun> store_runs(const WinogradPlan& plan);
   void input_transform(const Tensor& x, const Band& band, Workspace& work) const;
   void output_transform(const Band& band, Workspace& work, Tensor& y) const;
+  // M_k = U_k V_k for the 36 positions of one band.
+  void channel_sums(Eigen::Index tiles, Workspace& work) const;
 
   int in_ = 0, out_ = 0;  // of the transformed kernel (swapped for an adjoint one)
   std::vector<float> source_weights_;
   bool adjoint_ = false;
+  Precision precision_ = Precision::fp32;
   // 36 × out × in, row-major per k.
   std::vector<float, Eigen::aligned_allocator<float>> kernel_;
+  // With bf16: the 36 U_k packed (packed_kernel_words_ each).
+  std::vector<uint32_t> packed_kernel_;
+  size_t packed_kernel_words_ = 0;
   // Per call: tile counts, the extended gather maps (tiles·4 + 2 entries), the bands.
   const WinogradPlan* plan_ = nullptr;
   int tiles_h_ = 0, tiles_w_ = 0;
   std::vector<int> tile_rows_source_, tile_columns_source_;
   std::pair<int, int> copied_columns_;  // [begin, end) of padded columns gathered as one copy
+  std::vector<StoreRun> store_runs_;
   std::vector<Band> bands_;
 };
 

@@ -217,6 +217,11 @@ void Generator::set_training(bool training) {
   }
 }
 
+void Generator::set_precision(nn::Precision precision) {
+  precision_ = precision;
+  for (nn::Conv2d* conv : spectral_normalized_convolutions()) conv->set_precision(precision);
+}
+
 std::vector<nn::BatchNorm*> Generator::batch_norms() {
   std::vector<nn::BatchNorm*> result;
   for (ResBlockUp* block :

@@ -52,6 +52,10 @@ class Generator {
   // Training: batch statistics in every CBN (and running-statistics updates); inference:
   // running statistics (the default).
   void set_training(bool training);
+  // The number format of the block convolutions' products (core/nn/precision.h): fp32 until set.
+  // The heads, the fc map and everything outside the products stay fp32.
+  void set_precision(nn::Precision precision);
+  nn::Precision precision() const { return precision_; }
   // PyTorch's default initialisation (uniform ±1/√fan_in for Linear and Conv2d weights and
   // biases, N(0, 1) for the embedding), except conv_mesh, which is zero (method-reference §2.1).
   void initialize_weights(uint32_t seed);
@@ -76,6 +80,7 @@ class Generator {
   void forward_mesh_head();
 
   GeneratorConfig config_;
+  nn::Precision precision_ = nn::Precision::fp32;
   std::optional<nn::Embedding> emb_class_;
   nn::Linear fc_;
   ResBlockUp blk1_, blk2_, blk3a_, blk3b_, blk4_, blk5_, blk6_, blk3_mesh_;

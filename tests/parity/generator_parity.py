@@ -5,15 +5,22 @@ expected_z_gradient.npy, expected_gradient_<weight>.npy and expected_train_*.npy
 exact u-symmetry and pole constancy of our maps too.
 Exits 77 (skipped) when OURS holds no outputs because the reference data was unavailable.
 
-Usage: generator_parity.py EXPECTED OURS
+With --bf16 (OURS from `generator_parity_dump ... bf16`) the tolerances are bf16's, relative to
+each output's largest value: the Winograd products in bf16 cannot meet fp32's (docs/performance.md,
+"bf16 products"); it prints the max and mean errors.
+
+Usage: generator_parity.py EXPECTED OURS [--bf16]
 """
 import os
 import sys
 
 import numpy as np
 
-TOLERANCE = 1e-4  # the issue's bar; the oracle README's noise floor is ~2e-6
 expected_folder, ours_folder = sys.argv[1], sys.argv[2]
+BF16 = "--bf16" in sys.argv[3:]
+# fp32: the issue's bar (the oracle README's noise floor is ~2e-6). bf16: measured max errors
+# 0.6 % to 1.5 % of each output's range, with room.
+TOLERANCE = 4e-2 if BF16 else 1e-4
 if not os.path.exists(f"{ours_folder}/texture.npy"):
     print(f"SKIPPED: {ours_folder}/texture.npy not found (reference data not available)")
     sys.exit(77)
@@ -25,9 +32,13 @@ def compare(name, ours, expected, tolerance=TOLERANCE):
         print(f"FAIL {name}: shape {ours.shape} vs expected {expected.shape}")
         failures.append(name)
         return
-    error = np.abs(ours.astype(np.float64) - expected).max()
+    difference = np.abs(ours.astype(np.float64) - expected)
+    error = difference.max()
+    if BF16:
+        tolerance = TOLERANCE * max(1e-30, np.abs(expected).max())
     status = "ok" if error <= tolerance else "FAIL"
-    print(f"{status:4} {name}: max |ours - expected| = {error:.3g} (tolerance {tolerance:.3g})")
+    print(f"{status:4} {name}: max |ours - expected| = {error:.3g} (tolerance {tolerance:.3g}), "
+          f"mean {difference.mean():.3g}, largest |expected| {np.abs(expected).max():.3g}")
     if error > tolerance:
         failures.append(name)
 

@@ -1,16 +1,19 @@
 // Runs a converted generator model on the z and classes of a reference folder and writes our
 // outputs as .npy, for generator_parity.py to compare with what PyTorch (or the official code)
 // returned. Usage:
-//   generator_parity_dump MODEL.safetensors INPUT_FOLDER OUTPUT_FOLDER [TEMPLATE.obj]
+//   generator_parity_dump MODEL.safetensors INPUT_FOLDER OUTPUT_FOLDER [TEMPLATE.obj] [bf16]
 // Reads INPUT_FOLDER/z.npy (N × latent, float32) and classes.npy (N, int64); writes texture.npy,
 // mesh_map.npy and, with a template, vertices.npy (the 16-ring decoding of our mesh map and of
 // the folder's expected_mesh_map.npy as vertices_from_expected.npy). When the folder holds
 // upstream_texture.npy and upstream_mesh_map.npy it also writes z_gradient.npy (the VJP),
 // gradient_<weight>.npy (flat), and train_{texture,mesh_map,z_gradient}.npy with batch statistics.
+// With `bf16` the block convolutions take bf16 products (core/nn/precision.h); it exits 77 where
+// the CPU has none.
 // Exits 77 (ctest's "skipped") when MODEL does not exist, e.g. the oracle is not checked out.
 #include <filesystem>
 #include <iostream>
 
+#include "core/nn/precision.h"
 #include "core/prior/generator_file.h"
 #include "geometry/error.h"
 #include "geometry/mesh_io.h"
@@ -52,10 +55,17 @@ void dump_vertices(const std::string& path, const MeshMapDecoder& decoder, const
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::cerr << "usage: generator_parity_dump MODEL INPUT_FOLDER OUTPUT_FOLDER [TEMPLATE.obj]\n";
+    std::cerr
+        << "usage: generator_parity_dump MODEL INPUT_FOLDER OUTPUT_FOLDER [TEMPLATE.obj] [bf16]\n";
     return 2;
   }
   const std::string model = argv[1], in = argv[2], out = argv[3];
+  const bool bf16 = std::string(argv[argc - 1]) == "bf16";
+  const char* template_path = argc > 4 && !(bf16 && argc == 5) ? argv[4] : nullptr;
+  if (bf16 && !nn::bf16_products_available()) {
+    std::cout << "SKIPPED: this CPU has no AVX512_BF16\n";
+    return kSkipped;
+  }
   if (!std::filesystem::exists(model)) {
     std::cout << "SKIPPED: " << model << " does not exist (reference data not available)\n";
     return kSkipped;
@@ -63,6 +73,7 @@ int main(int argc, char** argv) {
   try {
     std::filesystem::create_directories(out);
     auto generator = prior::load_generator(model);
+    if (bf16) generator->set_precision(nn::Precision::bf16);
     const NpyArray<float> z_array = read_npy_float32(in + "/z.npy");
     const NpyArray<int64_t> classes = read_npy_int64(in + "/classes.npy");
     const int n = int(z_array.shape.at(0)), latent = int(z_array.shape.at(1));
@@ -71,8 +82,8 @@ int main(int argc, char** argv) {
     const nn::Shape t = output.texture.shape(), m = output.mesh_map.shape();
     dump(out + "/texture.npy", output.texture, {size_t(n), 3, size_t(t.h), size_t(t.w)});
     dump(out + "/mesh_map.npy", output.mesh_map, {size_t(n), 3, size_t(m.h), size_t(m.w)});
-    if (argc > 4) {
-      const MeshMapDecoder decoder(read_mesh(argv[4]).mesh, m.w, m.h);
+    if (template_path) {
+      const MeshMapDecoder decoder(read_mesh(template_path).mesh, m.w, m.h);
       dump_vertices(out + "/vertices.npy", decoder, output.mesh_map);
       dump_vertices(out + "/vertices_from_expected.npy", decoder,
                     load(in + "/expected_mesh_map.npy", m));

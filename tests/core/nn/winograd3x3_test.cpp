@@ -173,3 +173,46 @@ TEST_CASE("winograd error at the generator's channel counts stays near float rou
           << max_abs(expected));
   CHECK(max_abs(difference) <= 1e-5f * max_abs(expected));
 }
+
+TEST_CASE("winograd with bf16 channel sums stays within bf16 rounding of the direct convolution") {
+  if (!bf16_products_available()) {
+    MESSAGE("skipped: this CPU has no AVX512_BF16");
+    return;
+  }
+  // The generator's blk5 layer kind (128 → 128, replicate in x) with PyTorch-default-like weights,
+  // forward and input gradient; partial tiles in both directions.
+  std::mt19937 rng(15);
+  Conv2d conv = block_conv(128, 128, PaddingMode::replicate);
+  std::uniform_real_distribution<float> uniform(-1.0f / 34.0f, 1.0f / 34.0f);
+  for (Eigen::Index i = 0; i < conv.weight.value.size(); ++i)
+    conv.weight.value.data()[i] = uniform(rng);
+  const Tensor x = test::random_tensor({2, 128, 66, 34}, rng);
+  Tensor fp32_y, fp32_dx, bf16_y, bf16_dx;
+  conv.forward(x, fp32_y);
+  const Tensor upstream = test::random_tensor(fp32_y.shape(), rng);
+  conv.backward(upstream, &fp32_dx, false);
+  conv.set_precision(Precision::bf16);
+  conv.forward(x, bf16_y);
+  conv.backward(upstream, &bf16_dx, false);
+  const Tensor expected = direct_conv3x3(x, conv.weight.value, PaddingMode::replicate);
+  const auto relative_error = [](const Tensor& a, const Tensor& b) {
+    Tensor difference = a;
+    difference.flat() -= b.flat();
+    return max_abs(difference) / max_abs(b);
+  };
+  const float forward_error = relative_error(bf16_y, expected);
+  const float gradient_error = relative_error(bf16_dx, fp32_dx);
+  MESSAGE("bf16 winograd, max error / max output: forward " << forward_error << ", input gradient "
+                                                            << gradient_error);
+  // bf16 keeps 8 mantissa bits (relative rounding 2⁻⁹ ≈ 0.002 per operand), and the output
+  // transform's weights up to 8 (64 at a tile's corner) amplify the error of the transformed
+  // products, which cancel: seen 0.069 of the largest output at worst and 1.9 % of the mean output
+  // on average (the fp32 path: 1e-6). What that does to a reconstruction is measured in
+  // docs/performance.md, "bf16 products".
+  CHECK(forward_error <= 0.12f);
+  CHECK(gradient_error <= 0.12f);
+  CHECK(forward_error > 1e-3f);  // the bf16 path did run
+  Tensor difference = bf16_y;
+  difference.flat() -= expected.flat();
+  CHECK(difference.flat().cwiseAbs().mean() <= 0.03f * expected.flat().cwiseAbs().mean());
+}
