@@ -42,6 +42,7 @@ add_library(meshinv_core STATIC
   nn/activations.cpp
   nn/adam.cpp
   nn/batch_norm.cpp
+  nn/bf16_packed_matrix.cpp
   nn/conditional_batch_norm.cpp
   nn/conv2d.cpp
   nn/embedding.cpp
@@ -111,10 +112,10 @@ if(MESHINV_COMPILER_HAS_AVX512BF16 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AM
   target_sources(meshinv_core PRIVATE nn/bf16_products.cpp)
   set_source_files_properties(nn/bf16_products.cpp PROPERTIES
     COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512vl;-mavx512bf16")
-  # PUBLIC: the tests of the kernels themselves are built only with them.
-  target_compile_definitions(meshinv_core PUBLIC MESHINV_BF16_KERNELS)
+  set_source_files_properties(nn/precision.cpp PROPERTIES COMPILE_DEFINITIONS MESHINV_BF16_KERNELS)
   message(STATUS "bf16 products: built (AVX512_BF16, chosen at run time)")
 else()
+  target_sources(meshinv_core PRIVATE nn/bf16_products_unavailable.cpp)
   message(STATUS "bf16 products: not built (the compiler or target has no AVX512_BF16)")
 endif()
 set_target_properties(meshinv_core PROPERTIES EXPORT_NAME core)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "core/nn/bf16_products.h"
 #include "core/nn/narrow_conv2d.h"
 #include "core/nn/space_to_depth.h"
 #include "geometry/error.h"
@@ -283,6 +284,8 @@ void Conv2d::forward(const Tensor& x, Tensor& y) {
   const Eigen::Index input_plane = x.plane_size();
   const Eigen::Map<const MatrixXfR> w(weight.value.data(), out_, k);
   const bool pointwise = is_pointwise();
+  const bool bf16 = precision_ == Precision::bf16;
+  if (bf16) packed_weight_.update(weight.value.data(), out_, int(k), int(k));
 #pragma omp parallel for schedule(dynamic)
   for (size_t j = 0; j < bands_.size(); ++j) {
     const Band& band = bands_[j];
@@ -297,7 +300,14 @@ void Conv2d::forward(const Tensor& x, Tensor& y) {
     }
     StridedMap out(y.plane(band.sample, 0) + Eigen::Index(band.first_row) * output_.w, out_, size,
                    Eigen::OuterStride<>(plane));
-    out.noalias() = w * ConstStridedMap(columns, k, size, Eigen::OuterStride<>(stride));
+    if (bf16) {
+      work.packed_columns.resize(bf16::packed_right_words(int(k), int(size)));
+      bf16::pack_right(columns, int(k), int(size), int(stride), work.packed_columns.data());
+      bf16::multiply(packed_weight_.words(), out_, int(k), work.packed_columns.data(), int(size),
+                     out.data(), int(plane));
+    } else {
+      out.noalias() = w * ConstStridedMap(columns, k, size, Eigen::OuterStride<>(stride));
+    }
     if (options_.bias) out.colwise() += bias.value.flat();
   }
 }
@@ -419,25 +429,33 @@ void Conv2d::input_gradient_gather(const Tensor& dy, Tensor& dx) {
                      output_plane = Eigen::Index(output_.h) * output_.w;
   const bool pointwise = is_pointwise();
   const int threads = int(workspaces_.size());
-  // Too few bands to share out: one at a time, Eigen's own threads split each product.
+  const bool bf16 = precision_ == Precision::bf16;
+  if (bf16) packed_transposed_weight_.update(transposed_weight_.data(), in_, int(k), int(k));
+    // Too few bands to share out: one at a time, Eigen's own threads split each fp32 product.
 #pragma omp parallel for schedule(static) if (int(input_bands_.size()) >= threads)
   for (size_t j = 0; j < input_bands_.size(); ++j) {
     const Band& band = input_bands_[j];
     const Eigen::Index size = Eigen::Index(band.rows) * planned_input_.w;
     StridedMap out(dx.plane(band.sample, 0) + Eigen::Index(band.first_row) * planned_input_.w, in_,
                    size, Eigen::OuterStride<>(plane));
-    if (pointwise) {
-      out.noalias() =
-          transposed_weight_ *
-          ConstStridedMap(dy.plane(band.sample, 0) + Eigen::Index(band.first_row) * output_.w, out_,
-                          size, Eigen::OuterStride<>(output_plane));
-      continue;
-    }
     Workspace& work = workspaces_[size_t(omp_get_thread_num())];
-    grow(work.column_gradient, k * size);
-    gather_output_gradient(dy, band, work.column_gradient.data());
-    out.noalias() =
-        transposed_weight_ * Eigen::Map<const MatrixXfR>(work.column_gradient.data(), k, size);
+    const float* columns = dy.plane(band.sample, 0) + Eigen::Index(band.first_row) * output_.w;
+    Eigen::Index stride = output_plane;
+    if (!pointwise) {
+      grow(work.column_gradient, k * size);
+      gather_output_gradient(dy, band, work.column_gradient.data());
+      columns = work.column_gradient.data();
+      stride = size;
+    }
+    if (bf16) {
+      work.packed_columns.resize(bf16::packed_right_words(int(k), int(size)));
+      bf16::pack_right(columns, int(k), int(size), int(stride), work.packed_columns.data());
+      bf16::multiply(packed_transposed_weight_.words(), in_, int(k), work.packed_columns.data(),
+                     int(size), out.data(), int(plane));
+    } else {
+      out.noalias() =
+          transposed_weight_ * ConstStridedMap(columns, k, size, Eigen::OuterStride<>(stride));
+    }
   }
 }
 

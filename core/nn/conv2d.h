@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/nn/bf16_packed_matrix.h"
 #include "core/nn/padding.h"
 #include "core/nn/tensor.h"
 #include "core/nn/winograd3x3.h"
@@ -58,8 +59,10 @@ class Conv2d {
   // Multiply-adds ×2 of one forward for an input of this shape.
   double forward_flops(const Shape& input) const;
   std::vector<Parameter*> parameters();
-  // The number format of the Winograd correlations' channel sums (core/nn/precision.h); the
-  // other paths are fp32 whatever it says. fp32 until set.
+  // The number format of the products of the Winograd correlations, the im2col and 1×1 products
+  // and the gather-form input gradient (core/nn/precision.h); the other paths (weight gradients,
+  // narrow and space-to-depth convolutions, scatter-form input gradients) are fp32 whatever it
+  // says. fp32 until set.
   void set_precision(Precision precision) { precision_ = precision; }
   Precision precision() const { return precision_; }
 
@@ -69,6 +72,7 @@ class Conv2d {
   struct Workspace {
     Eigen::VectorXf columns, column_gradient, input_gradient;
     MatrixXfR weight_gradient;
+    std::vector<uint32_t> packed_columns;  // bf16: a band's columns as the right operand
   };
   struct Band {
     int sample, first_row, rows;
@@ -108,6 +112,8 @@ class Conv2d {
   int in_, out_;
   Conv2dOptions options_;
   Precision precision_ = Precision::fp32;
+  Bf16PackedMatrix packed_weight_;             // bf16 forward products: out × (in·kh·kw)
+  Bf16PackedMatrix packed_transposed_weight_;  // bf16 gather-form input gradient
   const Tensor* input_ = nullptr;
   Shape output_;
   std::vector<Band> bands_;

@@ -19,10 +19,15 @@ constexpr int kPoints = kInputTile * kInputTile;  // transformed positions, one 
 // generator_bench BM_Conv, docs/performance.md).
 constexpr int kTilesPerBand = 128;
 
+// The 36 transformed positions of a band lie one matrix apart, channels × tiles floats, a multiple
+// of 4 KiB for the generator's layers: 36 streams that far apart fall into the same L1 sets and
+// evict each other before the transforms' stores and loads complete. One cache line more between
+// consecutive matrices spreads them over 36 sets.
+constexpr Eigen::Index kPointGap = 16;
+Eigen::Index point_stride(int channels, Eigen::Index tiles) { return channels * tiles + kPointGap; }
+
 using ConstMatrixMap = Eigen::Map<const MatrixXfR>;
 using MatrixMap = Eigen::Map<MatrixXfR>;
-using ArrayMap = Eigen::Map<Eigen::ArrayXf>;
-using ConstArrayMap = Eigen::Map<const Eigen::ArrayXf>;
 
 // G g Gᵀ of one 3×3 kernel g (row-major), in double: the 1/6 and 1/24 of G would otherwise round
 // twice.
@@ -45,7 +50,7 @@ void transform_kernel(const double g[9], double u[kPoints]) {
   for (int k = 0; k < kInputTile; ++k) column(left + k * 3, 1, u + k * kInputTile);
 }
 
-// Bᵀ d, elementwise over arrays: d(a) gives input row a < 6, v(k) output row k < 6.
+// Bᵀ d, elementwise (over lanes of tiles): d(a) gives input row a < 6, v(k) output row k < 6.
 template <typename Input, typename Output>
 inline void input_1d(const Input& d, const Output& v) {
   v(0) = 4.0f * d(0) - 5.0f * d(2) + d(4);
@@ -69,6 +74,12 @@ inline Lanes load_lanes(const float* p) {
 }
 
 inline void store_lanes(float* p, const Lanes& v) { std::memcpy(p, &v, sizeof v); }
+
+// Floats per gathered input row: whole groups of 16 tiles plus the 16 the last group's phases 4
+// and 5 load.
+int input_row_stride(int tiles_w) {
+  return (tiles_w + kGroup - 1) / kGroup * kGroup * kTile + kGroup;
+}
 
 // Aᵀ m for six values m → four outputs.
 inline void output_1d(const Lanes* m, Lanes* out) {
@@ -115,6 +126,53 @@ void output_tiles(const float* products, Eigen::Index stride, float* lines, int 
   }
 }
 
+// Bᵀ d B of 16 consecutive tiles of one channel: `rows` holds the six input rows of the tile row
+// (`row_stride` apart; tile t reads columns 4t … 4t + 5, and each row has 16 readable floats past
+// the group), V(k1, k2) goes to transformed + (6 k1 + k2)·stride, the first `count` lanes.
+void input_tiles(const float* rows, int row_stride, int count, float* transformed,
+                 Eigen::Index stride) {
+  // Column e of tile t is row[4t + e]: four phases by two rounds of two-register shuffles, the
+  // phases 4 and 5 as phases 0 and 1 one tile on.
+  const LaneIndex even_pairs = {0, 4, 8, 12, 16, 20, 24, 28, 1, 5, 9, 13, 17, 21, 25, 29};
+  const LaneIndex odd_pairs = {2, 6, 10, 14, 18, 22, 26, 30, 3, 7, 11, 15, 19, 23, 27, 31};
+  const LaneIndex low_halves = {0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23};
+  const LaneIndex high_halves = {8, 9, 10, 11, 12, 13, 14, 15, 24, 25, 26, 27, 28, 29, 30, 31};
+  const LaneIndex next_tile = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
+  const LaneIndex next_tile_odd = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 17};
+  Lanes w[kInputTile][kInputTile];  // B along the columns, per input row a
+  for (int a = 0; a < kInputTile; ++a) {
+    const float* row = rows + a * row_stride;
+    const Lanes l0 = load_lanes(row), l1 = load_lanes(row + kGroup),
+                l2 = load_lanes(row + 2 * kGroup), l3 = load_lanes(row + 3 * kGroup),
+                l4 = load_lanes(row + 4 * kGroup);
+    const Lanes first01 = __builtin_shuffle(l0, l1, even_pairs);
+    const Lanes second01 = __builtin_shuffle(l2, l3, even_pairs);
+    const Lanes first23 = __builtin_shuffle(l0, l1, odd_pairs);
+    const Lanes second23 = __builtin_shuffle(l2, l3, odd_pairs);
+    Lanes d[kInputTile];
+    d[0] = __builtin_shuffle(first01, second01, low_halves);
+    d[1] = __builtin_shuffle(first01, second01, high_halves);
+    d[2] = __builtin_shuffle(first23, second23, low_halves);
+    d[3] = __builtin_shuffle(first23, second23, high_halves);
+    d[4] = __builtin_shuffle(d[0], l4, next_tile);
+    d[5] = __builtin_shuffle(d[1], l4, next_tile_odd);
+    input_1d([&](int e) -> const Lanes& { return d[e]; }, [&](int k) -> Lanes& { return w[a][k]; });
+  }
+  for (int k2 = 0; k2 < kInputTile; ++k2) {
+    Lanes v[kInputTile];
+    input_1d([&](int a) -> const Lanes& { return w[a][k2]; },
+             [&](int k) -> Lanes& { return v[k]; });
+    for (int k1 = 0; k1 < kInputTile; ++k1) {
+      float* out = transformed + (k1 * kInputTile + k2) * stride;
+      if (count == kGroup) {
+        store_lanes(out, v[k1]);
+      } else {
+        std::memcpy(out, &v[k1], sizeof(float) * size_t(count));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void Winograd3x3::set_kernel(const Tensor& weight, bool adjoint, Precision precision) {
@@ -144,32 +202,26 @@ void Winograd3x3::set_kernel(const Tensor& weight, bool adjoint, Precision preci
   }
   packed_kernel_.clear();
   if (precision == Precision::bf16) {
-#if defined(MESHINV_BF16_KERNELS)
     packed_kernel_words_ = bf16::packed_left_words(out_, in_);
     packed_kernel_.resize(kPoints * packed_kernel_words_);
     for (int k = 0; k < kPoints; ++k) {
       bf16::pack_left(kernel_.data() + k * matrix, out_, in_, in_,
                       packed_kernel_.data() + k * packed_kernel_words_);
     }
-#else
-    throw Error("winograd: this build has no bf16 products");
-#endif
   }
 }
 
 void Winograd3x3::channel_sums(Eigen::Index tiles, Workspace& work) const {
   const size_t matrix = size_t(out_) * in_;
   for (int k = 0; k < kPoints; ++k) {
-    float* products = work.products.data() + k * out_ * tiles;
-    const float* transformed = work.transformed.data() + k * in_ * tiles;
-#if defined(MESHINV_BF16_KERNELS)
+    float* products = work.products.data() + k * point_stride(out_, tiles);
+    const float* transformed = work.transformed.data() + k * point_stride(in_, tiles);
     if (precision_ == Precision::bf16) {
       bf16::pack_right(transformed, in_, int(tiles), int(tiles), work.packed_transformed.data());
       bf16::multiply(packed_kernel_.data() + k * packed_kernel_words_, out_, in_,
                      work.packed_transformed.data(), int(tiles), products, int(tiles));
       continue;
     }
-#endif
     MatrixMap(products, out_, tiles).noalias() =
         ConstMatrixMap(kernel_.data() + k * matrix, out_, in_) *
         ConstMatrixMap(transformed, in_, tiles);
@@ -178,10 +230,10 @@ void Winograd3x3::channel_sums(Eigen::Index tiles, Workspace& work) const {
 
 void Winograd3x3::input_transform(const Tensor& x, const Band& band, Workspace& work) const {
   const int padded_w = tiles_w_ * kTile + 2;
-  // Row buffers hold whole groups of four (the de-interleave below reads 4 (tiles_w + 1)).
-  const int phase_stride = kTile * (tiles_w_ + 1);
+  const int groups = (tiles_w_ + kGroup - 1) / kGroup;
+  const int row_stride = input_row_stride(tiles_w_);
   const Eigen::Index tiles = Eigen::Index(band.tile_rows) * tiles_w_;
-  const Eigen::Index point_stride = Eigen::Index(in_) * tiles;
+  const Eigen::Index stride = point_stride(in_, tiles);
   const int* columns = tile_columns_source_.data();
   const int begin = copied_columns_.first, end = copied_columns_.second;
   for (int c = 0; c < in_; ++c) {
@@ -190,7 +242,7 @@ void Winograd3x3::input_transform(const Tensor& x, const Band& band, Workspace& 
       const int ty = band.first_tile_row + tr;
       float* rows = work.rows.data();
       for (int a = 0; a < kInputTile; ++a) {
-        float* row = rows + a * phase_stride;
+        float* row = rows + a * row_stride;
         const int source = tile_rows_source_[size_t(ty * kTile + a)];
         if (source < 0) {
           std::fill(row, row + padded_w, 0.0f);
@@ -203,31 +255,10 @@ void Winograd3x3::input_transform(const Tensor& x, const Band& band, Workspace& 
         for (int j = std::max(begin, end); j < padded_w; ++j)
           row[j] = columns[j] >= 0 ? in[columns[j]] : 0.0f;
       }
-      // Bᵀ along the rows, all columns at once (Eigen arrays: vectorised).
-      float* rt = work.row_transform.data();
-      input_1d([&](int a) { return ConstArrayMap(rows + a * phase_stride, phase_stride); },
-               [&](int k) { return ArrayMap(rt + k * phase_stride, phase_stride); });
-      // B along the columns, per tile. Tile t reads columns 4t … 4t + 5, i.e. the four phases
-      // P_e[t] = line[4t + e] at t and P_0, P_1 at t + 1: a 4-way de-interleave (vectorised as
-      // a group of four) makes every read contiguous.
       float* out = work.transformed.data() + Eigen::Index(c) * tiles + Eigen::Index(tr) * tiles_w_;
-      const int phase_w = tiles_w_ + 1;
-      for (int k1 = 0; k1 < kInputTile; ++k1) {
-        const float* line = rt + k1 * phase_stride;
-        float* __restrict p0 = work.deinterleaved.data();
-        float* __restrict p1 = p0 + phase_w;
-        float* __restrict p2 = p1 + phase_w;
-        float* __restrict p3 = p2 + phase_w;
-        for (int t = 0; t < phase_w; ++t) {
-          p0[t] = line[4 * t];
-          p1[t] = line[4 * t + 1];
-          p2[t] = line[4 * t + 2];
-          p3[t] = line[4 * t + 3];
-        }
-        float* v = out + Eigen::Index(k1 * kInputTile) * point_stride;
-        const float* phases[] = {p0, p1, p2, p3};
-        input_1d([&](int e) { return ConstArrayMap(phases[e % kTile] + e / kTile, tiles_w_); },
-                 [&](int k) { return ArrayMap(v + k * point_stride, tiles_w_); });
+      for (int g = 0; g < groups; ++g) {
+        input_tiles(rows + g * kGroup * kTile, row_stride, std::min(kGroup, tiles_w_ - g * kGroup),
+                    out + g * kGroup, stride);
       }
     }
   }
@@ -236,7 +267,7 @@ void Winograd3x3::input_transform(const Tensor& x, const Band& band, Workspace& 
 void Winograd3x3::output_transform(const Band& band, Workspace& work, Tensor& y) const {
   const WinogradPlan& plan = *plan_;
   const Eigen::Index tiles = Eigen::Index(band.tile_rows) * tiles_w_;
-  const Eigen::Index point_stride = Eigen::Index(out_) * tiles;
+  const Eigen::Index stride = point_stride(out_, tiles);
   // Groups of 16 tiles; the last reads past its tile row (the buffer has the slack) and its
   // extra columns are not stored.
   const int groups = (tiles_w_ + kGroup - 1) / kGroup;
@@ -247,7 +278,7 @@ void Winograd3x3::output_transform(const Band& band, Workspace& work, Tensor& y)
       const float* products =
           work.products.data() + Eigen::Index(o) * tiles + Eigen::Index(tr) * tiles_w_;
       for (int g = 0; g < groups; ++g)
-        output_tiles(products + g * kGroup, point_stride, lines + g * kGroup * kTile, line_w);
+        output_tiles(products + g * kGroup, stride, lines + g * kGroup * kTile, line_w);
       for (int r = 0; r < kTile; ++r) {
         const int i = (band.first_tile_row + tr) * kTile + r;
         if (i >= plan.out_h) break;
@@ -324,7 +355,6 @@ void Winograd3x3::correlate(const Tensor& x, const WinogradPlan& plan, Tensor& y
       bands_.push_back({b, ty, std::min(tile_rows, tiles_h_ - ty)});
   }
   const size_t band_tiles = size_t(tile_rows) * tiles_w_;
-  const size_t phase_stride = size_t(tiles_w_ + 1) * kTile;
 #pragma omp parallel for schedule(dynamic) if (bands_.size() > 1)
   for (size_t j = 0; j < bands_.size(); ++j) {
     const Band& band = bands_[j];
@@ -335,18 +365,14 @@ void Winograd3x3::correlate(const Tensor& x, const WinogradPlan& plan, Tensor& y
     const auto grow = [](std::vector<float>& buffer, size_t size) {
       if (buffer.size() < size) buffer.resize(size);
     };
-    grow(work.rows, kInputTile * phase_stride);
-    grow(work.row_transform, kInputTile * phase_stride);
-    grow(work.deinterleaved, kTile * size_t(tiles_w_ + 1));
-    grow(work.transformed, kPoints * size_t(in_) * band_tiles);
-    grow(work.products, kPoints * size_t(out_) * band_tiles + kGroup);
+    grow(work.rows, kInputTile * size_t(input_row_stride(tiles_w_)));
+    grow(work.transformed, kPoints * size_t(point_stride(in_, Eigen::Index(band_tiles))));
+    grow(work.products, kPoints * size_t(point_stride(out_, Eigen::Index(band_tiles))) + kGroup);
     grow(work.lines, kTile * size_t((tiles_w_ + kGroup - 1) / kGroup * kGroup) * kTile);
     const Eigen::Index tiles = Eigen::Index(band.tile_rows) * tiles_w_;
-#if defined(MESHINV_BF16_KERNELS)
     if (precision_ == Precision::bf16 &&
         work.packed_transformed.size() < bf16::packed_right_words(in_, int(band_tiles)))
       work.packed_transformed.resize(bf16::packed_right_words(in_, int(band_tiles)));
-#endif
     input_transform(x, band, work);
     channel_sums(tiles, work);
     output_transform(band, work, y);

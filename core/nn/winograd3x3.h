@@ -56,7 +56,7 @@ class Winograd3x3 {
 
  private:
   struct Workspace {
-    std::vector<float> rows, row_transform, deinterleaved, transformed, products, lines;
+    std::vector<float> rows, transformed, products, lines;
     std::vector<uint32_t> packed_transformed;  // one V_k in bf16 pairs
   };
   struct Band {

@@ -10,6 +10,8 @@ TEST_CASE("a build without the bf16 kernels never offers them") {
 #include <random>
 #include <vector>
 
+#include "core/nn/precision.h"
+
 #include "core/nn/bf16_products.h"
 
 using namespace meshinv::nn;
@@ -94,4 +96,3 @@ TEST_CASE("bf16 rounding is to the nearest value, ties to even") {
   CHECK(bf16::round_to_bf16(1.0f + 1.0f / 200.0f) == 1.0f + 1.0f / 128.0f);
   CHECK(bf16::round_to_bf16(-3.0f) == -3.0f);
 }
-#endif
