@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "geometry/error.h"
+
 namespace meshinv::nn {
 
 BatchNorm::BatchNorm(const std::string& name, int channels, bool affine)
@@ -76,7 +78,7 @@ void BatchNorm::forward(const Tensor& x, Tensor& y) {
     }
   } else {
     mean = running_mean.flat();
-    inverse_std_ = (running_var.flat().array() + kBatchNormEpsilon).sqrt().inverse();
+    inverse_std_ = running_inverse_std();
   }
   normalized_.resize(x.shape());
   y.resize(x.shape());
@@ -94,6 +96,22 @@ void BatchNorm::forward(const Tensor& x, Tensor& y) {
       out = normalized;
     }
   }
+}
+
+Eigen::VectorXf BatchNorm::running_inverse_std() const {
+  return (running_var.flat().array() + kBatchNormEpsilon).sqrt().inverse();
+}
+
+Tensor& BatchNorm::begin_fused_forward(const Shape& shape) {
+  if (training || affine_) {
+    throw Error(running_mean_name +
+                ": only an inference-mode batch norm without affine part fuses into its producer");
+  }
+  check_shape(running_mean, {shape.c, 1, 1, 1}, running_mean_name + " (channels of the input)");
+  forward_was_training_ = false;
+  inverse_std_ = running_inverse_std();
+  normalized_.resize(shape);
+  return normalized_;
 }
 
 void BatchNorm::backward(const Tensor& dy, Tensor& dx, bool weight_gradients) {

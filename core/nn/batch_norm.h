@@ -29,6 +29,11 @@ class BatchNorm {
   // training the gradient flows through the batch statistics.
   void backward(const Tensor& dy, Tensor& dx, bool weight_gradients);
 
+  // For an inference-mode forward that the layer producing x fuses into its store
+  // (WinogradEpilogue; no affine part): records what forward() would for an x of `shape`, so
+  // backward() and inverse_std() work as after it, and returns x̂'s tensor for the producer to
+  // write.
+  Tensor& begin_fused_forward(const Shape& shape);
   // The normalised input x̂ of the last forward (before the affine part).
   const Tensor& normalized() const { return normalized_; }
   int channels() const { return channels_; }
@@ -52,6 +57,7 @@ class BatchNorm {
   Eigen::VectorXf inverse_std_;  // per channel, of the statistics the last forward used
   double count_ = 0;             // values per channel in the last training forward, every rank's
 
+  Eigen::VectorXf running_inverse_std() const;
   // Per channel Σ x, or Σ (x − shift)² with a shift, over this rank's batch.
   Eigen::VectorXd channel_sums(const Tensor& x, const Eigen::VectorXd* shift) const;
   void sum_over_ranks(Eigen::VectorXd& sums) const;

@@ -30,6 +30,24 @@ void ConditionalBatchNorm::forward(const Tensor& x, const Tensor& code, Tensor& 
   }
 }
 
+WinogradEpilogue ConditionalBatchNorm::leaky_relu_epilogue(const Tensor& code, const Shape& shape,
+                                                           float slope, const Tensor* residual) {
+  fc_gamma.forward(code, gamma_);
+  fc_beta.forward(code, beta_);
+  check_shape(gamma_, {shape.n, shape.c, 1, 1}, norm.running_mean_name + " (input of the CBN)");
+  scale_.resize(gamma_.shape());
+  scale_.flat() = gamma_.flat().array() + 1.0f;
+  WinogradEpilogue epilogue;
+  epilogue.normalized = &norm.begin_fused_forward(shape);
+  epilogue.mean = norm.running_mean.data();
+  epilogue.inverse_std = norm.inverse_std().data();
+  epilogue.scale = scale_.data();
+  epilogue.shift = beta_.data();
+  epilogue.slope = slope;
+  epilogue.residual = residual;
+  return epilogue;
+}
+
 void ConditionalBatchNorm::backward(const Tensor& dy, Tensor& dx, Tensor& code_gradient,
                                     bool weight_gradients) {
   const Tensor& xhat = norm.normalized();
@@ -65,7 +83,6 @@ void ConditionalBatchNorm::leaky_relu_backward(const Tensor& activated, const Te
   // is dy through the LeakyReLU.
   const Tensor& xhat = norm.normalized();
   check_shape(dy, xhat.shape(), norm.running_mean_name + " output gradient");
-  check_shape(activated, xhat.shape(), norm.running_mean_name + " activation");
   const int c = dy.c();
   const Eigen::Index plane = dy.plane_size();
   const int planes = dy.n() * c;
@@ -75,12 +92,13 @@ void ConditionalBatchNorm::leaky_relu_backward(const Tensor& activated, const Te
   const Eigen::VectorXf& inverse_std = norm.inverse_std();
 #pragma omp parallel for schedule(static) if (dy.size() > (1 << 16))
   for (int p = 0; p < planes; ++p) {
-    const auto a = Eigen::Map<const Eigen::ArrayXf>(activated.data() + p * plane, plane);
     const auto upstream = Eigen::Map<const Eigen::ArrayXf>(dy.data() + p * plane, plane);
     const auto normalized = Eigen::Map<const Eigen::ArrayXf>(xhat.data() + p * plane, plane);
     auto out = Eigen::Map<Eigen::ArrayXf>(dx.data() + p * plane, plane);
-    // g first, then the sums and the scale while the plane is still in cache.
-    out = (a > 0.0f).select(upstream, slope * upstream);
+    // g first (the activation's input as forward computed it), then the sums and the scale
+    // while the plane is still in cache.
+    const auto activation_input = normalized * (1.0f + gamma_.data()[p]) + beta_.data()[p];
+    out = (activation_input > 0.0f).select(upstream, slope * upstream);
     gamma_gradient_.data()[p] = (out * normalized).sum();
     beta_gradient_.data()[p] = out.sum();
     out *= (1.0f + gamma_.data()[p]) * inverse_std[p % c];

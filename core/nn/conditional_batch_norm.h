@@ -6,6 +6,7 @@
 
 #include "core/nn/batch_norm.h"
 #include "core/nn/linear.h"
+#include "core/nn/winograd3x3.h"
 
 namespace meshinv::nn {
 
@@ -21,9 +22,17 @@ class ConditionalBatchNorm {
   // zeroes once: every CBN of a network adds to it). With `weight_gradients`, also the Linear
   // layers' parameter gradients.
   void backward(const Tensor& dy, Tensor& dx, Tensor& code_gradient, bool weight_gradients);
-  // backward() of LeakyReLU(slope) ∘ CBN: dy is the gradient of the activation, whose output
-  // (`activated`, the same sign as its input) tells where the slope applies. After an
-  // inference-mode forward, one pass over the tensors instead of five (the inversion's case).
+  // Inference mode, fused into the convolution that produces x (Conv2d::fuses_epilogue, x of
+  // `shape`): computes γ(code) and β(code) and returns the epilogue that applies this CBN, then
+  // LeakyReLU(slope), then adds `residual` (when not null) as the convolution stores x. Backward
+  // then works as after forward() and LeakyReLU.
+  WinogradEpilogue leaky_relu_epilogue(const Tensor& code, const Shape& shape, float slope,
+                                       const Tensor* residual);
+  // backward() of LeakyReLU(slope) ∘ CBN: dy is the gradient of the activation. In training its
+  // output (`activated`, the same sign as its input) tells where the slope applies. After an
+  // inference-mode forward, one pass over the tensors instead of five (the inversion's case),
+  // which recomputes the activation's input from x̂ instead of reading `activated` (a fused
+  // forward that adds a residual keeps no activation).
   void leaky_relu_backward(const Tensor& activated, const Tensor& dy, float slope, Tensor& dx,
                            Tensor& code_gradient, bool weight_gradients);
 
@@ -35,6 +44,7 @@ class ConditionalBatchNorm {
 
  private:
   Tensor gamma_, beta_;                         // N × C
+  Tensor scale_;                                // 1 + γ, N × C (fused forward)
   Tensor gamma_gradient_, beta_gradient_;       // N × C
   Tensor normalized_gradient_, code_gradient_;  // dL/dx̂ (N × C × H × W), one layer's dL/dw
   Tensor activation_gradient_;                  // dL/dCBN output (training-mode path)

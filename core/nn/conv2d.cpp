@@ -95,6 +95,10 @@ bool Conv2d::uses_winograd(const Shape& input) const {
          Eigen::Index(input.h) * input.w >= kWinogradMinPlane;
 }
 
+bool Conv2d::fuses_epilogue(const Shape& input) const {
+  return uses_winograd(input) && !options_.bias;
+}
+
 void Conv2d::plan_winograd(const Shape& input) {
   if (input.h == winograd_input_.h && input.w == winograd_input_.w) return;
   winograd_input_ = input;
@@ -246,8 +250,10 @@ void Conv2d::scatter_columns(const float* column_gradient, const Band& band,
   }
 }
 
-void Conv2d::forward(const Tensor& x, Tensor& y) {
+void Conv2d::forward(const Tensor& x, Tensor& y, const WinogradEpilogue* epilogue) {
   check_input(x.shape());
+  if (epilogue && !fuses_epilogue(x.shape()))
+    throw Error(weight.name + ": an epilogue needs a Winograd layer without bias");
   input_ = &x;
   if (space_to_depth_applies(options_)) {
     output_ = output_shape(x.shape());
@@ -267,7 +273,7 @@ void Conv2d::forward(const Tensor& x, Tensor& y) {
   if (uses_winograd(x.shape())) {
     plan_winograd(x.shape());
     winograd_forward_.set_kernel(weight.value, false);
-    winograd_forward_.correlate(x, forward_plan_, y);
+    winograd_forward_.correlate(x, forward_plan_, y, epilogue);
     if (options_.bias) {
       for (int b = 0; b < y.n(); ++b)
         Eigen::Map<MatrixXfR>(y.sample(b), out_, y.plane_size()).colwise() += bias.value.flat();

@@ -45,8 +45,11 @@ class Conv2d {
 
   // x: N × in × H × W → y: N × out × Ho × Wo with
   // Ho = (H + 2·pad_h − dilation_h·(kernel_h − 1) − 1)/stride_h + 1 (likewise Wo). Caches &x for
-  // backward: x must stay alive and unchanged until then.
-  void forward(const Tensor& x, Tensor& y);
+  // backward: x must stay alive and unchanged until then. With an epilogue (only where
+  // fuses_epilogue(x.shape())), y holds the epilogue's output instead of the convolution's.
+  void forward(const Tensor& x, Tensor& y, const WinogradEpilogue* epilogue = nullptr);
+  // Whether forward can apply an epilogue for this input: Winograd layers without a bias.
+  bool fuses_epilogue(const Shape& input) const;
   // For dy (N × out × Ho × Wo): writes the input gradient into *dx (skipped when null) and, when
   // `weight_gradients`, adds dL/dW and dL/db to the parameters' gradients.
   void backward(const Tensor& dy, Tensor* dx, bool weight_gradients);

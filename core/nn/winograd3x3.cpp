@@ -55,7 +55,39 @@ inline void input_1d(const Input& d, const Output& v) {
   v(5) = 4.0f * d(1) - 5.0f * d(3) + d(5);
 }
 
+// The epilogue on the `count` results r of one line of output channel o, whose per-sample
+// constants are at `sample_channel` (b·O + o). Two loops rather than a test per element, so
+// that each vectorises.
+void apply_epilogue(const WinogradEpilogue& e, int sample_channel, int o, const float* r, int count,
+                    float* normalized, float* y, const float* residual) {
+  const float mean = e.mean[o], inverse_std = e.inverse_std[o];
+  const float scale = e.scale[sample_channel], shift = e.shift[sample_channel], slope = e.slope;
+  // The same operations in the same order as BatchNorm::forward, ConditionalBatchNorm::forward
+  // and leaky_relu, so the fused path rounds as the separate passes do.
+  const auto activation = [&](int j) {
+    const float xhat = (r[j] - mean) * inverse_std;
+    normalized[j] = xhat;
+    const float a = xhat * scale + shift;
+    return a > 0.0f ? a : slope * a;
+  };
+  if (residual) {
+    for (int j = 0; j < count; ++j) y[j] = activation(j) + residual[j];
+  } else {
+    for (int j = 0; j < count; ++j) y[j] = activation(j);
+  }
+}
+
 }  // namespace
+
+void Winograd3x3::check_epilogue(const WinogradEpilogue& epilogue, const Tensor& y) const {
+  if (!identity_destination_)
+    throw Error("winograd: an epilogue needs a plan that stores each column in its own");
+  if (!epilogue.normalized || epilogue.normalized->shape() != y.shape() ||
+      (epilogue.residual && epilogue.residual->shape() != y.shape())) {
+    throw Error("winograd: the epilogue's tensors must have the output's shape " +
+                y.shape().to_string());
+  }
+}
 
 void Winograd3x3::set_kernel(const Tensor& weight, bool adjoint) {
   const Shape s = weight.shape();
@@ -141,13 +173,9 @@ void Winograd3x3::input_transform(const Tensor& x, const Band& band, Workspace& 
 }
 
 void Winograd3x3::output_transform(const Band& band, Workspace& work, Tensor& y) const {
-  const WinogradPlan& plan = *plan_;
   const int line_w = tiles_w_ * kTile;
   const Eigen::Index tiles = Eigen::Index(band.tile_rows) * tiles_w_;
   const Eigen::Index point_stride = Eigen::Index(out_) * tiles;
-  bool identity = true;
-  for (int j = 0; j < plan.out_w && identity; ++j)
-    identity = plan.destination[size_t(j)] == j && !plan.accumulate[size_t(j)];
   float* z = work.deinterleaved.data();  // 6 × 4 × tiles_w: Aᵀ along the second index
   float* lines = work.lines.data();      // 4 × line_w
   for (int o = 0; o < out_; ++o) {
@@ -192,35 +220,56 @@ void Winograd3x3::output_transform(const Band& band, Workspace& work, Tensor& y)
           line[4 * t + 3] = q3[t];
         }
       }
-      for (int r = 0; r < kTile; ++r) {
-        const int i = (band.first_tile_row + tr) * kTile + r;
-        if (i >= plan.out_h) break;
-        const float* line = lines + r * line_w;
-        float* destination = y.plane(band.sample, o) + Eigen::Index(i) * y.w();
-        if (identity) {
-          std::memcpy(destination, line, sizeof(float) * size_t(plan.out_w));
-          continue;
-        }
-        for (int j = 0; j < plan.out_w; ++j) {
-          const int d = plan.destination[size_t(j)];
-          if (d >= 0 && !plan.accumulate[size_t(j)]) destination[d] = line[j];
-        }
-        for (int j = 0; j < plan.out_w; ++j) {
-          const int d = plan.destination[size_t(j)];
-          if (d >= 0 && plan.accumulate[size_t(j)]) destination[d] += line[j];
-        }
-      }
+      store_lines(band, tr, o, lines, y);
     }
   }
 }
 
-void Winograd3x3::correlate(const Tensor& x, const WinogradPlan& plan, Tensor& y) {
+void Winograd3x3::store_lines(const Band& band, int tile_row, int o, const float* lines,
+                              Tensor& y) const {
+  const WinogradPlan& plan = *plan_;
+  const int line_w = tiles_w_ * kTile;
+  for (int r = 0; r < kTile; ++r) {
+    const int i = (band.first_tile_row + tile_row) * kTile + r;
+    if (i >= plan.out_h) break;
+    const float* line = lines + r * line_w;
+    const Eigen::Index offset = Eigen::Index(i) * y.w();
+    float* destination = y.plane(band.sample, o) + offset;
+    if (epilogue_) {
+      const Tensor* residual = epilogue_->residual;
+      apply_epilogue(*epilogue_, band.sample * out_ + o, o, line, plan.out_w,
+                     epilogue_->normalized->plane(band.sample, o) + offset, destination,
+                     residual ? residual->plane(band.sample, o) + offset : nullptr);
+      continue;
+    }
+    if (identity_destination_) {
+      std::memcpy(destination, line, sizeof(float) * size_t(plan.out_w));
+      continue;
+    }
+    for (int j = 0; j < plan.out_w; ++j) {
+      const int d = plan.destination[size_t(j)];
+      if (d >= 0 && !plan.accumulate[size_t(j)]) destination[d] = line[j];
+    }
+    for (int j = 0; j < plan.out_w; ++j) {
+      const int d = plan.destination[size_t(j)];
+      if (d >= 0 && plan.accumulate[size_t(j)]) destination[d] += line[j];
+    }
+  }
+}
+
+void Winograd3x3::correlate(const Tensor& x, const WinogradPlan& plan, Tensor& y,
+                            const WinogradEpilogue* epilogue) {
   if (x.c() != in_ || y.c() != out_ || y.n() != x.n() || y.h() != plan.out_h) {
     throw Error("winograd: input " + x.shape().to_string() + " and output " +
                 y.shape().to_string() + " do not fit the kernel (" + std::to_string(out_) + " × " +
                 std::to_string(in_) + ") and plan");
   }
   plan_ = &plan;
+  identity_destination_ = true;
+  for (int j = 0; j < plan.out_w && identity_destination_; ++j)
+    identity_destination_ = plan.destination[size_t(j)] == j && !plan.accumulate[size_t(j)];
+  if (epilogue) check_epilogue(*epilogue, y);
+  epilogue_ = epilogue;
   tiles_h_ = (plan.out_h + kTile - 1) / kTile;
   tiles_w_ = (plan.out_w + kTile - 1) / kTile;
   const auto extend = [](const std::vector<int>& map, int size) {

@@ -34,6 +34,22 @@ struct WinogradPlan {
   std::vector<char> accumulate;
 };
 
+// An inference-mode batch norm, per-sample affine map and LeakyReLU (ConditionalBatchNorm →
+// LeakyReLU, core/prior/res_block_up.h), and optionally a residual, applied to each result r of
+// output channel o in sample b as correlate stores it — so the result is written once instead of
+// being re-read and re-written by the separate passes:
+//   normalized = (r − mean[o]) · inverse_std[o]
+//   y = LeakyReLU(scale[b·O + o] · normalized + shift[b·O + o]) (+ residual)
+struct WinogradEpilogue {
+  const float* mean = nullptr;         // per output channel
+  const float* inverse_std = nullptr;  // per output channel
+  const float* scale = nullptr;        // per sample and output channel
+  const float* shift = nullptr;        // per sample and output channel
+  float slope = 0.0f;
+  Tensor* normalized = nullptr;      // the shape of y: what the batch norm's backward reads
+  const Tensor* residual = nullptr;  // the shape of y, or null; may be y itself
+};
+
 class Winograd3x3 {
  public:
   // weight: out × in × 3 × 3 (PyTorch layout). Keeps the 36 transformed matrices U_k: out × in,
@@ -45,8 +61,10 @@ class Winograd3x3 {
   // x: N × C × H × W with C the kernel's input count → y(b, o, i, destination[j]) =
   // Σ_c Σ_{a,e<3} g(o, c, a, e) · x(b, c, rows[i + a], columns[j + e]) for i < out_h, j < out_w.
   // y must already have shape N × O × out_h × W' (W' > every destination); columns of y that no
-  // result column assigns are left as they are.
-  void correlate(const Tensor& x, const WinogradPlan& plan, Tensor& y);
+  // result column assigns are left as they are. With an epilogue, y and epilogue->normalized
+  // receive its values instead; the plan must then store each result column in its own column.
+  void correlate(const Tensor& x, const WinogradPlan& plan, Tensor& y,
+                 const WinogradEpilogue* epilogue = nullptr);
 
   int in_channels() const { return in_; }
   int out_channels() const { return out_; }
@@ -61,6 +79,10 @@ class Winograd3x3 {
   };
   void input_transform(const Tensor& x, const Band& band, Workspace& work) const;
   void output_transform(const Band& band, Workspace& work, Tensor& y) const;
+  // Stores the four result lines (each tiles_w · 4 long) of tile row `tile_row` of a band for
+  // output channel o into y (through the plan's destinations, or the epilogue).
+  void store_lines(const Band& band, int tile_row, int o, const float* lines, Tensor& y) const;
+  void check_epilogue(const WinogradEpilogue& epilogue, const Tensor& y) const;
 
   int in_ = 0, out_ = 0;  // of the transformed kernel (swapped for an adjoint one)
   std::vector<float> source_weights_;
@@ -69,6 +91,8 @@ class Winograd3x3 {
   std::vector<float, Eigen::aligned_allocator<float>> kernel_;
   // Per call: tile counts, the extended gather maps (tiles·4 + 2 entries), the bands.
   const WinogradPlan* plan_ = nullptr;
+  bool identity_destination_ = true;  // result column j goes to y column j, assigned
+  const WinogradEpilogue* epilogue_ = nullptr;
   int tiles_h_ = 0, tiles_w_ = 0;
   std::vector<int> tile_rows_source_, tile_columns_source_;
   std::pair<int, int> copied_columns_;  // [begin, end) of padded columns gathered as one copy

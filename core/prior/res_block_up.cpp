@@ -17,6 +17,12 @@ nn::Conv2dOptions block_conv(int kernel) {
   return options;
 }
 
+// Whether `conv` applies `norm` and the LeakyReLU after it as it stores its output: in inference
+// mode, on the Winograd path. Elsewhere they run as separate passes.
+bool fuses(const nn::Conv2d& conv, const nn::ConditionalBatchNorm& norm, const nn::Shape& input) {
+  return !norm.norm.training && conv.fuses_epilogue(input);
+}
+
 }  // namespace
 
 ResBlockUp::ResBlockUp(const std::string& name, int in_channels, int out_channels, int code_dim)
@@ -31,24 +37,39 @@ ResBlockUp::ResBlockUp(const std::string& name, int in_channels, int out_channel
 }
 
 void ResBlockUp::forward(const nn::Tensor& x, const nn::Tensor& code, nn::Tensor& y) {
-  conv1.forward(x, hidden1_);
-  norm1.forward(hidden1_, code, activated1_);
-  // In place: a positive slope keeps the sign, so backward reads the activation's output.
-  nn::leaky_relu(activated1_, nn::kLeakyReluSlope, activated1_);
+  const nn::Shape hidden = conv1.output_shape(x.shape());
+  if (fuses(conv1, norm1, x.shape())) {
+    const nn::WinogradEpilogue epilogue =
+        norm1.leaky_relu_epilogue(code, hidden, nn::kLeakyReluSlope, nullptr);
+    conv1.forward(x, activated1_, &epilogue);
+  } else {
+    conv1.forward(x, hidden1_);
+    norm1.forward(hidden1_, code, activated1_);
+    // In place: a positive slope keeps the sign, so backward reads the activation's output.
+    nn::leaky_relu(activated1_, nn::kLeakyReluSlope, activated1_);
+  }
+  // The shortcut's output, or x, is the residual the second half adds to.
+  const nn::Tensor* residual = &x;
+  if (shortcut) {
+    shortcut->forward(x, y);
+    residual = &y;
+  }
+  if (fuses(conv2, norm2, hidden)) {
+    const nn::WinogradEpilogue epilogue =
+        norm2.leaky_relu_epilogue(code, conv2.output_shape(hidden), nn::kLeakyReluSlope, residual);
+    conv2.forward(activated1_, y, &epilogue);
+    return;
+  }
   conv2.forward(activated1_, hidden2_);
   norm2.forward(hidden2_, code, activated2_);
   nn::leaky_relu(activated2_, nn::kLeakyReluSlope, activated2_);
   y.resize(activated2_.shape());
-  if (shortcut) {
-    shortcut->forward(x, y);
-    y.flat() += activated2_.flat();
-  } else {
-    y.flat() = activated2_.flat() + x.flat();
-  }
+  y.flat() = activated2_.flat() + residual->flat();
 }
 
 void ResBlockUp::backward(const nn::Tensor& dy, nn::Tensor& dx, nn::Tensor& code_gradient,
                           bool weight_gradients) {
+  // After a fused forward activated2_ is stale: the inference-mode CBN backward does not read it.
   norm2.leaky_relu_backward(activated2_, dy, nn::kLeakyReluSlope, gradient_b_, code_gradient,
                             weight_gradients);
   conv2.backward(gradient_b_, &gradient_a_, weight_gradients);

@@ -37,7 +37,9 @@ class ResBlockUp {
 
  private:
   int in_, out_;
-  // conv1 output, CBN1 → LeakyReLU, conv2 output, CBN2 → LeakyReLU.
+  // conv1 output, CBN1 → LeakyReLU, conv2 output, CBN2 → LeakyReLU. Where a convolution fuses
+  // CBN → LeakyReLU into its store (inference mode, Winograd layers), its output and (for conv2)
+  // the activation are not kept.
   nn::Tensor hidden1_, activated1_, hidden2_, activated2_;
   nn::Tensor gradient_a_, gradient_b_;
 };
