@@ -5,7 +5,8 @@
 // The generator has no per-operation hooks, so this replays Generator::forward/backward step by
 // step (core/prior/generator.cpp, core/prior/res_block_up.cpp) with the same core/nn calls on the
 // same shapes and weight scales (ResBlockUp's layers are public; its forward and backward are
-// re-sequenced here, op by op), timing each call. The real Generator runs in the same process
+// re-sequenced here, op by op, Winograd convolutions with their fused CBN → LeakyReLU epilogue
+// as one operation), timing each call. The real Generator runs in the same process
 // for the end-to-end time the replay should add up to (the "replay / real" line).
 //
 // Bytes are an estimate: the tensors each call reads and writes once (float32), weights
@@ -142,25 +143,49 @@ struct Block {
     const std::string kind = conv_kind(conv, in) + " dx";
     p.time(name, kind, conv_bytes(conv, in, dy.shape()), [&] { conv.backward(dy, &dx, false); });
   }
+  // A Winograd convolution with CBN → LeakyReLU (and the residual) in its store, as
+  // ResBlockUp::forward runs it in inference mode: the conv's bytes, x̂ written, the residual read.
+  void fused_conv_forward(Profile& p, nn::Conv2d& conv, nn::ConditionalBatchNorm& norm,
+                          const nn::Tensor& in, const nn::Tensor& code, const nn::Tensor* residual,
+                          nn::Tensor& out) {
+    const nn::Shape shape = conv.output_shape(in.shape());
+    const std::string kind =
+        conv_kind(conv, in.shape()) + (residual ? " + CBN+LReLU+res" : " + CBN+LReLU") + " (fused)";
+    p.time(name, kind, conv_bytes(conv, in.shape(), shape) + (residual ? 2 : 1) * bytes(shape),
+           [&] {
+             const nn::WinogradEpilogue epilogue =
+                 norm.leaky_relu_epilogue(code, shape, nn::kLeakyReluSlope, residual);
+             conv.forward(in, out, &epilogue);
+           });
+  }
   void forward(Profile& p, const nn::Tensor& input, const nn::Tensor& code) {
     x = &input;
     prior::ResBlockUp& b = block;
-    conv_forward(p, b.conv1, input, hidden1);
-    p.time(name, "CBN", 2 * bytes(hidden1), [&] { b.norm1.forward(hidden1, code, activated1); });
-    p.time(name, "LeakyReLU", 2 * bytes(activated1),
-           [&] { nn::leaky_relu(activated1, nn::kLeakyReluSlope, activated1); });
+    const nn::Shape hidden = b.conv1.output_shape(input.shape());
+    if (b.conv1.fuses_epilogue(input.shape())) {
+      fused_conv_forward(p, b.conv1, b.norm1, input, code, nullptr, activated1);
+    } else {
+      conv_forward(p, b.conv1, input, hidden1);
+      p.time(name, "CBN", 2 * bytes(hidden1), [&] { b.norm1.forward(hidden1, code, activated1); });
+      p.time(name, "LeakyReLU", 2 * bytes(activated1),
+             [&] { nn::leaky_relu(activated1, nn::kLeakyReluSlope, activated1); });
+    }
+    const nn::Tensor* residual = &input;
+    if (b.shortcut) {
+      conv_forward(p, *b.shortcut, input, y);
+      residual = &y;
+    }
+    if (b.conv2.fuses_epilogue(hidden)) {
+      fused_conv_forward(p, b.conv2, b.norm2, activated1, code, residual, y);
+      return;
+    }
     conv_forward(p, b.conv2, activated1, hidden2);
     p.time(name, "CBN", 2 * bytes(hidden2), [&] { b.norm2.forward(hidden2, code, activated2); });
     p.time(name, "LeakyReLU", 2 * bytes(activated2),
            [&] { nn::leaky_relu(activated2, nn::kLeakyReluSlope, activated2); });
     y.resize(activated2.shape());
-    if (b.shortcut) {
-      conv_forward(p, *b.shortcut, input, y);
-      p.time(name, "residual add", 3 * bytes(y), [&] { y.flat() += activated2.flat(); });
-    } else {
-      p.time(name, "residual add", 3 * bytes(y),
-             [&] { y.flat() = activated2.flat() + input.flat(); });
-    }
+    p.time(name, "residual add", 3 * bytes(y),
+           [&] { y.flat() = activated2.flat() + residual->flat(); });
   }
   // dy → dx (into `dx`), code gradient accumulated.
   void backward(Profile& p, const nn::Tensor& dy, nn::Tensor& dx, nn::Tensor& code_gradient) {
