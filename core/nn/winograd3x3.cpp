@@ -170,266 +170,265 @@ void input_tiles(const float* rows, int row_stride, int count, float* transforme
         std::memcpy(out, &v[k1], sizeof(float) * size_t(count));
       }
     }
+  }
+}
 
-    // The epilogue on the `count` results r of one line of output channel o, whose per-sample
-    // constants are at `sample_channel` (b·O + o). Two loops rather than a test per element, so
-    // that each vectorises.
-    void apply_epilogue(const WinogradEpilogue& e, int sample_channel, int o, const float* r,
-                        int count, float* normalized, float* y, const float* residual) {
-      const float mean = e.mean[o], inverse_std = e.inverse_std[o];
-      const float scale = e.scale[sample_channel], shift = e.shift[sample_channel], slope = e.slope;
-      // The same operations in the same order as BatchNorm::forward, ConditionalBatchNorm::forward
-      // and leaky_relu, so the fused path rounds as the separate passes do.
-      const auto activation = [&](int j) {
-        const float xhat = (r[j] - mean) * inverse_std;
-        normalized[j] = xhat;
-        const float a = xhat * scale + shift;
-        return a > 0.0f ? a : slope * a;
-      };
-      if (residual) {
-        for (int j = 0; j < count; ++j) y[j] = activation(j) + residual[j];
-      } else {
-        for (int j = 0; j < count; ++j) y[j] = activation(j);
-      }
-    }
+// The epilogue on the `count` results r of one line of output channel o, whose per-sample
+// constants are at `sample_channel` (b·O + o). Two loops rather than a test per element, so
+// that each vectorises.
+void apply_epilogue(const WinogradEpilogue& e, int sample_channel, int o, const float* r, int count,
+                    float* normalized, float* y, const float* residual) {
+  const float mean = e.mean[o], inverse_std = e.inverse_std[o];
+  const float scale = e.scale[sample_channel], shift = e.shift[sample_channel], slope = e.slope;
+  // The same operations in the same order as BatchNorm::forward, ConditionalBatchNorm::forward
+  // and leaky_relu, so the fused path rounds as the separate passes do.
+  const auto activation = [&](int j) {
+    const float xhat = (r[j] - mean) * inverse_std;
+    normalized[j] = xhat;
+    const float a = xhat * scale + shift;
+    return a > 0.0f ? a : slope * a;
+  };
+  if (residual) {
+    for (int j = 0; j < count; ++j) y[j] = activation(j) + residual[j];
+  } else {
+    for (int j = 0; j < count; ++j) y[j] = activation(j);
+  }
+}
 
-  }  // namespace
+}  // namespace
 
-  void Winograd3x3::check_epilogue(const WinogradEpilogue& epilogue, const Tensor& y) const {
-    if (!identity_destination_)
-      throw Error("winograd: an epilogue needs a plan that stores each column in its own");
-    if (!epilogue.normalized || epilogue.normalized->shape() != y.shape() ||
-        (epilogue.residual && epilogue.residual->shape() != y.shape())) {
-      throw Error("winograd: the epilogue's tensors must have the output's shape " +
-                  y.shape().to_string());
+void Winograd3x3::check_epilogue(const WinogradEpilogue& epilogue, const Tensor& y) const {
+  if (!identity_destination_)
+    throw Error("winograd: an epilogue needs a plan that stores each column in its own");
+  if (!epilogue.normalized || epilogue.normalized->shape() != y.shape() ||
+      (epilogue.residual && epilogue.residual->shape() != y.shape())) {
+    throw Error("winograd: the epilogue's tensors must have the output's shape " +
+                y.shape().to_string());
+  }
+}
+
+void Winograd3x3::set_kernel(const Tensor& weight, bool adjoint, Precision precision) {
+  const Shape s = weight.shape();
+  if (s.h != 3 || s.w != 3) throw Error("winograd: the kernel must be 3 × 3, got " + s.to_string());
+  const size_t count = size_t(weight.size());
+  if (adjoint == adjoint_ && precision == precision_ && source_weights_.size() == count &&
+      std::memcmp(source_weights_.data(), weight.data(), count * sizeof(float)) == 0) {
+    return;
+  }
+  source_weights_.assign(weight.data(), weight.data() + count);
+  adjoint_ = adjoint;
+  precision_ = precision;
+  out_ = adjoint ? s.c : s.n;
+  in_ = adjoint ? s.n : s.c;
+  kernel_.resize(size_t(kPoints) * out_ * in_);
+  const size_t matrix = size_t(out_) * in_;
+  for (int o = 0; o < s.n; ++o) {
+    for (int c = 0; c < s.c; ++c) {
+      const float* w = weight.data() + (size_t(o) * s.c + c) * 9;
+      double g[9], u[kPoints];
+      for (int i = 0; i < 9; ++i) g[i] = adjoint ? w[8 - i] : w[i];
+      transform_kernel(g, u);
+      const size_t entry = adjoint ? size_t(c) * in_ + o : size_t(o) * in_ + c;
+      for (int k = 0; k < kPoints; ++k) kernel_[k * matrix + entry] = float(u[k]);
     }
   }
-
-  void Winograd3x3::set_kernel(const Tensor& weight, bool adjoint, Precision precision) {
-    const Shape s = weight.shape();
-    if (s.h != 3 || s.w != 3)
-      throw Error("winograd: the kernel must be 3 × 3, got " + s.to_string());
-    const size_t count = size_t(weight.size());
-    if (adjoint == adjoint_ && precision == precision_ && source_weights_.size() == count &&
-        std::memcmp(source_weights_.data(), weight.data(), count * sizeof(float)) == 0) {
-      return;
-    }
-    source_weights_.assign(weight.data(), weight.data() + count);
-    adjoint_ = adjoint;
-    precision_ = precision;
-    out_ = adjoint ? s.c : s.n;
-    in_ = adjoint ? s.n : s.c;
-    kernel_.resize(size_t(kPoints) * out_ * in_);
-    const size_t matrix = size_t(out_) * in_;
-    for (int o = 0; o < s.n; ++o) {
-      for (int c = 0; c < s.c; ++c) {
-        const float* w = weight.data() + (size_t(o) * s.c + c) * 9;
-        double g[9], u[kPoints];
-        for (int i = 0; i < 9; ++i) g[i] = adjoint ? w[8 - i] : w[i];
-        transform_kernel(g, u);
-        const size_t entry = adjoint ? size_t(c) * in_ + o : size_t(o) * in_ + c;
-        for (int k = 0; k < kPoints; ++k) kernel_[k * matrix + entry] = float(u[k]);
-      }
-    }
-    packed_kernel_.clear();
-    if (precision == Precision::bf16) {
-      packed_kernel_words_ = bf16::packed_left_words(out_, in_);
-      packed_kernel_.resize(kPoints * packed_kernel_words_);
-      for (int k = 0; k < kPoints; ++k) {
-        bf16::pack_left(kernel_.data() + k * matrix, out_, in_, in_,
-                        packed_kernel_.data() + k * packed_kernel_words_);
-      }
-    }
-  }
-
-  void Winograd3x3::channel_sums(Eigen::Index tiles, Workspace & work) const {
-    const size_t matrix = size_t(out_) * in_;
+  packed_kernel_.clear();
+  if (precision == Precision::bf16) {
+    packed_kernel_words_ = bf16::packed_left_words(out_, in_);
+    packed_kernel_.resize(kPoints * packed_kernel_words_);
     for (int k = 0; k < kPoints; ++k) {
-      float* products = work.products.data() + k * point_stride(out_, tiles);
-      const float* transformed = work.transformed.data() + k * point_stride(in_, tiles);
-      if (precision_ == Precision::bf16) {
-        bf16::pack_right(transformed, in_, int(tiles), int(tiles), work.packed_transformed.data());
-        bf16::multiply(packed_kernel_.data() + k * packed_kernel_words_, out_, in_,
-                       work.packed_transformed.data(), int(tiles), products, int(tiles));
-        continue;
-      }
-      MatrixMap(products, out_, tiles).noalias() =
-          ConstMatrixMap(kernel_.data() + k * matrix, out_, in_) *
-          ConstMatrixMap(transformed, in_, tiles);
+      bf16::pack_left(kernel_.data() + k * matrix, out_, in_, in_,
+                      packed_kernel_.data() + k * packed_kernel_words_);
     }
   }
+}
 
-  void Winograd3x3::input_transform(const Tensor& x, const Band& band, Workspace& work) const {
-    const int padded_w = tiles_w_ * kTile + 2;
-    const int groups = (tiles_w_ + kGroup - 1) / kGroup;
-    const int row_stride = input_row_stride(tiles_w_);
-    const Eigen::Index tiles = Eigen::Index(band.tile_rows) * tiles_w_;
-    const Eigen::Index stride = point_stride(in_, tiles);
-    const int* columns = tile_columns_source_.data();
-    const int begin = copied_columns_.first, end = copied_columns_.second;
-    for (int c = 0; c < in_; ++c) {
-      const float* plane = x.plane(band.sample, c);
-      for (int tr = 0; tr < band.tile_rows; ++tr) {
-        const int ty = band.first_tile_row + tr;
-        float* rows = work.rows.data();
-        for (int a = 0; a < kInputTile; ++a) {
-          float* row = rows + a * row_stride;
-          const int source = tile_rows_source_[size_t(ty * kTile + a)];
-          if (source < 0) {
-            std::fill(row, row + padded_w, 0.0f);
-            continue;
-          }
-          const float* in = plane + Eigen::Index(source) * x.w();
-          for (int j = 0; j < begin; ++j) row[j] = columns[j] >= 0 ? in[columns[j]] : 0.0f;
-          if (end > begin)
-            std::memcpy(row + begin, in + columns[begin], sizeof(float) * (end - begin));
-          for (int j = std::max(begin, end); j < padded_w; ++j)
-            row[j] = columns[j] >= 0 ? in[columns[j]] : 0.0f;
+void Winograd3x3::channel_sums(Eigen::Index tiles, Workspace& work) const {
+  const size_t matrix = size_t(out_) * in_;
+  for (int k = 0; k < kPoints; ++k) {
+    float* products = work.products.data() + k * point_stride(out_, tiles);
+    const float* transformed = work.transformed.data() + k * point_stride(in_, tiles);
+    if (precision_ == Precision::bf16) {
+      bf16::pack_right(transformed, in_, int(tiles), int(tiles), work.packed_transformed.data());
+      bf16::multiply(packed_kernel_.data() + k * packed_kernel_words_, out_, in_,
+                     work.packed_transformed.data(), int(tiles), products, int(tiles));
+      continue;
+    }
+    MatrixMap(products, out_, tiles).noalias() =
+        ConstMatrixMap(kernel_.data() + k * matrix, out_, in_) *
+        ConstMatrixMap(transformed, in_, tiles);
+  }
+}
+
+void Winograd3x3::input_transform(const Tensor& x, const Band& band, Workspace& work) const {
+  const int padded_w = tiles_w_ * kTile + 2;
+  const int groups = (tiles_w_ + kGroup - 1) / kGroup;
+  const int row_stride = input_row_stride(tiles_w_);
+  const Eigen::Index tiles = Eigen::Index(band.tile_rows) * tiles_w_;
+  const Eigen::Index stride = point_stride(in_, tiles);
+  const int* columns = tile_columns_source_.data();
+  const int begin = copied_columns_.first, end = copied_columns_.second;
+  for (int c = 0; c < in_; ++c) {
+    const float* plane = x.plane(band.sample, c);
+    for (int tr = 0; tr < band.tile_rows; ++tr) {
+      const int ty = band.first_tile_row + tr;
+      float* rows = work.rows.data();
+      for (int a = 0; a < kInputTile; ++a) {
+        float* row = rows + a * row_stride;
+        const int source = tile_rows_source_[size_t(ty * kTile + a)];
+        if (source < 0) {
+          std::fill(row, row + padded_w, 0.0f);
+          continue;
         }
-        float* out =
-            work.transformed.data() + Eigen::Index(c) * tiles + Eigen::Index(tr) * tiles_w_;
-        for (int g = 0; g < groups; ++g) {
-          input_tiles(rows + g * kGroup * kTile, row_stride,
-                      std::min(kGroup, tiles_w_ - g * kGroup), out + g * kGroup, stride);
-        }
+        const float* in = plane + Eigen::Index(source) * x.w();
+        for (int j = 0; j < begin; ++j) row[j] = columns[j] >= 0 ? in[columns[j]] : 0.0f;
+        if (end > begin)
+          std::memcpy(row + begin, in + columns[begin], sizeof(float) * (end - begin));
+        for (int j = std::max(begin, end); j < padded_w; ++j)
+          row[j] = columns[j] >= 0 ? in[columns[j]] : 0.0f;
+      }
+      float* out = work.transformed.data() + Eigen::Index(c) * tiles + Eigen::Index(tr) * tiles_w_;
+      for (int g = 0; g < groups; ++g) {
+        input_tiles(rows + g * kGroup * kTile, row_stride, std::min(kGroup, tiles_w_ - g * kGroup),
+                    out + g * kGroup, stride);
       }
     }
   }
+}
 
-  void Winograd3x3::output_transform(const Band& band, Workspace& work, Tensor& y) const {
-    const WinogradPlan& plan = *plan_;
-    const Eigen::Index tiles = Eigen::Index(band.tile_rows) * tiles_w_;
-    const Eigen::Index stride = point_stride(out_, tiles);
-    // Groups of 16 tiles; the last reads past its tile row (the buffer has the slack) and its
-    // extra columns are not stored.
-    const int groups = (tiles_w_ + kGroup - 1) / kGroup;
-    const int line_w = groups * kGroup * kTile;
-    float* lines = work.lines.data();  // 4 × line_w
-    for (int o = 0; o < out_; ++o) {
-      for (int tr = 0; tr < band.tile_rows; ++tr) {
-        const float* products =
-            work.products.data() + Eigen::Index(o) * tiles + Eigen::Index(tr) * tiles_w_;
-        for (int g = 0; g < groups; ++g)
-          output_tiles(products + g * kGroup, stride, lines + g * kGroup * kTile, line_w);
-        store_lines(band, tr, o, lines, line_w, y);
+void Winograd3x3::output_transform(const Band& band, Workspace& work, Tensor& y) const {
+  const WinogradPlan& plan = *plan_;
+  const Eigen::Index tiles = Eigen::Index(band.tile_rows) * tiles_w_;
+  const Eigen::Index stride = point_stride(out_, tiles);
+  // Groups of 16 tiles; the last reads past its tile row (the buffer has the slack) and its
+  // extra columns are not stored.
+  const int groups = (tiles_w_ + kGroup - 1) / kGroup;
+  const int line_w = groups * kGroup * kTile;
+  float* lines = work.lines.data();  // 4 × line_w
+  for (int o = 0; o < out_; ++o) {
+    for (int tr = 0; tr < band.tile_rows; ++tr) {
+      const float* products =
+          work.products.data() + Eigen::Index(o) * tiles + Eigen::Index(tr) * tiles_w_;
+      for (int g = 0; g < groups; ++g)
+        output_tiles(products + g * kGroup, stride, lines + g * kGroup * kTile, line_w);
+      store_lines(band, tr, o, lines, line_w, y);
+    }
+  }
+}
+
+std::vector<Winograd3x3::StoreRun> Winograd3x3::store_runs(const WinogradPlan& plan) {
+  std::vector<StoreRun> runs;
+  for (bool accumulate : {false, true}) {
+    for (int j = 0; j < plan.out_w; ++j) {
+      const int d = plan.destination[size_t(j)];
+      if (d < 0 || bool(plan.accumulate[size_t(j)]) != accumulate) continue;
+      if (!runs.empty() && runs.back().accumulate == accumulate &&
+          runs.back().from + runs.back().length == j && runs.back().to + runs.back().length == d) {
+        ++runs.back().length;
+      } else {
+        runs.push_back({j, d, 1, accumulate});
       }
     }
   }
+  return runs;
+}
 
-  std::vector<Winograd3x3::StoreRun> Winograd3x3::store_runs(const WinogradPlan& plan) {
-    std::vector<StoreRun> runs;
-    for (bool accumulate : {false, true}) {
-      for (int j = 0; j < plan.out_w; ++j) {
-        const int d = plan.destination[size_t(j)];
-        if (d < 0 || bool(plan.accumulate[size_t(j)]) != accumulate) continue;
-        if (!runs.empty() && runs.back().accumulate == accumulate &&
-            runs.back().from + runs.back().length == j &&
-            runs.back().to + runs.back().length == d) {
-          ++runs.back().length;
-        } else {
-          runs.push_back({j, d, 1, accumulate});
-        }
-      }
+void Winograd3x3::store_lines(const Band& band, int tile_row, int o, const float* lines, int line_w,
+                              Tensor& y) const {
+  const WinogradPlan& plan = *plan_;
+  for (int r = 0; r < kTile; ++r) {
+    const int i = (band.first_tile_row + tile_row) * kTile + r;
+    if (i >= plan.out_h) break;
+    const float* line = lines + r * line_w;
+    const Eigen::Index offset = Eigen::Index(i) * y.w();
+    float* destination = y.plane(band.sample, o) + offset;
+    if (epilogue_) {
+      const Tensor* residual = epilogue_->residual;
+      apply_epilogue(*epilogue_, band.sample * out_ + o, o, line, plan.out_w,
+                     epilogue_->normalized->plane(band.sample, o) + offset, destination,
+                     residual ? residual->plane(band.sample, o) + offset : nullptr);
+      continue;
     }
-    return runs;
-  }
-
-  void Winograd3x3::store_lines(const Band& band, int tile_row, int o, const float* lines,
-                                int line_w, Tensor& y) const {
-    const WinogradPlan& plan = *plan_;
-    for (int r = 0; r < kTile; ++r) {
-      const int i = (band.first_tile_row + tile_row) * kTile + r;
-      if (i >= plan.out_h) break;
-      const float* line = lines + r * line_w;
-      const Eigen::Index offset = Eigen::Index(i) * y.w();
-      float* destination = y.plane(band.sample, o) + offset;
-      if (epilogue_) {
-        const Tensor* residual = epilogue_->residual;
-        apply_epilogue(*epilogue_, band.sample * out_ + o, o, line, plan.out_w,
-                       epilogue_->normalized->plane(band.sample, o) + offset, destination,
-                       residual ? residual->plane(band.sample, o) + offset : nullptr);
-        continue;
-      }
-      for (const StoreRun& run : store_runs_) {
-        if (run.accumulate) {
-          for (int j = 0; j < run.length; ++j) destination[run.to + j] += line[run.from + j];
-        } else {
-          std::memcpy(destination + run.to, line + run.from, sizeof(float) * size_t(run.length));
-        }
+    for (const StoreRun& run : store_runs_) {
+      if (run.accumulate) {
+        for (int j = 0; j < run.length; ++j) destination[run.to + j] += line[run.from + j];
+      } else {
+        std::memcpy(destination + run.to, line + run.from, sizeof(float) * size_t(run.length));
       }
     }
   }
+}
 
-  void Winograd3x3::correlate(const Tensor& x, const WinogradPlan& plan, Tensor& y,
-                              const WinogradEpilogue* epilogue) {
-    if (x.c() != in_ || y.c() != out_ || y.n() != x.n() || y.h() != plan.out_h) {
-      throw Error("winograd: input " + x.shape().to_string() + " and output " +
-                  y.shape().to_string() + " do not fit the kernel (" + std::to_string(out_) +
-                  " × " + std::to_string(in_) + ") and plan");
+void Winograd3x3::correlate(const Tensor& x, const WinogradPlan& plan, Tensor& y,
+                            const WinogradEpilogue* epilogue) {
+  if (x.c() != in_ || y.c() != out_ || y.n() != x.n() || y.h() != plan.out_h) {
+    throw Error("winograd: input " + x.shape().to_string() + " and output " +
+                y.shape().to_string() + " do not fit the kernel (" + std::to_string(out_) + " × " +
+                std::to_string(in_) + ") and plan");
+  }
+  plan_ = &plan;
+  store_runs_ = store_runs(plan);
+  identity_destination_ = store_runs_.size() == 1 && store_runs_[0].from == 0 &&
+                          store_runs_[0].to == 0 && store_runs_[0].length == plan.out_w &&
+                          !store_runs_[0].accumulate;
+  if (epilogue) check_epilogue(*epilogue, y);
+  epilogue_ = epilogue;
+  tiles_h_ = (plan.out_h + kTile - 1) / kTile;
+  tiles_w_ = (plan.out_w + kTile - 1) / kTile;
+  const auto extend = [](const std::vector<int>& map, int size) {
+    std::vector<int> result(size_t(size), -1);
+    std::copy(map.begin(), map.begin() + std::min<ptrdiff_t>(ptrdiff_t(map.size()), size),
+              result.begin());
+    return result;
+  };
+  tile_rows_source_ = extend(plan.rows, tiles_h_ * kTile + 2);
+  tile_columns_source_ = extend(plan.columns, tiles_w_ * kTile + 2);
+  // The longest run of padded columns reading consecutive x columns: gathered as one copy.
+  copied_columns_ = {0, 0};
+  for (int j = 0; j < int(tile_columns_source_.size());) {
+    int k = j + 1;
+    if (tile_columns_source_[size_t(j)] >= 0) {
+      while (k < int(tile_columns_source_.size()) &&
+             tile_columns_source_[size_t(k)] == tile_columns_source_[size_t(k - 1)] + 1)
+        ++k;
+      if (k - j > copied_columns_.second - copied_columns_.first) copied_columns_ = {j, k};
     }
-    plan_ = &plan;
-    store_runs_ = store_runs(plan);
-    identity_destination_ = store_runs_.size() == 1 && store_runs_[0].from == 0 &&
-                            store_runs_[0].to == 0 && store_runs_[0].length == plan.out_w &&
-                            !store_runs_[0].accumulate;
-    if (epilogue) check_epilogue(*epilogue, y);
-    epilogue_ = epilogue;
-    tiles_h_ = (plan.out_h + kTile - 1) / kTile;
-    tiles_w_ = (plan.out_w + kTile - 1) / kTile;
-    const auto extend = [](const std::vector<int>& map, int size) {
-      std::vector<int> result(size_t(size), -1);
-      std::copy(map.begin(), map.begin() + std::min<ptrdiff_t>(ptrdiff_t(map.size()), size),
-                result.begin());
-      return result;
-    };
-    tile_rows_source_ = extend(plan.rows, tiles_h_ * kTile + 2);
-    tile_columns_source_ = extend(plan.columns, tiles_w_ * kTile + 2);
-    // The longest run of padded columns reading consecutive x columns: gathered as one copy.
-    copied_columns_ = {0, 0};
-    for (int j = 0; j < int(tile_columns_source_.size());) {
-      int k = j + 1;
-      if (tile_columns_source_[size_t(j)] >= 0) {
-        while (k < int(tile_columns_source_.size()) &&
-               tile_columns_source_[size_t(k)] == tile_columns_source_[size_t(k - 1)] + 1)
-          ++k;
-        if (k - j > copied_columns_.second - copied_columns_.first) copied_columns_ = {j, k};
-      }
-      j = k;
-    }
+    j = k;
+  }
 
-    const int threads = omp_get_max_threads();
-    int tile_rows = std::clamp(kTilesPerBand / tiles_w_, 1, tiles_h_);
-    // At least one band per thread where the rows allow it.
-    const int bands_wanted = (threads + x.n() - 1) / x.n();
-    tile_rows = std::min(tile_rows, std::max(1, (tiles_h_ + bands_wanted - 1) / bands_wanted));
-    bands_.clear();
-    for (int b = 0; b < x.n(); ++b) {
-      for (int ty = 0; ty < tiles_h_; ty += tile_rows)
-        bands_.push_back({b, ty, std::min(tile_rows, tiles_h_ - ty)});
-    }
-    const size_t band_tiles = size_t(tile_rows) * tiles_w_;
+  const int threads = omp_get_max_threads();
+  int tile_rows = std::clamp(kTilesPerBand / tiles_w_, 1, tiles_h_);
+  // At least one band per thread where the rows allow it.
+  const int bands_wanted = (threads + x.n() - 1) / x.n();
+  tile_rows = std::min(tile_rows, std::max(1, (tiles_h_ + bands_wanted - 1) / bands_wanted));
+  bands_.clear();
+  for (int b = 0; b < x.n(); ++b) {
+    for (int ty = 0; ty < tiles_h_; ty += tile_rows)
+      bands_.push_back({b, ty, std::min(tile_rows, tiles_h_ - ty)});
+  }
+  const size_t band_tiles = size_t(tile_rows) * tiles_w_;
 #pragma omp parallel for schedule(dynamic) if (bands_.size() > 1)
-    for (size_t j = 0; j < bands_.size(); ++j) {
-      const Band& band = bands_[j];
-      // One workspace per thread shared by every layer (they run one after another): the
-      // buffers are sized for the largest layer once instead of per layer object, and are not
-      // page-faulted afresh by each layer.
-      static thread_local Workspace work;
-      const auto grow = [](std::vector<float>& buffer, size_t size) {
-        if (buffer.size() < size) buffer.resize(size);
-      };
-      grow(work.rows, kInputTile * size_t(input_row_stride(tiles_w_)));
-      grow(work.transformed, kPoints * size_t(point_stride(in_, Eigen::Index(band_tiles))));
-      grow(work.products, kPoints * size_t(point_stride(out_, Eigen::Index(band_tiles))) + kGroup);
-      grow(work.lines, kTile * size_t((tiles_w_ + kGroup - 1) / kGroup * kGroup) * kTile);
-      const Eigen::Index tiles = Eigen::Index(band.tile_rows) * tiles_w_;
-      if (precision_ == Precision::bf16 &&
-          work.packed_transformed.size() < bf16::packed_right_words(in_, int(band_tiles)))
-        work.packed_transformed.resize(bf16::packed_right_words(in_, int(band_tiles)));
-      input_transform(x, band, work);
-      channel_sums(tiles, work);
-      output_transform(band, work, y);
-    }
+  for (size_t j = 0; j < bands_.size(); ++j) {
+    const Band& band = bands_[j];
+    // One workspace per thread shared by every layer (they run one after another): the
+    // buffers are sized for the largest layer once instead of per layer object, and are not
+    // page-faulted afresh by each layer.
+    static thread_local Workspace work;
+    const auto grow = [](std::vector<float>& buffer, size_t size) {
+      if (buffer.size() < size) buffer.resize(size);
+    };
+    grow(work.rows, kInputTile * size_t(input_row_stride(tiles_w_)));
+    grow(work.transformed, kPoints * size_t(point_stride(in_, Eigen::Index(band_tiles))));
+    grow(work.products, kPoints * size_t(point_stride(out_, Eigen::Index(band_tiles))) + kGroup);
+    grow(work.lines, kTile * size_t((tiles_w_ + kGroup - 1) / kGroup * kGroup) * kTile);
+    const Eigen::Index tiles = Eigen::Index(band.tile_rows) * tiles_w_;
+    if (precision_ == Precision::bf16 &&
+        work.packed_transformed.size() < bf16::packed_right_words(in_, int(band_tiles)))
+      work.packed_transformed.resize(bf16::packed_right_words(in_, int(band_tiles)));
+    input_transform(x, band, work);
+    channel_sums(tiles, work);
+    output_transform(band, work, y);
   }
+}
 
 }  // namespace meshinv::nn
