@@ -27,7 +27,9 @@ Json options_json(const reconstruction::ReconstructionMethod& method, const RunS
                {"limit", selection.limit},
                {"camera", selection.camera},
                {"mask", selection.mask},
-               {"seed", options.seed}};
+               {"seed", options.seed},
+               {"precision", nn::precision_name(method.precision())},
+               {"precision_requested", nn::precision_request_name(options.precision)}};
   if (method.kind() == inversion::InversionMethod::gan_inversion) {
     json["init_samples"] = options.init_samples;
     json["init_finalists"] = options.init_finalists;

@@ -8,6 +8,7 @@
 #include "core/inversion/camera_fine_tuning.h"
 #include "core/inversion/prepare_photo.h"
 #include "core/loss/loss_options.h"
+#include "core/nn/precision.h"
 #include "core/render/render_settings.h"
 #include "geometry/camera.h"
 
@@ -102,8 +103,11 @@ struct InversionOptions {
   // Whether the pose optimiser runs (camera_fine_tuning.h): by default on an estimated camera and
   // off on a given one; the reference fine-tunes both (§6).
   CameraFineTuning camera_fine_tuning = CameraFineTuning::automatic;
-  int threads = 0;  // renderer and losses; 0: OpenMP's default
+  int threads = 0;               // renderer and losses; 0: OpenMP's default
   RefinementOptions refinement;  // GAN inversion only (Inverter)
+  // The number format of the generator's products (core/nn/precision.h), resolved once when the
+  // Inverter is built; GAN inversion only: the no-prior baseline has no generator (all fp32).
+  nn::PrecisionRequest precision = nn::PrecisionRequest::automatic;
 };
 
 // Turns the feature-level term on with the VGG weights at `path` (read when the objective is

@@ -21,6 +21,7 @@ Inverter::Inverter(std::unique_ptr<prior::Generator> generator, const InversionO
       symmetry_(find_mirror_symmetry(extract_mesh_arrays(template_).vertices)),
       objective_(*generator_, template_, options_) {
   generator_->set_training(false);  // eval mode: BN running statistics (method-reference §6)
+  generator_->set_precision(nn::resolve_precision(options_.precision));
   if (options_.refinement.iterations > 0) {
     const prior::GeneratorConfig& config = generator_->config();
     refiner_ = std::make_unique<ShapeRefiner>(template_, config.mesh_resolution,
@@ -45,6 +46,7 @@ InversionResult Inverter::invert(const PreparedPhoto& photo,
 
   InversionResult result;
   result.class_index = class_index.value_or(-1);
+  result.precision = generator_->precision();
   result.input = photo;
   objective_.set_target(result.input);
   objective_.profile().reset();

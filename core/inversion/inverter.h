@@ -3,10 +3,10 @@
 // from the mask), z = the best of N random draws by the full objective (by default only among the
 // best few by the texture-free terms, see InversionOptions::init_finalists), then stages of joint
 // Adam updates of z and the camera (betas (0, 0.99), per-stage learning rates; the camera stays
-// fixed where InversionOptions::camera_fine_tuning says so: by default a given camera). The result is the last iterate, as in
-// the reference; then (ours) the shape is refined past the prior (shape_refinement.h) when
-// InversionOptions::refinement asks for iterations, and folds at the mirror plane are put back
-// (mirror_fold.h).
+// fixed where InversionOptions::camera_fine_tuning says so: by default a given camera). The result
+// is the last iterate, as in the reference; then (ours) the shape is refined past the prior
+// (shape_refinement.h) when InversionOptions::refinement asks for iterations, and folds at the
+// mirror plane are put back (mirror_fold.h).
 //
 // `Inverter` keeps the model, the renderer and every buffer for a batch of photos (building it
 // costs a model load).
@@ -34,7 +34,7 @@ class ShapeRefiner;
 // Seconds per phase of one photo.
 struct Timings {
   double prepare = 0, camera = 0, initialisation = 0, optimisation = 0, total = 0;
-  double screening = 0;  // the part of initialisation spent screening candidates
+  double screening = 0;   // the part of initialisation spent screening candidates
   double refinement = 0;  // the shape refinement after the optimisation (0 without)
 };
 
@@ -61,9 +61,9 @@ struct InversionResult {
   WeakPerspectiveCamera<float> initial_camera, camera;
   std::optional<CameraEstimate> camera_estimate;  // set when the camera was estimated
   bool camera_fine_tuned = false;  // the pose optimiser ran (InversionOptions::camera_fine_tuning)
-  LossTerms initial_losses;                       // of the chosen z with the initial camera
-  MatrixX3fR initial_vertices;                    // #V by 3: the shape of the chosen z
-  LossTerms final_losses;                         // of the returned state
+  LossTerms initial_losses;        // of the chosen z with the initial camera
+  MatrixX3fR initial_vertices;     // #V by 3: the shape of the chosen z
+  LossTerms final_losses;          // of the returned state
   int init_samples = 0;
   int init_finalists = 0;  // candidates the full objective scored (all of them without screening)
   std::vector<StageLog> stages;
@@ -78,14 +78,17 @@ struct InversionResult {
   int unfolded_mirror_pairs = 0;
   MatrixX3fR unfolded_vertices_before;
   std::vector<std::string> warnings;
+  // The generator's products (InversionOptions::precision resolved); fp32 for the baseline.
+  nn::Precision precision = nn::Precision::fp32;
   Timings timings;      // wall clock
   Timings cpu_timings;  // process CPU, all threads
 };
 
 class Inverter {
  public:
-  // Takes the model; builds the 16-ring template and the objective. Throws meshinv::Error for
-  // invalid options.
+  // Takes the model and sets its products' precision (nn::resolve_precision of options.precision);
+  // builds the 16-ring template and the objective. Throws meshinv::Error for invalid options or
+  // bf16 on a CPU without it.
   Inverter(std::unique_ptr<prior::Generator> generator, const InversionOptions& options);
   ~Inverter();
   // Inverts one pre-processed photo (prepare_photo). `class_index` follows the class rule

@@ -33,6 +33,10 @@ const Mesh& ReconstructionMethod::template_mesh() const {
   return inverter_ ? inverter_->template_mesh() : direct_->template_mesh();
 }
 
+nn::Precision ReconstructionMethod::precision() const {
+  return inverter_ ? inverter_->generator().precision() : nn::Precision::fp32;
+}
+
 const inversion::DirectFitOptions* ReconstructionMethod::direct_options() const {
   return direct_ ? &direct_->direct_options() : nullptr;
 }

@@ -30,6 +30,9 @@ class ReconstructionMethod {
   const Mesh& template_mesh() const;
   // The model file as the report names it; empty for the no-prior baseline.
   const ModelIdentity& model() const { return model_; }
+  // The generator's products (options().precision resolved when the model was loaded); fp32 for
+  // the baseline, which has no generator.
+  nn::Precision precision() const;
   // The baseline's own options, for the reconstruction's report; null for the GAN inversion.
   const inversion::DirectFitOptions* direct_options() const;
 

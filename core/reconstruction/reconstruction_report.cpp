@@ -44,6 +44,39 @@ Json feature_option(const inversion::InversionOptions& options) {
   return json;
 }
 
+// The options that shaped the result; `precision`: the generator's products as they ran,
+// `precision_requested`: as asked (auto resolves per machine, core/nn/precision.h).
+Json options_json(const inversion::InversionResult& r, const inversion::InversionOptions& options) {
+  const loss::LossOptions& l = options.losses;
+  return {{"image_size", options.image_size},
+          {"init_samples", options.init_samples},
+          {"init_finalists", r.init_finalists},
+          {"iterations", options.iterations},
+          {"seed", options.seed},
+          {"quaternion", options.quaternion_mode == QuaternionMode::raw ? "raw" : "normalized"},
+          {"precision", nn::precision_name(r.precision)},
+          {"precision_requested", nn::precision_request_name(options.precision)},
+          {"chamfer_mask", term_option(l.chamfer_mask)},
+          {"chamfer_texture_pixel", term_option(l.chamfer_texture_pixel)},
+          {"chamfer_texture_pixel_reverse", term_option(l.chamfer_texture_pixel_reverse)},
+          {"chamfer_texture_feature", feature_option(options)},
+          {"latent", term_option(l.latent)},
+          {"smoothness", term_option(l.smoothness)},
+          {"iou_mask", term_option(l.iou_mask)},
+          {"l1_mask", term_option(l.l1_mask)},
+          {"l1_texture", term_option(l.l1_texture)},
+          {"chamfer_texture_spatial_threshold", l.chamfer_texture.spatial_threshold},
+          {"chamfer_texture_spatial_offset", l.chamfer_texture.spatial_offset()},
+          {"camera_fine_tuning", inversion::camera_fine_tuning_name(options.camera_fine_tuning)},
+          {"refinement",
+           {{"iterations", options.refinement.iterations},
+            {"smoothness_weight", options.refinement.smoothness_weight},
+            {"residual_weight", options.refinement.residual_weight},
+            {"silhouette_weight", options.refinement.silhouette_weight},
+            {"learning_rate", options.refinement.learning_rate},
+            {"pose_learning_rate", options.refinement.pose_learning_rate}}}};
+}
+
 Json report_json(const inversion::InversionResult& r, const inversion::InversionOptions& options,
                  const std::string& photo, const std::string& model, const std::string& hash,
                  const prior::GeneratorConfig& config) {
@@ -67,7 +100,6 @@ Json report_json(const inversion::InversionResult& r, const inversion::Inversion
                        {"search_mask_loss", r.camera_estimate->search_loss},
                        {"refined_mask_loss", r.camera_estimate->refined_loss}};
   }
-  const loss::LossOptions& l = options.losses;
   return {
       {"method", inversion::inversion_method_name(r.method)},
       {"photo", photo},
@@ -104,32 +136,7 @@ Json report_json(const inversion::InversionResult& r, const inversion::Inversion
         {"optimisation", r.cpu_timings.optimisation},
         {"refinement", r.cpu_timings.refinement},
         {"total", r.cpu_timings.total}}},
-      {"options",
-       {{"image_size", options.image_size},
-        {"init_samples", options.init_samples},
-        {"init_finalists", r.init_finalists},
-        {"iterations", options.iterations},
-        {"seed", options.seed},
-        {"quaternion", options.quaternion_mode == QuaternionMode::raw ? "raw" : "normalized"},
-        {"chamfer_mask", term_option(l.chamfer_mask)},
-        {"chamfer_texture_pixel", term_option(l.chamfer_texture_pixel)},
-        {"chamfer_texture_pixel_reverse", term_option(l.chamfer_texture_pixel_reverse)},
-        {"chamfer_texture_feature", feature_option(options)},
-        {"latent", term_option(l.latent)},
-        {"smoothness", term_option(l.smoothness)},
-        {"iou_mask", term_option(l.iou_mask)},
-        {"l1_mask", term_option(l.l1_mask)},
-        {"l1_texture", term_option(l.l1_texture)},
-        {"chamfer_texture_spatial_threshold", l.chamfer_texture.spatial_threshold},
-        {"chamfer_texture_spatial_offset", l.chamfer_texture.spatial_offset()},
-        {"camera_fine_tuning", inversion::camera_fine_tuning_name(options.camera_fine_tuning)},
-        {"refinement",
-         {{"iterations", options.refinement.iterations},
-          {"smoothness_weight", options.refinement.smoothness_weight},
-          {"residual_weight", options.refinement.residual_weight},
-          {"silhouette_weight", options.refinement.silhouette_weight},
-          {"learning_rate", options.refinement.learning_rate},
-          {"pose_learning_rate", options.refinement.pose_learning_rate}}}}},
+      {"options", options_json(r, options)},
       {"warnings", r.warnings},
   };
 }

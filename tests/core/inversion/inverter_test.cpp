@@ -238,6 +238,22 @@ TEST_CASE("inversion rejects a missing or out-of-range class and bad options") {
                        doctest::Contains("iou_mask"), Error);
 }
 
+TEST_CASE("the inverter sets the generator's products to the resolved precision") {
+  InversionOptions options = fast_options();
+  const auto precision_of = [&options] {
+    return Inverter(test::small_inversion_generator(9), options).generator().precision();
+  };
+  CHECK(precision_of() == nn::resolve_precision(nn::PrecisionRequest::automatic));
+  options.precision = nn::PrecisionRequest::fp32;
+  CHECK(precision_of() == nn::Precision::fp32);
+  options.precision = nn::PrecisionRequest::bf16;
+  if (nn::bf16_products_available()) {
+    CHECK(precision_of() == nn::Precision::bf16);
+  } else {
+    CHECK_THROWS_WITH_AS(precision_of(), doctest::Contains("AVX512_BF16"), Error);
+  }
+}
+
 TEST_CASE("mask IoU is intersection over union of the two masks") {
   Image a(4, 1, 1), b(4, 1, 1);
   a.pixels = {1, 1, 0, 0};
@@ -248,8 +264,8 @@ TEST_CASE("mask IoU is intersection over union of the two masks") {
 }
 
 TEST_CASE("inversion keeps a given camera, fixed or by default, and still moves z") {
-  const Sample sample =
-      render_sample(*test::small_inversion_generator(6), prior::sample_latent(1, 8, 78, std::nullopt));
+  const Sample sample = render_sample(*test::small_inversion_generator(6),
+                                      prior::sample_latent(1, 8, 78, std::nullopt));
   const PreparedPhoto prepared = prepare_photo(sample.photo, sample.mask);
   const WeakPerspectiveCamera<float> start = perturbed(camera_in_crop(sample.camera, prepared));
   for (const CameraFineTuning policy : {CameraFineTuning::off, CameraFineTuning::automatic}) {
