@@ -452,6 +452,11 @@ add_test(NAME "cli: bundled prior reconstructs a held-out car" COMMAND bash
   ${PROJECT_SOURCE_DIR})
 set_tests_properties("cli: bundled prior reconstructs a held-out car" PROPERTIES
   ENVIRONMENT OMP_WAIT_POLICY=passive)
+add_test(NAME "cli: reconstruct --precision fp32|bf16|auto" COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct_precision.sh $<TARGET_FILE:meshinv>
+  ${MESHINV_TEST_SCRATCH_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties("cli: reconstruct --precision fp32|bf16|auto" PROPERTIES
+  ENVIRONMENT OMP_WAIT_POLICY=passive)
 
 # Issue 22's fault campaign: one script per finding, each failing on the code before its fix.
 foreach(finding f04_signals f05_atomic_commit f14_created_folders f15_batch_list)

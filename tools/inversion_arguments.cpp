@@ -4,6 +4,7 @@
 #include <string>
 #include <utility>
 
+#include "core/nn/precision.h"
 #include "core/reconstruction/default_model.h"
 #include "core/reconstruction/reconstruction_files.h"
 #include "geometry/error.h"
@@ -45,7 +46,7 @@ void refuse_other_method_options(const Arguments& args, bool no_prior) {
     }
   };
   if (no_prior) {
-    refuse({"model", "init-samples", "init-finalists", "raw-quaternion", "refine"},
+    refuse({"model", "init-samples", "init-finalists", "raw-quaternion", "refine", "precision"},
            " does not apply to --no-prior (there is no model)");
     refuse({"mask-loss", "texture-loss", "silhouette-weight", "fixed-camera", "fine-tune-camera"},
            " is an ablation of the GAN inversion, not of --no-prior");
@@ -85,6 +86,7 @@ const std::vector<OptionSpec>& inversion_option_specs() {
       {"smoothness-weight", true, "smoothness weight (5e-5 with --smoothness; --no-prior 1e-3)"},
       {"raw-quaternion", false, "reference quirk: optimise the quaternion unnormalised"},
       {"threads", true, "threads for rendering and losses (default: all)"},
+      {"precision", true, "generator products: fp32, bf16 (AVX512_BF16 CPUs) or auto (default)"},
   };
   return specs;
 }
@@ -171,6 +173,7 @@ inversion::InversionOptions read_inversion_options(const Arguments& args,
   }
   if (args.has("raw-quaternion")) options.quaternion_mode = QuaternionMode::raw;
   options.threads = args.get_int("threads", 0, 0, inversion::kMaxThreads);
+  options.precision = args.get_parsed("precision", nn::parse_precision_request, options.precision);
   inversion::validate(options);
   return options;
 }

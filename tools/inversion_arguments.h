@@ -44,9 +44,9 @@ struct MethodArguments {
 };
 
 // Throws meshinv::Error naming the option for an invalid value, or for an option of the other
-// method: the model's (--model, --init-samples, --init-finalists, --raw-quaternion) and the GAN
-// inversion's ablation switches with --no-prior (its objective has the Chamfer mask and texture
-// terms only, and refines its camera), the baseline's without it.
+// method: the model's (--model, --init-samples, --init-finalists, --raw-quaternion, --refine,
+// --precision) and the GAN inversion's ablation switches with --no-prior (its objective has the
+// Chamfer mask and texture terms only, and refines its camera), the baseline's without it.
 MethodArguments read_method_arguments(const Arguments& args);
 
 // The inversion's options given in `args` over `defaults` (the reference's unless a method has its

@@ -100,6 +100,8 @@ assert v['method_reconstruction'] == 'side_of_triangle_mesh', v
 assert r['summary']['mask_iou_input']['count'] == 3 and r['summary']['voxel_iou']['count'] == 3
 assert r['summary']['voxel_iou_exact']['count'] == 2
 assert r['seconds_per_item']['total']['mean'] > 0
+o = r['options']  # --precision: auto by default, resolved per machine
+assert o['precision_requested'] == 'auto' and o['precision'] in ('fp32', 'bf16'), o
 PY
 grep -q "| chicken | chicken |" eval/report.md || fail "report.md lacks the chicken row"
 grep -q "| missing | .*nothere.png" eval/report.md || fail "report.md lacks the skipped row"
@@ -135,6 +137,12 @@ grep -q "wrote sharded/shards/1-of-2.json" shard1.txt || fail "shard 1/2: $(cat 
   fail "the joined report differs from the unsharded one"
 "$py" -c "import json; r = json.load(open('sharded/report.json'))
 assert r['this_run']['shards'] == ['0/2', '1/2'], r['this_run']" || fail "the joined shards"
+# Nor shards whose generator products ran at another precision (a record edited to say so).
+mkdir -p other_precision/shards && cp sharded/shards/0-of-2.json other_precision/shards/
+"$py" -c "import json; r = json.load(open('sharded/shards/1-of-2.json'))
+r['header']['options']['precision'] = 'bf16' if r['header']['options']['precision'] == 'fp32' else 'fp32'
+json.dump(r, open('other_precision/shards/1-of-2.json', 'w'))" || fail "the edited shard record"
+expect_error "their options differ (.*\"precision\"" evaluate join other_precision
 # Shards of another run (here another seed) are not joined with these.
 "$meshinv" evaluate ds/manifest.csv "${fast[@]}" --seed 6 --shard 2/3 --quiet -o sharded \
   > /dev/null 2>&1 || fail "shard 2/3 exited $?"
