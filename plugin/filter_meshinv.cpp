@@ -30,6 +30,9 @@ constexpr char kTextureSize[] = "texture_size";
 constexpr char kFrame[] = "frame";
 // The choices of kFrame, in its enum's order (the default first).
 const char* const kFrames[] = {"upright", "photo", "canonical"};
+constexpr char kPrecision[] = "precision";
+// The choices of kPrecision, in its enum's order (the default first).
+const char* const kPrecisions[] = {"auto", "fp32", "bf16"};
 constexpr char kTexture[] = "texture";
 constexpr char kOutputFolder[] = "output_folder";
 constexpr char kOutputTexture[] = "output_texture";
@@ -223,6 +226,11 @@ void FilterMeshinvPlugin::initParameterSet(QAction* action, MeshDocument&,
                                    "Mesh frame",
                                    "upright: y up, front +z; photo: the solved camera's view; "
                                    "canonical: the model's own (cars: z up)."));
+      parameters.addParam(RichEnum(kPrecision, 0,
+                                   QStringList{kPrecisions[0], kPrecisions[1], kPrecisions[2]},
+                                   "Products precision",
+                                   "The generator's convolution products: bf16 (AVX512_BF16 "
+                                   "CPUs) or fp32; auto: fp32 for now. The rest is fp32."));
       parameters.addParam(RichString(kOutputFolder, "", "Output folder",
                                      "Where mesh, texture and report are written. Empty: "
                                      "<photo folder>/<photo name>_meshinv."));
@@ -295,6 +303,7 @@ bool FilterMeshinvPlugin::reconstruct(MeshDocument& document, const RichParamete
   request.texture_size = parameters.getInt(kTextureSize);
   request.frame = kFrames[parameters.getEnum(kFrame)];
   request.photo_texture = parameters.getEnum(kTexture) == 0;
+  request.precision = kPrecisions[parameters.getEnum(kPrecision)];
   request.output_folder = text(parameters.getString(kOutputFolder));
 
   const meshinv::facade::ReconstructResult result =

@@ -44,6 +44,11 @@ inversion::InversionOptions inversion_options(const ReconstructRequest& request)
     throw Error(std::string("iterations per stage: ") + error.what());
   }
   if (!request.vgg.empty()) inversion::use_vgg_weights(options, request.vgg);
+  try {
+    options.precision = nn::parse_precision_request(request.precision);
+  } catch (const Error& error) {
+    throw Error(std::string("products ") + error.what());
+  }
   if (!(request.reverse_texture_weight >= 0)) throw Error("the reverse texture weight must be ≥ 0");
   // 0 keeps the options as they are (the term off), so the report matches the CLI's default.
   if (request.reverse_texture_weight > 0) {

@@ -24,7 +24,7 @@ struct TexturedMesh {
 };
 
 struct ReconstructRequest {
-  std::string photo;     // RGB(A) image file
+  std::string photo;  // RGB(A) image file
   // Silhouette image; empty: the photo's alpha channel if not fully opaque, else segmented
   // (core/reconstruction/job_mask.h, the segmenter's default lookup).
   std::string mask;
@@ -36,7 +36,7 @@ struct ReconstructRequest {
   std::string iterations = "50,50,50,50";  // per stage, 1 to 4 comma-separated counts
   int init_samples = 500;                  // random z candidates scored for the start
   int refine_iterations = 100;  // shape refinement past the prior (0: none, the paper's method)
-  std::int64_t seed = 1234;                // of the z candidates and the Chamfer subsampling, ≥ 0
+  std::int64_t seed = 1234;     // of the z candidates and the Chamfer subsampling, ≥ 0
   // VGG-19 relu3_1 weights (tools/convert_vgg.py): the feature-level texture term, the
   // reference's objective; empty: that term is off.
   std::string vgg;
@@ -51,6 +51,9 @@ struct ReconstructRequest {
   // Frame of the written mesh and camera.json: "upright" (y up), "photo" (the solved camera's) or
   // "canonical" (the model's), as `reconstruct --frame` (core/reconstruction/output_frame.h).
   std::string frame = "upright";
+  // The generator's products: "fp32", "bf16" (AVX512_BF16 CPUs) or "auto", as `reconstruct
+  // --precision` (core/nn/precision.h).
+  std::string precision = "auto";
   std::string output_folder;  // every output file; empty: default_output_folder(photo)
 };
 

@@ -45,8 +45,10 @@ std::vector<std::string> reconstruction_summary(const JobOutcome& outcome,
       format("z: best of %d candidates", r.init_samples) +
           (r.class_index >= 0 ? format(", class %lld", static_cast<long long>(r.class_index))
                               : std::string()),
-      format("time %.1f s (camera %.1f s, z candidates %.1f s, optimisation %.1f s",
-             r.timings.total, r.timings.camera, r.timings.initialisation, r.timings.optimisation) +
+      format("time %.1f s, %s generator products (camera %.1f s, z candidates %.1f s, "
+             "optimisation %.1f s",
+             r.timings.total, nn::precision_name(r.precision).c_str(), r.timings.camera,
+             r.timings.initialisation, r.timings.optimisation) +
           (r.refinement ? format(", refinement %.1f s)", r.timings.refinement) : std::string(")")),
       format("mesh: %d vertices, %d faces", m.vertices, m.faces) +
           (m.closed ? ", closed" : ", not closed") +

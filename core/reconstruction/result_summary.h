@@ -9,7 +9,8 @@
 
 namespace meshinv::reconstruction {
 
-// Mask IoU, losses, camera, z, timings, the mesh's checks and where the files are (`folder`).
+// Mask IoU, losses, camera, z, timings with the generator products' precision, the mesh's
+// checks and where the files are (`folder`).
 std::vector<std::string> reconstruction_summary(const JobOutcome& outcome,
                                                 const std::string& folder);
 

@@ -97,6 +97,14 @@ TEST_CASE("facade reconstructs a textured mesh with wedge UVs and reports progre
   CHECK(std::any_of(result.summary.begin(), result.summary.end(), [](const std::string& line) {
     return line.rfind("texture: photo 32x32 (seen ", 0) == 0;  // the photo texture by default
   }));
+  CHECK(std::any_of(result.summary.begin(), result.summary.end(), [](const std::string& line) {
+    // precision auto by default: the time line says which ran
+    return line.find(", fp32 generator products (") != std::string::npos ||
+           line.find(", bf16 generator products (") != std::string::npos;
+  }));
+  const nlohmann::json report =
+      nlohmann::json::parse(std::ifstream(folder.file("out/report.json")));
+  CHECK(report["options"]["precision_requested"] == "auto");
   REQUIRE(!percents.empty());
   CHECK(percents.front() == 0);
   CHECK(percents.back() == 100);
@@ -141,6 +149,10 @@ TEST_CASE("facade reports bad input as a message and writes nothing") {
   request = fast_request(inputs, output);
   request.refine_iterations = -1;
   CHECK(error_of(request).find("refinement iterations") != std::string::npos);
+  request = fast_request(inputs, output);
+  request.precision = "fp16";
+  CHECK(error_of(request).find("products precision: expected fp32, bf16 or auto") !=
+        std::string::npos);
 }
 
 TEST_CASE("facade stops when the progress function says so") {
