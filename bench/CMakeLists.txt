@@ -50,3 +50,9 @@ target_link_libraries(segment_bench PRIVATE meshinv::segment benchmark::benchmar
 add_executable(generator_profile generator_profile.cpp)
 meshinv_target_warnings(generator_profile)
 target_link_libraries(generator_profile PRIVATE meshinv::core)
+
+# The z screening's CPU time by batch size, and whether every size scores the same (issue 23,
+# docs/performance.md "Fewer products").
+add_executable(screening_batch screening_batch.cpp)
+meshinv_target_warnings(screening_batch)
+target_link_libraries(screening_batch PRIVATE meshinv::core)

@@ -105,7 +105,9 @@ void Inverter::choose_initial_latent(const std::vector<std::int64_t>& classes,
     std::vector<double> score(static_cast<size_t>(count));
     for (int k = 0; k < count; ++k) {
       load(k);
-      const double total = objective_.evaluate_shape(candidate, classes, camera).total;
+      // One candidate per mesh-branch forward: batching them saves no measurable CPU and
+      // changes the scores in the last bits (docs/performance.md, "Fewer products").
+      const double total = objective_.evaluate_shapes(candidate, classes, camera)[0].total;
       score[size_t(k)] = std::isfinite(total) ? total : std::numeric_limits<double>::infinity();
       if (progress) progress({"init", k + 1, steps, score[size_t(k)]});
     }

@@ -93,12 +93,28 @@ void InversionObjective::run_generator(const nn::Tensor& z,
   vertices_ = decoder_.vertices(mesh_map_);
 }
 
-LossTerms InversionObjective::evaluate_shape(const nn::Tensor& z,
-                                             const std::vector<std::int64_t>& classes,
-                                             const WeakPerspectiveCamera<float>& camera) {
+std::vector<LossTerms> InversionObjective::evaluate_shapes(
+    const nn::Tensor& z, const std::vector<std::int64_t>& classes,
+    const WeakPerspectiveCamera<float>& camera) {
   if (!chamfer_.has_target()) throw Error("inversion objective: no target photo set");
+  const nn::Tensor& maps = generator_.forward_mesh(z, classes);
+  if (mesh_map_.channels != maps.c() || mesh_map_.height != maps.h() ||
+      mesh_map_.width != maps.w()) {
+    mesh_map_ = PlanarMap(maps.c(), maps.h(), maps.w());
+  }
+  std::vector<LossTerms> terms;
+  terms.reserve(size_t(z.n()));
+  for (int k = 0; k < z.n(); ++k) {
+    mesh_map_.values = Eigen::Map<const Eigen::VectorXf>(maps.sample(k), maps.sample_size());
+    terms.push_back(
+        shape_terms(Eigen::Map<const Eigen::VectorXf>(z.sample(k), z.sample_size()), camera));
+  }
+  return terms;
+}
+
+LossTerms InversionObjective::shape_terms(const Eigen::VectorXf& code,
+                                          const WeakPerspectiveCamera<float>& camera) {
   const loss::LossOptions& weights = options_.losses;
-  copy_map(generator_.forward_mesh(z, classes), mesh_map_);
   vertices_ = decoder_.vertices(mesh_map_);
   ndc_ = project(camera, vertices_, options_.quaternion_mode);
   LossTerms terms;
@@ -112,7 +128,7 @@ LossTerms InversionObjective::evaluate_shape(const nn::Tensor& z,
     add_silhouette_terms(terms, false);
   }
   if (weights.latent.enabled) {
-    terms.latent = loss::latent_loss(Eigen::Map<const Eigen::VectorXf>(z.data(), z.size())).value;
+    terms.latent = loss::latent_loss(code).value;
     terms.total += weights.latent.weight * terms.latent;
   }
   if (smoothness_) {

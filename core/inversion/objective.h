@@ -47,13 +47,16 @@ class InversionObjective {
   // Throws meshinv::Error before set_target() or for a class out of range.
   const ObjectiveValue& evaluate(const nn::Tensor& z, const std::vector<std::int64_t>& classes,
                                  const WeakPerspectiveCamera<float>& camera, bool gradient);
-  // The weighted terms that need no texture (the mask terms, latent, smoothness when on) at (z,
-  // class, camera), from the generator's mesh branch alone: a small fraction of evaluate()'s
-  // cost, for screening z candidates (a silhouette term renders, with a placeholder texture: the
-  // silhouette does not depend on it). `total` is their weighted sum (no texture term). Leaves
-  // vertices() and mesh_map() at z, texture() stale. Throws as evaluate().
-  LossTerms evaluate_shape(const nn::Tensor& z, const std::vector<std::int64_t>& classes,
-                           const WeakPerspectiveCamera<float>& camera);
+  // The weighted terms that need no texture (the mask terms, latent, smoothness when on) of each
+  // code in `z` (N × latent_dim; `classes`: one per code, or none for an unconditional model)
+  // under `camera`, from one batched forward of the generator's mesh branch alone: a small
+  // fraction of evaluate()'s cost, for screening z candidates (a silhouette term renders, with a
+  // placeholder texture: the silhouette does not depend on it). Each `total` is the weighted sum
+  // of its terms (no texture term). Leaves vertices() and mesh_map() at the last code, texture()
+  // stale. Throws as evaluate().
+  std::vector<LossTerms> evaluate_shapes(const nn::Tensor& z,
+                                         const std::vector<std::int64_t>& classes,
+                                         const WeakPerspectiveCamera<float>& camera);
   // Vertex positions of z (the generator's mesh branch alone), #V by 3.
   MatrixX3fR shape_of(const nn::Tensor& z, const std::vector<std::int64_t>& classes);
   // State of the last evaluate():
@@ -72,6 +75,8 @@ class InversionObjective {
 
  private:
   void run_generator(const nn::Tensor& z, const std::vector<std::int64_t>& classes);
+  // evaluate_shapes()' terms of one code, whose mesh map is in mesh_map_.
+  LossTerms shape_terms(const Eigen::VectorXf& code, const WeakPerspectiveCamera<float>& camera);
   // Adds the weighted soft-silhouette terms of the last render to `terms`; with `gradient`, their
   // d/d soft mask into soft_gradient_.
   void add_silhouette_terms(LossTerms& terms, bool gradient);

@@ -145,7 +145,7 @@ TEST_CASE(
   nn::Tensor z(1, 8);
   for (int k = 0; k < 12; ++k) {
     z.flat() = Eigen::Map<const Eigen::VectorXf>(candidates.sample(k), 8);
-    shape_score.push_back(objective.evaluate_shape(z, {kClass}, camera).total);
+    shape_score.push_back(objective.evaluate_shapes(z, {kClass}, camera)[0].total);
     full_score.push_back(objective.evaluate(z, {kClass}, camera, false).terms.total);
   }
   std::vector<int> order(12);
@@ -248,8 +248,8 @@ TEST_CASE("mask IoU is intersection over union of the two masks") {
 }
 
 TEST_CASE("inversion keeps a given camera, fixed or by default, and still moves z") {
-  const Sample sample =
-      render_sample(*test::small_inversion_generator(6), prior::sample_latent(1, 8, 78, std::nullopt));
+  const Sample sample = render_sample(*test::small_inversion_generator(6),
+                                      prior::sample_latent(1, 8, 78, std::nullopt));
   const PreparedPhoto prepared = prepare_photo(sample.photo, sample.mask);
   const WeakPerspectiveCamera<float> start = perturbed(camera_in_crop(sample.camera, prepared));
   for (const CameraFineTuning policy : {CameraFineTuning::off, CameraFineTuning::automatic}) {

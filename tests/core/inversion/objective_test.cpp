@@ -122,7 +122,7 @@ TEST_CASE("objective needs a target and reports non-finite vertices") {
   CHECK_FALSE(objective.evaluate(z, {1}, camera, true).finite);
 }
 
-TEST_CASE("objective evaluate_shape gives evaluate's texture-free terms from the mesh branch") {
+TEST_CASE("objective evaluate_shapes gives evaluate's texture-free terms from the mesh branch") {
   auto generator = test::small_inversion_generator(8);
   const Mesh sphere = make_template_sphere(16);
   InversionOptions options;
@@ -137,7 +137,7 @@ TEST_CASE("objective evaluate_shape gives evaluate's texture-free terms from the
   const nn::Tensor z = prior::sample_latent(1, 8, 7, std::nullopt);
   const LossTerms full = objective.evaluate(z, {2}, camera, false).terms;
   const MatrixX3fR full_vertices = objective.vertices();
-  const LossTerms shape = objective.evaluate_shape(z, {2}, camera);
+  const LossTerms shape = objective.evaluate_shapes(z, {2}, camera)[0];
   CHECK(objective.vertices() == full_vertices);
   CHECK(shape.chamfer_mask == full.chamfer_mask);
   CHECK(shape.latent == full.latent);
@@ -150,6 +150,19 @@ TEST_CASE("objective evaluate_shape gives evaluate's texture-free terms from the
                         w.smoothness.weight * full.smoothness));
   CHECK(full.chamfer_texture_pixel_reverse == 0);  // ours, off by default
   CHECK(full.total == doctest::Approx(shape.total + full.chamfer_texture_pixel));
+
+  // Several codes in one batch score as each alone, up to the batched products' rounding.
+  const nn::Tensor codes = prior::sample_latent(3, 8, 9, std::nullopt);
+  const std::vector<std::int64_t> classes = {2, 0, 1};
+  const std::vector<LossTerms> batch = objective.evaluate_shapes(codes, classes, camera);
+  REQUIRE(batch.size() == 3);
+  nn::Tensor one(1, 8);
+  for (int k = 0; k < 3; ++k) {
+    one.flat() = Eigen::Map<const Eigen::VectorXf>(codes.sample(k), 8);
+    const LossTerms alone = objective.evaluate_shapes(one, {classes[size_t(k)]}, camera)[0];
+    CHECK(batch[size_t(k)].total == doctest::Approx(alone.total).epsilon(1e-5));
+    CHECK(batch[size_t(k)].latent == doctest::Approx(alone.latent).epsilon(1e-6));
+  }
 }
 
 namespace {
@@ -275,7 +288,7 @@ TEST_CASE("objective: the baselines' values are the loss functions' on the rende
                                        options.losses.latent.weight * terms.latent));
   // Screening computes the silhouette terms too, with the same values (the silhouette does not
   // depend on the texture).
-  const LossTerms shape = fixture.objective->evaluate_shape(z, {1}, fixture.camera);
+  const LossTerms shape = fixture.objective->evaluate_shapes(z, {1}, fixture.camera)[0];
   CHECK(shape.iou_mask == terms.iou_mask);
   CHECK(shape.l1_mask == terms.l1_mask);
   CHECK(shape.l1_texture == 0);
