@@ -16,6 +16,7 @@ add_library(meshinv_core STATIC
   inversion/chamfer_terms.cpp
   inversion/direct_fit.cpp
   inversion/direct_objective.cpp
+  inversion/early_stop.cpp
   inversion/inversion_options.cpp
   inversion/inverter.cpp
   inversion/objective.cpp

@@ -11,6 +11,7 @@ add_executable(meshinv_tests
   core/dataset/item_seed_test.cpp
   core/dataset/split_test.cpp
   core/inversion/direct_fit_test.cpp
+  core/inversion/early_stop_test.cpp
   core/inversion/inverter_test.cpp
   core/evaluation/camera_alignment_test.cpp
   core/evaluation/evaluation_comparison_test.cpp
@@ -409,6 +410,11 @@ add_test(NAME "cli: render command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli
 add_test(NAME "cli: reconstruct command" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct_command.sh
   $<TARGET_FILE:meshinv> ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors)
 set_tests_properties("cli: reconstruct command" PROPERTIES FIXTURES_REQUIRED generator_model
+  ENVIRONMENT OMP_WAIT_POLICY=passive)
+add_test(NAME "cli: reconstruct --early-stop" COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct_early_stop.sh $<TARGET_FILE:meshinv>
+  ${MESHINV_TEST_SCRATCH_DIR} ${generator_dir}/model.safetensors)
+set_tests_properties("cli: reconstruct --early-stop" PROPERTIES FIXTURES_REQUIRED generator_model
   ENVIRONMENT OMP_WAIT_POLICY=passive)
 add_test(NAME "cli: reconstruct --texture photo|generated" COMMAND bash
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/reconstruct_photo_texture.sh $<TARGET_FILE:meshinv>

@@ -38,6 +38,20 @@ inversion::DirectFitOptions read_direct_fit_options(const Arguments& args, size_
   return direct;
 }
 
+// --early-stop and its settings, which go with it only.
+inversion::EarlyStopOptions read_early_stop(const Arguments& args,
+                                            inversion::EarlyStopOptions rule) {
+  rule.enabled = args.has("early-stop");
+  for (const char* setting : {"early-stop-tolerance", "early-stop-window"}) {
+    if (args.has(setting) && !rule.enabled) {
+      throw Error(std::string("option --") + setting + " goes with --early-stop");
+    }
+  }
+  rule.tolerance = args.get_number("early-stop-tolerance", rule.tolerance, 0.0, 1.0);
+  rule.window = args.get_int("early-stop-window", rule.window, 1, inversion::kMaxStageIterations);
+  return rule;
+}
+
 void refuse_other_method_options(const Arguments& args, bool no_prior) {
   const auto refuse = [&args](std::initializer_list<const char*> options, const char* why) {
     for (const char* option : options) {
@@ -71,6 +85,10 @@ const std::vector<OptionSpec>& inversion_option_specs() {
       {"init-finalists", true, "candidates the full objective scores after screening (10; 0: all)"},
       {"iterations", true, "iterations per stage, 1 to 4 stages (default 50,50,50,50)"},
       {"refine", true, "shape refinement iterations after the stages (default 100; 0: off)"},
+      {"early-stop", false, "end a stage once its loss stops moving (default: off; see docs)"},
+      {"early-stop-tolerance", true,
+       "with --early-stop: stop when a window's best-loss gain < T × the gain so far (0.01)"},
+      {"early-stop-window", true, "with --early-stop: that window in iterations; ≥ 2 run (10)"},
       {"mask-loss", true, "chamfer (default, the reference's), iou or l1 (Table 4 ablation)"},
       {"mask-weight", true, "weight of the mask loss (default 10)"},
       {"texture-loss", true, "chamfer (default, pixel-level) or l1 inside the mask (Table 4)"},
@@ -130,6 +148,7 @@ inversion::InversionOptions read_inversion_options(const Arguments& args,
       args.get_parsed("iterations", inversion::parse_stage_iterations, options.iterations);
   options.refinement.iterations =
       args.get_int("refine", options.refinement.iterations, 0, inversion::kMaxStageIterations);
+  options.early_stop = read_early_stop(args, options.early_stop);
 
   loss::LossOptions& losses = options.losses;
   const loss::MaskLoss mask_loss =

@@ -1,5 +1,7 @@
 #include "core/evaluation/evaluation_header.h"
 
+#include "core/reconstruction/reconstruction_report.h"
+
 namespace meshinv::evaluation {
 
 namespace {
@@ -33,6 +35,7 @@ Json options_json(const reconstruction::ReconstructionMethod& method, const RunS
     json["init_finalists"] = options.init_finalists;
   }
   json["iterations"] = options.iterations;
+  json["early_stop"] = reconstruction::early_stop_json(options.early_stop);
   json["smoothness_weight"] =
       options.losses.smoothness.enabled ? options.losses.smoothness.weight : 0.0;
   json["loss_weights"] = loss_weights(options.losses);

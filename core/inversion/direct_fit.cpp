@@ -175,6 +175,7 @@ void DirectFitter::optimise(const ProgressCallback& progress, InversionResult& r
   result.camera_fine_tuned = options_.camera_fine_tuning != CameraFineTuning::off;
   StagedProblem problem;
   problem.variables = variables.parameters();
+  problem.early_stop = options_.early_stop;
   problem.adams = {{&shape_adam, direct_.shape_learning_rates},
                    {&texture_adam, direct_.texture_learning_rates},
                    {&pose_adam, options_.pose_learning_rates, &StageLog::pose_learning_rate,

@@ -56,6 +56,15 @@ void validate(const InversionOptions& options) {
     throw Error("inversion option threads must be in [0, " + std::to_string(kMaxThreads) +
                 "] (0: all), got " + std::to_string(options.threads));
   }
+  const EarlyStopOptions& stop = options.early_stop;
+  if (!(stop.tolerance >= 0) || !std::isfinite(stop.tolerance)) {
+    throw Error("the early-stop tolerance must be finite and ≥ 0, got " +
+                std::to_string(stop.tolerance));
+  }
+  if (stop.window < 1 || stop.window > kMaxStageIterations) {
+    throw Error("the early-stop window must be in [1, " + std::to_string(kMaxStageIterations) +
+                "] iterations, got " + std::to_string(stop.window));
+  }
   const CameraSearchOptions& search = options.camera_search;
   if (search.azimuths < 1 || search.elevations_degrees.empty() || search.scale_factors.empty() ||
       search.refine_iterations < 0) {

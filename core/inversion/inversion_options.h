@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/inversion/camera_fine_tuning.h"
+#include "core/inversion/early_stop.h"
 #include "core/inversion/prepare_photo.h"
 #include "core/loss/loss_options.h"
 #include "core/render/render_settings.h"
@@ -88,6 +89,9 @@ struct InversionOptions {
   std::vector<float> latent_learning_rates = {kLatentLearningRates.begin(),
                                               kLatentLearningRates.end()};
   std::vector<float> pose_learning_rates = {kPoseLearningRates.begin(), kPoseLearningRates.end()};
+  // Ends a stage (of the GAN inversion or the no-prior baseline; not the shape refinement) once
+  // its loss has stopped moving (early_stop.h); off: every stage runs all its iterations.
+  EarlyStopOptions early_stop;
   std::uint64_t seed = 1234;  // z candidates and Chamfer subsampling (torch.manual_seed(1234))
   loss::LossOptions losses;
   // The VGG-19 relu3_1 weights of the feature-level term (tools/convert_vgg.py writes them from
@@ -102,7 +106,7 @@ struct InversionOptions {
   // Whether the pose optimiser runs (camera_fine_tuning.h): by default on an estimated camera and
   // off on a given one; the reference fine-tunes both (§6).
   CameraFineTuning camera_fine_tuning = CameraFineTuning::automatic;
-  int threads = 0;  // renderer and losses; 0: OpenMP's default
+  int threads = 0;               // renderer and losses; 0: OpenMP's default
   RefinementOptions refinement;  // GAN inversion only (Inverter)
 };
 
@@ -116,8 +120,9 @@ void set_reverse_texture_weight(InversionOptions& options, double weight);
 // Throws meshinv::Error naming the option for: an image size below 8, no stage or more than 4,
 // a negative iteration or init-sample count, fewer learning rates than stages or one that is not
 // positive and finite, refinement iterations outside [0, kMaxStageIterations], a negative or
-// non-finite refinement weight, a refinement learning rate that is not positive and finite, or
-// invalid loss options.
+// non-finite refinement weight, a refinement learning rate that is not positive and finite, a
+// negative or non-finite early-stop tolerance, an early-stop window outside [1,
+// kMaxStageIterations], or invalid loss options.
 void validate(const InversionOptions& options);
 
 // Iterations per stage from text such as "50,50,50,50": 1 to 4 comma-separated counts ≥ 0. Throws

@@ -162,6 +162,7 @@ StagedProblem Inverter::staged_problem(const std::vector<std::int64_t>& classes,
   StagedProblem problem;
   problem.variables = pose_.parameters();
   problem.variables.insert(problem.variables.begin(), &z_);
+  problem.early_stop = options_.early_stop;
   problem.adams = {
       {&*latent_adam_, options_.latent_learning_rates, &StageLog::latent_learning_rate},
       {&*pose_adam_, options_.pose_learning_rates, &StageLog::pose_learning_rate,

@@ -25,6 +25,7 @@ StageLog StagedOptimisation::run_stage(size_t stage, int iterations,
                                        const ProgressCallback& progress) {
   const Stopwatch start;
   StageLog log;
+  log.planned_iterations = iterations;
   for (ScheduledAdam& scheduled : problem_.adams) {
     scheduled.adam->options.learning_rate = scheduled.learning_rates[stage];
     if (scheduled.logged_as) log.*scheduled.logged_as = scheduled.learning_rates[stage];
@@ -46,6 +47,11 @@ StageLog StagedOptimisation::run_stage(size_t stage, int iterations,
       if (scheduled.steps) scheduled.adam->step();
     }
     if (progress) progress({name, i + 1, iterations, value.terms.total});
+    if (!start_loss_) start_loss_ = value.terms.total;
+    if (stage_has_settled(log.losses, *start_loss_, problem_.early_stop)) {
+      log.stopped_early = i + 1 < iterations;
+      break;
+    }
   }
   log.seconds = start.wall();
   log.cpu_seconds = start.cpu();

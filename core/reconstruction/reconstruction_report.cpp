@@ -44,6 +44,14 @@ Json feature_option(const inversion::InversionOptions& options) {
   return json;
 }
 
+}  // namespace
+
+Json early_stop_json(const inversion::EarlyStopOptions& rule) {
+  return {{"enabled", rule.enabled}, {"tolerance", rule.tolerance}, {"window", rule.window}};
+}
+
+namespace {
+
 Json report_json(const inversion::InversionResult& r, const inversion::InversionOptions& options,
                  const std::string& photo, const std::string& model, const std::string& hash,
                  const prior::GeneratorConfig& config) {
@@ -56,6 +64,8 @@ Json report_json(const inversion::InversionResult& r, const inversion::Inversion
         {{"latent_learning_rate", stage.latent_learning_rate},
          {"pose_learning_rate", stage.pose_learning_rate},
          {"iterations", iterations.size()},
+         {"planned_iterations", stage.planned_iterations},
+         {"stopped_early", stage.stopped_early},
          {"final", stage.losses.empty() ? Json() : terms_json(stage.losses.back(), refined)},
          {"losses", iterations},
          {"seconds", stage.seconds},
@@ -109,6 +119,7 @@ Json report_json(const inversion::InversionResult& r, const inversion::Inversion
         {"init_samples", options.init_samples},
         {"init_finalists", r.init_finalists},
         {"iterations", options.iterations},
+        {"early_stop", early_stop_json(options.early_stop)},
         {"seed", options.seed},
         {"quaternion", options.quaternion_mode == QuaternionMode::raw ? "raw" : "normalized"},
         {"chamfer_mask", term_option(l.chamfer_mask)},

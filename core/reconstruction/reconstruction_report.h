@@ -21,6 +21,10 @@ struct ModelIdentity {
   prior::GeneratorConfig config;
 };
 
+// The early-stop rule as the reports record it (report.json's options and the evaluation
+// header's): enabled, tolerance, window.
+nlohmann::ordered_json early_stop_json(const inversion::EarlyStopOptions& rule);
+
 // The report (keys in a fixed order). `no_prior`: the baseline's options, for a result of the
 // no-prior baseline (whose report has no model). `texture`: the written texture's sources (the
 // "texture" section; its warning also joins "warnings"). `self_intersections`: where the mesh's
