@@ -85,7 +85,7 @@ const std::vector<OptionSpec>& inversion_option_specs() {
       {"init-finalists", true, "candidates the full objective scores after screening (10; 0: all)"},
       {"iterations", true, "iterations per stage, 1 to 4 stages (default 50,50,50,50)"},
       {"refine", true, "shape refinement iterations after the stages (default 100; 0: off)"},
-      {"early-stop", false, "end a stage once its loss stops moving (default: off; see docs)"},
+      {"early-stop", false, "end a stage once its loss stops moving (off by default)"},
       {"early-stop-tolerance", true,
        "with --early-stop: stop when a window's best-loss gain < T × the gain so far (0.01)"},
       {"early-stop-window", true, "with --early-stop: that window in iterations; ≥ 2 run (10)"},
