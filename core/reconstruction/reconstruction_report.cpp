@@ -44,6 +44,14 @@ Json feature_option(const inversion::InversionOptions& options) {
   return json;
 }
 
+}  // namespace
+
+Json early_stop_json(const inversion::EarlyStopOptions& rule) {
+  return {{"enabled", rule.enabled}, {"tolerance", rule.tolerance}, {"window", rule.window}};
+}
+
+namespace {
+
 // The options that shaped the result; `precision`: the generator's products as they ran,
 // `precision_requested`: as asked (auto resolves per machine, core/nn/precision.h).
 Json options_json(const inversion::InversionResult& r, const inversion::InversionOptions& options) {
@@ -52,6 +60,7 @@ Json options_json(const inversion::InversionResult& r, const inversion::Inversio
           {"init_samples", options.init_samples},
           {"init_finalists", r.init_finalists},
           {"iterations", options.iterations},
+          {"early_stop", early_stop_json(options.early_stop)},
           {"seed", options.seed},
           {"quaternion", options.quaternion_mode == QuaternionMode::raw ? "raw" : "normalized"},
           {"precision", nn::precision_name(r.precision)},
@@ -89,6 +98,8 @@ Json report_json(const inversion::InversionResult& r, const inversion::Inversion
         {{"latent_learning_rate", stage.latent_learning_rate},
          {"pose_learning_rate", stage.pose_learning_rate},
          {"iterations", iterations.size()},
+         {"planned_iterations", stage.planned_iterations},
+         {"stopped_early", stage.stopped_early},
          {"final", stage.losses.empty() ? Json() : terms_json(stage.losses.back(), refined)},
          {"losses", iterations},
          {"seconds", stage.seconds},

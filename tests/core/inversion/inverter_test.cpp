@@ -145,7 +145,7 @@ TEST_CASE(
   nn::Tensor z(1, 8);
   for (int k = 0; k < 12; ++k) {
     z.flat() = Eigen::Map<const Eigen::VectorXf>(candidates.sample(k), 8);
-    shape_score.push_back(objective.evaluate_shape(z, {kClass}, camera).total);
+    shape_score.push_back(objective.evaluate_shapes(z, {kClass}, camera)[0].total);
     full_score.push_back(objective.evaluate(z, {kClass}, camera, false).terms.total);
   }
   std::vector<int> order(12);
