@@ -46,6 +46,7 @@ add_executable(meshinv_tests
   core/nn/conv2d_test.cpp
   core/nn/linear_test.cpp
   core/nn/max_pool_test.cpp
+  core/nn/narrow_conv2d_test.cpp
   core/nn/resize_bilinear_test.cpp
   core/nn/safetensors_test.cpp
   core/nn/spectral_norm_test.cpp

@@ -15,111 +15,265 @@ namespace {
 // generator_bench BM_Conv).
 constexpr int kMaxNarrowOutputs = 4;
 
-// Padded x column t (t < W + 2p) → x column, −1 for a zero.
-std::vector<int> padded_columns(int width, int pad, PaddingMode mode) {
-  std::vector<int> columns(size_t(width + 2 * pad));
-  for (int t = 0; t < width + 2 * pad; ++t)
-    columns[size_t(t)] = padded_source(t - pad, width, mode);
-  return columns;
+// One AVX-512 register of columns (GCC vector extensions, as in core/render/span_kernels.h: the
+// same source builds without -march=native, in narrower registers).
+constexpr int kLanes = 16;
+constexpr int kMaxVectors = 4;
+using Lanes = float __attribute__((vector_size(kLanes * sizeof(float))));
+
+inline Lanes load_lanes(const float* values) {
+  Lanes lanes;
+  std::memcpy(&lanes, values, sizeof lanes);
+  return lanes;
 }
 
-// out[t] = in[columns[t]] (0 where −1), the interior as one copy.
-void gather_row(const float* in, const std::vector<int>& columns, int pad, int width, float* out) {
-  for (int t = 0; t < pad; ++t) out[t] = columns[size_t(t)] >= 0 ? in[columns[size_t(t)]] : 0.0f;
-  std::memcpy(out + pad, in, sizeof(float) * size_t(width));
-  for (int t = pad + width; t < width + 2 * pad; ++t)
-    out[t] = columns[size_t(t)] >= 0 ? in[columns[size_t(t)]] : 0.0f;
+// Columns [start, start + 16·vectors) of a row, whose sums stay in registers for the whole
+// reduction. `sources` is empty where every tap reads inside the row; otherwise the row column
+// (−1: a zero) each padded position start − p + q reads, so that border columns and rows
+// narrower than a chunk go through the exact padding rule.
+struct Chunk {
+  int start, vectors;
+  std::vector<int> sources;
+};
+
+// Chunks covering [0, width): one-vector chunks at both ends (those hold the padding, where a
+// narrow chunk keeps the exact path cheap), the widest that fit in between, and the last one
+// moved back to end at the edge, recomputing a few columns instead of a scalar tail.
+std::vector<Chunk> plan_chunks(int width) {
+  std::vector<Chunk> chunks{{0, 1, {}}};
+  if (width <= kLanes) return chunks;
+  const int last = width - kLanes;
+  for (int j = kLanes; j < last;) {
+    int vectors = kMaxVectors;
+    while (vectors > 1 && j + vectors * kLanes > last) vectors /= 2;
+    const int start = std::max(0, std::min(j, last - vectors * kLanes));
+    chunks.push_back({start, vectors, {}});
+    j = start + vectors * kLanes;
+  }
+  chunks.push_back({last, 1, {}});
+  return chunks;
 }
 
-// acc[j] += Σ_e taps[e] · row[j + e] for j < count.
-template <int K>
-inline void add_taps(const float* taps, const float* row, int count, float* acc) {
-  float t[K];
-  for (int e = 0; e < K; ++e) t[e] = taps[e];
-  for (int j = 0; j < count; ++j) {
-    float sum = acc[j];
-    for (int e = 0; e < K; ++e) sum += t[e] * row[j + e];
-    acc[j] = sum;
+// Σ over channels, the kernel rows inside the image and the taps of weight(o, c, a, e) ·
+// row(c, i + a − p)[e + lane]: each loaded vector feeds all O outputs' accumulators.
+template <int K, int O, int V, class Row>
+void forward_sums(const Tensor& weight, const float* bias, int i, int h, Row row,
+                  Lanes (&acc)[O][V]) {
+  constexpr int p = K / 2;
+  const int channels = weight.c();
+  const Eigen::Index output_stride = weight.sample_size();
+  for (int o = 0; o < O; ++o) {
+    for (int v = 0; v < V; ++v) acc[o][v] = Lanes{} + (bias ? bias[o] : 0.0f);
+  }
+  const int first = std::max(0, p - i), end = std::min(K, h - i + p);  // zero rows in y
+  for (int c = 0; c < channels; ++c) {
+    for (int a = first; a < end; ++a) {
+      const float* in = row(c, i + a - p);
+      const float* taps = weight.data() + (Eigen::Index(c) * K + a) * K;
+      for (int e = 0; e < K; ++e) {
+        Lanes lanes[V];
+        for (int v = 0; v < V; ++v) lanes[v] = load_lanes(in + e + v * kLanes);
+        for (int o = 0; o < O; ++o) {
+          const float tap = taps[o * output_stride + e];
+          for (int v = 0; v < V; ++v) acc[o][v] += tap * lanes[v];
+        }
+      }
+    }
   }
 }
 
-template <int K>
+// One chunk of output row i of sample b: interior chunks read x in place, the others gather
+// each input row's padded window into `window` first.
+template <int K, int O, int V>
+void forward_chunk(const Tensor& x, const Tensor& weight, const float* bias, int b, int i,
+                   const Chunk& chunk, float* window, Tensor& y) {
+  constexpr int p = K / 2;
+  const int w = x.w();
+  Lanes acc[O][V];
+  if (chunk.sources.empty()) {
+    forward_sums<K, O, V>(
+        weight, bias, i, x.h(),
+        [&](int c, int source) {
+          return x.plane(b, c) + Eigen::Index(source) * w + chunk.start - p;
+        },
+        acc);
+  } else {
+    forward_sums<K, O, V>(
+        weight, bias, i, x.h(),
+        [&](int c, int source) {
+          const float* in = x.plane(b, c) + Eigen::Index(source) * w;
+          for (size_t q = 0; q < chunk.sources.size(); ++q)
+            window[q] = chunk.sources[q] >= 0 ? in[chunk.sources[q]] : 0.0f;
+          return static_cast<const float*>(window);
+        },
+        acc);
+  }
+  const int count = std::min(V * kLanes, w - chunk.start);  // fewer only in a narrow row
+  for (int o = 0; o < O; ++o) {
+    float* out = y.plane(b, o) + Eigen::Index(i) * w + chunk.start;
+    if (count == V * kLanes) {
+      std::memcpy(out, acc[o], sizeof acc[o]);
+    } else {
+      std::memcpy(out, acc[o], sizeof(float) * size_t(count));
+    }
+  }
+}
+
+template <int K, int O>
 void forward(const Tensor& x, const Tensor& weight, const float* bias, PaddingMode mode_w,
              Tensor& y) {
   constexpr int p = K / 2;
-  const int h = x.h(), w = x.w(), channels = x.c(), outs = weight.n();
-  const std::vector<int> columns = padded_columns(w, p, mode_w);
+  const int w = x.w();
+  std::vector<Chunk> chunks = plan_chunks(w);
+  for (Chunk& chunk : chunks) {
+    if (chunk.start >= p && chunk.start + chunk.vectors * kLanes + p <= w) continue;
+    for (int q = 0; q < chunk.vectors * kLanes + 2 * p; ++q)
+      chunk.sources.push_back(padded_source(chunk.start - p + q, w, mode_w));
+  }
 #pragma omp parallel
   {
-    std::vector<float> padded(size_t(w + 2 * p)), acc(size_t(outs) * w);
+    std::vector<float> window(size_t(kMaxVectors * kLanes + 2 * p));
 #pragma omp for schedule(static)
-    for (int task = 0; task < x.n() * h; ++task) {
-      const int b = task / h, i = task % h;
-      for (int o = 0; o < outs; ++o)
-        std::fill(acc.begin() + o * w, acc.begin() + (o + 1) * w, bias ? bias[o] : 0.0f);
-      for (int c = 0; c < channels; ++c) {
-        for (int a = 0; a < K; ++a) {
-          const int source = i + a - p;
-          if (source < 0 || source >= h) continue;
-          gather_row(x.plane(b, c) + Eigen::Index(source) * w, columns, p, w, padded.data());
-          for (int o = 0; o < outs; ++o) {
-            const float* taps = weight.data() + ((Eigen::Index(o) * channels + c) * K + a) * K;
-            add_taps<K>(taps, padded.data(), w, acc.data() + Eigen::Index(o) * w);
-          }
+    for (int task = 0; task < x.n() * x.h(); ++task) {
+      const int b = task / x.h(), i = task % x.h();
+      for (const Chunk& chunk : chunks) {
+        if (chunk.vectors == 4) {
+          forward_chunk<K, O, 4>(x, weight, bias, b, i, chunk, window.data(), y);
+        } else if (chunk.vectors == 2) {
+          forward_chunk<K, O, 2>(x, weight, bias, b, i, chunk, window.data(), y);
+        } else {
+          forward_chunk<K, O, 1>(x, weight, bias, b, i, chunk, window.data(), y);
         }
-      }
-      for (int o = 0; o < outs; ++o) {
-        std::copy(acc.begin() + o * w, acc.begin() + (o + 1) * w,
-                  y.plane(b, o) + Eigen::Index(i) * w);
       }
     }
   }
 }
 
 template <int K>
-void backward(const Tensor& dy, const Tensor& weight, PaddingMode mode_w, Tensor& dx) {
+void forward_outputs(const Tensor& x, const Tensor& weight, const float* bias, PaddingMode mode_w,
+                     Tensor& y) {
+  switch (weight.n()) {
+    case 1:
+      return forward<K, 1>(x, weight, bias, mode_w, y);
+    case 2:
+      return forward<K, 2>(x, weight, bias, mode_w, y);
+    case 3:
+      return forward<K, 3>(x, weight, bias, mode_w, y);
+    default:
+      return forward<K, 4>(x, weight, bias, mode_w, y);
+  }
+}
+
+// The dy rows one input-gradient row reads, each zero-padded by K − 1 columns on both sides (and
+// to at least a chunk): row (o, a) holds dy(o, i + p − a) from column 2p, or is absent.
+struct GradientRows {
+  int width, first, end;  // kernel rows [first, end) are inside the image
+  std::vector<float> values;
+};
+
+// The gradient of C_b channels c0… at padded positions [start, start + 16·V) of row i, i.e. of
+// x's column start − p + lane before the padding's adjoint: Σ_{o,a,e} weight(o, c, a, e) ·
+// dy(o, i + p − a, start − p + lane + p − e); each dy vector feeds all C_b channels.
+template <int K, int Cb, int V>
+void gradient_sums(const Tensor& weight, const GradientRows& rows, int c0, int start,
+                   Lanes (&acc)[Cb][V]) {
   constexpr int p = K / 2;
+  for (int c = 0; c < Cb; ++c) {
+    for (int v = 0; v < V; ++v) acc[c][v] = Lanes{};
+  }
+  for (int o = 0; o < weight.n(); ++o) {
+    for (int a = rows.first; a < rows.end; ++a) {
+      const float* in = rows.values.data() + size_t(o * K + a) * rows.width + start + 2 * p;
+      const float* taps = weight.data() + ((Eigen::Index(o) * weight.c() + c0) * K + a) * K;
+      for (int e = 0; e < K; ++e) {
+        Lanes lanes[V];
+        for (int v = 0; v < V; ++v) lanes[v] = load_lanes(in - e + v * kLanes);
+        for (int c = 0; c < Cb; ++c) {
+          const float tap = taps[c * K * K + e];
+          for (int v = 0; v < V; ++v) acc[c][v] += tap * lanes[v];
+        }
+      }
+    }
+  }
+}
+
+// Stores one chunk of gradient_sums: positions inside the row into dx, the padding positions
+// into `border` (2p per channel: padded positions 0…p−1, then w + p…w + 2p − 1), to be added
+// into the columns they copy once all chunks are stored.
+template <int K, int Cb, int V>
+void gradient_chunk(const Tensor& weight, const GradientRows& rows, int b, int i, int c0, int start,
+                    float* border, Tensor& dx) {
+  constexpr int p = K / 2;
+  const int w = dx.w();
+  Lanes acc[Cb][V];
+  gradient_sums<K, Cb, V>(weight, rows, c0, start, acc);
+  const int end = start + V * kLanes;
+  const int lo = std::max(start, p), hi = std::min(end, p + w);  // positions inside the row
+  for (int c = 0; c < Cb; ++c) {
+    float sums[V * kLanes];
+    std::memcpy(sums, acc[c], sizeof sums);
+    float* out = dx.plane(b, c0 + c) + Eigen::Index(i) * w;
+    if (lo == start && hi == end) {
+      std::memcpy(out + start - p, sums, sizeof sums);  // whole registers, the common case
+    } else if (lo < hi) {
+      std::memcpy(out + lo - p, sums + (lo - start), sizeof(float) * size_t(hi - lo));
+    }
+    float* padding = border + (c0 + c) * 2 * p;
+    for (int t = start; t < std::min(end, p); ++t) padding[t] = sums[t - start];
+    for (int t = std::max(start, p + w); t < std::min(end, w + 2 * p); ++t)
+      padding[t - w] = sums[t - start];
+  }
+}
+
+template <int K, int Cb>
+void gradient_block(const Tensor& weight, const GradientRows& rows,
+                    const std::vector<Chunk>& chunks, int b, int i, int c0, float* border,
+                    Tensor& dx) {
+  for (const Chunk& chunk : chunks) {
+    if (chunk.vectors == 4) {
+      gradient_chunk<K, Cb, 4>(weight, rows, b, i, c0, chunk.start, border, dx);
+    } else if (chunk.vectors == 2) {
+      gradient_chunk<K, Cb, 2>(weight, rows, b, i, c0, chunk.start, border, dx);
+    } else {
+      gradient_chunk<K, Cb, 1>(weight, rows, b, i, c0, chunk.start, border, dx);
+    }
+  }
+}
+
+template <int K>
+void backward(const Tensor& dy, const Tensor& weight, PaddingMode mode_w, Tensor& dx) {
+  constexpr int p = K / 2, kBlock = 4;  // channels per register block
   const int h = dy.h(), w = dy.w(), channels = weight.c(), outs = weight.n();
-  const int padded_w = w + 2 * p;  // gradient of the padded x row
-  const int row_w = padded_w + K - 1;
-  const std::vector<int> columns = padded_columns(w, p, mode_w);
+  // Chunks over the padded row, so that the padding positions' gradients come out of the same
+  // registers; the dy rows are wide enough for the widest chunk's taps.
+  const std::vector<Chunk> chunks = plan_chunks(w + 2 * p);
+  const int row_width = std::max(w + 2 * p, kLanes) + 2 * p;
 #pragma omp parallel
   {
-    // dy rows zero-padded by K − 1 columns each side, one per (output channel, kernel row), and
-    // the flipped taps: gradient[t] = Σ_{o,a,e} g(o, c, a, K−1−e) · dy(o, i + p − a, t − K + 1 +
-    // e).
-    std::vector<float> rows(size_t(outs) * K * row_w, 0.0f), gradient(size_t(padded_w), 0.0f);
-    std::vector<char> present(size_t(outs) * K);
+    GradientRows rows{row_width, 0, 0, std::vector<float>(size_t(outs) * K * row_width, 0.0f)};
+    std::vector<float> border(size_t(channels) * 2 * p);
 #pragma omp for schedule(static)
     for (int task = 0; task < dy.n() * h; ++task) {
       const int b = task / h, i = task % h;
+      rows.first = std::max(0, i + p - h + 1);
+      rows.end = std::min(K, i + p + 1);
       for (int o = 0; o < outs; ++o) {
-        for (int a = 0; a < K; ++a) {
-          const int source = i + p - a;
-          present[size_t(o * K + a)] = source >= 0 && source < h;
-          if (!present[size_t(o * K + a)]) continue;
-          std::memcpy(rows.data() + size_t(o * K + a) * row_w + K - 1,
-                      dy.plane(b, o) + Eigen::Index(source) * w, sizeof(float) * size_t(w));
+        for (int a = rows.first; a < rows.end; ++a) {
+          std::memcpy(rows.values.data() + size_t(o * K + a) * row_width + 2 * p,
+                      dy.plane(b, o) + Eigen::Index(i + p - a) * w, sizeof(float) * size_t(w));
         }
       }
-      for (int c = 0; c < channels; ++c) {
-        std::fill(gradient.begin(), gradient.end(), 0.0f);
-        for (int o = 0; o < outs; ++o) {
-          for (int a = 0; a < K; ++a) {
-            if (!present[size_t(o * K + a)]) continue;
-            const float* taps = weight.data() + ((Eigen::Index(o) * channels + c) * K + a) * K;
-            float flipped[K];
-            for (int e = 0; e < K; ++e) flipped[e] = taps[K - 1 - e];
-            add_taps<K>(flipped, rows.data() + size_t(o * K + a) * row_w, padded_w,
-                        gradient.data());
-          }
-        }
-        float* out = dx.plane(b, c) + Eigen::Index(i) * w;
-        std::copy(gradient.begin() + p, gradient.begin() + p + w, out);
-        for (int t = 0; t < padded_w; ++t) {
-          if (t >= p && t < p + w) continue;
-          if (columns[size_t(t)] >= 0) out[columns[size_t(t)]] += gradient[size_t(t)];
-        }
+      int c0 = 0;
+      for (; c0 + kBlock <= channels; c0 += kBlock)
+        gradient_block<K, kBlock>(weight, rows, chunks, b, i, c0, border.data(), dx);
+      for (; c0 < channels; ++c0)
+        gradient_block<K, 1>(weight, rows, chunks, b, i, c0, border.data(), dx);
+      // The padding's adjoint: a padded position's gradient adds into the column it read.
+      for (int k = 0; k < 2 * p; ++k) {
+        const int source = padded_source(k < p ? k - p : w + k - p, w, mode_w);
+        if (source < 0) continue;
+        for (int c = 0; c < channels; ++c)
+          dx.plane(b, c)[Eigen::Index(i) * w + source] += border[size_t(c * 2 * p + k)];
       }
     }
   }
@@ -138,9 +292,9 @@ void narrow_conv2d(const Tensor& x, const Tensor& weight, const float* bias,
                    const Conv2dOptions& options, Tensor& y) {
   y.resize(x.n(), weight.n(), x.h(), x.w());
   if (options.kernel_h == 3) {
-    forward<3>(x, weight, bias, options.mode_w, y);
+    forward_outputs<3>(x, weight, bias, options.mode_w, y);
   } else {
-    forward<5>(x, weight, bias, options.mode_w, y);
+    forward_outputs<5>(x, weight, bias, options.mode_w, y);
   }
 }
 
