@@ -27,52 +27,93 @@ inline Lanes load_lanes(const float* values) {
   return lanes;
 }
 
+// Pins a loaded vector to a register. Otherwise GCC 12 folds the load into every FMA that uses
+// it (one memory operand per output), and the forward kernel is load bound: 50 → 80 GMAC/s with
+// the head's data in cache. An empty asm, no instruction; without AVX-512 there is no register
+// class for 64-byte vectors and it is left out. (The input gradient's kernel measured slower
+// with it: GCC then spills its 16 accumulators.)
+inline void pin_to_register(Lanes& lanes) {
+#if defined(__AVX512F__)
+  asm("" : "+v"(lanes));
+#else
+  (void)lanes;
+#endif
+}
+
 // Columns [start, start + 16·vectors) of a row, whose sums stay in registers for the whole
-// reduction. `sources` is empty where every tap reads inside the row; otherwise the row column
-// (−1: a zero) each padded position start − p + q reads, so that border columns and rows
-// narrower than a chunk go through the exact padding rule.
+// reduction.
 struct Chunk {
   int start, vectors;
-  std::vector<int> sources;
 };
 
-// Chunks covering [0, width): one-vector chunks at both ends (those hold the padding, where a
-// narrow chunk keeps the exact path cheap), the widest that fit in between, and the last one
-// moved back to end at the edge, recomputing a few columns instead of a scalar tail.
+// Chunks covering [0, width), the widest that fit, the last one moved back to end at the edge
+// (recomputing a few columns instead of a scalar tail); one chunk for a row narrower than that.
 std::vector<Chunk> plan_chunks(int width) {
-  std::vector<Chunk> chunks{{0, 1, {}}};
-  if (width <= kLanes) return chunks;
-  const int last = width - kLanes;
-  for (int j = kLanes; j < last;) {
+  std::vector<Chunk> chunks;
+  for (int j = 0; j < width;) {
     int vectors = kMaxVectors;
-    while (vectors > 1 && j + vectors * kLanes > last) vectors /= 2;
-    const int start = std::max(0, std::min(j, last - vectors * kLanes));
-    chunks.push_back({start, vectors, {}});
+    while (vectors > 1 && j + vectors * kLanes > width) vectors /= 2;
+    const int start = std::max(0, std::min(j, width - vectors * kLanes));
+    chunks.push_back({start, vectors});
     j = start + vectors * kLanes;
   }
-  chunks.push_back({last, 1, {}});
   return chunks;
 }
 
-// Σ over channels, the kernel rows inside the image and the taps of weight(o, c, a, e) ·
-// row(c, i + a − p)[e + lane]: each loaded vector feeds all O outputs' accumulators.
-template <int K, int O, int V, class Row>
-void forward_sums(const Tensor& weight, const float* bias, int i, int h, Row row,
-                  Lanes (&acc)[O][V]) {
+// One thread's copies of the input rows its output row reads, padded in x (by padded_source, so
+// exact for every mode) and wide enough for the widest chunk: row r of channel c at
+// (c·K + r mod K)·width. Reading x in place would touch the same cache sets for every channel
+// (planes 512 KB apart at 512 × 256), evicting each row before the next output row reuses it;
+// here consecutive output rows of a thread copy one new row per channel.
+struct InputRows {
+  int width, sample = -1, begin = 0, end = 0;  // rows [begin, end) of `sample` are held
+  std::vector<float> values;
+};
+
+template <int K>
+void load_rows(const Tensor& x, const std::vector<int>& sources, int b, int i, InputRows& rows) {
   constexpr int p = K / 2;
-  const int channels = weight.c();
+  const int w = x.w(), lo = std::max(0, i - p), hi = std::min(x.h(), i + p + 1);
+  const bool reuse = b == rows.sample && lo >= rows.begin && lo <= rows.end;
+  for (int r = reuse ? rows.end : lo; r < hi; ++r) {
+    for (int c = 0; c < x.c(); ++c) {
+      const float* in = x.plane(b, c) + Eigen::Index(r) * w;
+      float* out = rows.values.data() + size_t(c * K + r % K) * rows.width;
+      std::memcpy(out + p, in, sizeof(float) * size_t(w));
+      for (int q = 0; q < p; ++q) out[q] = sources[size_t(q)] >= 0 ? in[sources[size_t(q)]] : 0;
+      for (int q = w + p; q < w + 2 * p; ++q)
+        out[q] = sources[size_t(q)] >= 0 ? in[sources[size_t(q)]] : 0;
+    }
+  }
+  rows.end = reuse ? std::max(rows.end, hi) : hi;
+  rows.begin = reuse ? std::max(rows.begin, rows.end - K) : lo;
+  rows.sample = b;
+}
+
+// Columns [start, start + 16·V) of output row i: Σ over channels, the kernel rows inside the
+// image and the taps of weight(o, c, a, e) · padded x(c, i + a − p, start + lane + e), each
+// loaded vector feeding all O outputs' accumulators; stored to y.
+template <int K, int O, int V>
+void forward_chunk(const InputRows& rows, const Tensor& weight, const float* bias, int b, int i,
+                   int start, Tensor& y) {
+  constexpr int p = K / 2;
+  const int h = y.h(), w = y.w();
   const Eigen::Index output_stride = weight.sample_size();
+  Lanes acc[O][V];
   for (int o = 0; o < O; ++o) {
     for (int v = 0; v < V; ++v) acc[o][v] = Lanes{} + (bias ? bias[o] : 0.0f);
   }
   const int first = std::max(0, p - i), end = std::min(K, h - i + p);  // zero rows in y
-  for (int c = 0; c < channels; ++c) {
+  for (int c = 0; c < weight.c(); ++c) {
     for (int a = first; a < end; ++a) {
-      const float* in = row(c, i + a - p);
+      const float* in = rows.values.data() + size_t(c * K + (i + a - p) % K) * rows.width + start;
       const float* taps = weight.data() + (Eigen::Index(c) * K + a) * K;
       for (int e = 0; e < K; ++e) {
         Lanes lanes[V];
-        for (int v = 0; v < V; ++v) lanes[v] = load_lanes(in + e + v * kLanes);
+        for (int v = 0; v < V; ++v) {
+          lanes[v] = load_lanes(in + e + v * kLanes);
+          pin_to_register(lanes[v]);
+        }
         for (int o = 0; o < O; ++o) {
           const float tap = taps[o * output_stride + e];
           for (int v = 0; v < V; ++v) acc[o][v] += tap * lanes[v];
@@ -80,37 +121,9 @@ void forward_sums(const Tensor& weight, const float* bias, int i, int h, Row row
       }
     }
   }
-}
-
-// One chunk of output row i of sample b: interior chunks read x in place, the others gather
-// each input row's padded window into `window` first.
-template <int K, int O, int V>
-void forward_chunk(const Tensor& x, const Tensor& weight, const float* bias, int b, int i,
-                   const Chunk& chunk, float* window, Tensor& y) {
-  constexpr int p = K / 2;
-  const int w = x.w();
-  Lanes acc[O][V];
-  if (chunk.sources.empty()) {
-    forward_sums<K, O, V>(
-        weight, bias, i, x.h(),
-        [&](int c, int source) {
-          return x.plane(b, c) + Eigen::Index(source) * w + chunk.start - p;
-        },
-        acc);
-  } else {
-    forward_sums<K, O, V>(
-        weight, bias, i, x.h(),
-        [&](int c, int source) {
-          const float* in = x.plane(b, c) + Eigen::Index(source) * w;
-          for (size_t q = 0; q < chunk.sources.size(); ++q)
-            window[q] = chunk.sources[q] >= 0 ? in[chunk.sources[q]] : 0.0f;
-          return static_cast<const float*>(window);
-        },
-        acc);
-  }
-  const int count = std::min(V * kLanes, w - chunk.start);  // fewer only in a narrow row
+  const int count = std::min(V * kLanes, w - start);  // fewer only in a narrow row
   for (int o = 0; o < O; ++o) {
-    float* out = y.plane(b, o) + Eigen::Index(i) * w + chunk.start;
+    float* out = y.plane(b, o) + Eigen::Index(i) * w + start;
     if (count == V * kLanes) {
       std::memcpy(out, acc[o], sizeof acc[o]);
     } else {
@@ -124,25 +137,24 @@ void forward(const Tensor& x, const Tensor& weight, const float* bias, PaddingMo
              Tensor& y) {
   constexpr int p = K / 2;
   const int w = x.w();
-  std::vector<Chunk> chunks = plan_chunks(w);
-  for (Chunk& chunk : chunks) {
-    if (chunk.start >= p && chunk.start + chunk.vectors * kLanes + p <= w) continue;
-    for (int q = 0; q < chunk.vectors * kLanes + 2 * p; ++q)
-      chunk.sources.push_back(padded_source(chunk.start - p + q, w, mode_w));
-  }
+  const std::vector<Chunk> chunks = plan_chunks(w);
+  std::vector<int> sources(size_t(w + 2 * p));  // padded position → x column, −1: a zero
+  for (int q = 0; q < w + 2 * p; ++q) sources[size_t(q)] = padded_source(q - p, w, mode_w);
+  const int row_width = std::max(w, kLanes) + 2 * p;
 #pragma omp parallel
   {
-    std::vector<float> window(size_t(kMaxVectors * kLanes + 2 * p));
+    InputRows rows{row_width, -1, 0, 0, std::vector<float>(size_t(x.c()) * K * row_width, 0.0f)};
 #pragma omp for schedule(static)
     for (int task = 0; task < x.n() * x.h(); ++task) {
       const int b = task / x.h(), i = task % x.h();
+      load_rows<K>(x, sources, b, i, rows);
       for (const Chunk& chunk : chunks) {
         if (chunk.vectors == 4) {
-          forward_chunk<K, O, 4>(x, weight, bias, b, i, chunk, window.data(), y);
+          forward_chunk<K, O, 4>(rows, weight, bias, b, i, chunk.start, y);
         } else if (chunk.vectors == 2) {
-          forward_chunk<K, O, 2>(x, weight, bias, b, i, chunk, window.data(), y);
+          forward_chunk<K, O, 2>(rows, weight, bias, b, i, chunk.start, y);
         } else {
-          forward_chunk<K, O, 1>(x, weight, bias, b, i, chunk, window.data(), y);
+          forward_chunk<K, O, 1>(rows, weight, bias, b, i, chunk.start, y);
         }
       }
     }
