@@ -19,6 +19,9 @@ constexpr int kMaxNarrowOutputs = 4;
 // same source builds without -march=native, in narrower registers).
 constexpr int kLanes = 16;
 constexpr int kMaxVectors = 4;
+// The input gradient's chunks are at most 2 vectors: 4 channels × 4 vectors of accumulators with
+// pinned loads made GCC spill them (measured slower than either alternative).
+constexpr int kGradientVectors = 2;
 using Lanes = float __attribute__((vector_size(kLanes * sizeof(float))));
 
 inline Lanes load_lanes(const float* values) {
@@ -28,10 +31,10 @@ inline Lanes load_lanes(const float* values) {
 }
 
 // Pins a loaded vector to a register. Otherwise GCC 12 folds the load into every FMA that uses
-// it (one memory operand per output), and the forward kernel is load bound: 50 → 80 GMAC/s with
-// the head's data in cache. An empty asm, no instruction; without AVX-512 there is no register
-// class for 64-byte vectors and it is left out. (The input gradient's kernel measured slower
-// with it: GCC then spills its 16 accumulators.)
+// it (one memory operand per output or channel), and the kernels are load bound: forward 50 →
+// 80 GMAC/s, input gradient 38 → 49 with the head's data in cache. An empty asm, no
+// instruction; without AVX-512 there is no register class for 64-byte vectors and it is left
+// out.
 inline void pin_to_register(Lanes& lanes) {
 #if defined(__AVX512F__)
   asm("" : "+v"(lanes));
@@ -48,10 +51,10 @@ struct Chunk {
 
 // Chunks covering [0, width), the widest that fit, the last one moved back to end at the edge
 // (recomputing a few columns instead of a scalar tail); one chunk for a row narrower than that.
-std::vector<Chunk> plan_chunks(int width) {
+std::vector<Chunk> plan_chunks(int width, int max_vectors) {
   std::vector<Chunk> chunks;
   for (int j = 0; j < width;) {
-    int vectors = kMaxVectors;
+    int vectors = max_vectors;
     while (vectors > 1 && j + vectors * kLanes > width) vectors /= 2;
     const int start = std::max(0, std::min(j, width - vectors * kLanes));
     chunks.push_back({start, vectors});
@@ -137,7 +140,7 @@ void forward(const Tensor& x, const Tensor& weight, const float* bias, PaddingMo
              Tensor& y) {
   constexpr int p = K / 2;
   const int w = x.w();
-  const std::vector<Chunk> chunks = plan_chunks(w);
+  const std::vector<Chunk> chunks = plan_chunks(w, kMaxVectors);
   std::vector<int> sources(size_t(w + 2 * p));  // padded position → x column, −1: a zero
   for (int q = 0; q < w + 2 * p; ++q) sources[size_t(q)] = padded_source(q - p, w, mode_w);
   const int row_width = std::max(w, kLanes) + 2 * p;
@@ -199,7 +202,10 @@ void gradient_sums(const Tensor& weight, const GradientRows& rows, int c0, int s
       const float* taps = weight.data() + ((Eigen::Index(o) * weight.c() + c0) * K + a) * K;
       for (int e = 0; e < K; ++e) {
         Lanes lanes[V];
-        for (int v = 0; v < V; ++v) lanes[v] = load_lanes(in - e + v * kLanes);
+        for (int v = 0; v < V; ++v) {
+          lanes[v] = load_lanes(in - e + v * kLanes);
+          pin_to_register(lanes[v]);
+        }
         for (int c = 0; c < Cb; ++c) {
           const float tap = taps[c * K * K + e];
           for (int v = 0; v < V; ++v) acc[c][v] += tap * lanes[v];
@@ -258,7 +264,7 @@ void backward(const Tensor& dy, const Tensor& weight, PaddingMode mode_w, Tensor
   const int h = dy.h(), w = dy.w(), channels = weight.c(), outs = weight.n();
   // Chunks over the padded row, so that the padding positions' gradients come out of the same
   // registers; the dy rows are wide enough for the widest chunk's taps.
-  const std::vector<Chunk> chunks = plan_chunks(w + 2 * p);
+  const std::vector<Chunk> chunks = plan_chunks(w + 2 * p, kGradientVectors);
   const int row_width = std::max(w + 2 * p, kLanes) + 2 * p;
 #pragma omp parallel
   {
