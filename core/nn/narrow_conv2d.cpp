@@ -247,10 +247,9 @@ template <int K, int Cb>
 void gradient_block(const Tensor& weight, const GradientRows& rows,
                     const std::vector<Chunk>& chunks, int b, int i, int c0, float* border,
                     Tensor& dx) {
+  static_assert(kGradientVectors == 2);
   for (const Chunk& chunk : chunks) {
-    if (chunk.vectors == 4) {
-      gradient_chunk<K, Cb, 4>(weight, rows, b, i, c0, chunk.start, border, dx);
-    } else if (chunk.vectors == 2) {
+    if (chunk.vectors == 2) {
       gradient_chunk<K, Cb, 2>(weight, rows, b, i, c0, chunk.start, border, dx);
     } else {
       gradient_chunk<K, Cb, 1>(weight, rows, b, i, c0, chunk.start, border, dx);

@@ -1,9 +1,10 @@
 #pragma once
 // Stride-1 convolutions with few output channels (the generator's 64 → 3, 5×5 heads at up to
 // 512 × 256), computed directly: for so few outputs im2col + GEMM is memory bound (the column
-// matrix is 25× the input for 3 output rows), while the direct loop keeps one padded input row
-// and the output rows in L1 and vectorises along the row. Odd square kernels (3 or 5) with
-// `pad = kernel / 2`, zero padding in y and any padding mode in x, as Conv2d's options say.
+// matrix is 25× the input for 3 output rows), while the direct loop keeps the sums of a chunk of
+// up to 64 columns of every output in registers across the whole reduction. Odd square kernels
+// (3 or 5) with `pad = kernel / 2`, zero padding in y and any padding mode in x, as Conv2d's
+// options say.
 #include "core/nn/conv2d.h"
 
 namespace meshinv::nn {
