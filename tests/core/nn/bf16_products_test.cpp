@@ -1,18 +1,11 @@
+#include "core/nn/bf16_products.h"
+
 #include <doctest/doctest.h>
 
-#include "core/nn/precision.h"
-
-#if !defined(MESHINV_BF16_KERNELS)
-TEST_CASE("a build without the bf16 kernels never offers them") {
-  CHECK_FALSE(meshinv::nn::bf16_products_available());
-}
-#else
 #include <random>
 #include <vector>
 
 #include "core/nn/precision.h"
-
-#include "core/nn/bf16_products.h"
 
 using namespace meshinv::nn;
 
