@@ -18,8 +18,9 @@ bool bf16_products_available() {
 Precision resolve_precision(PrecisionRequest request) {
   switch (request) {
     case PrecisionRequest::fp32:
-    case PrecisionRequest::automatic:
       return Precision::fp32;
+    case PrecisionRequest::automatic:
+      return bf16_products_available() ? Precision::bf16 : Precision::fp32;
     case PrecisionRequest::bf16:
       if (!bf16_products_available()) {
         throw Error(

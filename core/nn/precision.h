@@ -1,9 +1,10 @@
 #pragma once
 // The number format of the generator's convolution products. fp32 everywhere is the reference's
-// arithmetic; bf16 rounds the operands of the 3×3 Winograd channel sums to bf16 and keeps fp32
-// sums (core/nn/bf16_products.h), twice the multiplies per instruction on AVX512_BF16. Everything
-// outside the generator's products (its transforms, batch norms and activations, the renderer,
-// losses, Adam, the decoder) stays fp32 in both.
+// arithmetic; bf16 rounds the operands of the block convolutions' products (the 3×3 Winograd
+// channel sums, the im2col and 1×1 products and their input gradients) to bf16 and keeps fp32 sums
+// (core/nn/bf16_products.h), twice the multiplies per instruction on AVX512_BF16. Everything
+// outside those products (the Winograd transforms, batch norms and activations, the heads, the
+// renderer, losses, Adam, the decoder) stays fp32 in both.
 #include <string>
 
 namespace meshinv::nn {
@@ -17,7 +18,9 @@ enum class PrecisionRequest { fp32, bf16, automatic };
 bool bf16_products_available();
 
 // fp32 and bf16 as asked (bf16 on a CPU without it throws meshinv::Error naming the CPU's lack);
-// `automatic` gives fp32: see docs/performance.md, "bf16 products", for the measurement.
+// `automatic` gives bf16 where available, else fp32: on the 12 val pictures the bf16
+// reconstructions stay within the fp32 ones' item-to-item spread (docs/performance.md, "bf16
+// products").
 Precision resolve_precision(PrecisionRequest request);
 
 // "fp32", "bf16", "auto".

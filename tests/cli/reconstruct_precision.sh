@@ -28,7 +28,7 @@ PY
 
 "$meshinv" reconstruct "${fast[@]}" -o auto > /dev/null 2> err.txt ||
   fail "reconstruct (auto) exited $?: $(cat err.txt)"
-check_precision auto 'fp32|bf16' auto  # auto: per machine (fp32 for now)
+check_precision auto 'fp32|bf16' auto  # auto: bf16 where the CPU has it, else fp32
 "$meshinv" reconstruct "${fast[@]}" --precision fp32 -o fp32 > /dev/null 2> err.txt ||
   fail "reconstruct --precision fp32 exited $?: $(cat err.txt)"
 check_precision fp32 fp32 fp32
