@@ -19,7 +19,7 @@ import numpy as np
 expected_folder, ours_folder = sys.argv[1], sys.argv[2]
 BF16 = "--bf16" in sys.argv[3:]
 # fp32: the bar (the oracle README's noise floor is ~2e-6). bf16: measured max errors
-# 0.6 % to 1.5 % of each output's range, with room.
+# 0.3 % (mesh map) to 1.4 % (texture) of each output's largest value, with room.
 TOLERANCE = 4e-2 if BF16 else 1e-4
 if not os.path.exists(f"{ours_folder}/texture.npy"):
     print(f"SKIPPED: {ours_folder}/texture.npy not found (reference data not available)")
