@@ -32,6 +32,23 @@ void grow(Eigen::VectorXf& buffer, Eigen::Index size) {
   if (buffer.size() < size) buffer.resize(size);
 }
 
+// out = weight (rows × k) · columns (k × out.cols(), rows `stride` apart): Eigen's fp32 product,
+// or with `packed` (the same weight as bf16::pack_left packed it) the bf16 one, through the
+// thread's `packed_columns`.
+void band_product(const Eigen::Ref<const MatrixXfR>& weight, const Bf16PackedMatrix* packed,
+                  const float* columns, Eigen::Index stride, std::vector<uint32_t>& packed_columns,
+                  StridedMap& out) {
+  const int k = int(weight.cols()), size = int(out.cols());
+  if (!packed) {
+    out.noalias() = weight * ConstStridedMap(columns, k, size, Eigen::OuterStride<>(stride));
+    return;
+  }
+  packed_columns.resize(bf16::packed_right_words(k, size));
+  bf16::pack_right(columns, k, size, int(stride), packed_columns.data());
+  bf16::multiply(packed->words(), int(weight.rows()), k, packed_columns.data(), size, out.data(),
+                 int(out.outerStride()));
+}
+
 // Rows per band of a product with `k` × (rows · width) columns: about kBandColumnFloats, and at
 // least one band per thread where the rows allow it. A single band would be left to Eigen's own
 // threads, whose GEMM spin-waits between its blocks (6 % of an inversion's CPU on 2 threads,
@@ -306,14 +323,7 @@ void Conv2d::forward(const Tensor& x, Tensor& y, const WinogradEpilogue* epilogu
     }
     StridedMap out(y.plane(band.sample, 0) + Eigen::Index(band.first_row) * output_.w, out_, size,
                    Eigen::OuterStride<>(plane));
-    if (bf16) {
-      work.packed_columns.resize(bf16::packed_right_words(int(k), int(size)));
-      bf16::pack_right(columns, int(k), int(size), int(stride), work.packed_columns.data());
-      bf16::multiply(packed_weight_.words(), out_, int(k), work.packed_columns.data(), int(size),
-                     out.data(), int(plane));
-    } else {
-      out.noalias() = w * ConstStridedMap(columns, k, size, Eigen::OuterStride<>(stride));
-    }
+    band_product(w, bf16 ? &packed_weight_ : nullptr, columns, stride, work.packed_columns, out);
     if (options_.bias) out.colwise() += bias.value.flat();
   }
 }
@@ -453,15 +463,8 @@ void Conv2d::input_gradient_gather(const Tensor& dy, Tensor& dx) {
       columns = work.column_gradient.data();
       stride = size;
     }
-    if (bf16) {
-      work.packed_columns.resize(bf16::packed_right_words(int(k), int(size)));
-      bf16::pack_right(columns, int(k), int(size), int(stride), work.packed_columns.data());
-      bf16::multiply(packed_transposed_weight_.words(), in_, int(k), work.packed_columns.data(),
-                     int(size), out.data(), int(plane));
-    } else {
-      out.noalias() =
-          transposed_weight_ * ConstStridedMap(columns, k, size, Eigen::OuterStride<>(stride));
-    }
+    band_product(transposed_weight_, bf16 ? &packed_transposed_weight_ : nullptr, columns, stride,
+                 work.packed_columns, out);
   }
 }
 
