@@ -33,6 +33,7 @@ const char* const kFrames[] = {"upright", "photo", "canonical"};
 constexpr char kPrecision[] = "precision";
 // The choices of kPrecision, in its enum's order (the default first).
 const char* const kPrecisions[] = {"auto", "fp32", "bf16"};
+constexpr char kEarlyStop[] = "early_stop";
 constexpr char kTexture[] = "texture";
 constexpr char kOutputFolder[] = "output_folder";
 constexpr char kOutputTexture[] = "output_texture";
@@ -230,7 +231,11 @@ void FilterMeshinvPlugin::initParameterSet(QAction* action, MeshDocument&,
                                    QStringList{kPrecisions[0], kPrecisions[1], kPrecisions[2]},
                                    "Products precision",
                                    "The generator's convolution products: bf16 (AVX512_BF16 "
-                                   "CPUs) or fp32; auto: fp32 for now. The rest is fp32."));
+                                   "CPUs) or fp32; auto: bf16 where the CPU has it. The rest "
+                                   "is fp32."));
+      parameters.addParam(RichBool(kEarlyStop, defaults.early_stop, "Early stop",
+                                   "End a stage once its loss stops moving; off: every stage "
+                                   "runs all its iterations, the reference's schedule."));
       parameters.addParam(RichString(kOutputFolder, "", "Output folder",
                                      "Where mesh, texture and report are written. Empty: "
                                      "<photo folder>/<photo name>_meshinv."));
@@ -304,6 +309,7 @@ bool FilterMeshinvPlugin::reconstruct(MeshDocument& document, const RichParamete
   request.frame = kFrames[parameters.getEnum(kFrame)];
   request.photo_texture = parameters.getEnum(kTexture) == 0;
   request.precision = kPrecisions[parameters.getEnum(kPrecision)];
+  request.early_stop = parameters.getBool(kEarlyStop);
   request.output_folder = text(parameters.getString(kOutputFolder));
 
   const meshinv::facade::ReconstructResult result =

@@ -49,6 +49,7 @@ inversion::InversionOptions inversion_options(const ReconstructRequest& request)
   } catch (const Error& error) {
     throw Error(std::string("products ") + error.what());
   }
+  options.early_stop.enabled = request.early_stop;
   if (!(request.reverse_texture_weight >= 0)) throw Error("the reverse texture weight must be ≥ 0");
   // 0 keeps the options as they are (the term off), so the report matches the CLI's default.
   if (request.reverse_texture_weight > 0) {

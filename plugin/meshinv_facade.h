@@ -54,6 +54,9 @@ struct ReconstructRequest {
   // The generator's products: "fp32", "bf16" (AVX512_BF16 CPUs) or "auto", as `reconstruct
   // --precision` (core/nn/precision.h).
   std::string precision = "auto";
+  // End a stage once its loss stops moving, as `reconstruct` does by default; false: every stage
+  // runs all its iterations (`--no-early-stop`).
+  bool early_stop = true;
   std::string output_folder;  // every output file; empty: default_output_folder(photo)
 };
 

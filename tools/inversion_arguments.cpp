@@ -39,13 +39,20 @@ inversion::DirectFitOptions read_direct_fit_options(const Arguments& args, size_
   return direct;
 }
 
-// --early-stop and its settings, which go with it only.
+// --early-stop or --no-early-stop (else the method's default: on for the GAN inversion, off for
+// the no-prior baseline) and the rule's settings, which need it on.
 inversion::EarlyStopOptions read_early_stop(const Arguments& args,
                                             inversion::EarlyStopOptions rule) {
-  rule.enabled = args.has("early-stop");
+  if (args.has("early-stop") && args.has("no-early-stop")) {
+    throw Error("options --early-stop and --no-early-stop exclude each other");
+  }
+  if (args.has("early-stop")) rule.enabled = true;
+  if (args.has("no-early-stop")) rule.enabled = false;
   for (const char* setting : {"early-stop-tolerance", "early-stop-window"}) {
     if (args.has(setting) && !rule.enabled) {
-      throw Error(std::string("option --") + setting + " goes with --early-stop");
+      throw Error(std::string("option --") + setting + " needs the early stop on (" +
+                  (args.has("no-early-stop") ? "--no-early-stop was given" : "give --early-stop") +
+                  ")");
     }
   }
   rule.tolerance = args.get_number("early-stop-tolerance", rule.tolerance, 0.0, 1.0);
@@ -86,10 +93,11 @@ const std::vector<OptionSpec>& inversion_option_specs() {
       {"init-finalists", true, "candidates the full objective scores after screening (10; 0: all)"},
       {"iterations", true, "iterations per stage, 1 to 4 stages (default 50,50,50,50)"},
       {"refine", true, "shape refinement iterations after the stages (default 100; 0: off)"},
-      {"early-stop", false, "end a stage once its loss stops moving (off by default)"},
+      {"early-stop", false, "end a stage once its loss stops moving (default; --no-prior: off)"},
+      {"no-early-stop", false, "run every stage's iterations, the reference's schedule"},
       {"early-stop-tolerance", true,
-       "with --early-stop: stop when a window's best-loss gain < T × the gain so far (0.01)"},
-      {"early-stop-window", true, "with --early-stop: that window in iterations; ≥ 2 run (10)"},
+       "stop a stage when a window's best-loss gain < T × the gain so far (0.01)"},
+      {"early-stop-window", true, "that window in iterations; a stage runs ≥ 2 (default 5)"},
       {"mask-loss", true, "chamfer (default, the reference's), iou or l1 (Table 4 ablation)"},
       {"mask-weight", true, "weight of the mask loss (default 10)"},
       {"texture-loss", true, "chamfer (default, pixel-level) or l1 inside the mask (Table 4)"},

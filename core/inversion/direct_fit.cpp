@@ -91,6 +91,7 @@ InversionOptions direct_fit_inversion_options() {
   options.losses.smoothness.enabled = true;
   options.losses.smoothness.weight = kDirectSmoothnessWeight;
   options.refinement.iterations = 0;  // the baseline fits the map itself: nothing to refine
+  options.early_stop.enabled = false;  // measured on the GAN inversion only
   return options;
 }
 

@@ -57,7 +57,8 @@ struct DirectFitOptions {
 };
 
 // InversionOptions for the baseline: the inversion's defaults (image size, stages, pose
-// learning rates, camera search, seed) with the smoothness term on at kDirectSmoothnessWeight.
+// learning rates, camera search, seed) with the smoothness term on at kDirectSmoothnessWeight
+// and the early stop off (every stage runs in full).
 InversionOptions direct_fit_inversion_options();
 
 // Throws meshinv::Error naming the option: texture size not a positive multiple of 4, rings

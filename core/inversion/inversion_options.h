@@ -91,8 +91,9 @@ struct InversionOptions {
                                               kLatentLearningRates.end()};
   std::vector<float> pose_learning_rates = {kPoseLearningRates.begin(), kPoseLearningRates.end()};
   // Ends a stage (of the GAN inversion or the no-prior baseline; not the shape refinement) once
-  // its loss has stopped moving (early_stop.h); off: every stage runs all its iterations.
-  EarlyStopOptions early_stop;
+  // its loss has stopped moving (early_stop.h); off: every stage runs all its iterations, the
+  // reference's schedule. On by default; direct_fit_inversion_options() turns it off.
+  EarlyStopOptions early_stop{true};
   std::uint64_t seed = 1234;  // z candidates and Chamfer subsampling (torch.manual_seed(1234))
   loss::LossOptions losses;
   // The VGG-19 relu3_1 weights of the feature-level term (tools/convert_vgg.py writes them from

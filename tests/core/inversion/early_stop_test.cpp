@@ -8,6 +8,8 @@
 
 #include <vector>
 
+#include "core/inversion/direct_fit.h"
+#include "core/inversion/inversion_options.h"
 #include "core/inversion/staged_optimisation.h"
 
 using namespace meshinv;
@@ -84,27 +86,33 @@ size_t iterations_run(const std::vector<double>& totals, double start, const Ear
 TEST_CASE("early stop on a real inversion's stages: the default rule") {
   const double start = kDtmStages[0][0];
   const EarlyStopOptions stop = rule(kEarlyStopWindow, kEarlyStopTolerance);
-  // Stage 1 stops at 23: the spike held the best back for 10 iterations. Stage 2 still falls at
-  // 1–3 % of the run's progress per window until 22; stages 3 and 4 run the minimum, 2 windows.
-  CHECK(iterations_run(kDtmStages[0], start, stop) == 23);
-  CHECK(iterations_run(kDtmStages[1], start, stop) == 22);
-  CHECK(iterations_run(kDtmStages[2], start, stop) == 20);
-  CHECK(iterations_run(kDtmStages[3], start, stop) == 20);
-  // A loss still falling steadily runs its whole stage; noise alone stops at the minimum.
-  CHECK(iterations_run(kJeepStage1, kJeepStage1[0], stop) == 50);
-  CHECK(iterations_run(kJeepStage3, kJeepStage1[0], stop) == 20);
+  REQUIRE(stop.window == 5);
+  // Stage 1 stops at 18, as the spike holds the best back for a window; stages 2 to 4 run the
+  // minimum, two windows; the jeep's stage 1, still falling, runs 38 of its 50.
+  CHECK(iterations_run(kDtmStages[0], start, stop) == 18);
+  CHECK(iterations_run(kDtmStages[1], start, stop) == 10);
+  CHECK(iterations_run(kDtmStages[2], start, stop) == 10);
+  CHECK(iterations_run(kDtmStages[3], start, stop) == 10);
+  CHECK(iterations_run(kJeepStage1, kJeepStage1[0], stop) == 38);
+  CHECK(iterations_run(kJeepStage3, kJeepStage1[0], stop) == 10);
 }
 
 TEST_CASE("early stop: the window, the tolerance and the minimum of two windows") {
   const double start = kDtmStages[0][0];
+  // A window of 10: stage 1 stops at 23, the spike holding the best back for 10 iterations;
+  // stage 2 still falls at 1–3 % of the run's progress per window until 22; stages 3 and 4 run
+  // the minimum, 2 windows; a loss still falling steadily runs its whole stage.
+  const EarlyStopOptions ten = rule(10, 0.01);
+  CHECK(iterations_run(kDtmStages[0], start, ten) == 23);
+  CHECK(iterations_run(kDtmStages[1], start, ten) == 22);
+  CHECK(iterations_run(kDtmStages[2], start, ten) == 20);
+  CHECK(iterations_run(kDtmStages[3], start, ten) == 20);
+  CHECK(iterations_run(kJeepStage1, kJeepStage1[0], ten) == 50);
+  CHECK(iterations_run(kJeepStage3, kJeepStage1[0], ten) == 20);
   // A smaller tolerance waits longer; 0 stops only when a window brings no new best at all.
   CHECK(iterations_run(kDtmStages[1], start, rule(10, 0.003)) == 36);
   CHECK(iterations_run(kDtmStages[1], start, rule(10, 0)) == 50);
   CHECK(iterations_run(kDtmStages[2], start, rule(10, 0)) == 46);
-  // A window of 5: the spike stops stage 1 sooner, and the minimum is 10.
-  CHECK(iterations_run(kDtmStages[0], start, rule(5, 0.01)) == 18);
-  CHECK(iterations_run(kDtmStages[3], start, rule(5, 0.01)) == 10);
-  CHECK(iterations_run(kJeepStage1, kJeepStage1[0], rule(5, 0.01)) == 38);
   // Never before two windows, whatever the tolerance, and never when off.
   CHECK(iterations_run(kDtmStages[3], start, rule(10, 1.0)) == 20);
   EarlyStopOptions off = rule(10, 1.0);
@@ -142,7 +150,7 @@ TEST_CASE("the staged optimisation ends a stage early by the rule and records it
     if (gradient) x.gradient.flat().setOnes();
     return value;
   };
-  problem.early_stop = rule(kEarlyStopWindow, kEarlyStopTolerance);
+  problem.early_stop = rule(10, 0.01);  // the window the counts below were worked out for
   std::vector<std::string> warnings;
   const std::vector<StageLog> logs =
       StagedOptimisation(problem).run({50, 50}, ProgressCallback(), warnings);
@@ -163,4 +171,14 @@ TEST_CASE("the staged optimisation ends a stage early by the rule and records it
       StagedOptimisation(problem).run({23}, ProgressCallback(), warnings);
   CHECK(full[0].losses.size() == 23);
   CHECK_FALSE(full[0].stopped_early);
+}
+
+TEST_CASE("early stop: on by default in the GAN inversion, off in the no-prior baseline") {
+  const InversionOptions inversion;
+  CHECK(inversion.early_stop.enabled);
+  CHECK(inversion.early_stop.window == 5);
+  CHECK(inversion.early_stop.tolerance == 0.01);
+  CHECK_FALSE(direct_fit_inversion_options().early_stop.enabled);
+  // The optimiser's own problem stays off unless a caller turns it on.
+  CHECK_FALSE(StagedProblem().early_stop.enabled);
 }
