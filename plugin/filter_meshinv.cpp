@@ -78,6 +78,108 @@ void add_layer(MeshDocument& document, const QString& label, const QString& file
   vcg::tri::UpdateNormal<CMeshO>::PerVertexNormalizedPerFaceNormalized(m);
 }
 
+// The reconstruct filter's parameters, each with its ReconstructRequest default.
+void add_reconstruct_parameters(RichParameterList& parameters) {
+  const meshinv::facade::ReconstructRequest defaults;
+  std::string model_error;
+  const std::string bundled = meshinv::facade::default_model_path(model_error);
+  parameters.addParam(RichOpenFile(kPhoto, "", kImageFiles, "Photo",
+                                   "The photo of the object (RGB, or RGBA with the "
+                                   "silhouette in alpha)."));
+  parameters.addParam(RichOpenFile(kMask, "", kImageFiles, "Mask",
+                                   "The object's silhouette (white = object), the photo's "
+                                   "size. Empty: the photo's alpha channel if it is not "
+                                   "fully opaque, else segmented by IS-Net "
+                                   "(scripts/fetch-segmenter.sh) and written as mask.png."));
+  parameters.addParam(RichOpenFile(
+      kModel, "", QStringList{"*.safetensors"}, "Model",
+      QString::fromStdString(
+          "The generator model (.safetensors). Empty: the bundled prior ($MESHINV_MODEL, "
+          "then <prefix>/share/meshinv/models/, then the source tree's samples/models/); " +
+          (bundled.empty() ? "none found here." : "here: " + bundled))));
+  parameters.addParam(RichInt(kClass, defaults.class_index, "Class",
+                              "Class index for a class-conditional model; -1: none (an "
+                              "unconditional model, or class 0 of a single-class one)."));
+  parameters.addParam(RichOpenFile(kCamera, "", QStringList{"*.json"}, "Camera",
+                                   "Camera JSON of the 256² pre-processed crop (the "
+                                   "7-vector convention). Empty: estimated from the mask."));
+  parameters.addParam(RichBool(kFineTuneCamera, defaults.fine_tune_given_camera,
+                               "Fine-tune the given camera",
+                               "Let the optimisation move a given camera, as the reference "
+                               "does with its predicted ones. Off: a given camera is kept; "
+                               "one estimated from the mask is always fine-tuned."));
+  parameters.addParam(RichString(kIterations, QString::fromStdString(defaults.iterations),
+                                 "Iterations per stage",
+                                 "Optimisation iterations of each stage, 1 to 4 "
+                                 "comma-separated counts (the reference: 50,50,50,50)."));
+  parameters.addParam(RichInt(kZCandidates, defaults.init_samples, "z candidates",
+                              "Random latent codes scored to start from (the reference: "
+                              "500)."));
+  parameters.addParam(RichInt(kRefine, defaults.refine_iterations, "Shape refinement",
+                              "Iterations refining the shape past the prior after the "
+                              "latent stages (0: none, the paper's method)."));
+  parameters.addParam(RichInt(kSeed, int(defaults.seed), "Seed",
+                              "Seed of the z candidates and the Chamfer subsampling."));
+  parameters.addParam(RichOpenFile(kVgg, "", QStringList{"*.safetensors"}, "VGG weights",
+                                   "VGG-19 weights from tools/convert_vgg.py: adds the "
+                                   "feature-level texture term. Empty: off."));
+  parameters.addParam(RichFloat(kReverseTextureWeight, float(defaults.reverse_texture_weight),
+                                "Reverse texture weight",
+                                "Weight of the photo → render pixel texture direction "
+                                "(ours); 0: off, the reference's objective."));
+  parameters.addParam(RichInt(kSubdivisionLevels, defaults.subdivision_levels,
+                              "Subdivision levels",
+                              "Subdivisions of the output mesh, UVs kept (0 to 3)."));
+  parameters.addParam(RichEnum(kSubdivisionScheme, 0, QStringList{"Loop", "sqrt3"},
+                               "Subdivision scheme",
+                               "Loop: x4 faces per level; sqrt3: x3 faces per level."));
+  parameters.addParam(RichInt(kTextureSize, defaults.texture_size, "Texture size",
+                              "Side of the written texture in pixels; 0: 512 for the photo "
+                              "texture (which needs an even size), the model's otherwise."));
+  parameters.addParam(RichEnum(kTexture, defaults.photo_texture ? 0 : 1,
+                               QStringList{"photo", "generated"}, "Texture",
+                               "photo: the photo's colours where seen, mirrored where only "
+                               "the mirror side is seen, the model's colour-matched texture "
+                               "elsewhere; generated: the model's texture only."));
+  parameters.addParam(RichEnum(kFrame, 0, QStringList{kFrames[0], kFrames[1], kFrames[2]},
+                               "Mesh frame",
+                               "upright: y up, front +z; photo: the solved camera's view; "
+                               "canonical: the model's own (cars: z up)."));
+  parameters.addParam(RichEnum(kPrecision, 0,
+                               QStringList{kPrecisions[0], kPrecisions[1], kPrecisions[2]},
+                               "Products precision",
+                               "The generator's convolution products: bf16 (AVX512_BF16 "
+                               "CPUs) or fp32; auto: bf16 where the CPU has it. The rest "
+                               "is fp32."));
+  parameters.addParam(RichBool(kEarlyStop, defaults.early_stop, "Early stop",
+                               "End a stage once its loss stops moving; off: every stage "
+                               "runs all its iterations, the reference's schedule."));
+  parameters.addParam(RichString(kOutputFolder, "", "Output folder",
+                                 "Where mesh, texture and report are written. Empty: "
+                                 "<photo folder>/<photo name>_meshinv."));
+}
+
+// The project filter's parameters, each with its ProjectRequest default.
+void add_project_parameters(RichParameterList& parameters) {
+  const meshinv::facade::ProjectRequest defaults;
+  parameters.addParam(RichOpenFile(kPhoto, "", kImageFiles, "Photo",
+                                   "The photo to project (RGB, or RGBA with the "
+                                   "silhouette in alpha)."));
+  parameters.addParam(RichOpenFile(kMask, "", kImageFiles, "Mask",
+                                   "The object's silhouette (white = object), the photo's "
+                                   "size. Empty: the photo's alpha channel if it is not "
+                                   "fully opaque, else segmented by IS-Net "
+                                   "(scripts/fetch-segmenter.sh)."));
+  parameters.addParam(RichOpenFile(kCamera, "", QStringList{"*.json"}, "Camera",
+                                   "Camera JSON (the 7-vector convention) that maps this "
+                                   "mesh onto the photo's NDC."));
+  parameters.addParam(RichInt(kTextureSize, defaults.texture_size, "Texture size",
+                              "Side of the projected texture in pixels."));
+  parameters.addParam(RichString(kOutputTexture, "", "Output texture",
+                                 "PNG file to write. Empty: <photo folder>/<photo "
+                                 "name>_projected.png."));
+}
+
 }  // namespace
 
 FilterMeshinvPlugin::FilterMeshinvPlugin() {
@@ -161,106 +263,12 @@ int FilterMeshinvPlugin::postCondition(QAction* action) const {
 void FilterMeshinvPlugin::initParameterSet(QAction* action, MeshDocument&,
                                            RichParameterList& parameters) {
   switch (ID(action)) {
-    case kReconstruct: {
-      const meshinv::facade::ReconstructRequest defaults;
-      std::string model_error;
-      const std::string bundled = meshinv::facade::default_model_path(model_error);
-      parameters.addParam(RichOpenFile(kPhoto, "", kImageFiles, "Photo",
-                                       "The photo of the object (RGB, or RGBA with the "
-                                       "silhouette in alpha)."));
-      parameters.addParam(RichOpenFile(kMask, "", kImageFiles, "Mask",
-                                       "The object's silhouette (white = object), the photo's "
-                                       "size. Empty: the photo's alpha channel if it is not "
-                                       "fully opaque, else segmented by IS-Net "
-                                       "(scripts/fetch-segmenter.sh) and written as mask.png."));
-      parameters.addParam(RichOpenFile(
-          kModel, "", QStringList{"*.safetensors"}, "Model",
-          QString::fromStdString(
-              "The generator model (.safetensors). Empty: the bundled prior ($MESHINV_MODEL, "
-              "then <prefix>/share/meshinv/models/, then the source tree's samples/models/); " +
-              (bundled.empty() ? "none found here." : "here: " + bundled))));
-      parameters.addParam(RichInt(kClass, defaults.class_index, "Class",
-                                  "Class index for a class-conditional model; -1: none (an "
-                                  "unconditional model, or class 0 of a single-class one)."));
-      parameters.addParam(RichOpenFile(kCamera, "", QStringList{"*.json"}, "Camera",
-                                       "Camera JSON of the 256² pre-processed crop (the "
-                                       "7-vector convention). Empty: estimated from the mask."));
-      parameters.addParam(RichBool(kFineTuneCamera, defaults.fine_tune_given_camera,
-                                   "Fine-tune the given camera",
-                                   "Let the optimisation move a given camera, as the reference "
-                                   "does with its predicted ones. Off: a given camera is kept; "
-                                   "one estimated from the mask is always fine-tuned."));
-      parameters.addParam(RichString(kIterations, QString::fromStdString(defaults.iterations),
-                                     "Iterations per stage",
-                                     "Optimisation iterations of each stage, 1 to 4 "
-                                     "comma-separated counts (the reference: 50,50,50,50)."));
-      parameters.addParam(RichInt(kZCandidates, defaults.init_samples, "z candidates",
-                                  "Random latent codes scored to start from (the reference: "
-                                  "500)."));
-      parameters.addParam(RichInt(kRefine, defaults.refine_iterations, "Shape refinement",
-                                  "Iterations refining the shape past the prior after the "
-                                  "latent stages (0: none, the paper's method)."));
-      parameters.addParam(RichInt(kSeed, int(defaults.seed), "Seed",
-                                  "Seed of the z candidates and the Chamfer subsampling."));
-      parameters.addParam(RichOpenFile(kVgg, "", QStringList{"*.safetensors"}, "VGG weights",
-                                       "VGG-19 weights from tools/convert_vgg.py: adds the "
-                                       "feature-level texture term. Empty: off."));
-      parameters.addParam(RichFloat(kReverseTextureWeight, float(defaults.reverse_texture_weight),
-                                    "Reverse texture weight",
-                                    "Weight of the photo → render pixel texture direction "
-                                    "(ours); 0: off, the reference's objective."));
-      parameters.addParam(RichInt(kSubdivisionLevels, defaults.subdivision_levels,
-                                  "Subdivision levels",
-                                  "Subdivisions of the output mesh, UVs kept (0 to 3)."));
-      parameters.addParam(RichEnum(kSubdivisionScheme, 0, QStringList{"Loop", "sqrt3"},
-                                   "Subdivision scheme",
-                                   "Loop: x4 faces per level; sqrt3: x3 faces per level."));
-      parameters.addParam(RichInt(kTextureSize, defaults.texture_size, "Texture size",
-                                  "Side of the written texture in pixels; 0: 512 for the photo "
-                                  "texture (which needs an even size), the model's otherwise."));
-      parameters.addParam(RichEnum(kTexture, defaults.photo_texture ? 0 : 1,
-                                   QStringList{"photo", "generated"}, "Texture",
-                                   "photo: the photo's colours where seen, mirrored where only "
-                                   "the mirror side is seen, the model's colour-matched texture "
-                                   "elsewhere; generated: the model's texture only."));
-      parameters.addParam(RichEnum(kFrame, 0, QStringList{kFrames[0], kFrames[1], kFrames[2]},
-                                   "Mesh frame",
-                                   "upright: y up, front +z; photo: the solved camera's view; "
-                                   "canonical: the model's own (cars: z up)."));
-      parameters.addParam(RichEnum(kPrecision, 0,
-                                   QStringList{kPrecisions[0], kPrecisions[1], kPrecisions[2]},
-                                   "Products precision",
-                                   "The generator's convolution products: bf16 (AVX512_BF16 "
-                                   "CPUs) or fp32; auto: bf16 where the CPU has it. The rest "
-                                   "is fp32."));
-      parameters.addParam(RichBool(kEarlyStop, defaults.early_stop, "Early stop",
-                                   "End a stage once its loss stops moving; off: every stage "
-                                   "runs all its iterations, the reference's schedule."));
-      parameters.addParam(RichString(kOutputFolder, "", "Output folder",
-                                     "Where mesh, texture and report are written. Empty: "
-                                     "<photo folder>/<photo name>_meshinv."));
+    case kReconstruct:
+      add_reconstruct_parameters(parameters);
       break;
-    }
-    case kProject: {
-      const meshinv::facade::ProjectRequest defaults;
-      parameters.addParam(RichOpenFile(kPhoto, "", kImageFiles, "Photo",
-                                       "The photo to project (RGB, or RGBA with the "
-                                       "silhouette in alpha)."));
-      parameters.addParam(RichOpenFile(kMask, "", kImageFiles, "Mask",
-                                       "The object's silhouette (white = object), the photo's "
-                                       "size. Empty: the photo's alpha channel if it is not "
-                                       "fully opaque, else segmented by IS-Net "
-                                       "(scripts/fetch-segmenter.sh)."));
-      parameters.addParam(RichOpenFile(kCamera, "", QStringList{"*.json"}, "Camera",
-                                       "Camera JSON (the 7-vector convention) that maps this "
-                                       "mesh onto the photo's NDC."));
-      parameters.addParam(RichInt(kTextureSize, defaults.texture_size, "Texture size",
-                                  "Side of the projected texture in pixels."));
-      parameters.addParam(RichString(kOutputTexture, "", "Output texture",
-                                     "PNG file to write. Empty: <photo folder>/<photo "
-                                     "name>_projected.png."));
+    case kProject:
+      add_project_parameters(parameters);
       break;
-    }
   }
 }
 

@@ -2,10 +2,10 @@
 // Early stop of an optimisation stage (ours, issue 23; docs/reconstruction.md, "Early stop"): a
 // stage ends once its loss has stopped moving, instead of running all its iterations. On by
 // default in the GAN inversion (InversionOptions), off in the no-prior baseline, whose stages
-// it was not measured on. The rule compares the stage's best loss over its last `window` iterations with its
-// best before them, against the progress the whole optimisation has made since its first
-// iteration, so that neither the loss's scale nor a constant part of it (the pixel Chamfer
-// term's ≈ 1 floor on real photos) changes when it stops.
+// it was not measured on. The rule compares the stage's best loss over its last `window`
+// iterations with its best before them, against the progress the whole optimisation has made
+// since its first iteration, so that neither the loss's scale nor a constant part of it (the
+// pixel Chamfer term's ≈ 1 floor on real photos) changes when it stops.
 #include <vector>
 
 #include "core/inversion/loss_terms.h"
