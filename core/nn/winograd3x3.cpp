@@ -198,8 +198,14 @@ void apply_epilogue(const WinogradEpilogue& e, int sample_channel, int o, const 
 }  // namespace
 
 void Winograd3x3::check_epilogue(const WinogradEpilogue& epilogue, const Tensor& y) const {
-  if (!identity_destination_)
+  // Result column j must go to y column j, assigned: one store run over the whole row.
+  const bool identity_destination = store_runs_.size() == 1 && store_runs_[0].from == 0 &&
+                                    store_runs_[0].to == 0 &&
+                                    store_runs_[0].length == plan_->out_w &&
+                                    !store_runs_[0].accumulate;
+  if (!identity_destination) {
     throw Error("winograd: an epilogue needs a plan that stores each column in its own");
+  }
   if (!epilogue.normalized || epilogue.normalized->shape() != y.shape() ||
       (epilogue.residual && epilogue.residual->shape() != y.shape())) {
     throw Error("winograd: the epilogue's tensors must have the output's shape " +
@@ -368,9 +374,6 @@ void Winograd3x3::correlate(const Tensor& x, const WinogradPlan& plan, Tensor& y
   }
   plan_ = &plan;
   store_runs_ = store_runs(plan);
-  identity_destination_ = store_runs_.size() == 1 && store_runs_[0].from == 0 &&
-                          store_runs_[0].to == 0 && store_runs_[0].length == plan.out_w &&
-                          !store_runs_[0].accumulate;
   if (epilogue) check_epilogue(*epilogue, y);
   epilogue_ = epilogue;
   tiles_h_ = (plan.out_h + kTile - 1) / kTile;

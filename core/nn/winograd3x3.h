@@ -108,7 +108,6 @@ class Winograd3x3 {
   size_t packed_kernel_words_ = 0;
   // Per call: tile counts, the extended gather maps (tiles·4 + 2 entries), the bands.
   const WinogradPlan* plan_ = nullptr;
-  bool identity_destination_ = true;  // result column j goes to y column j, assigned
   const WinogradEpilogue* epilogue_ = nullptr;
   int tiles_h_ = 0, tiles_w_ = 0;
   std::vector<int> tile_rows_source_, tile_columns_source_;

@@ -14,8 +14,12 @@ source = open(f"{root}/plugin/filter_meshinv.cpp").read()
 names = dict(re.findall(r'constexpr char (k\w+)\[\] = "(\w+)";', source))
 filter_ids = dict((m[1], m[0]) for m in re.findall(r'case (k\w+):\s*return "([^"]+)";', source))
 declared = {}  # filter id -> {parameter name: type}
-for case, body in re.findall(r'case (k\w+): \{(.*?)break;', source, re.S):
-    params = re.findall(r'addParam\(\s*(Rich\w+)\(\s*(k\w+)', body)
+# initParameterSet: case kFilter: add_<filter>_parameters(parameters); each such function adds
+# the filter's parameters.
+functions = dict(re.findall(r'void add_(\w+)_parameters\(RichParameterList& parameters\) \{(.*?)\n\}',
+                            source, re.S))
+for case, function in re.findall(r'case (k\w+):\s*add_(\w+)_parameters\(parameters\);', source):
+    params = re.findall(r'addParam\(\s*(Rich\w+)\(\s*(k\w+)', functions.get(function, ""))
     if params:
         declared[case] = {names[constant]: kind for kind, constant in params}
 failures = []
