@@ -447,7 +447,7 @@ void Conv2d::input_gradient_gather(const Tensor& dy, Tensor& dx) {
   const int threads = int(workspaces_.size());
   const bool bf16 = precision_ == Precision::bf16;
   if (bf16) packed_transposed_weight_.update(transposed_weight_.data(), in_, int(k), int(k));
-    // Too few bands to share out: one at a time, Eigen's own threads split each fp32 product.
+  // Too few bands to share out: one at a time, Eigen's own threads split each fp32 product.
 #pragma omp parallel for schedule(static) if (int(input_bands_.size()) >= threads)
   for (size_t j = 0; j < input_bands_.size(); ++j) {
     const Band& band = input_bands_[j];

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/nn/padding.h"
+#include "geometry/float_lanes.h"
 
 namespace meshinv::nn {
 namespace {
@@ -15,27 +16,19 @@ namespace {
 // generator_bench BM_Conv).
 constexpr int kMaxNarrowOutputs = 4;
 
-// One AVX-512 register of columns (GCC vector extensions, as in core/render/span_kernels.h: the
-// same source builds without -march=native, in narrower registers).
-constexpr int kLanes = 16;
+// One FloatLanes of columns (geometry/float_lanes.h: one AVX-512 register).
+constexpr int kLanes = kFloatLanes;
 constexpr int kMaxVectors = 4;
 // The input gradient's chunks are at most 2 vectors: 4 channels × 4 vectors of accumulators with
 // pinned loads made GCC spill them (measured slower than either alternative).
 constexpr int kGradientVectors = 2;
-using Lanes = float __attribute__((vector_size(kLanes * sizeof(float))));
-
-inline Lanes load_lanes(const float* values) {
-  Lanes lanes;
-  std::memcpy(&lanes, values, sizeof lanes);
-  return lanes;
-}
 
 // Pins a loaded vector to a register. Otherwise GCC 12 folds the load into every FMA that uses
 // it (one memory operand per output or channel), and the kernels are load bound: forward 50 →
 // 80 GMAC/s, input gradient 38 → 49 with the head's data in cache. An empty asm, no
 // instruction; without AVX-512 there is no register class for 64-byte vectors and it is left
 // out.
-inline void pin_to_register(Lanes& lanes) {
+inline void pin_to_register(FloatLanes& lanes) {
 #if defined(__AVX512F__)
   asm("" : "+v"(lanes));
 #else
@@ -102,9 +95,9 @@ void forward_chunk(const InputRows& rows, const Tensor& weight, const float* bia
   constexpr int p = K / 2;
   const int h = y.h(), w = y.w();
   const Eigen::Index output_stride = weight.sample_size();
-  Lanes acc[O][V];
+  FloatLanes acc[O][V];
   for (int o = 0; o < O; ++o) {
-    for (int v = 0; v < V; ++v) acc[o][v] = Lanes{} + (bias ? bias[o] : 0.0f);
+    for (int v = 0; v < V; ++v) acc[o][v] = FloatLanes{} + (bias ? bias[o] : 0.0f);
   }
   const int first = std::max(0, p - i), end = std::min(K, h - i + p);  // zero rows in y
   for (int c = 0; c < weight.c(); ++c) {
@@ -112,7 +105,7 @@ void forward_chunk(const InputRows& rows, const Tensor& weight, const float* bia
       const float* in = rows.values.data() + size_t(c * K + (i + a - p) % K) * rows.width + start;
       const float* taps = weight.data() + (Eigen::Index(c) * K + a) * K;
       for (int e = 0; e < K; ++e) {
-        Lanes lanes[V];
+        FloatLanes lanes[V];
         for (int v = 0; v < V; ++v) {
           lanes[v] = load_lanes(in + e + v * kLanes);
           pin_to_register(lanes[v]);
@@ -191,17 +184,17 @@ struct GradientRows {
 // dy(o, i + p − a, start − p + lane + p − e); each dy vector feeds all C_b channels.
 template <int K, int Cb, int V>
 void gradient_sums(const Tensor& weight, const GradientRows& rows, int c0, int start,
-                   Lanes (&acc)[Cb][V]) {
+                   FloatLanes (&acc)[Cb][V]) {
   constexpr int p = K / 2;
   for (int c = 0; c < Cb; ++c) {
-    for (int v = 0; v < V; ++v) acc[c][v] = Lanes{};
+    for (int v = 0; v < V; ++v) acc[c][v] = FloatLanes{};
   }
   for (int o = 0; o < weight.n(); ++o) {
     for (int a = rows.first; a < rows.end; ++a) {
       const float* in = rows.values.data() + size_t(o * K + a) * rows.width + start + 2 * p;
       const float* taps = weight.data() + ((Eigen::Index(o) * weight.c() + c0) * K + a) * K;
       for (int e = 0; e < K; ++e) {
-        Lanes lanes[V];
+        FloatLanes lanes[V];
         for (int v = 0; v < V; ++v) {
           lanes[v] = load_lanes(in - e + v * kLanes);
           pin_to_register(lanes[v]);
@@ -223,7 +216,7 @@ void gradient_chunk(const Tensor& weight, const GradientRows& rows, int b, int i
                     float* border, Tensor& dx) {
   constexpr int p = K / 2;
   const int w = dx.w();
-  Lanes acc[Cb][V];
+  FloatLanes acc[Cb][V];
   gradient_sums<K, Cb, V>(weight, rows, c0, start, acc);
   const int end = start + V * kLanes;
   const int lo = std::max(start, p), hi = std::min(end, p + w);  // positions inside the row

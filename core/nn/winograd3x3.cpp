@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "core/nn/bf16_products.h"
+#include "geometry/float_lanes.h"
 #include "geometry/error.h"
 
 namespace meshinv::nn {
@@ -61,19 +62,8 @@ inline void input_1d(const Input& d, const Output& v) {
   v(5) = 4.0f * d(1) - 5.0f * d(3) + d(5);
 }
 
-// 16 tiles side by side, one per lane (GCC vector extension: one AVX-512 register with
-// -march=native, emulated with narrower ones otherwise).
-constexpr int kGroup = 16;
-using Lanes = float __attribute__((vector_size(kGroup * sizeof(float))));
-using LaneIndex = int __attribute__((vector_size(kGroup * sizeof(int))));
-
-inline Lanes load_lanes(const float* p) {
-  Lanes v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
-inline void store_lanes(float* p, const Lanes& v) { std::memcpy(p, &v, sizeof v); }
+// 16 tiles side by side, one per lane of a FloatLanes (geometry/float_lanes.h).
+constexpr int kGroup = kFloatLanes;
 
 // Floats per gathered input row: whole groups of 16 tiles plus the 16 the last group's phases 4
 // and 5 load.
@@ -82,8 +72,8 @@ int input_row_stride(int tiles_w) {
 }
 
 // Aᵀ m for six values m → four outputs.
-inline void output_1d(const Lanes* m, Lanes* out) {
-  const Lanes a = m[1] + m[2], b = m[1] - m[2], c = m[3] + m[4], d = m[3] - m[4];
+inline void output_1d(const FloatLanes* m, FloatLanes* out) {
+  const FloatLanes a = m[1] + m[2], b = m[1] - m[2], c = m[3] + m[4], d = m[3] - m[4];
   out[0] = m[0] + a + c;
   out[1] = b + 2.0f * d;
   out[2] = a + 4.0f * c;
@@ -95,34 +85,34 @@ inline void output_1d(const Lanes* m, Lanes* out) {
 // columns 4t … 4t + 3). The transposes run in registers: lane t of output (r, s) goes to column
 // 4t + s.
 void output_tiles(const float* products, Eigen::Index stride, float* lines, int line_w) {
-  Lanes z[kInputTile][kTile];  // Aᵀ along k2, per k1
+  FloatLanes z[kInputTile][kTile];  // Aᵀ along k2, per k1
   for (int k1 = 0; k1 < kInputTile; ++k1) {
-    Lanes m[kInputTile];
+    FloatLanes m[kInputTile];
     for (int k2 = 0; k2 < kInputTile; ++k2)
       m[k2] = load_lanes(products + (k1 * kInputTile + k2) * stride);
     output_1d(m, z[k1]);
   }
-  Lanes out[kTile][kTile];  // (r, s)
+  FloatLanes out[kTile][kTile];  // (r, s)
   for (int s = 0; s < kTile; ++s) {
-    Lanes column[kInputTile], rows[kTile];
+    FloatLanes column[kInputTile], rows[kTile];
     for (int k1 = 0; k1 < kInputTile; ++k1) column[k1] = z[k1][s];
     output_1d(column, rows);
     for (int r = 0; r < kTile; ++r) out[r][s] = rows[r];
   }
-  const LaneIndex pairs_low = {0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23};
-  const LaneIndex pairs_high = {8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31};
-  const LaneIndex quads_low = {0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23};
-  const LaneIndex quads_high = {8, 9, 24, 25, 10, 11, 26, 27, 12, 13, 28, 29, 14, 15, 30, 31};
+  const IntLanes pairs_low = {0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23};
+  const IntLanes pairs_high = {8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31};
+  const IntLanes quads_low = {0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23};
+  const IntLanes quads_high = {8, 9, 24, 25, 10, 11, 26, 27, 12, 13, 28, 29, 14, 15, 30, 31};
   for (int r = 0; r < kTile; ++r) {
-    const Lanes s01_low = __builtin_shuffle(out[r][0], out[r][1], pairs_low);
-    const Lanes s01_high = __builtin_shuffle(out[r][0], out[r][1], pairs_high);
-    const Lanes s23_low = __builtin_shuffle(out[r][2], out[r][3], pairs_low);
-    const Lanes s23_high = __builtin_shuffle(out[r][2], out[r][3], pairs_high);
+    const FloatLanes s01_low = __builtin_shuffle(out[r][0], out[r][1], pairs_low);
+    const FloatLanes s01_high = __builtin_shuffle(out[r][0], out[r][1], pairs_high);
+    const FloatLanes s23_low = __builtin_shuffle(out[r][2], out[r][3], pairs_low);
+    const FloatLanes s23_high = __builtin_shuffle(out[r][2], out[r][3], pairs_high);
     float* line = lines + r * line_w;
-    store_lanes(line, __builtin_shuffle(s01_low, s23_low, quads_low));
-    store_lanes(line + kGroup, __builtin_shuffle(s01_low, s23_low, quads_high));
-    store_lanes(line + 2 * kGroup, __builtin_shuffle(s01_high, s23_high, quads_low));
-    store_lanes(line + 3 * kGroup, __builtin_shuffle(s01_high, s23_high, quads_high));
+    store_lanes(__builtin_shuffle(s01_low, s23_low, quads_low), line);
+    store_lanes(__builtin_shuffle(s01_low, s23_low, quads_high), line + kGroup);
+    store_lanes(__builtin_shuffle(s01_high, s23_high, quads_low), line + 2 * kGroup);
+    store_lanes(__builtin_shuffle(s01_high, s23_high, quads_high), line + 3 * kGroup);
   }
 }
 
@@ -133,39 +123,39 @@ void input_tiles(const float* rows, int row_stride, int count, float* transforme
                  Eigen::Index stride) {
   // Column e of tile t is row[4t + e]: four phases by two rounds of two-register shuffles, the
   // phases 4 and 5 as phases 0 and 1 one tile on.
-  const LaneIndex even_pairs = {0, 4, 8, 12, 16, 20, 24, 28, 1, 5, 9, 13, 17, 21, 25, 29};
-  const LaneIndex odd_pairs = {2, 6, 10, 14, 18, 22, 26, 30, 3, 7, 11, 15, 19, 23, 27, 31};
-  const LaneIndex low_halves = {0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23};
-  const LaneIndex high_halves = {8, 9, 10, 11, 12, 13, 14, 15, 24, 25, 26, 27, 28, 29, 30, 31};
-  const LaneIndex next_tile = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
-  const LaneIndex next_tile_odd = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 17};
-  Lanes w[kInputTile][kInputTile];  // B along the columns, per input row a
+  const IntLanes even_pairs = {0, 4, 8, 12, 16, 20, 24, 28, 1, 5, 9, 13, 17, 21, 25, 29};
+  const IntLanes odd_pairs = {2, 6, 10, 14, 18, 22, 26, 30, 3, 7, 11, 15, 19, 23, 27, 31};
+  const IntLanes low_halves = {0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18, 19, 20, 21, 22, 23};
+  const IntLanes high_halves = {8, 9, 10, 11, 12, 13, 14, 15, 24, 25, 26, 27, 28, 29, 30, 31};
+  const IntLanes next_tile = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16};
+  const IntLanes next_tile_odd = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 17};
+  FloatLanes w[kInputTile][kInputTile];  // B along the columns, per input row a
   for (int a = 0; a < kInputTile; ++a) {
     const float* row = rows + a * row_stride;
-    const Lanes l0 = load_lanes(row), l1 = load_lanes(row + kGroup),
+    const FloatLanes l0 = load_lanes(row), l1 = load_lanes(row + kGroup),
                 l2 = load_lanes(row + 2 * kGroup), l3 = load_lanes(row + 3 * kGroup),
                 l4 = load_lanes(row + 4 * kGroup);
-    const Lanes first01 = __builtin_shuffle(l0, l1, even_pairs);
-    const Lanes second01 = __builtin_shuffle(l2, l3, even_pairs);
-    const Lanes first23 = __builtin_shuffle(l0, l1, odd_pairs);
-    const Lanes second23 = __builtin_shuffle(l2, l3, odd_pairs);
-    Lanes d[kInputTile];
+    const FloatLanes first01 = __builtin_shuffle(l0, l1, even_pairs);
+    const FloatLanes second01 = __builtin_shuffle(l2, l3, even_pairs);
+    const FloatLanes first23 = __builtin_shuffle(l0, l1, odd_pairs);
+    const FloatLanes second23 = __builtin_shuffle(l2, l3, odd_pairs);
+    FloatLanes d[kInputTile];
     d[0] = __builtin_shuffle(first01, second01, low_halves);
     d[1] = __builtin_shuffle(first01, second01, high_halves);
     d[2] = __builtin_shuffle(first23, second23, low_halves);
     d[3] = __builtin_shuffle(first23, second23, high_halves);
     d[4] = __builtin_shuffle(d[0], l4, next_tile);
     d[5] = __builtin_shuffle(d[1], l4, next_tile_odd);
-    input_1d([&](int e) -> const Lanes& { return d[e]; }, [&](int k) -> Lanes& { return w[a][k]; });
+    input_1d([&](int e) -> const FloatLanes& { return d[e]; }, [&](int k) -> FloatLanes& { return w[a][k]; });
   }
   for (int k2 = 0; k2 < kInputTile; ++k2) {
-    Lanes v[kInputTile];
-    input_1d([&](int a) -> const Lanes& { return w[a][k2]; },
-             [&](int k) -> Lanes& { return v[k]; });
+    FloatLanes v[kInputTile];
+    input_1d([&](int a) -> const FloatLanes& { return w[a][k2]; },
+             [&](int k) -> FloatLanes& { return v[k]; });
     for (int k1 = 0; k1 < kInputTile; ++k1) {
       float* out = transformed + (k1 * kInputTile + k2) * stride;
       if (count == kGroup) {
-        store_lanes(out, v[k1]);
+        store_lanes(v[k1], out);
       } else {
         std::memcpy(out, &v[k1], sizeof(float) * size_t(count));
       }
@@ -303,7 +293,6 @@ void Winograd3x3::input_transform(const Tensor& x, const Band& band, Workspace& 
 }
 
 void Winograd3x3::output_transform(const Band& band, Workspace& work, Tensor& y) const {
-  const WinogradPlan& plan = *plan_;
   const Eigen::Index tiles = Eigen::Index(band.tile_rows) * tiles_w_;
   const Eigen::Index stride = point_stride(out_, tiles);
   // Groups of 16 tiles; the last reads past its tile row (the buffer has the slack) and its

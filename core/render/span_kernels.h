@@ -1,37 +1,19 @@
 #pragma once
 // The rasterizer's inner loops: one face evaluated at kSpanLanes consecutive pixel centres of one
-// row at once, written with GCC/Clang vector extensions (one AVX-512 register per quantity; the
-// compiler splits them on narrower machines). The scalar per-pixel functions of triangle_math.h
-// define what they compute, and the tests compare the two.
+// row at once, on FloatLanes (geometry/float_lanes.h: one AVX-512 register per quantity). The
+// scalar per-pixel functions of triangle_math.h define what they compute, and the tests compare
+// the two.
 #include <cstdint>
 #include <cstring>
 
 #include "core/render/triangle_math.h"
+#include "geometry/float_lanes.h"
 
 namespace meshinv::render {
 
-inline constexpr int kSpanLanes = 16;
-using FloatLanes = float __attribute__((vector_size(kSpanLanes * sizeof(float))));
-using IntLanes = std::int32_t __attribute__((vector_size(kSpanLanes * sizeof(std::int32_t))));
+inline constexpr int kSpanLanes = kFloatLanes;
 
 inline constexpr FloatLanes kLaneOffsets = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
-
-inline FloatLanes load_lanes(const float* values) {
-  FloatLanes lanes;
-  std::memcpy(&lanes, values, sizeof lanes);
-  return lanes;
-}
-inline IntLanes load_lanes(const int* values) {
-  IntLanes lanes;
-  std::memcpy(&lanes, values, sizeof lanes);
-  return lanes;
-}
-inline void store_lanes(const FloatLanes& lanes, float* values) {
-  std::memcpy(values, &lanes, sizeof lanes);
-}
-inline void store_lanes(const IntLanes& lanes, int* values) {
-  std::memcpy(values, &lanes, sizeof lanes);
-}
 
 // exp(−x) per lane for x in [0, 87], ≤ 2 ulp: Cephes' expf polynomial after reduction by ln 2.
 inline FloatLanes exp_negative(const FloatLanes& x) {
