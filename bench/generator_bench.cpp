@@ -8,7 +8,9 @@
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 
+#include <cstdint>
 #include <random>
+#include <vector>
 
 #include "bench/generator_inputs.h"
 #include "core/nn/precision.h"
@@ -135,6 +137,22 @@ void BM_ConvInputGradient(benchmark::State& state) {
   report(state, conv.forward_flops(x.shape()));
 }
 
+// The layers both convolution benchmarks time (in, out, kernel, height, width, batch), each in
+// fp32 and bf16.
+void generator_layers(benchmark::internal::Benchmark* b) {
+  for (const std::vector<int64_t>& layer : std::vector<std::vector<int64_t>>{
+           {128, 128, 3, 256, 128, 1},  // blk5 convs
+           {256, 256, 3, 64, 32, 1},    // blk3b
+           {128, 64, 3, 512, 256, 1},   // blk6 conv1
+           {64, 3, 5, 512, 256, 1}}) {  // conv_final: small-channel, high-resolution
+    for (const int64_t precision : {0, 1}) {
+      std::vector<int64_t> args = layer;
+      args.push_back(precision);
+      b->Args(args);
+    }
+  }
+}
+
 }  // namespace
 
 BENCHMARK(BM_GeneratorForward)
@@ -147,26 +165,9 @@ BENCHMARK(BM_GeneratorForwardVjp)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2)
     ->UseRealTime();
-BENCHMARK(BM_Conv)
-    ->Args({128, 128, 3, 256, 128, 1, 0})  // blk5 convs
-    ->Args({128, 128, 3, 256, 128, 1, 1})
-    ->Args({256, 256, 3, 64, 32, 1, 0})   // blk3b
-    ->Args({256, 256, 3, 64, 32, 1, 1})   // blk3b
-    ->Args({128, 64, 3, 512, 256, 1, 0})  // blk6 conv1
-    ->Args({128, 64, 3, 512, 256, 1, 1})  // blk6 conv1
-    ->Args({64, 3, 5, 512, 256, 1, 0})    // conv_final: small-channel, high-resolution
-    ->Args({64, 3, 5, 512, 256, 1, 1})    // conv_final: small-channel, high-resolution
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+BENCHMARK(BM_Conv)->Apply(generator_layers)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ConvInputGradient)
-    ->Args({128, 128, 3, 256, 128, 1, 0})
-    ->Args({128, 128, 3, 256, 128, 1, 1})
-    ->Args({256, 256, 3, 64, 32, 1, 0})
-    ->Args({256, 256, 3, 64, 32, 1, 1})
-    ->Args({128, 64, 3, 512, 256, 1, 0})
-    ->Args({128, 64, 3, 512, 256, 1, 1})
-    ->Args({64, 3, 5, 512, 256, 1, 0})
-    ->Args({64, 3, 5, 512, 256, 1, 1})
+    ->Apply(generator_layers)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
