@@ -4,6 +4,7 @@
 // step large enough to keep rounding small and tolerances that allow for it.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <functional>
 #include <random>
 
@@ -20,6 +21,13 @@ inline nn::Tensor random_tensor(nn::Shape shape, std::mt19937& rng, float scale 
   nn::Tensor tensor(shape);
   fill_normal(tensor, rng, scale);
   return tensor;
+}
+
+// max |a − b| / max |b|: a result's largest error against the expected tensor's scale.
+inline float max_relative_difference(const nn::Tensor& a, const nn::Tensor& b) {
+  REQUIRE(a.shape() == b.shape());
+  const float scale = std::max(1e-30f, b.flat().cwiseAbs().maxCoeff());
+  return (a.flat() - b.flat()).cwiseAbs().maxCoeff() / scale;
 }
 
 // Σ a·b in double.

@@ -195,13 +195,8 @@ TEST_CASE("winograd with bf16 channel sums stays within bf16 rounding of the dir
   conv.forward(x, bf16_y);
   conv.backward(upstream, &bf16_dx, false);
   const Tensor expected = direct_conv3x3(x, conv.weight.value, PaddingMode::replicate);
-  const auto relative_error = [](const Tensor& a, const Tensor& b) {
-    Tensor difference = a;
-    difference.flat() -= b.flat();
-    return max_abs(difference) / max_abs(b);
-  };
-  const float forward_error = relative_error(bf16_y, expected);
-  const float gradient_error = relative_error(bf16_dx, fp32_dx);
+  const float forward_error = test::max_relative_difference(bf16_y, expected);
+  const float gradient_error = test::max_relative_difference(bf16_dx, fp32_dx);
   MESSAGE("bf16 winograd, max error / max output: forward " << forward_error << ", input gradient "
                                                             << gradient_error);
   // bf16 keeps 8 mantissa bits (relative rounding 2⁻⁹ ≈ 0.002 per operand), and the output

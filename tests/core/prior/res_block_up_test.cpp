@@ -46,12 +46,6 @@ TEST_CASE("res_block_up backward matches central differences with and without a 
 
 namespace {
 
-float relative_difference(const nn::Tensor& a, const nn::Tensor& b) {
-  REQUIRE(a.shape() == b.shape());
-  const float scale = std::max(1e-30f, b.flat().cwiseAbs().maxCoeff());
-  return (a.flat() - b.flat()).cwiseAbs().maxCoeff() / scale;
-}
-
 // ResBlockUp::forward and the VJP as separate passes: each convolution's plain output, then
 // CBN, LeakyReLU and the residual add, and backward through the general CBN backward — what the
 // fused inference epilogue must reproduce.
@@ -129,11 +123,11 @@ TEST_CASE("res_block_up fused inference epilogue equals the separate passes, for
     SeparatePasses reference(separate);
     fused.forward(x, code, y);
     reference.forward(x, code, expected_y);
-    CHECK(relative_difference(y, expected_y) <= 1e-6f);
+    CHECK(test::max_relative_difference(y, expected_y) <= 1e-6f);
     const nn::Tensor dy = test::random_tensor(y.shape(), rng);
     fused.backward(dy, dx, code_gradient, false);
     reference.backward(dy, expected_dx, expected_code_gradient);
-    CHECK(relative_difference(dx, expected_dx) <= 2e-5f);
-    CHECK(relative_difference(code_gradient, expected_code_gradient) <= 1e-5f);
+    CHECK(test::max_relative_difference(dx, expected_dx) <= 2e-5f);
+    CHECK(test::max_relative_difference(code_gradient, expected_code_gradient) <= 1e-5f);
   }
 }
